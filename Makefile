@@ -1,0 +1,116 @@
+# swarmik - GNU Makefile.
+#
+#   make                 library build/libswarmik.a and tool build/swarmik (double)
+#   make REAL=float      the same in single precision, under build/float/
+#   make test            Check unit suites (and the other suites) in both precisions
+#   make install         PREFIX=/usr/local DESTDIR= : library, headers, tool
+#
+# CC, CFLAGS, CPPFLAGS, LDFLAGS, CROSS_COMPILE, PREFIX and DESTDIR are yours;
+# the flags swarmik needs live in SWARMIK_* variables and are always added.
+
+REAL ?= double
+ifeq ($(filter $(REAL),double float),)
+$(error REAL must be 'double' or 'float', not '$(REAL)')
+endif
+
+CROSS_COMPILE ?=
+ifeq ($(origin CC),default)
+CC = $(CROSS_COMPILE)gcc
+endif
+ifeq ($(origin AR),default)
+AR = $(CROSS_COMPILE)ar
+endif
+CFLAGS ?= -O2 -g
+ARFLAGS = rcs
+PREFIX ?= /usr/local
+DESTDIR ?=
+INSTALL ?= install
+
+ifeq ($(CROSS_COMPILE),)
+BUILD_DEFAULT := build$(if $(filter float,$(REAL)),/float)
+else
+BUILD_DEFAULT := build/$(patsubst %-,%,$(CROSS_COMPILE))-$(REAL)
+endif
+BUILD ?= $(BUILD_DEFAULT)
+
+SWARMIK_REALDEF := $(if $(filter float,$(REAL)),-DSWARMIK_REAL_FLOAT,-DSWARMIK_REAL_DOUBLE)
+SWARMIK_WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-promotion \
+                -Wstrict-prototypes -Wmissing-prototypes
+SWARMIK_CPPFLAGS := -Iinclude $(SWARMIK_REALDEF)
+SWARMIK_CFLAGS := $(SWARMIK_WARN)
+ALL_CFLAGS = $(SWARMIK_CPPFLAGS) $(CPPFLAGS) $(SWARMIK_CFLAGS) $(CFLAGS)
+
+LIB_SRC := $(sort $(wildcard src/lib/*.c))
+LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
+LIB := $(BUILD)/libswarmik.a
+CLI_SRC := $(sort $(wildcard src/cli/*.c))
+CLI_OBJ := $(CLI_SRC:src/cli/%.c=$(BUILD)/obj/cli/%.o)
+CLI := $(BUILD)/swarmik
+HEADERS := include/swarmik.h $(wildcard include/swarmik/*.h)
+
+UNIT_SRC := $(sort $(wildcard tests/unit/*.c))
+UNIT_OBJ := $(UNIT_SRC:tests/unit/%.c=$(BUILD)/obj/unit/%.o)
+UNIT := $(BUILD)/check_swarmik
+CHECK_CFLAGS = $(shell pkg-config --cflags check 2>/dev/null)
+CHECK_LIBS = $(shell pkg-config --libs check 2>/dev/null)
+
+.PHONY: all lib cli test check check-one unit-test deps-test install uninstall clean
+all: lib cli
+lib: $(LIB)
+cli: $(CLI)
+
+$(BUILD)/obj/lib/%.o: src/lib/%.c $(HEADERS) $(wildcard src/lib/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(LIB): $(LIB_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) $(ARFLAGS) $@ $^
+
+$(BUILD)/obj/cli/%.o: src/cli/%.c $(HEADERS) $(wildcard src/cli/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(CLI): $(CLI_OBJ) $(LIB)
+	$(CC) $(LDFLAGS) -o $@ $(CLI_OBJ) $(LIB) -lm
+
+$(BUILD)/obj/unit/%.o: tests/unit/%.c $(HEADERS) $(wildcard tests/unit/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Wno-missing-prototypes -Wno-double-promotion $(CHECK_CFLAGS) -c $< -o $@
+
+$(UNIT): $(UNIT_OBJ) $(LIB)
+	$(CC) $(LDFLAGS) -o $@ $(UNIT_OBJ) $(LIB) $(CHECK_LIBS) -lm
+
+# make test: install what the tests need (once), then every suite in both precisions.
+test: deps-test
+	$(MAKE) --no-print-directory REAL=double check-one
+	$(MAKE) --no-print-directory REAL=float check-one
+check: test
+
+deps-test:
+	@sh scripts/deps.sh test
+
+# The suites of one precision; mk/*.mk add theirs as prerequisites.
+check-one: unit-test
+
+unit-test: $(UNIT) $(CLI)
+	$(UNIT)
+
+install: all
+	$(INSTALL) -d $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include/swarmik $(DESTDIR)$(PREFIX)/bin
+	$(INSTALL) -m 644 $(LIB) $(DESTDIR)$(PREFIX)/lib/libswarmik.a
+	$(INSTALL) -m 644 include/swarmik.h $(DESTDIR)$(PREFIX)/include/swarmik.h
+	$(INSTALL) -m 644 $(wildcard include/swarmik/*.h) $(DESTDIR)$(PREFIX)/include/swarmik/
+	$(INSTALL) -m 755 $(CLI) $(DESTDIR)$(PREFIX)/bin/swarmik
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/lib/libswarmik.a $(DESTDIR)$(PREFIX)/include/swarmik.h \
+	      $(DESTDIR)$(PREFIX)/bin/swarmik
+	rm -rf $(DESTDIR)$(PREFIX)/include/swarmik
+
+clean:
+	rm -rf build
+
+# Each later area (cli, demo, firmware, bench, hardening) keeps its rules in mk/.
+-include $(sort $(wildcard mk/*.mk))

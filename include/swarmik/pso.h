@@ -1,0 +1,73 @@
+/*
+ * swarmik/pso.h - Particle Swarm Optimization, global-best topology.
+ *
+ * Velocity and position updates of Eq. 11-12, per dimension d:
+ *   constriction (default, Clerc & Kennedy 2002):
+ *     v = chi (v + c1 r1 (p_d - x_d) + c2 r2 (g_d - x_d)),  chi 0.7298, c1 = c2 = 1.49618
+ *   inertia weight (Shi & Eberhart 1998):
+ *     v = w v + c1 r1 (p_d - x_d) + c2 r2 (g_d - x_d),  w 0.9 -> 0.4 linearly, c1 = c2 = 2
+ * then |v| <= vmax_frac (hi - lo) and x = x + v, clamped to [lo, hi] with
+ * the velocity of a clamped coordinate zeroed (an absorbing wall).
+ *
+ * Usage as for ABC: config_default, init, step (one iteration) or run.
+ */
+#ifndef SWARMIK_PSO_H
+#define SWARMIK_PSO_H
+
+#include "swarmik/rng.h"
+#include "swarmik/solver.h"
+
+typedef enum swarmik_pso_variant {
+    SWARMIK_PSO_CONSTRICTION = 0,
+    SWARMIK_PSO_INERTIA = 1
+} swarmik_pso_variant;
+
+typedef struct swarmik_pso_config {
+    int particles;         /* 2..SWARMIK_MAX_POP; default 300 (the paper) */
+    long max_iterations;   /* default 500 (the paper) */
+    swarmik_pso_variant variant;
+    swarmik_real chi;      /* constriction factor, default 0.7298 */
+    swarmik_real c1, c2;   /* default 1.49618 (constriction) */
+    swarmik_real w_start, w_end; /* inertia variant: 0.9 -> 0.4 */
+    swarmik_real vmax_frac;/* velocity clamp as a share of the range, default 0.5 */
+    swarmik_real tol;      /* stop when best f <= tol; 0 = never (default) */
+    long max_evaluations;  /* 0 = no budget (default) */
+} swarmik_pso_config;
+
+/*
+ * Solver state, caller-owned.  Size: about 3 * SWARMIK_MAX_POP *
+ * SWARMIK_MAX_DIM reals (240 KiB in double with the defaults; 25 KiB in
+ * float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=300).  sizeof tells exactly.
+ */
+typedef struct swarmik_pso {
+    swarmik_pso_config cfg;
+    swarmik_problem problem;
+    swarmik_hooks hooks;
+    swarmik_rng rng;
+    double t0;
+    swarmik_real vmax[SWARMIK_MAX_DIM];
+    swarmik_real x[SWARMIK_MAX_POP][SWARMIK_MAX_DIM];
+    swarmik_real v[SWARMIK_MAX_POP][SWARMIK_MAX_DIM];
+    swarmik_real p[SWARMIK_MAX_POP][SWARMIK_MAX_DIM]; /* personal bests */
+    swarmik_real pf[SWARMIK_MAX_POP];                 /* their values */
+    swarmik_result result;                            /* x is the global best */
+} swarmik_pso;
+
+/* Constriction PSO with the paper's 300 particles and 500 iterations. */
+void swarmik_pso_config_default(swarmik_pso_config *cfg);
+
+/* Switch cfg to the inertia-weight variant with its classic constants. */
+void swarmik_pso_config_inertia(swarmik_pso_config *cfg);
+
+swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg);
+
+swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
+                                const swarmik_problem *problem, uint64_t seed,
+                                const swarmik_hooks *hooks);
+
+/* One iteration: SWARMIK_OK, or SWARMIK_DONE when finished. */
+swarmik_status swarmik_pso_step(swarmik_pso *pso);
+
+swarmik_status swarmik_pso_run(swarmik_pso *pso);
+
+#endif /* SWARMIK_PSO_H */

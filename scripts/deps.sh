@@ -1,0 +1,47 @@
+#!/bin/sh
+# scripts/deps.sh GROUP - install the Debian packages a make target needs.
+#
+#   test      check pkg-config       (make test; required)
+#   plots     gnuplot-nox            (make demo/plots; optional)
+#   firmware  qemu-system-arm        (make firmware-run; optional)
+#   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
+#   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
+#
+# Installs with apt-get as root, or through sudo when it needs no password.
+# Where it can do neither it prints the one command to run and exits 1.
+set -u
+group=${1:-test}
+
+case $group in
+test)     pkgs="check pkg-config";        probe='pkg-config --exists check' ;;
+plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
+firmware) pkgs="qemu-system-arm";         probe='command -v qemu-system-arm' ;;
+fuzz)     pkgs="clang libclang-rt-14-dev"; probe='clang -fsanitize=fuzzer -x c /dev/null -o /dev/null 2>/dev/null' ;;
+bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench)" >&2; exit 2 ;;
+esac
+
+sh -c "$probe" >/dev/null 2>&1 && exit 0
+
+if [ "$(id -u)" = 0 ]; then
+    sudo=""
+elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+    sudo="sudo -n"
+else
+    echo "deps.sh: $group needs: $pkgs. Run: sudo apt-get install -y $pkgs" >&2
+    exit 1
+fi
+if ! command -v apt-get >/dev/null 2>&1; then
+    echo "deps.sh: $group needs: $pkgs, and this system has no apt-get; install them with its package manager" >&2
+    exit 1
+fi
+
+echo "deps.sh: installing $pkgs (for $group) with apt-get" >&2
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get install -y -qq $pkgs >/dev/null 2>&1 ||
+    { $sudo apt-get update -qq >/dev/null 2>&1 && $sudo apt-get install -y -qq $pkgs >/dev/null 2>&1; }
+if sh -c "$probe" >/dev/null 2>&1; then
+    exit 0
+fi
+echo "deps.sh: could not install $pkgs. Run: sudo apt-get update && sudo apt-get install -y $pkgs" >&2
+exit 1

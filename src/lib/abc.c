@@ -1,0 +1,219 @@
+/* abc.c - Artificial Bee Colony after Karaboga's reference implementation. */
+#include <stddef.h>
+#include "swarmik/abc.h"
+#include "solver_internal.h"
+#include "rmath.h"
+
+/* Cyclic onlooker scans give up after this many passes over the sources;
+ * with every p_i >= 0.1 a pass places an onlooker with probability
+ * >= 0.1, so this bound is never reached in practice. */
+#define ONLOOKER_MAX_PASSES 1000
+
+void swarmik_abc_config_default(swarmik_abc_config *cfg)
+{
+    cfg->colony = 100;
+    cfg->max_cycles = 500;
+    cfg->limit = 0;
+    cfg->tol = 0;
+    cfg->max_evaluations = 0;
+    cfg->selection = SWARMIK_ABC_SELECT_KARABOGA;
+    cfg->variant = SWARMIK_ABC_STANDARD;
+    cfg->gbest_c = SWARMIK_R(1.5);
+}
+
+swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg)
+{
+    if (cfg == NULL || cfg->colony < 4 || cfg->colony % 2 != 0 || cfg->max_cycles < 0 ||
+        cfg->limit < 0 || cfg->max_evaluations < 0 || !(cfg->tol >= 0) ||
+        (cfg->selection != SWARMIK_ABC_SELECT_KARABOGA &&
+         cfg->selection != SWARMIK_ABC_SELECT_ROULETTE) ||
+        (cfg->variant != SWARMIK_ABC_STANDARD && cfg->variant != SWARMIK_ABC_GBEST) ||
+        !(cfg->gbest_c >= 0) || !r_finite(cfg->gbest_c) || !r_finite(cfg->tol))
+        return SWARMIK_EINVAL;
+    if (cfg->colony > SWARMIK_MAX_POP || cfg->max_cycles > SWARMIK_MAX_ITERATIONS ||
+        cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
+        return SWARMIK_ETOOBIG;
+    return SWARMIK_OK;
+}
+
+/* Karaboga's CalculateFitness. */
+static swarmik_real fitness(swarmik_real f)
+{
+    return f >= 0 ? SWARMIK_R(1) / (SWARMIK_R(1) + f) : SWARMIK_R(1) + r_fabs(f);
+}
+
+static void evaluate_source(swarmik_abc *abc, int i)
+{
+    abc->f[i] = swarmik_problem_eval(&abc->problem, abc->x[i]);
+    abc->fit[i] = fitness(abc->f[i]);
+    abc->trial[i] = 0;
+    solver_offer(&abc->result, abc->x[i], abc->f[i]);
+}
+
+/* Eq. 7: a uniform random source within the bounds. */
+static void scatter_source(swarmik_abc *abc, int i)
+{
+    int j;
+    for (j = 0; j < abc->problem.dim; j++)
+        abc->x[i][j] = swarmik_rng_range(&abc->rng, abc->problem.lo[j], abc->problem.hi[j]);
+    evaluate_source(abc, i);
+}
+
+static solver_limits limits_of(const swarmik_abc *abc)
+{
+    solver_limits lim;
+    lim.max_iterations = abc->cfg.max_cycles;
+    lim.max_evaluations = abc->cfg.max_evaluations;
+    lim.tol = abc->cfg.tol;
+    return lim;
+}
+
+swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
+                                const swarmik_problem *problem, uint64_t seed,
+                                const swarmik_hooks *hooks)
+{
+    swarmik_status st;
+    solver_limits lim;
+    int i;
+    if (abc == NULL)
+        return SWARMIK_EINVAL;
+    abc->foods = 0;
+    st = swarmik_abc_config_check(cfg);
+    if (st != SWARMIK_OK)
+        return st;
+    st = swarmik_problem_check(problem);
+    if (st != SWARMIK_OK)
+        return st;
+    abc->cfg = *cfg;
+    abc->problem = *problem;
+    abc->foods = cfg->colony / 2;
+    abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
+    swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
+    solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
+    for (i = 0; i < abc->foods; i++)
+        scatter_source(abc, i);
+    lim = limits_of(abc);
+    /* A stop found already (tol met by a random source) shows in result.stop. */
+    (void)solver_after_init(&abc->result, &abc->hooks, abc->t0, &lim);
+    return SWARMIK_OK;
+}
+
+/* Eq. 8 (plus the gbest term of the variant) on one parameter of source i, then greedy selection. */
+static void move_source(swarmik_abc *abc, int i)
+{
+    const int dim = abc->problem.dim;
+    int j = (int)swarmik_rng_below(&abc->rng, (uint32_t)dim);
+    int k = (int)swarmik_rng_below(&abc->rng, (uint32_t)(abc->foods - 1));
+    swarmik_real phi, v, f;
+    int m;
+    if (k >= i)
+        k++;
+    phi = (swarmik_rng_unit(&abc->rng) - SWARMIK_R(0.5)) * SWARMIK_R(2);
+    v = abc->x[i][j] + phi * (abc->x[i][j] - abc->x[k][j]);
+    if (abc->cfg.variant == SWARMIK_ABC_GBEST)
+        v += swarmik_rng_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
+    v = solver_clamp(v, abc->problem.lo[j], abc->problem.hi[j]);
+    for (m = 0; m < dim; m++)
+        abc->candidate[m] = abc->x[i][m];
+    abc->candidate[j] = v;
+    f = swarmik_problem_eval(&abc->problem, abc->candidate);
+    solver_offer(&abc->result, abc->candidate, f);
+    if (fitness(f) > abc->fit[i]) {
+        abc->x[i][j] = v;
+        abc->f[i] = f;
+        abc->fit[i] = fitness(f);
+        abc->trial[i] = 0;
+    } else {
+        abc->trial[i]++;
+    }
+}
+
+static void employed_phase(swarmik_abc *abc)
+{
+    int i;
+    for (i = 0; i < abc->foods; i++)
+        move_source(abc, i);
+}
+
+/* Karaboga: p_i = 0.9 fit_i / max fit + 0.1, onlookers placed by a cyclic scan. */
+static void onlookers_karaboga(swarmik_abc *abc)
+{
+    swarmik_real maxfit = abc->fit[0];
+    int i, placed = 0;
+    long scans;
+    for (i = 1; i < abc->foods; i++)
+        if (abc->fit[i] > maxfit)
+            maxfit = abc->fit[i];
+    i = 0;
+    for (scans = 0; placed < abc->foods && scans < (long)ONLOOKER_MAX_PASSES * abc->foods; scans++) {
+        swarmik_real p = SWARMIK_R(0.9) * abc->fit[i] / maxfit + SWARMIK_R(0.1);
+        if (swarmik_rng_unit(&abc->rng) < p) {
+            move_source(abc, i);
+            placed++;
+        }
+        if (++i == abc->foods)
+            i = 0;
+    }
+}
+
+/* The paper's Eq. 10: each onlooker picks source i with probability fit_i / sum fit. */
+static void onlookers_roulette(swarmik_abc *abc)
+{
+    int t;
+    for (t = 0; t < abc->foods; t++) {
+        swarmik_real sum = 0, r, acc = 0;
+        int i;
+        for (i = 0; i < abc->foods; i++)
+            sum += abc->fit[i];
+        r = swarmik_rng_unit(&abc->rng) * sum;
+        for (i = 0; i < abc->foods - 1; i++) {
+            acc += abc->fit[i];
+            if (r < acc)
+                break;
+        }
+        move_source(abc, i);
+    }
+}
+
+/* At most one scout: the most exhausted source, once its trials exceed the limit. */
+static void scout_phase(swarmik_abc *abc)
+{
+    int i, worst = 0;
+    for (i = 1; i < abc->foods; i++)
+        if (abc->trial[i] > abc->trial[worst])
+            worst = i;
+    if (abc->trial[worst] > abc->limit)
+        scatter_source(abc, worst);
+}
+
+swarmik_status swarmik_abc_step(swarmik_abc *abc)
+{
+    solver_limits lim;
+    if (abc == NULL || abc->foods < 2)
+        return SWARMIK_EINVAL;
+    if (abc->result.stop != SWARMIK_STOP_NONE)
+        return SWARMIK_DONE;
+    solver_next_iteration(&abc->result);
+    employed_phase(abc);
+    if (abc->cfg.selection == SWARMIK_ABC_SELECT_ROULETTE)
+        onlookers_roulette(abc);
+    else
+        onlookers_karaboga(abc);
+    scout_phase(abc);
+    lim = limits_of(abc);
+    return solver_after_iteration(&abc->result, &abc->hooks, abc->t0, &lim);
+}
+
+swarmik_status swarmik_abc_run(swarmik_abc *abc)
+{
+    long n;
+    swarmik_status st = SWARMIK_DONE;
+    if (abc == NULL || abc->foods < 2)
+        return SWARMIK_EINVAL;
+    for (n = 0; n <= abc->cfg.max_cycles; n++) {
+        st = swarmik_abc_step(abc);
+        if (st != SWARMIK_OK)
+            break;
+    }
+    return st;
+}

@@ -1,0 +1,182 @@
+/* pso.c - global-best PSO with constriction (default) or inertia weight (Eq. 11-12). */
+#include <stddef.h>
+#include "swarmik/pso.h"
+#include "solver_internal.h"
+#include "rmath.h"
+
+void swarmik_pso_config_default(swarmik_pso_config *cfg)
+{
+    cfg->particles = 300;
+    cfg->max_iterations = 500;
+    cfg->variant = SWARMIK_PSO_CONSTRICTION;
+    cfg->chi = SWARMIK_R(0.7298);
+    cfg->c1 = SWARMIK_R(1.49618);
+    cfg->c2 = SWARMIK_R(1.49618);
+    cfg->w_start = SWARMIK_R(0.9);
+    cfg->w_end = SWARMIK_R(0.4);
+    cfg->vmax_frac = SWARMIK_R(0.5);
+    cfg->tol = 0;
+    cfg->max_evaluations = 0;
+}
+
+void swarmik_pso_config_inertia(swarmik_pso_config *cfg)
+{
+    cfg->variant = SWARMIK_PSO_INERTIA;
+    cfg->chi = SWARMIK_R(1);
+    cfg->c1 = SWARMIK_R(2);
+    cfg->c2 = SWARMIK_R(2);
+    cfg->w_start = SWARMIK_R(0.9);
+    cfg->w_end = SWARMIK_R(0.4);
+}
+
+static int finite_nonneg(swarmik_real v)
+{
+    return r_finite(v) && v >= 0;
+}
+
+swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg)
+{
+    if (cfg == NULL || cfg->particles < 2 || cfg->max_iterations < 0 ||
+        cfg->max_evaluations < 0 ||
+        (cfg->variant != SWARMIK_PSO_CONSTRICTION && cfg->variant != SWARMIK_PSO_INERTIA) ||
+        !finite_nonneg(cfg->chi) || !finite_nonneg(cfg->c1) || !finite_nonneg(cfg->c2) ||
+        !r_finite(cfg->w_start) || !r_finite(cfg->w_end) || !(cfg->vmax_frac > 0) ||
+        !r_finite(cfg->vmax_frac) || !finite_nonneg(cfg->tol))
+        return SWARMIK_EINVAL;
+    if (cfg->particles > SWARMIK_MAX_POP || cfg->max_iterations > SWARMIK_MAX_ITERATIONS ||
+        cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
+        return SWARMIK_ETOOBIG;
+    return SWARMIK_OK;
+}
+
+static solver_limits limits_of(const swarmik_pso *pso)
+{
+    solver_limits lim;
+    lim.max_iterations = pso->cfg.max_iterations;
+    lim.max_evaluations = pso->cfg.max_evaluations;
+    lim.tol = pso->cfg.tol;
+    return lim;
+}
+
+static void evaluate_particle(swarmik_pso *pso, int i)
+{
+    swarmik_real f = swarmik_problem_eval(&pso->problem, pso->x[i]);
+    int j;
+    solver_offer(&pso->result, pso->x[i], f);
+    if (f < pso->pf[i]) {
+        pso->pf[i] = f;
+        for (j = 0; j < pso->problem.dim; j++)
+            pso->p[i][j] = pso->x[i][j];
+    }
+}
+
+swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
+                                const swarmik_problem *problem, uint64_t seed,
+                                const swarmik_hooks *hooks)
+{
+    swarmik_status st;
+    solver_limits lim;
+    int i, j;
+    if (pso == NULL)
+        return SWARMIK_EINVAL;
+    pso->cfg.particles = 0;
+    st = swarmik_pso_config_check(cfg);
+    if (st != SWARMIK_OK)
+        return st;
+    st = swarmik_problem_check(problem);
+    if (st != SWARMIK_OK)
+        return st;
+    pso->cfg = *cfg;
+    pso->problem = *problem;
+    swarmik_rng_seed(&pso->rng, seed, 0x5851f42d4c957f2dULL);
+    solver_begin(&pso->hooks, hooks, &pso->t0, &pso->result, problem->dim);
+    for (j = 0; j < problem->dim; j++)
+        pso->vmax[j] = cfg->vmax_frac * (problem->hi[j] - problem->lo[j]);
+    for (i = 0; i < cfg->particles; i++) {
+        for (j = 0; j < problem->dim; j++) {
+            pso->x[i][j] = swarmik_rng_range(&pso->rng, problem->lo[j], problem->hi[j]);
+            pso->v[i][j] = swarmik_rng_range(&pso->rng, -pso->vmax[j], pso->vmax[j]);
+        }
+        pso->pf[i] = R_HUGE;
+        evaluate_particle(pso, i);
+        if (pso->pf[i] == R_HUGE) {
+            /* f = +inf never beats the initial value: still remember where it was. */
+            for (j = 0; j < problem->dim; j++)
+                pso->p[i][j] = pso->x[i][j];
+        }
+    }
+    lim = limits_of(pso);
+    /* A stop found already (tol met by a random particle) shows in result.stop. */
+    (void)solver_after_init(&pso->result, &pso->hooks, pso->t0, &lim);
+    return SWARMIK_OK;
+}
+
+/* Inertia weight of this iteration, falling linearly from w_start to w_end. */
+static swarmik_real inertia(const swarmik_pso *pso)
+{
+    swarmik_real t;
+    if (pso->cfg.max_iterations <= 1)
+        return pso->cfg.w_start;
+    t = (swarmik_real)(pso->result.iterations - 1) / (swarmik_real)(pso->cfg.max_iterations - 1);
+    return pso->cfg.w_start + (pso->cfg.w_end - pso->cfg.w_start) * t;
+}
+
+static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real chi)
+{
+    const swarmik_real *g = pso->result.x;
+    int j;
+    for (j = 0; j < pso->problem.dim; j++) {
+        swarmik_real r1 = swarmik_rng_unit(&pso->rng), r2 = swarmik_rng_unit(&pso->rng);
+        swarmik_real x = pso->x[i][j];
+        swarmik_real v = chi * (w * pso->v[i][j] + pso->cfg.c1 * r1 * (pso->p[i][j] - x) +
+                                pso->cfg.c2 * r2 * (g[j] - x));
+        v = solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
+        x += v;
+        if (x < pso->problem.lo[j] || x > pso->problem.hi[j]) {
+            x = solver_clamp(x, pso->problem.lo[j], pso->problem.hi[j]);
+            v = 0;
+        }
+        pso->x[i][j] = x;
+        pso->v[i][j] = v;
+    }
+}
+
+swarmik_status swarmik_pso_step(swarmik_pso *pso)
+{
+    solver_limits lim;
+    swarmik_real w, chi;
+    int i;
+    if (pso == NULL || pso->cfg.particles < 2)
+        return SWARMIK_EINVAL;
+    if (pso->result.stop != SWARMIK_STOP_NONE)
+        return SWARMIK_DONE;
+    solver_next_iteration(&pso->result);
+    if (pso->cfg.variant == SWARMIK_PSO_INERTIA) {
+        w = inertia(pso);
+        chi = SWARMIK_R(1);
+    } else {
+        w = SWARMIK_R(1);
+        chi = pso->cfg.chi;
+    }
+    /* Asynchronous gbest: a particle sees improvements made earlier in the same iteration. */
+    for (i = 0; i < pso->cfg.particles; i++) {
+        move_particle(pso, i, w, chi);
+        evaluate_particle(pso, i);
+    }
+    lim = limits_of(pso);
+    return solver_after_iteration(&pso->result, &pso->hooks, pso->t0, &lim);
+}
+
+swarmik_status swarmik_pso_run(swarmik_pso *pso)
+{
+    long n;
+    swarmik_status st = SWARMIK_DONE;
+    if (pso == NULL || pso->cfg.particles < 2)
+        return SWARMIK_EINVAL;
+    for (n = 0; n <= pso->cfg.max_iterations; n++) {
+        st = swarmik_pso_step(pso);
+        if (st != SWARMIK_OK)
+            break;
+    }
+    return st;
+}

@@ -1,0 +1,34 @@
+/* rmath.h - libm in the build's precision (private to the library). */
+#ifndef SWARMIK_RMATH_H
+#define SWARMIK_RMATH_H
+
+#include <math.h>
+#include "swarmik/config.h"
+
+#ifdef SWARMIK_REAL_FLOAT
+#define r_sin sinf
+#define r_cos cosf
+#define r_sqrt sqrtf
+#define r_fabs fabsf
+#define r_exp expf
+#define r_pow powf
+#define R_HUGE HUGE_VALF
+#else
+#define r_sin sin
+#define r_cos cos
+#define r_sqrt sqrt
+#define r_fabs fabs
+#define r_exp exp
+#define r_pow pow
+#define R_HUGE HUGE_VAL
+#endif
+
+#define R_PI SWARMIK_R(3.14159265358979323846)
+
+/* Finite without isfinite's double promotion warnings in float builds. */
+static inline int r_finite(swarmik_real v)
+{
+    return v == v && v - v == SWARMIK_R(0);
+}
+
+#endif

@@ -1,0 +1,52 @@
+/* fixtures.c - helpers shared by the solver suites. */
+#include <math.h>
+#include "suites.h"
+
+void paper_target(swarmik_real target[3])
+{
+    target[0] = SWARMIK_R(-0.24748737341529142);
+    target[1] = SWARMIK_R(1.009619407771256);
+    target[2] = SWARMIK_R(0.5);
+}
+
+int inside_box(const swarmik_problem *p, const swarmik_real x[])
+{
+    int j;
+    for (j = 0; j < p->dim; j++)
+        if (!(x[j] >= p->lo[j] && x[j] <= p->hi[j]))
+            return 0;
+    return 1;
+}
+
+void sphere_problem(swarmik_problem *p, swarmik_real lo[], swarmik_real hi[], int dim,
+                    swarmik_real bound)
+{
+    int j;
+    for (j = 0; j < dim; j++) {
+        lo[j] = -bound;
+        hi[j] = bound;
+    }
+    p->objective = swarmik_sphere;
+    p->ctx = NULL;
+    p->dim = dim;
+    p->lo = lo;
+    p->hi = hi;
+}
+
+double fake_clock(void *ctx)
+{
+    double *t = (double *)ctx;
+    *t += 0.001;
+    return *t;
+}
+
+int trace_check(void *ctx, const swarmik_result *sofar)
+{
+    struct trace_log *log = (struct trace_log *)ctx;
+    if (sofar->iterations != log->last_iteration + 1 || (double)sofar->f > log->last_f)
+        log->monotone = 0;
+    log->calls++;
+    log->last_iteration = sofar->iterations;
+    log->last_f = (double)sofar->f;
+    return log->stop_after > 0 && sofar->iterations >= log->stop_after;
+}
