@@ -4,6 +4,7 @@
 #   make REAL=float      the same in single precision, under build/float/
 #   make test            Check unit suites (and the other suites) in both precisions
 #   make install         PREFIX=/usr/local DESTDIR= : library, headers, tool
+#   make O=/tmp/out      build somewhere else than build/
 #
 # CC, CFLAGS, CPPFLAGS, LDFLAGS, CROSS_COMPILE, PREFIX and DESTDIR are yours;
 # the flags swarmik needs live in SWARMIK_* variables and are always added.
@@ -26,12 +27,13 @@ PREFIX ?= /usr/local
 DESTDIR ?=
 INSTALL ?= install
 
+# O is the output root; each precision and target gets its own folder in it.
+O ?= build
 ifeq ($(CROSS_COMPILE),)
-BUILD_DEFAULT := build$(if $(filter float,$(REAL)),/float)
+BUILD := $(O)$(if $(filter float,$(REAL)),/float)
 else
-BUILD_DEFAULT := build/$(patsubst %-,%,$(CROSS_COMPILE))-$(REAL)
+BUILD := $(O)/$(patsubst %-,%,$(CROSS_COMPILE))-$(REAL)
 endif
-BUILD ?= $(BUILD_DEFAULT)
 
 SWARMIK_REALDEF := $(if $(filter float,$(REAL)),-DSWARMIK_REAL_FLOAT,-DSWARMIK_REAL_DOUBLE)
 SWARMIK_WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-promotion \

@@ -47,7 +47,7 @@ static void evaluate_source(swarmik_abc *abc, int i)
     abc->f[i] = swarmik_problem_eval(&abc->problem, abc->x[i]);
     abc->fit[i] = fitness(abc->f[i]);
     abc->trial[i] = 0;
-    solver_offer(&abc->result, abc->x[i], abc->f[i]);
+    swarmik_solver_offer(&abc->result, abc->x[i], abc->f[i]);
 }
 
 /* Eq. 7: a uniform random source within the bounds. */
@@ -59,9 +59,9 @@ static void scatter_source(swarmik_abc *abc, int i)
     evaluate_source(abc, i);
 }
 
-static solver_limits limits_of(const swarmik_abc *abc)
+static swarmik_solver_limits limits_of(const swarmik_abc *abc)
 {
-    solver_limits lim;
+    swarmik_solver_limits lim;
     lim.max_iterations = abc->cfg.max_cycles;
     lim.max_evaluations = abc->cfg.max_evaluations;
     lim.tol = abc->cfg.tol;
@@ -73,7 +73,7 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
                                 const swarmik_hooks *hooks)
 {
     swarmik_status st;
-    solver_limits lim;
+    swarmik_solver_limits lim;
     int i;
     if (abc == NULL)
         return SWARMIK_EINVAL;
@@ -89,12 +89,12 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     abc->foods = cfg->colony / 2;
     abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
     swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
-    solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
+    swarmik_solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
     for (i = 0; i < abc->foods; i++)
         scatter_source(abc, i);
     lim = limits_of(abc);
     /* A stop found already (tol met by a random source) shows in result.stop. */
-    (void)solver_after_init(&abc->result, &abc->hooks, abc->t0, &lim);
+    (void)swarmik_solver_after_init(&abc->result, &abc->hooks, abc->t0, &lim);
     return SWARMIK_OK;
 }
 
@@ -112,12 +112,12 @@ static void move_source(swarmik_abc *abc, int i)
     v = abc->x[i][j] + phi * (abc->x[i][j] - abc->x[k][j]);
     if (abc->cfg.variant == SWARMIK_ABC_GBEST)
         v += swarmik_rng_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
-    v = solver_clamp(v, abc->problem.lo[j], abc->problem.hi[j]);
+    v = swarmik_solver_clamp(v, abc->problem.lo[j], abc->problem.hi[j]);
     for (m = 0; m < dim; m++)
         abc->candidate[m] = abc->x[i][m];
     abc->candidate[j] = v;
     f = swarmik_problem_eval(&abc->problem, abc->candidate);
-    solver_offer(&abc->result, abc->candidate, f);
+    swarmik_solver_offer(&abc->result, abc->candidate, f);
     if (fitness(f) > abc->fit[i]) {
         abc->x[i][j] = v;
         abc->f[i] = f;
@@ -188,12 +188,12 @@ static void scout_phase(swarmik_abc *abc)
 
 swarmik_status swarmik_abc_step(swarmik_abc *abc)
 {
-    solver_limits lim;
+    swarmik_solver_limits lim;
     if (abc == NULL || abc->foods < 2)
         return SWARMIK_EINVAL;
     if (abc->result.stop != SWARMIK_STOP_NONE)
         return SWARMIK_DONE;
-    solver_next_iteration(&abc->result);
+    swarmik_solver_next_iteration(&abc->result);
     employed_phase(abc);
     if (abc->cfg.selection == SWARMIK_ABC_SELECT_ROULETTE)
         onlookers_roulette(abc);
@@ -201,7 +201,7 @@ swarmik_status swarmik_abc_step(swarmik_abc *abc)
         onlookers_karaboga(abc);
     scout_phase(abc);
     lim = limits_of(abc);
-    return solver_after_iteration(&abc->result, &abc->hooks, abc->t0, &lim);
+    return swarmik_solver_after_iteration(&abc->result, &abc->hooks, abc->t0, &lim);
 }
 
 swarmik_status swarmik_abc_run(swarmik_abc *abc)

@@ -49,9 +49,9 @@ swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg)
     return SWARMIK_OK;
 }
 
-static solver_limits limits_of(const swarmik_pso *pso)
+static swarmik_solver_limits limits_of(const swarmik_pso *pso)
 {
-    solver_limits lim;
+    swarmik_solver_limits lim;
     lim.max_iterations = pso->cfg.max_iterations;
     lim.max_evaluations = pso->cfg.max_evaluations;
     lim.tol = pso->cfg.tol;
@@ -62,7 +62,7 @@ static void evaluate_particle(swarmik_pso *pso, int i)
 {
     swarmik_real f = swarmik_problem_eval(&pso->problem, pso->x[i]);
     int j;
-    solver_offer(&pso->result, pso->x[i], f);
+    swarmik_solver_offer(&pso->result, pso->x[i], f);
     if (f < pso->pf[i]) {
         pso->pf[i] = f;
         for (j = 0; j < pso->problem.dim; j++)
@@ -75,7 +75,7 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
                                 const swarmik_hooks *hooks)
 {
     swarmik_status st;
-    solver_limits lim;
+    swarmik_solver_limits lim;
     int i, j;
     if (pso == NULL)
         return SWARMIK_EINVAL;
@@ -89,7 +89,7 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
     pso->cfg = *cfg;
     pso->problem = *problem;
     swarmik_rng_seed(&pso->rng, seed, 0x5851f42d4c957f2dULL);
-    solver_begin(&pso->hooks, hooks, &pso->t0, &pso->result, problem->dim);
+    swarmik_solver_begin(&pso->hooks, hooks, &pso->t0, &pso->result, problem->dim);
     for (j = 0; j < problem->dim; j++)
         pso->vmax[j] = cfg->vmax_frac * (problem->hi[j] - problem->lo[j]);
     for (i = 0; i < cfg->particles; i++) {
@@ -107,7 +107,7 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
     }
     lim = limits_of(pso);
     /* A stop found already (tol met by a random particle) shows in result.stop. */
-    (void)solver_after_init(&pso->result, &pso->hooks, pso->t0, &lim);
+    (void)swarmik_solver_after_init(&pso->result, &pso->hooks, pso->t0, &lim);
     return SWARMIK_OK;
 }
 
@@ -130,10 +130,10 @@ static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real 
         swarmik_real x = pso->x[i][j];
         swarmik_real v = chi * (w * pso->v[i][j] + pso->cfg.c1 * r1 * (pso->p[i][j] - x) +
                                 pso->cfg.c2 * r2 * (g[j] - x));
-        v = solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
+        v = swarmik_solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
         x += v;
         if (x < pso->problem.lo[j] || x > pso->problem.hi[j]) {
-            x = solver_clamp(x, pso->problem.lo[j], pso->problem.hi[j]);
+            x = swarmik_solver_clamp(x, pso->problem.lo[j], pso->problem.hi[j]);
             v = 0;
         }
         pso->x[i][j] = x;
@@ -143,14 +143,14 @@ static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real 
 
 swarmik_status swarmik_pso_step(swarmik_pso *pso)
 {
-    solver_limits lim;
+    swarmik_solver_limits lim;
     swarmik_real w, chi;
     int i;
     if (pso == NULL || pso->cfg.particles < 2)
         return SWARMIK_EINVAL;
     if (pso->result.stop != SWARMIK_STOP_NONE)
         return SWARMIK_DONE;
-    solver_next_iteration(&pso->result);
+    swarmik_solver_next_iteration(&pso->result);
     if (pso->cfg.variant == SWARMIK_PSO_INERTIA) {
         w = inertia(pso);
         chi = SWARMIK_R(1);
@@ -164,7 +164,7 @@ swarmik_status swarmik_pso_step(swarmik_pso *pso)
         evaluate_particle(pso, i);
     }
     lim = limits_of(pso);
-    return solver_after_iteration(&pso->result, &pso->hooks, pso->t0, &lim);
+    return swarmik_solver_after_iteration(&pso->result, &pso->hooks, pso->t0, &lim);
 }
 
 swarmik_status swarmik_pso_run(swarmik_pso *pso)

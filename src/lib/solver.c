@@ -8,7 +8,7 @@ static double now(const swarmik_hooks *hooks)
     return hooks->clock != NULL ? hooks->clock(hooks->clock_ctx) : -1.0;
 }
 
-void solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *t0,
+void swarmik_solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *t0,
                   swarmik_result *res, int dim)
 {
     int j;
@@ -34,7 +34,7 @@ void solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *t0,
     res->stop = SWARMIK_STOP_NONE;
 }
 
-void solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f)
+void swarmik_solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f)
 {
     int j;
     res->evaluations++;
@@ -47,7 +47,7 @@ void solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f)
     res->best_evaluation = res->evaluations;
 }
 
-static swarmik_stop stop_reason(const swarmik_result *res, const solver_limits *lim)
+static swarmik_stop stop_reason(const swarmik_result *res, const swarmik_solver_limits *lim)
 {
     if (lim->tol > 0 && res->f <= lim->tol)
         return SWARMIK_STOP_TOLERANCE;
@@ -70,7 +70,7 @@ static void stamp(swarmik_result *res, const swarmik_hooks *hooks, double t0)
 }
 
 static swarmik_status finish(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                             const solver_limits *lim)
+                             const swarmik_solver_limits *lim)
 {
     stamp(res, hooks, t0);
     res->stop = stop_reason(res, lim);
@@ -80,14 +80,14 @@ static swarmik_status finish(swarmik_result *res, const swarmik_hooks *hooks, do
     return res->stop == SWARMIK_STOP_NONE ? SWARMIK_OK : SWARMIK_DONE;
 }
 
-swarmik_status solver_after_init(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                                 const solver_limits *lim)
+swarmik_status swarmik_solver_after_init(swarmik_result *res, const swarmik_hooks *hooks, double t0,
+                                 const swarmik_solver_limits *lim)
 {
     return finish(res, hooks, t0, lim);
 }
 
-swarmik_status solver_after_iteration(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                                      const solver_limits *lim)
+swarmik_status swarmik_solver_after_iteration(swarmik_result *res, const swarmik_hooks *hooks, double t0,
+                                      const swarmik_solver_limits *lim)
 {
     return finish(res, hooks, t0, lim);
 }
