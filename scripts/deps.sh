@@ -6,6 +6,8 @@
 #   firmware  qemu-system-arm        (make firmware-run; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
+#   analyze   cppcheck clang-tidy    (make analyze; optional)
+#   memcheck  valgrind               (make memcheck; optional)
 #
 # Installs with apt-get as root, or through sudo when it needs no password.
 # Where it can do neither it prints the one command to run and exits 1.
@@ -18,7 +20,9 @@ plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
 firmware) pkgs="qemu-system-arm";         probe='command -v qemu-system-arm' ;;
 fuzz)     pkgs="clang libclang-rt-14-dev"; probe='clang -fsanitize=fuzzer -x c /dev/null -o /dev/null 2>/dev/null' ;;
 bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench)" >&2; exit 2 ;;
+analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
+memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench, analyze, memcheck)" >&2; exit 2 ;;
 esac
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0

@@ -61,9 +61,9 @@ static swarmik_solver_limits limits_of(const swarmik_pso *pso)
 static void evaluate_particle(swarmik_pso *pso, int i)
 {
     swarmik_real f = swarmik_problem_eval(&pso->problem, pso->x[i]);
-    int j;
     swarmik_solver_offer(&pso->result, pso->x[i], f);
     if (f < pso->pf[i]) {
+        int j;
         pso->pf[i] = f;
         for (j = 0; j < pso->problem.dim; j++)
             pso->p[i][j] = pso->x[i][j];

@@ -45,7 +45,9 @@ static swarmik_status check_row(const swarmik_dh *row)
 static void twist(swarmik_real alpha, swarmik_real *c, swarmik_real *s)
 {
     swarmik_real quarter = alpha / (R_PI / SWARMIK_R(2));
-    long k = (long)(quarter < 0 ? quarter - SWARMIK_R(0.5) : quarter + SWARMIK_R(0.5));
+    /* Range first: casting a real beyond LONG_MAX to long is undefined behaviour. */
+    long k = r_fabs(quarter) < SWARMIK_R(1000) ?
+        (long)(quarter < 0 ? quarter - SWARMIK_R(0.5) : quarter + SWARMIK_R(0.5)) : 1000;
     if (r_fabs(quarter - (swarmik_real)k) < SWARMIK_R(1e-6) && k > -1000 && k < 1000) {
         static const signed char cs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
         int m = (int)(((k % 4) + 4) % 4);
