@@ -1,68 +1,96 @@
-/* main.c - the swarmik command line (minimal: fk from arguments). */
-#include <stdio.h>
-#include <stdlib.h>
+/*
+ * main.c - the swarmik command line: dispatch to a subcommand.
+ *
+ * Conventions (jq, GNU): --help and --version on stdout with exit 0, a
+ * usage error on stderr with exit 2, bad input rows exit 65.
+ */
 #include <string.h>
-#include <errno.h>
-#include <math.h>
-#include "swarmik.h"
+#include "cli.h"
+#include "commands.h"
 
-#define EXIT_USAGE 2
-#define EXIT_DATAERR 65
+typedef struct command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    void (*help)(FILE *out);
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    {"solve", cli_cmd_solve, cli_help_solve, "targets x,y,z -> joint angles (ABC, PSO)"},
+    {"fk", cli_cmd_fk, cli_help_fk, "joint angles -> position, or every frame origin"},
+    {"sample", cli_cmd_sample, cli_help_sample, "N reachable targets from uniform joint vectors"},
+    {"robot", cli_cmd_robot, cli_help_robot, "print the DH table in use"},
+    {NULL, NULL, NULL, NULL}
+};
+
+void cli_print_version(FILE *out)
+{
+    fprintf(out, "swarmik %s (%s; at most %d joints, population %d, %ld iterations)\n",
+            SWARMIK_VERSION, SWARMIK_REAL_NAME, SWARMIK_MAX_JOINTS, SWARMIK_MAX_POP,
+            (long)SWARMIK_MAX_ITERATIONS);
+}
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: swarmik fk Q1 ... QN     joint angles (degrees) -> x,y,z (m)\n"
-                 "       swarmik --help | --version\n");
+    const command *c;
+    fprintf(out, "usage: swarmik COMMAND [options] [FILE]\n"
+                 "       swarmik help [COMMAND] | --help | --version\n\n"
+                 "Inverse kinematics of serial arms with swarm heuristics (Dereli & Koker 2019).\n"
+                 "CSV in (a FILE or stdin), CSV out on stdout, messages on stderr.  Angles in\n"
+                 "degrees, lengths in metres.\n\ncommands:\n");
+    for (c = commands; c->name != NULL; c++)
+        fprintf(out, "  %-8s %s\n", c->name, c->summary);
+    fprintf(out, "\nExample: swarmik sample -n 100 | swarmik solve > out.csv\n"
+                 "Exit status: 0 ok, 2 usage error, 65 bad input data, 66 cannot open a file,\n"
+                 "74 cannot write the output.  See swarmik COMMAND --help and man swarmik.\n");
 }
 
-static int parse_real(const char *s, double *out)
+static const command *find(const char *name)
 {
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return end != s && *end == '\0' && errno == 0 && isfinite(*out);
+    const command *c;
+    for (c = commands; c->name != NULL; c++)
+        if (strcmp(c->name, name) == 0)
+            return c;
+    return NULL;
 }
 
-static int cmd_fk(int argc, char **argv)
+static int help(int argc, char **argv)
 {
-    swarmik_robot robot;
-    swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
-    int i;
-    swarmik_robot_paper(&robot);
-    if (argc != robot.n) {
-        fprintf(stderr, "swarmik: fk: expected %d joint angles, got %d\n", robot.n, argc);
-        return EXIT_USAGE;
+    const command *c;
+    if (argc == 0) {
+        usage(stdout);
+        return CLI_EXIT_OK;
     }
-    for (i = 0; i < robot.n; i++) {
-        double v;
-        if (!parse_real(argv[i], &v)) {
-            fprintf(stderr, "swarmik: fk: '%s' is not a finite number\n", argv[i]);
-            return EXIT_USAGE;
-        }
-        q[i] = swarmik_deg2rad((swarmik_real)v);
+    c = find(argv[0]);
+    if (c == NULL || argc > 1) {
+        cli_error("help: unknown command '%s'", argv[0]);
+        usage(stderr);
+        return CLI_EXIT_USAGE;
     }
-    swarmik_fk_position(&robot, q, p);
-    printf("x,y,z\n%.9g,%.9g,%.9g\n", (double)p[0], (double)p[1], (double)p[2]);
-    return 0;
+    c->help(stdout);
+    return CLI_EXIT_OK;
 }
 
 int main(int argc, char **argv)
 {
+    const command *c;
     if (argc < 2) {
         usage(stderr);
-        return EXIT_USAGE;
+        return CLI_EXIT_USAGE;
     }
-    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-        usage(stdout);
-        return 0;
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)
+        return help(0, NULL);
+    if (strcmp(argv[1], "help") == 0)
+        return help(argc - 2, argv + 2);
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {
+        cli_print_version(stdout);
+        return cli_finish_output();
     }
-    if (strcmp(argv[1], "--version") == 0) {
-        printf("swarmik %s (%s)\n", SWARMIK_VERSION, SWARMIK_REAL_NAME);
-        return 0;
+    c = find(argv[1]);
+    if (c == NULL) {
+        cli_error("unknown command '%s'", argv[1]);
+        usage(stderr);
+        return CLI_EXIT_USAGE;
     }
-    if (strcmp(argv[1], "fk") == 0)
-        return cmd_fk(argc - 2, argv + 2);
-    fprintf(stderr, "swarmik: unknown command '%s'\n", argv[1]);
-    usage(stderr);
-    return EXIT_USAGE;
+    return c->run(argc - 2, argv + 2);
 }

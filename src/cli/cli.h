@@ -1,0 +1,84 @@
+/*
+ * cli.h - what every part of the swarmik command line shares: exit codes,
+ * messages, number parsing and printing.  The library knows nothing of this.
+ */
+#ifndef SWARMIK_CLI_H
+#define SWARMIK_CLI_H
+
+#include <stdio.h>
+#include <stdint.h>
+#include "swarmik.h"
+
+/* Exit codes (sysexits.h values, so scripts can tell them apart). */
+#define CLI_EXIT_OK 0
+#define CLI_EXIT_USAGE 2     /* bad command line; usage on stderr */
+#define CLI_EXIT_DATAERR 65  /* some input row (or the robot file) was bad */
+#define CLI_EXIT_NOINPUT 66  /* an input file could not be opened */
+#define CLI_EXIT_IOERR 74    /* writing the output failed */
+
+/* The name messages give standard input. */
+#define CLI_STDIN_NAME "<stdin>"
+
+/* Silence every message (the fuzz targets set this). */
+extern int cli_silent;
+
+/* "swarmik: FILE:LINE: what" (line 0 leaves out the line). */
+void cli_report(const char *file, long line, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* "swarmik: what" */
+void cli_error(const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* Outcome of parsing one number. */
+typedef enum cli_num {
+    CLI_NUM_OK = 0,
+    CLI_NUM_EMPTY,     /* nothing there */
+    CLI_NUM_SYNTAX,    /* not a number, or junk after it */
+    CLI_NUM_NOTFINITE, /* nan, inf, or too large for the build's precision */
+    CLI_NUM_RANGE      /* outside the range asked for (integers) */
+} cli_num;
+
+/* A short phrase for a cli_num ("is not a number", ...). */
+const char *cli_num_phrase(cli_num r);
+
+/*
+ * A finite decimal number, the whole string (leading and trailing blanks
+ * allowed), that also fits the build's swarmik_real.
+ */
+cli_num cli_parse_real(const char *s, double *out);
+
+/* An integer in [min, max], the whole string. */
+cli_num cli_parse_long(const char *s, long min, long max, long *out);
+
+/* An unsigned 64-bit integer (ids and seeds), decimal, no sign. */
+cli_num cli_parse_u64(const char *s, uint64_t *out);
+
+/*
+ * Numbers in the output: %.9g, which is exact for float and ample for the
+ * metre and degree values IK works in.  Appends to buf at *pos (bounded by
+ * cap); returns 0, or -1 when buf is full.
+ */
+int cli_put_real(char *buf, size_t cap, size_t *pos, double v);
+int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s);
+int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
+int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
+
+
+/* Open FILE for reading ("-" or NULL is stdin); NULL after a message. */
+FILE *cli_open_input(const char *path, const char **name);
+void cli_close_input(FILE *fp);
+
+/* Seconds on CLOCK_MONOTONIC; the library's clock hook (ctx unused). */
+double cli_clock(void *ctx);
+
+/* Flush stdout and report a write error: returns 0 or CLI_EXIT_IOERR. */
+int cli_finish_output(void);
+
+#endif

@@ -1,0 +1,302 @@
+/*
+ * cmd_fk.c - `swarmik fk`: joint angles (degrees) to positions (metres).
+ *
+ * From arguments (fk Q1 ... QN) or a CSV stream with columns q1..qN and an
+ * optional id.  Angles outside the joint limits are bad input unless
+ * --no-limits; the check allows CLI_LIMIT_SLACK_DEG for angles that were
+ * rounded to 9 digits on the way (as `sample` prints them).
+ */
+#include <ctype.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "opts.h"
+#include "robotfile.h"
+#include "table.h"
+
+#define CLI_LIMIT_SLACK_DEG 1e-6
+
+enum { OPT_FRAMES = 1, OPT_NO_LIMITS, OPT_ROBOT, OPT_HELP };
+
+static const cli_option fk_options[] = {
+    {"frames", 'f', 0, OPT_FRAMES},
+    {"no-limits", 0, 0, OPT_NO_LIMITS},
+    {"robot", 'r', 1, OPT_ROBOT},
+    {"help", 'h', 0, OPT_HELP},
+    {NULL, 0, 0, 0}
+};
+
+void cli_help_fk(FILE *out)
+{
+    fprintf(out,
+            "usage: swarmik fk [options] Q1 ... QN     angles from the command line\n"
+            "       swarmik fk [options] [FILE]        angles from CSV (stdin without FILE or for -)\n"
+            "\n"
+            "Forward kinematics: joint angles in degrees to the end-effector position in\n"
+            "metres.  CSV input needs columns q1..qN (any order, other columns ignored) and\n"
+            "may have an id column, which is kept.\n"
+            "Output: x,y,z from arguments; id,x,y,z (or x,y,z without id) from CSV.\n"
+            "\n"
+            "  -f, --frames     every frame origin instead: frame,x,y,z from arguments,\n"
+            "                   id,frame,x,y,z from CSV (frame 0 is the base, N the end\n"
+            "                   effector; without an id column the id is the data row's number)\n"
+            "      --no-limits  accept angles outside the joint limits\n"
+            "  -r, --robot FILE DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -h, --help       this help\n"
+            "\n"
+            "An angle outside its joint's limits, a missing q column or one beyond the\n"
+            "robot's joints (q0, q8 on a 7-joint arm) is bad input: the row is reported on\n"
+            "stderr and skipped, and the exit status is 65.\n");
+}
+
+int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen)
+{
+    cli_opts s;
+    int id;
+    memset(a, 0, sizeof *a);
+    cli_opts_init(&s, argc, argv);
+    while ((id = cli_opts_next(&s, fk_options)) != CLI_OPT_END) {
+        switch (id) {
+        case OPT_FRAMES: a->frames = 1; break;
+        case OPT_NO_LIMITS: a->no_limits = 1; break;
+        case OPT_ROBOT: a->robot = s.arg; break;
+        case OPT_HELP: return CLI_PARSE_HELP;
+        case CLI_OPT_OPERAND:
+            if (a->noperands == CLI_FK_MAX_OPERANDS) {
+                snprintf(err, errlen, "too many operands (this build has at most %d joints)",
+                         SWARMIK_MAX_JOINTS);
+                return CLI_PARSE_USAGE;
+            }
+            a->operands[a->noperands++] = (char *)s.arg;
+            break;
+        default:
+            snprintf(err, errlen, "%s", s.err);
+            return CLI_PARSE_USAGE;
+        }
+    }
+    return CLI_PARSE_OK;
+}
+
+/* Degrees -> radians with the limit check; 0, or -1 with err filled. */
+static int joint_value(const swarmik_robot *robot, int j, double deg, int no_limits,
+                       swarmik_real *q, char *err, size_t errlen)
+{
+    double lo = (double)swarmik_rad2deg(robot->joint[j].qmin);
+    double hi = (double)swarmik_rad2deg(robot->joint[j].qmax);
+    if (!no_limits && (deg < lo - CLI_LIMIT_SLACK_DEG || deg > hi + CLI_LIMIT_SLACK_DEG)) {
+        snprintf(err, errlen, "q%d = %.9g is outside the joint's limits [%.9g, %.9g] degrees",
+                 j + 1, deg, lo, hi);
+        return -1;
+    }
+    *q = swarmik_deg2rad((swarmik_real)deg);
+    return 0;
+}
+
+/* One output row (the end effector, or every frame), built whole before it is written. */
+static int write_position(const swarmik_robot *robot, const swarmik_real q[], int frames,
+                          const char *id)
+{
+    char row[8192];
+    swarmik_real origin[SWARMIK_MAX_JOINTS + 1][3], p[3];
+    size_t pos = 0;
+    int bad = 0, f, k, nf = frames ? robot->n + 1 : 1;
+    if (frames)
+        swarmik_fk_frames(robot, q, origin);
+    else
+        swarmik_fk_position(robot, q, p);
+    for (f = 0; f < nf; f++) {
+        const swarmik_real *pt = frames ? origin[f] : p;
+        if (id != NULL) {
+            bad |= cli_put_str(row, sizeof row, &pos, id);
+            bad |= cli_put_str(row, sizeof row, &pos, ",");
+        }
+        if (frames) {
+            bad |= cli_put_long(row, sizeof row, &pos, f);
+            bad |= cli_put_str(row, sizeof row, &pos, ",");
+        }
+        for (k = 0; k < 3; k++) {
+            bad |= cli_put_real(row, sizeof row, &pos, (double)pt[k]);
+            bad |= cli_put_str(row, sizeof row, &pos, k < 2 ? "," : "\n");
+        }
+    }
+    if (bad)
+        return -1;
+    fputs(row, stdout);
+    return 0;
+}
+
+static void write_header(int with_id, int frames)
+{
+    printf("%s%sx,y,z\n", with_id ? "id," : "", frames ? "frame," : "");
+}
+
+/* fk Q1 ... QN */
+static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    char err[200];
+    int j;
+    for (j = 0; j < robot->n; j++) {
+        double v;
+        cli_num r = cli_parse_real(a->operands[j], &v);
+        if (r != CLI_NUM_OK) {
+            cli_error("fk: q%d: '%s' %s", j + 1, a->operands[j], cli_num_phrase(r));
+            return CLI_EXIT_USAGE;
+        }
+        if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+            cli_error("fk: %s", err);
+            return CLI_EXIT_DATAERR;
+        }
+    }
+    write_header(0, a->frames);
+    if (write_position(robot, q, a->frames, NULL) != 0)
+        return CLI_EXIT_DATAERR;
+    return cli_finish_output();
+}
+
+/* Columns named like joint angles: q followed by digits only. */
+static long q_number(const char *name)
+{
+    long k = 0;
+    if (name[0] != 'q' || name[1] == '\0')
+        return -1;
+    for (name++; *name != '\0'; name++) {
+        if (!isdigit((unsigned char)*name) || k > 100000)
+            return -1;
+        k = k * 10 + (*name - '0');
+    }
+    return k;
+}
+
+/* Map q1..qN to columns; 0, or -1 after a message. */
+static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[])
+{
+    char name[16];
+    int i, j;
+    for (i = 0; i < t->ncols; i++) {
+        long k = q_number(t->names[i]);
+        if (k == 0 || k > robot->n) {
+            cli_report(t->in.name, 0, "unknown column '%s': the robot has joints q1..q%d",
+                       t->names[i], robot->n);
+            return -1;
+        }
+    }
+    for (j = 0; j < robot->n; j++) {
+        snprintf(name, sizeof name, "q%d", j + 1);
+        col[j] = cli_table_column(t, name);
+        if (col[j] == -1)
+            cli_report(t->in.name, 0, "missing column '%s' (the robot has %d joints)", name, robot->n);
+        if (col[j] < 0)
+            return -1;
+    }
+    return 0;
+}
+
+typedef struct fk_stream {
+    cli_table t;
+    int col[SWARMIK_MAX_JOINTS];
+    int id_col;
+} fk_stream;
+
+/* One data row: 0 written, -1 bad (reported). */
+static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    char err[200], idtext[32];
+    const char *id = NULL;
+    uint64_t idv = (uint64_t)s->t.ordinal;
+    int j;
+    if (s->id_col >= 0 && cli_parse_u64(s->t.fields[s->id_col], &idv) != CLI_NUM_OK) {
+        cli_report(s->t.in.name, s->t.in.line, "id '%s' is not a non-negative integer",
+                   s->t.fields[s->id_col]);
+        return -1;
+    }
+    if (s->id_col >= 0 || a->frames) {
+        snprintf(idtext, sizeof idtext, "%llu", (unsigned long long)idv);
+        id = idtext;
+    }
+    for (j = 0; j < robot->n; j++) {
+        const char *f = s->t.fields[s->col[j]];
+        double v;
+        cli_num r = cli_parse_real(f, &v);
+        if (r != CLI_NUM_OK) {
+            cli_report(s->t.in.name, s->t.in.line, "q%d: '%s' %s", j + 1, f, cli_num_phrase(r));
+            return -1;
+        }
+        if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+            cli_report(s->t.in.name, s->t.in.line, "%s", err);
+            return -1;
+        }
+    }
+    if (write_position(robot, q, a->frames, id) != 0) {
+        cli_report(s->t.in.name, s->t.in.line, "output row too long");
+        return -1;
+    }
+    return 0;
+}
+
+static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path)
+{
+    static fk_stream s;
+    const char *name;
+    FILE *fp = cli_open_input(path, &name);
+    int rc, bad = 0, r;
+    if (fp == NULL)
+        return CLI_EXIT_NOINPUT;
+    rc = cli_table_begin(&s.t, fp, name);
+    if (rc == 0 && map_joint_columns(&s.t, robot, s.col) != 0)
+        rc = CLI_EXIT_DATAERR;
+    if (rc == 0 && (s.id_col = cli_table_column(&s.t, "id")) == -2)
+        rc = CLI_EXIT_DATAERR;
+    if (rc != 0) {
+        cli_close_input(fp);
+        return rc;
+    }
+    write_header(s.id_col >= 0 || a->frames, a->frames);
+    while ((r = cli_table_next(&s.t)) != 0) {
+        if (r > 0 && fk_row(&s, robot, a) == 0)
+            continue;
+        bad = 1;
+        if (ferror(stdout))
+            break;
+    }
+    if (cli_table_end(&s.t) != 0)
+        bad = 1;
+    cli_close_input(fp);
+    rc = cli_finish_output();
+    return rc != 0 ? rc : (bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK);
+}
+
+static int looks_numeric(const char *s)
+{
+    double v;
+    return cli_parse_real(s, &v) != CLI_NUM_SYNTAX;
+}
+
+int cli_cmd_fk(int argc, char **argv)
+{
+    cli_fk_args a;
+    swarmik_robot robot;
+    char err[200];
+    int rc = cli_fk_parse(argc, argv, &a, err, sizeof err);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help_fk(stdout);
+        return CLI_EXIT_OK;
+    }
+    if (rc != CLI_PARSE_OK) {
+        cli_error("fk: %s", err);
+        cli_help_fk(stderr);
+        return CLI_EXIT_USAGE;
+    }
+    rc = cli_robot_load(a.robot, &robot);
+    if (rc != 0)
+        return rc;
+    /* N angles, unless N is 1 and the one operand reads as a file name. */
+    if (a.noperands == robot.n && (robot.n > 1 || looks_numeric(a.operands[0])))
+        return fk_from_arguments(&robot, &a);
+    if (a.noperands <= 1)
+        return fk_from_stream(&robot, &a, a.noperands == 1 ? a.operands[0] : NULL);
+    cli_error("fk: expected %d joint angles or one FILE, got %d operands", robot.n, a.noperands);
+    cli_help_fk(stderr);
+    return CLI_EXIT_USAGE;
+}

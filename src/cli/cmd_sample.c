@@ -1,0 +1,153 @@
+/*
+ * cmd_sample.c - `swarmik sample`: reachable targets from uniform joint vectors.
+ *
+ * Row id i draws its angles from PCG32 seeded with swarmik_seed_derive(seed, i),
+ * so a row does not depend on how many rows come before it.  The angles are
+ * printed in degrees and the position is the FK of the printed (rounded)
+ * angles, so `swarmik fk` on this output gives back exactly these x,y,z.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "opts.h"
+#include "robotfile.h"
+
+/* A fixed stream for sampling, apart from the solvers' streams. */
+#define SAMPLE_STREAM 0x5a3b1e0f00d5eedULL
+
+enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_HELP };
+
+static const cli_option sample_options[] = {
+    {"count", 'n', 1, OPT_N},
+    {"seed", 's', 1, OPT_SEED},
+    {"robot", 'r', 1, OPT_ROBOT},
+    {"help", 'h', 0, OPT_HELP},
+    {NULL, 0, 0, 0}
+};
+
+void cli_help_sample(FILE *out)
+{
+    fprintf(out,
+            "usage: swarmik sample [-n N] [--seed S] [--robot FILE]\n"
+            "\n"
+            "Write N targets the arm can reach: joint vectors drawn uniformly within the\n"
+            "joint limits, and their end-effector positions.\n"
+            "Output: id,x,y,z,q1,...,qN  (ids 1..N, metres, degrees)\n"
+            "\n"
+            "  -n, --count N    number of targets (default 100)\n"
+            "  -s, --seed S     run seed, 0..2^64-1 (default 1); row i uses\n"
+            "                   swarmik_seed_derive(S, i)\n"
+            "  -r, --robot FILE DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -h, --help       this help\n");
+}
+
+int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen)
+{
+    cli_opts s;
+    int id;
+    a->n = 100;
+    a->seed = 1;
+    a->robot = NULL;
+    cli_opts_init(&s, argc, argv);
+    while ((id = cli_opts_next(&s, sample_options)) != CLI_OPT_END) {
+        switch (id) {
+        case OPT_N:
+            if (cli_parse_long(s.arg, 0, 1000000000L, &a->n) != CLI_NUM_OK) {
+                snprintf(err, errlen, "-n '%.40s': expected a count from 0 to 1000000000", s.arg);
+                return CLI_PARSE_USAGE;
+            }
+            break;
+        case OPT_SEED:
+            if (cli_parse_u64(s.arg, &a->seed) != CLI_NUM_OK) {
+                snprintf(err, errlen, "--seed '%.40s': expected an integer from 0 to 2^64-1", s.arg);
+                return CLI_PARSE_USAGE;
+            }
+            break;
+        case OPT_ROBOT:
+            a->robot = s.arg;
+            break;
+        case OPT_HELP:
+            return CLI_PARSE_HELP;
+        case CLI_OPT_OPERAND:
+            snprintf(err, errlen, "sample takes no operands (got '%.40s')", s.arg);
+            return CLI_PARSE_USAGE;
+        default:
+            snprintf(err, errlen, "%s", s.err);
+            return CLI_PARSE_USAGE;
+        }
+    }
+    return CLI_PARSE_OK;
+}
+
+/* An angle as printed, and read back: what the output row really says. */
+static double as_printed(double degrees, char *text, size_t cap)
+{
+    size_t pos = 0;
+    (void)cli_put_real(text, cap, &pos, degrees);
+    return strtod(text, NULL);
+}
+
+static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id)
+{
+    char row[4096], text[SWARMIK_MAX_JOINTS][40];
+    swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
+    swarmik_rng rng;
+    size_t pos = 0;
+    int j, bad = 0;
+    swarmik_rng_seed(&rng, swarmik_seed_derive(seed, id), SAMPLE_STREAM);
+    for (j = 0; j < robot->n; j++) {
+        swarmik_real r = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
+        double deg = as_printed((double)swarmik_rad2deg(r), text[j], sizeof text[j]);
+        q[j] = swarmik_deg2rad((swarmik_real)deg);
+    }
+    swarmik_fk_position(robot, q, p);
+    bad |= cli_put_u64(row, sizeof row, &pos, id);
+    for (j = 0; j < 3; j++) {
+        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_real(row, sizeof row, &pos, (double)p[j]);
+    }
+    for (j = 0; j < robot->n; j++) {
+        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_str(row, sizeof row, &pos, text[j]);
+    }
+    bad |= cli_put_str(row, sizeof row, &pos, "\n");
+    if (bad)
+        return -1;
+    fputs(row, stdout);
+    return 0;
+}
+
+int cli_cmd_sample(int argc, char **argv)
+{
+    cli_sample_args a;
+    swarmik_robot robot;
+    char err[200];
+    long i;
+    int j, rc = cli_sample_parse(argc, argv, &a, err, sizeof err);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help_sample(stdout);
+        return CLI_EXIT_OK;
+    }
+    if (rc != CLI_PARSE_OK) {
+        cli_error("sample: %s", err);
+        cli_help_sample(stderr);
+        return CLI_EXIT_USAGE;
+    }
+    rc = cli_robot_load(a.robot, &robot);
+    if (rc != 0)
+        return rc;
+    fputs("id,x,y,z", stdout);
+    for (j = 0; j < robot.n; j++)
+        printf(",q%d", j + 1);
+    fputc('\n', stdout);
+    for (i = 1; i <= a.n; i++) {
+        if (sample_row(&robot, a.seed, (uint64_t)i) != 0) {
+            cli_error("sample: row %ld does not fit the output buffer", i);
+            return CLI_EXIT_DATAERR;
+        }
+        if (ferror(stdout))
+            break;
+    }
+    return cli_finish_output();
+}

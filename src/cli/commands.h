@@ -1,0 +1,65 @@
+/*
+ * commands.h - the subcommands of swarmik.  Each takes the words after its
+ * name and returns the exit status.  Each also has a parse function that
+ * only fills a struct (no output, no exit), for tests and fuzzing.
+ */
+#ifndef SWARMIK_CLI_COMMANDS_H
+#define SWARMIK_CLI_COMMANDS_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include "solvers.h"
+
+#define CLI_PARSE_OK 0
+#define CLI_PARSE_HELP 1    /* --help was asked for */
+#define CLI_PARSE_USAGE 2   /* an error, described in err */
+#define CLI_PARSE_VERSION 3 /* --version was asked for */
+
+/* "swarmik 0.1.0 (double)" and the build's limits. */
+void cli_print_version(FILE *out);
+
+int cli_cmd_sample(int argc, char **argv);
+int cli_cmd_fk(int argc, char **argv);
+int cli_cmd_solve(int argc, char **argv);
+int cli_cmd_robot(int argc, char **argv);
+
+void cli_help_sample(FILE *out);
+void cli_help_fk(FILE *out);
+void cli_help_solve(FILE *out);
+void cli_help_robot(FILE *out);
+
+typedef struct cli_sample_args {
+    long n;
+    uint64_t seed;
+    const char *robot;
+} cli_sample_args;
+
+int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen);
+
+#define CLI_FK_MAX_OPERANDS (SWARMIK_MAX_JOINTS + 1)
+
+typedef struct cli_fk_args {
+    int frames;
+    int no_limits;
+    const char *robot;
+    int noperands;
+    char *operands[CLI_FK_MAX_OPERANDS]; /* angles, or one FILE */
+} cli_fk_args;
+
+int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen);
+
+typedef struct cli_solve_args {
+    const cli_solver *solver;
+    cli_solver_params params;
+    uint64_t seed;
+    const char *robot;
+    const char *trace;
+    const char *input;   /* NULL: stdin */
+    int no_times;
+    int strict;
+    int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
+} cli_solve_args;
+
+int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);
+
+#endif

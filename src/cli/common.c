@@ -1,0 +1,213 @@
+/* common.c - messages, strict number parsing, output formatting, files, clock. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "cli.h"
+
+int cli_silent = 0;
+
+void cli_report(const char *file, long line, const char *fmt, ...)
+{
+    va_list ap;
+    if (cli_silent)
+        return;
+    if (line > 0)
+        fprintf(stderr, "swarmik: %s:%ld: ", file, line);
+    else
+        fprintf(stderr, "swarmik: %s: ", file);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+void cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    if (cli_silent)
+        return;
+    fputs("swarmik: ", stderr);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+const char *cli_num_phrase(cli_num r)
+{
+    switch (r) {
+    case CLI_NUM_OK: return "is a number";
+    case CLI_NUM_EMPTY: return "is empty";
+    case CLI_NUM_SYNTAX: return "is not a number";
+    case CLI_NUM_NOTFINITE: return "is not a finite number";
+    case CLI_NUM_RANGE: return "is out of range";
+    }
+    return "is bad";
+}
+
+static int blank(char c)
+{
+    return c == ' ' || c == '\t';
+}
+
+/* Skip blanks; 1 when only blanks remain. */
+static int only_blanks(const char *s)
+{
+    while (blank(*s))
+        s++;
+    return *s == '\0';
+}
+
+/* Letters strtod would take as nan/inf: reported as not finite, not as junk. */
+static int names_nonfinite(const char *s)
+{
+    while (blank(*s))
+        s++;
+    if (*s == '+' || *s == '-')
+        s++;
+    return (s[0] == 'n' || s[0] == 'N' || s[0] == 'i' || s[0] == 'I');
+}
+
+cli_num cli_parse_real(const char *s, double *out)
+{
+    char *end;
+    double v;
+    if (s == NULL || only_blanks(s))
+        return CLI_NUM_EMPTY;
+    errno = 0;
+    v = strtod(s, &end);
+    if (end == s || !only_blanks(end))
+        return names_nonfinite(s) ? CLI_NUM_NOTFINITE : CLI_NUM_SYNTAX;
+    if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
+        return CLI_NUM_NOTFINITE;
+#ifdef SWARMIK_REAL_FLOAT
+    if (fabs(v) > (double)FLT_MAX)
+        return CLI_NUM_NOTFINITE;
+#endif
+    *out = v;
+    return CLI_NUM_OK;
+}
+
+cli_num cli_parse_long(const char *s, long min, long max, long *out)
+{
+    char *end;
+    long v;
+    if (s == NULL || only_blanks(s))
+        return CLI_NUM_EMPTY;
+    errno = 0;
+    v = strtol(s, &end, 10);
+    if (end == s || !only_blanks(end))
+        return CLI_NUM_SYNTAX;
+    if (errno == ERANGE || v < min || v > max)
+        return CLI_NUM_RANGE;
+    *out = v;
+    return CLI_NUM_OK;
+}
+
+cli_num cli_parse_u64(const char *s, uint64_t *out)
+{
+    char *end;
+    unsigned long long v;
+    const char *p = s;
+    if (s == NULL || only_blanks(s))
+        return CLI_NUM_EMPTY;
+    while (blank(*p))
+        p++;
+    /* strtoull would quietly negate "-1" into a huge id. */
+    if (*p < '0' || *p > '9')
+        return CLI_NUM_SYNTAX;
+    errno = 0;
+    v = strtoull(p, &end, 10);
+    if (end == p || !only_blanks(end))
+        return CLI_NUM_SYNTAX;
+    if (errno == ERANGE || v > UINT64_MAX)
+        return CLI_NUM_RANGE;
+    *out = (uint64_t)v;
+    return CLI_NUM_OK;
+}
+
+/* Append what snprintf made of one value; -1 when it did not fit. */
+static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
+{
+    if (n < 0 || (size_t)n >= cap - *pos) {
+        buf[*pos] = '\0';
+        return -1;
+    }
+    *pos += (size_t)n;
+    return 0;
+}
+
+int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
+{
+    if (*pos >= cap)
+        return -1;
+    /* -0 prints as 0: the sign of a zero means nothing in a position. */
+    if (v == 0.0)
+        v = 0.0;
+    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%.9g", v));
+}
+
+int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)
+{
+    if (*pos >= cap)
+        return -1;
+    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%s", s));
+}
+
+int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v)
+{
+    if (*pos >= cap)
+        return -1;
+    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%llu", (unsigned long long)v));
+}
+
+int cli_put_long(char *buf, size_t cap, size_t *pos, long v)
+{
+    if (*pos >= cap)
+        return -1;
+    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%ld", v));
+}
+
+FILE *cli_open_input(const char *path, const char **name)
+{
+    FILE *fp;
+    if (path == NULL || strcmp(path, "-") == 0) {
+        *name = CLI_STDIN_NAME;
+        return stdin;
+    }
+    *name = path;
+    fp = fopen(path, "r");
+    if (fp == NULL)
+        cli_error("%s: cannot open: %s", path, strerror(errno));
+    return fp;
+}
+
+void cli_close_input(FILE *fp)
+{
+    if (fp != NULL && fp != stdin)
+        fclose(fp);
+}
+
+double cli_clock(void *ctx)
+{
+    struct timespec ts;
+    (void)ctx;
+    if (clock_gettime(CLOCK_MONOTONIC, &ts) != 0)
+        return -1.0;
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+int cli_finish_output(void)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        cli_error("error writing the output: %s", strerror(errno));
+        return CLI_EXIT_IOERR;
+    }
+    return CLI_EXIT_OK;
+}

@@ -1,0 +1,59 @@
+/*
+ * csv.h - the CSV reader of the command line: bounded lines, split fields.
+ *
+ * Lines hold at most CLI_LINE_MAX bytes (not counting the line end).  A
+ * longer line is reported by cli_reader_next and skipped whole, never cut
+ * into rows.  "\r\n" line ends are accepted; '#' comment lines and blank
+ * lines are skipped by the callers that allow them.  Fields are split on
+ * ',', blanks around a field are dropped, and a field may be quoted
+ * RFC 4180 style ("a ""b"", c" is one field).
+ *
+ * Every function works on any FILE*, so a fuzzer can feed one opened with
+ * fmemopen; cli_csv_split works on a plain string.
+ */
+#ifndef SWARMIK_CLI_CSV_H
+#define SWARMIK_CLI_CSV_H
+
+#include <stdio.h>
+
+#define CLI_LINE_MAX 4096  /* bytes in one line, the line end not counted */
+#define CLI_MAX_FIELDS 64  /* fields in one row */
+
+typedef enum cli_line {
+    CLI_LINE_OK = 0,   /* a line is in reader->buf */
+    CLI_LINE_EOF,      /* no more lines */
+    CLI_LINE_TOOLONG,  /* the line was longer than CLI_LINE_MAX: skipped */
+    CLI_LINE_NUL,      /* the line held a NUL byte: skipped */
+    CLI_LINE_IOERR     /* reading failed */
+} cli_line;
+
+typedef struct cli_reader {
+    FILE *fp;
+    const char *name;           /* for messages: a path or "<stdin>" */
+    long line;                  /* number of the line last read, from 1 */
+    size_t len;                 /* its length */
+    char buf[CLI_LINE_MAX + 1]; /* the line, NUL-terminated, without its end */
+} cli_reader;
+
+void cli_reader_init(cli_reader *r, FILE *fp, const char *name);
+
+/* Read the next line. */
+cli_line cli_reader_next(cli_reader *r);
+
+/* The next line that is not blank or a '#' comment; messages for skipped bad lines. */
+cli_line cli_reader_next_data(cli_reader *r);
+
+/* 1 when the line is empty, all blanks, or a '#' comment. */
+int cli_line_is_skippable(const char *line);
+
+/*
+ * Split line in place into fields (at most max of them are stored).
+ * Returns the number of fields in the line, which may exceed max, or -1
+ * for a quoted field that is not closed or is followed by junk.
+ */
+int cli_csv_split(char *line, char *fields[], int max);
+
+/* Index of name among n fields, or -1. */
+int cli_csv_find(char *const fields[], int n, const char *name);
+
+#endif

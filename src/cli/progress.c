@@ -1,0 +1,58 @@
+/* progress.c - a progress line on stderr (see progress.h). */
+#define _POSIX_C_SOURCE 200809L
+#include <sys/stat.h>
+#include <unistd.h>
+#include "cli.h"
+#include "progress.h"
+
+void cli_progress_begin(cli_progress *p, int mode, FILE *in)
+{
+    struct stat st;
+    p->enabled = mode > 0 || (mode == 0 && isatty(STDERR_FILENO));
+    if (cli_silent)
+        p->enabled = 0;
+    p->in = in;
+    p->size = -1;
+    if (p->enabled && fstat(fileno(in), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+        p->size = (long)st.st_size;
+    p->t0 = cli_clock(NULL);
+    p->last = p->t0;
+    p->rows = 0;
+    p->drawn = 0;
+}
+
+static void draw(cli_progress *p, double now)
+{
+    double dt = now - p->t0;
+    double rate = dt > 0 ? (double)p->rows / dt : 0.0;
+    fprintf(stderr, "\rswarmik: %ld rows, %.1f rows/s", p->rows, rate);
+    if (p->size > 0) {
+        long at = ftell(p->in);
+        double share = at > 0 ? (double)at / (double)p->size : 0.0;
+        if (share > 0 && share <= 1.0)
+            fprintf(stderr, ", %.0f s left  ", dt * (1.0 - share) / share);
+    }
+    fflush(stderr);
+    p->drawn = 1;
+}
+
+void cli_progress_row(cli_progress *p)
+{
+    double now;
+    p->rows++;
+    if (!p->enabled)
+        return;
+    now = cli_clock(NULL);
+    if (now - p->last < 0.25)
+        return;
+    p->last = now;
+    draw(p, now);
+}
+
+void cli_progress_end(cli_progress *p)
+{
+    if (!p->enabled)
+        return;
+    draw(p, cli_clock(NULL));
+    fputc('\n', stderr);
+}

@@ -1,0 +1,35 @@
+/*
+ * robotfile.h - robot files: a DH table as CSV, one row per joint.
+ *
+ *   # comments and blank lines are allowed anywhere
+ *   a,alpha,d,theta,min,max        <- optional header, columns in any order
+ *   0,-90,0.5,0,-180,180           <- a and d in metres, the rest in degrees
+ *
+ * Without a header the six columns are in the order above.  Angles are
+ * converted exactly as the library converts its built-in table, so
+ * data/paper_arm.csv gives bit for bit the built-in arm.
+ */
+#ifndef SWARMIK_CLI_ROBOTFILE_H
+#define SWARMIK_CLI_ROBOTFILE_H
+
+#include <stdio.h>
+#include "swarmik.h"
+
+/*
+ * Read a robot from fp (name is for messages).  Returns 0, or
+ * CLI_EXIT_DATAERR after one message per bad line (robot->n is then 0).
+ */
+int cli_robot_read(FILE *fp, const char *name, swarmik_robot *robot);
+
+/* --robot PATH, or the paper's arm for NULL; returns 0 or an exit code. */
+int cli_robot_load(const char *path, swarmik_robot *robot);
+
+/*
+ * A sound bound on the reach: every end-effector position lies within
+ * *radius of center, on the first joint's axis at height d1:
+ * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2)
+ * (rotations keep lengths; joint limits are ignored, so this is an outer bound).
+ */
+void cli_robot_reach(const swarmik_robot *robot, double center[3], double *radius);
+
+#endif

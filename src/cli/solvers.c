@@ -1,0 +1,171 @@
+/*
+ * solvers.c - the solver table and its ABC, gbest-ABC and PSO entries.
+ *
+ * The states are large (tens to hundreds of KiB) and one row is solved at
+ * a time, so each solver keeps one static state.
+ */
+#include <stdio.h>
+#include <string.h>
+#include "solvers.h"
+
+void cli_solver_params_default(cli_solver_params *p)
+{
+    swarmik_pso_config pso;
+    swarmik_pso_config_default(&pso);
+    memset(p, 0, sizeof *p);
+    p->pop = 0;
+    p->iters = 500;
+    p->limit = 0;
+    p->selection = SWARMIK_ABC_SELECT_KARABOGA;
+    p->variant = SWARMIK_PSO_CONSTRICTION;
+    p->c1 = (double)pso.c1;
+    p->c2 = (double)pso.c2;
+    p->chi = (double)pso.chi;
+    p->w_start = (double)pso.w_start;
+    p->w_end = (double)pso.w_end;
+    p->vmax = (double)pso.vmax_frac;
+    p->tol = 0.0;
+}
+
+/* Shared limits on the budget, so a huge request is refused, never run. */
+static int check_budget(const cli_solver_params *p, long pop, char *err, size_t errlen)
+{
+    if (pop > SWARMIK_MAX_POP) {
+        snprintf(err, errlen, "--pop %ld is above this build's limit SWARMIK_MAX_POP = %d", pop,
+                 SWARMIK_MAX_POP);
+        return -1;
+    }
+    if (p->iters > SWARMIK_MAX_ITERATIONS) {
+        snprintf(err, errlen, "--iters %ld is above this build's limit SWARMIK_MAX_ITERATIONS = %ld",
+                 p->iters, (long)SWARMIK_MAX_ITERATIONS);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- ABC (standard and gbest-guided) ---- */
+
+static swarmik_abc abc_state;
+static swarmik_abc_config abc_cfg;
+
+static int abc_configure_variant(const cli_solver_params *p, swarmik_abc_variant variant,
+                                 char *err, size_t errlen)
+{
+    swarmik_abc_config_default(&abc_cfg);
+    if (p->pop > 0)
+        abc_cfg.colony = (int)(p->pop > SWARMIK_MAX_POP ? SWARMIK_MAX_POP + 1 : p->pop);
+    if (check_budget(p, p->pop > 0 ? p->pop : abc_cfg.colony, err, errlen) != 0)
+        return -1;
+    if (abc_cfg.colony < 4 || abc_cfg.colony % 2 != 0) {
+        snprintf(err, errlen, "--pop %d: an ABC colony (employed + onlooker bees) must be even and at least 4",
+                 abc_cfg.colony);
+        return -1;
+    }
+    abc_cfg.max_cycles = p->iters;
+    abc_cfg.limit = p->limit;
+    abc_cfg.tol = (swarmik_real)p->tol;
+    abc_cfg.selection = p->selection;
+    abc_cfg.variant = variant;
+    if (swarmik_abc_config_check(&abc_cfg) != SWARMIK_OK) {
+        snprintf(err, errlen, "the ABC settings are not valid");
+        return -1;
+    }
+    return 0;
+}
+
+static int abc_configure(const cli_solver_params *p, char *err, size_t errlen)
+{
+    return abc_configure_variant(p, SWARMIK_ABC_STANDARD, err, errlen);
+}
+
+static int gabc_configure(const cli_solver_params *p, char *err, size_t errlen)
+{
+    return abc_configure_variant(p, SWARMIK_ABC_GBEST, err, errlen);
+}
+
+static swarmik_status abc_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
+{
+    return swarmik_abc_init(&abc_state, &abc_cfg, problem, seed, hooks);
+}
+
+static swarmik_status abc_step(void)
+{
+    return swarmik_abc_step(&abc_state);
+}
+
+static const swarmik_result *abc_result(void)
+{
+    return &abc_state.result;
+}
+
+/* ---- PSO ---- */
+
+static swarmik_pso pso_state;
+static swarmik_pso_config pso_cfg;
+
+static int pso_configure(const cli_solver_params *p, char *err, size_t errlen)
+{
+    swarmik_pso_config_default(&pso_cfg);
+    if (p->variant == SWARMIK_PSO_INERTIA)
+        swarmik_pso_config_inertia(&pso_cfg);
+    if (check_budget(p, p->pop > 0 ? p->pop : pso_cfg.particles, err, errlen) != 0)
+        return -1;
+    if (p->pop > 0)
+        pso_cfg.particles = (int)p->pop;
+    if (pso_cfg.particles < 2) {
+        snprintf(err, errlen, "--pop %d: PSO needs at least 2 particles", pso_cfg.particles);
+        return -1;
+    }
+    pso_cfg.max_iterations = p->iters;
+    /* Only the constants given override the variant's own. */
+    if (p->given & CLI_P_C1) pso_cfg.c1 = (swarmik_real)p->c1;
+    if (p->given & CLI_P_C2) pso_cfg.c2 = (swarmik_real)p->c2;
+    if (p->given & CLI_P_CHI) pso_cfg.chi = (swarmik_real)p->chi;
+    if (p->given & CLI_P_WSTART) pso_cfg.w_start = (swarmik_real)p->w_start;
+    if (p->given & CLI_P_WEND) pso_cfg.w_end = (swarmik_real)p->w_end;
+    if (p->given & CLI_P_VMAX) pso_cfg.vmax_frac = (swarmik_real)p->vmax;
+    pso_cfg.tol = (swarmik_real)p->tol;
+    if (swarmik_pso_config_check(&pso_cfg) != SWARMIK_OK) {
+        snprintf(err, errlen, "the PSO settings are not valid (c1, c2, chi must be >= 0, vmax > 0)");
+        return -1;
+    }
+    return 0;
+}
+
+static swarmik_status pso_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
+{
+    return swarmik_pso_init(&pso_state, &pso_cfg, problem, seed, hooks);
+}
+
+static swarmik_status pso_step(void)
+{
+    return swarmik_pso_step(&pso_state);
+}
+
+static const swarmik_result *pso_result(void)
+{
+    return &pso_state.result;
+}
+
+#define ABC_PARAMS (CLI_P_POP | CLI_P_ITERS | CLI_P_LIMIT | CLI_P_SELECTION | CLI_P_TOL)
+#define PSO_PARAMS (CLI_P_POP | CLI_P_ITERS | CLI_P_VARIANT | CLI_P_C1 | CLI_P_C2 | CLI_P_CHI | \
+                    CLI_P_WSTART | CLI_P_WEND | CLI_P_VMAX | CLI_P_TOL)
+
+const cli_solver cli_solvers[] = {
+    {"abc", "Artificial Bee Colony (Karaboga), colony NP default 100", ABC_PARAMS,
+     abc_configure, abc_init, abc_step, abc_result},
+    {"pso", "Particle Swarm Optimization, default 300 particles", PSO_PARAMS,
+     pso_configure, pso_init, pso_step, pso_result},
+    {"gabc", "gbest-guided ABC (Zhu & Kwong 2010), colony NP default 100", ABC_PARAMS,
+     gabc_configure, abc_init, abc_step, abc_result},
+    {NULL, NULL, 0, NULL, NULL, NULL, NULL}
+};
+
+const cli_solver *cli_solver_find(const char *name)
+{
+    const cli_solver *s;
+    for (s = cli_solvers; s->name != NULL; s++)
+        if (strcmp(s->name, name) == 0)
+            return s;
+    return NULL;
+}
