@@ -16,5 +16,7 @@
 #include "swarmik/abc.h"
 #include "swarmik/pso.h"
 #include "swarmik/testfn.h"
+#include "swarmik/fastik.h"
+#include "swarmik/refine.h"
 
 #endif /* SWARMIK_H */

@@ -22,6 +22,21 @@
 
 #include "swarmik/rng.h"
 #include "swarmik/solver.h"
+#include "swarmik/fastik.h"
+
+/*
+ * Incremental evaluation of one-joint moves (fastik.h) keeps a cache of
+ * SWARMIK_INC_SLOT reals per variable beside each food source.  Build with
+ * -DSWARMIK_ABC_INCREMENTAL=0 to drop that memory (and the speed-up).
+ */
+#ifndef SWARMIK_ABC_INCREMENTAL
+#define SWARMIK_ABC_INCREMENTAL 1
+#endif
+#if SWARMIK_ABC_INCREMENTAL
+#define SWARMIK_ABC_CACHE (SWARMIK_MAX_DIM * SWARMIK_INC_SLOT)
+#else
+#define SWARMIK_ABC_CACHE 1
+#endif
 
 /* Most food sources: half the largest colony. */
 #define SWARMIK_ABC_MAX_FOODS (SWARMIK_MAX_POP / 2)
@@ -45,13 +60,16 @@ typedef struct swarmik_abc_config {
     swarmik_abc_selection selection;
     swarmik_abc_variant variant;
     swarmik_real gbest_c;  /* psi range of the gbest variant; default 1.5 */
+    int incremental;       /* 1 (default): use the objective's incremental form when it
+                              has one (same results, fewer sin/cos); 0: always the full one */
 } swarmik_abc_config;
 
 /*
  * Solver state, caller-owned.  Size: about
- * (SWARMIK_ABC_MAX_FOODS * (SWARMIK_MAX_DIM + 3) + 2 * SWARMIK_MAX_DIM) reals:
- * 48 KiB in double and 24 KiB in float with the default limits, 2.4 KiB in
- * float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100.  sizeof tells exactly.
+ * (SWARMIK_ABC_MAX_FOODS * (3 * SWARMIK_MAX_DIM + 3) + 2 * SWARMIK_MAX_DIM) reals
+ * with the incremental cache (SWARMIK_ABC_MAX_FOODS * (SWARMIK_MAX_DIM + 3) + ...
+ * without): 128 KiB (48 KiB) in double with the default limits, 5.2 KiB (2.4 KiB)
+ * in float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100.  sizeof tells exactly.
  */
 typedef struct swarmik_abc {
     swarmik_abc_config cfg;
@@ -66,6 +84,9 @@ typedef struct swarmik_abc {
     swarmik_real fit[SWARMIK_ABC_MAX_FOODS];
     long trial[SWARMIK_ABC_MAX_FOODS];
     swarmik_real candidate[SWARMIK_MAX_DIM];
+    const swarmik_incremental *inc;               /* NULL: full evaluations */
+    swarmik_real cache[SWARMIK_ABC_MAX_FOODS][SWARMIK_ABC_CACHE];
+    swarmik_real slot[SWARMIK_INC_SLOT];          /* the candidate's new slot */
     swarmik_result result;
 } swarmik_abc;
 

@@ -12,6 +12,41 @@
 /* End-effector position p[3] (m).  The hot path of every IK solver. */
 void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3]);
 
+/*
+ * Fast paths (bench numbers in README "Performance").
+ *
+ * swarmik_fk_trig fills cs[2i] = cos, cs[2i+1] = sin of joint i's angle
+ * (q[i] + theta offset) with libm; swarmik_fk_position_cs runs the position
+ * chain from such a table.  swarmik_fk_position is exactly trig + chain, so
+ * a caller that changes one joint and recomputes only its pair gets the same
+ * bits as a full call (ABC's incremental evaluation does this).
+ * cs must hold 2 * robot->n reals.
+ */
+void swarmik_fk_trig(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
+void swarmik_fk_position_cs(const swarmik_robot *robot, const swarmik_real cs[], swarmik_real p[3]);
+/* The same with joint j's (cos, sin) taken from pair[] instead of cs[2j..]. */
+void swarmik_fk_position_cs1(const swarmik_robot *robot, const swarmik_real cs[], int j,
+                             const swarmik_real pair[2], swarmik_real p[3]);
+
+/*
+ * Sine and cosine of x with one shared range reduction and polynomial
+ * kernels (fdlibm's in double, Cephes' in float), libm beyond
+ * |x| > 65536 (4096 in float) and for NaN/inf.  Error against libm, measured
+ * by tests/unit/test_fastfk.c over |x| <= 4 pi: at most SWARMIK_FAST_TRIG_ULP
+ * units in the last place of the larger of |result| and 2^-10 (so that a
+ * value near a zero of sin or cos is judged by its absolute error).
+ */
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_FAST_TRIG_ULP 2
+#else
+#define SWARMIK_FAST_TRIG_ULP 2
+#endif
+void swarmik_sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c);
+
+/* The same as swarmik_fk_trig / swarmik_fk_position with swarmik_sincos_fast. */
+void swarmik_fk_trig_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
+void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3]);
+
 /* Full end-effector pose, the 4x4 homogeneous matrix of Eq. 2, row-major. */
 void swarmik_fk_pose(const swarmik_robot *robot, const swarmik_real q[], swarmik_real pose[16]);
 

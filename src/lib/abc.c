@@ -19,6 +19,7 @@ void swarmik_abc_config_default(swarmik_abc_config *cfg)
     cfg->selection = SWARMIK_ABC_SELECT_KARABOGA;
     cfg->variant = SWARMIK_ABC_STANDARD;
     cfg->gbest_c = SWARMIK_R(1.5);
+    cfg->incremental = 1;
 }
 
 swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg)
@@ -28,6 +29,7 @@ swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg)
         (cfg->selection != SWARMIK_ABC_SELECT_KARABOGA &&
          cfg->selection != SWARMIK_ABC_SELECT_ROULETTE) ||
         (cfg->variant != SWARMIK_ABC_STANDARD && cfg->variant != SWARMIK_ABC_GBEST) ||
+        (cfg->incremental != 0 && cfg->incremental != 1) ||
         !(cfg->gbest_c >= 0) || !r_finite(cfg->gbest_c) || !r_finite(cfg->tol))
         return SWARMIK_EINVAL;
     if (cfg->colony > SWARMIK_MAX_POP || cfg->max_cycles > SWARMIK_MAX_ITERATIONS ||
@@ -44,7 +46,12 @@ static swarmik_real fitness(swarmik_real f)
 
 static void evaluate_source(swarmik_abc *abc, int i)
 {
-    abc->f[i] = swarmik_problem_eval(&abc->problem, abc->x[i]);
+#if SWARMIK_ABC_INCREMENTAL
+    if (abc->inc != NULL)
+        abc->f[i] = abc->inc->full(abc->problem.ctx, abc->x[i], abc->problem.dim, abc->cache[i]);
+    else
+#endif
+        abc->f[i] = swarmik_problem_eval(&abc->problem, abc->x[i]);
     abc->fit[i] = fitness(abc->f[i]);
     abc->trial[i] = 0;
     swarmik_solver_offer(&abc->result, abc->x[i], abc->f[i]);
@@ -87,6 +94,8 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     abc->cfg = *cfg;
     abc->problem = *problem;
     abc->foods = cfg->colony / 2;
+    abc->inc = (SWARMIK_ABC_INCREMENTAL && cfg->incremental) ? swarmik_problem_incremental(problem)
+                                                             : NULL;
     abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
     swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
     swarmik_solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
@@ -96,6 +105,35 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     /* A stop found already (tol met by a random source) shows in result.stop. */
     (void)swarmik_solver_after_init(&abc->result, &abc->hooks, abc->t0, &lim);
     return SWARMIK_OK;
+}
+
+/* f(candidate), where candidate is source i with parameter j changed. */
+static swarmik_real evaluate_move(swarmik_abc *abc, int i, int j)
+{
+#if SWARMIK_ABC_INCREMENTAL
+    if (abc->inc != NULL)
+        return abc->inc->move(abc->problem.ctx, abc->candidate, abc->problem.dim, abc->cache[i], j,
+                              abc->slot);
+#else
+    (void)i;
+    (void)j;
+#endif
+    return swarmik_problem_eval(&abc->problem, abc->candidate);
+}
+
+/* The candidate replaces source i: its new slot goes into i's cache. */
+static void accept_slot(swarmik_abc *abc, int i, int j)
+{
+#if SWARMIK_ABC_INCREMENTAL
+    int m;
+    if (abc->inc != NULL)
+        for (m = 0; m < SWARMIK_INC_SLOT; m++)
+            abc->cache[i][SWARMIK_INC_SLOT * j + m] = abc->slot[m];
+#else
+    (void)abc;
+    (void)i;
+    (void)j;
+#endif
 }
 
 /* Eq. 8 (plus the gbest term of the variant) on one parameter of source i, then greedy selection. */
@@ -116,9 +154,10 @@ static void move_source(swarmik_abc *abc, int i)
     for (m = 0; m < dim; m++)
         abc->candidate[m] = abc->x[i][m];
     abc->candidate[j] = v;
-    f = swarmik_problem_eval(&abc->problem, abc->candidate);
+    f = evaluate_move(abc, i, j);
     swarmik_solver_offer(&abc->result, abc->candidate, f);
     if (fitness(f) > abc->fit[i]) {
+        accept_slot(abc, i, j);
         abc->x[i][j] = v;
         abc->f[i] = f;
         abc->fit[i] = fitness(f);

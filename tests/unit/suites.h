@@ -12,6 +12,8 @@ Suite *problem_suite(void);
 Suite *testfn_suite(void);
 Suite *abc_suite(void);
 Suite *pso_suite(void);
+Suite *fastfk_suite(void);
+Suite *refine_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

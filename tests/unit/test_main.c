@@ -13,6 +13,8 @@ int main(void)
     srunner_add_suite(sr, testfn_suite());
     srunner_add_suite(sr, abc_suite());
     srunner_add_suite(sr, pso_suite());
+    srunner_add_suite(sr, fastfk_suite());
+    srunner_add_suite(sr, refine_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);

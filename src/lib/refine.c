@@ -1,0 +1,341 @@
+/* refine.c - bounded Levenberg-Marquardt on the position error, and the hybrid solver. */
+#include <stddef.h>
+#include "swarmik/refine.h"
+#include "swarmik/kinematics.h"
+#include "solver_internal.h"
+#include "rmath.h"
+
+#define LAMBDA_UP SWARMIK_R(4)
+#define LAMBDA_DOWN SWARMIK_R(0.25)
+#define LAMBDA_MAX SWARMIK_R(1e10) /* damped this hard, no step helps: a local minimum */
+#define LAMBDA_MIN SWARMIK_R(1e-12)
+
+void swarmik_refine_config_default(swarmik_refine_config *cfg)
+{
+    cfg->max_iterations = 60;
+#ifdef SWARMIK_REAL_FLOAT
+    cfg->tol = SWARMIK_R(1e-6);
+#else
+    cfg->tol = SWARMIK_R(1e-12);
+#endif
+    cfg->lambda0 = SWARMIK_R(1e-3);
+}
+
+/* One FK pass in the state the Jacobian needs: every joint axis and origin. */
+typedef struct chain_state {
+    swarmik_real p[3];                       /* end point */
+    swarmik_real e[3];                       /* target - p */
+    swarmik_real err;                        /* |e| */
+    swarmik_real z[SWARMIK_MAX_JOINTS][3];   /* axis of joint i (z of frame i-1) */
+    swarmik_real o[SWARMIK_MAX_JOINTS][3];   /* origin of frame i-1 */
+} chain_state;
+
+/*
+ * T <- T A_i with A_i of Eq. 1 written out column by column: with
+ * u = c T0 + s T1 and w = c T1 - s T0 (T0..T3 the columns of T),
+ * A's columns give u, ca w + sa T2, ca T2 - sa w and T3 + a u + d T2.
+ */
+static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
+                         const swarmik_real target[3], chain_state *cs)
+{
+    swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
+    int i, r;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        swarmik_real th = q[i] + j->theta_offset;
+        swarmik_real c = r_cos(th), s = r_sin(th);
+        swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
+        for (r = 0; r < 3; r++) {
+            swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
+            swarmik_real t2 = T[2][r];
+            cs->z[i][r] = t2;
+            cs->o[i][r] = T[3][r];
+            T[0][r] = u;
+            T[1][r] = ca * w + sa * t2;
+            T[2][r] = ca * t2 - sa * w;
+            T[3][r] = T[3][r] + j->a * u + j->d * t2;
+        }
+    }
+    for (r = 0; r < 3; r++) {
+        cs->p[r] = T[3][r];
+        cs->e[r] = target[r] - T[3][r];
+    }
+    cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
+}
+
+/* Column i of the position Jacobian of a revolute joint: z_i x (p - o_i). */
+static void jacobian(const swarmik_robot *robot, const chain_state *cs,
+                     swarmik_real J[][3])
+{
+    int i;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_real *z = cs->z[i];
+        swarmik_real dx = cs->p[0] - cs->o[i][0], dy = cs->p[1] - cs->o[i][1];
+        swarmik_real dz = cs->p[2] - cs->o[i][2];
+        J[i][0] = z[1] * dz - z[2] * dy;
+        J[i][1] = z[2] * dx - z[0] * dz;
+        J[i][2] = z[0] * dy - z[1] * dx;
+    }
+}
+
+/*
+ * Solve the 3 x 3 SPD system A y = b by Cholesky (A is J W J^T + lambda I,
+ * positive definite for lambda > 0).  Returns 0 when A is not numerically
+ * positive definite.
+ */
+static int solve3(const swarmik_real A[3][3], const swarmik_real b[3], swarmik_real y[3])
+{
+    swarmik_real l00, l10, l20, l11, l21, l22, t0, t1, t2;
+    if (!(A[0][0] > 0))
+        return 0;
+    l00 = r_sqrt(A[0][0]);
+    l10 = A[1][0] / l00;
+    l20 = A[2][0] / l00;
+    t1 = A[1][1] - l10 * l10;
+    if (!(t1 > 0))
+        return 0;
+    l11 = r_sqrt(t1);
+    l21 = (A[2][1] - l20 * l10) / l11;
+    t2 = A[2][2] - l20 * l20 - l21 * l21;
+    if (!(t2 > 0))
+        return 0;
+    l22 = r_sqrt(t2);
+    t0 = b[0] / l00;
+    t1 = (b[1] - l10 * t0) / l11;
+    t2 = (b[2] - l20 * t0 - l21 * t1) / l22;
+    y[2] = t2 / l22;
+    y[1] = (t1 - l21 * y[2]) / l11;
+    y[0] = (t0 - l10 * y[1] - l20 * y[2]) / l00;
+    return 1;
+}
+
+/* The damped step dq = W J^T (J W J^T + lambda' I)^-1 e over the free joints. */
+static int damped_step(int n, swarmik_real J[][3], const unsigned char freej[],
+                       const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+{
+    swarmik_real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, y[3], trace;
+    int i, r, c;
+    for (i = 0; i < n; i++) {
+        if (!freej[i])
+            continue;
+        for (r = 0; r < 3; r++)
+            for (c = 0; c <= r; c++)
+                A[r][c] += J[i][r] * J[i][c];
+    }
+    trace = A[0][0] + A[1][1] + A[2][2];
+    if (!(trace > 0))
+        return 0;
+    for (r = 0; r < 3; r++) {
+        A[r][r] += lambda * trace / SWARMIK_R(3);
+        for (c = r + 1; c < 3; c++)
+            A[r][c] = A[c][r];
+    }
+    if (!solve3((const swarmik_real(*)[3])A, e, y))
+        return 0;
+    for (i = 0; i < n; i++)
+        dq[i] = freej[i] ? J[i][0] * y[0] + J[i][1] * y[1] + J[i][2] * y[2] : SWARMIK_R(0);
+    return 1;
+}
+
+/*
+ * The step with the active set: a joint on a limit whose step points out of
+ * the box is frozen and the step recomputed without it (at most n rounds).
+ */
+static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][3],
+                        const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+{
+    unsigned char freej[SWARMIK_MAX_JOINTS];
+    int i, round, n = robot->n;
+    for (i = 0; i < n; i++)
+        freej[i] = 1;
+    for (round = 0; round <= n; round++) {
+        int changed = 0;
+        if (!damped_step(n, J, freej, e, lambda, dq))
+            return 0;
+        for (i = 0; i < n; i++) {
+            const swarmik_dh *j = &robot->joint[i];
+            if (freej[i] && ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
+                freej[i] = 0;
+                changed = 1;
+            }
+        }
+        if (!changed)
+            return 1;
+    }
+    return 1;
+}
+
+static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_real target[3],
+                                   const swarmik_real q[], const swarmik_refine_config *cfg)
+{
+    int i;
+    if (robot == NULL || target == NULL || q == NULL || cfg == NULL || robot->n < 1 ||
+        robot->n > SWARMIK_MAX_JOINTS || cfg->max_iterations < 0 ||
+        cfg->max_iterations > SWARMIK_MAX_ITERATIONS || !(cfg->tol >= 0) ||
+        !(cfg->lambda0 > 0) || !r_finite(cfg->tol) || !r_finite(cfg->lambda0))
+        return SWARMIK_EINVAL;
+    for (i = 0; i < 3; i++)
+        if (!r_finite(target[i]))
+            return SWARMIK_ENOTFINITE;
+    for (i = 0; i < robot->n; i++)
+        if (!r_finite(q[i]))
+            return SWARMIK_ENOTFINITE;
+    return SWARMIK_OK;
+}
+
+swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real target[3],
+                              swarmik_real q[], const swarmik_refine_config *cfg,
+                              swarmik_refine_result *out)
+{
+    chain_state cur, trial;
+    swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
+    swarmik_real lambda, p[3];
+    swarmik_refine_result res;
+    swarmik_status st = check_refine(robot, target, q, cfg);
+    int i, n;
+    if (st != SWARMIK_OK)
+        return st;
+    n = robot->n;
+    for (i = 0; i < n; i++)
+        q[i] = swarmik_solver_clamp(q[i], robot->joint[i].qmin, robot->joint[i].qmax);
+    forward_pass(robot, q, target, &cur);
+    res.evaluations = 1;
+    res.iterations = 0;
+    lambda = cfg->lambda0;
+    jacobian(robot, &cur, J);
+    while (cur.err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
+        res.iterations++;
+        if (!bounded_step(robot, q, J, cur.e, lambda, dq))
+            break; /* every joint frozen on a limit, or J vanished: nothing moves */
+        for (i = 0; i < n; i++)
+            qt[i] = swarmik_solver_clamp(q[i] + dq[i], robot->joint[i].qmin, robot->joint[i].qmax);
+        forward_pass(robot, qt, target, &trial);
+        res.evaluations++;
+        if (trial.err < cur.err) {
+            for (i = 0; i < n; i++)
+                q[i] = qt[i];
+            cur = trial;
+            jacobian(robot, &cur, J);
+            lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
+        } else {
+            lambda *= LAMBDA_UP;
+        }
+    }
+    /* Report the error the IK objective would give for q. */
+    swarmik_fk_position(robot, q, p);
+    res.error = swarmik_distance(p, target);
+    res.evaluations++;
+    res.converged = res.error <= cfg->tol;
+    if (out != NULL)
+        *out = res;
+    return SWARMIK_OK;
+}
+
+void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
+{
+    swarmik_abc_config_default(&cfg->swarm);
+    cfg->swarm.colony = 10;
+    cfg->swarm.max_cycles = 8;
+    swarmik_refine_config_default(&cfg->refine);
+#ifdef SWARMIK_REAL_FLOAT
+    cfg->tol = SWARMIK_R(1e-5);
+#else
+    cfg->tol = SWARMIK_R(1e-9);
+#endif
+    cfg->max_attempts = 200;
+    cfg->max_evaluations = 0;
+}
+
+static swarmik_status check_hybrid(const swarmik_hybrid_config *cfg)
+{
+    swarmik_status st;
+    if (cfg == NULL || cfg->max_attempts < 1 || cfg->max_evaluations < 0 || !(cfg->tol >= 0) ||
+        !r_finite(cfg->tol))
+        return SWARMIK_EINVAL;
+    if (cfg->max_attempts > SWARMIK_MAX_ITERATIONS || cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
+        return SWARMIK_ETOOBIG;
+    st = swarmik_abc_config_check(&cfg->swarm);
+    return st;
+}
+
+static double clock_now(const swarmik_hooks *hooks)
+{
+    return (hooks != NULL && hooks->clock != NULL) ? hooks->clock(hooks->clock_ctx) : -1.0;
+}
+
+/* One attempt: a small swarm from a derived seed, then refinement of its best. */
+static swarmik_status attempt(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
+                              const swarmik_robot *robot, uint64_t seed, long a,
+                              swarmik_real q[], swarmik_real *err, long *evals)
+{
+    swarmik_refine_result rr;
+    swarmik_status st;
+    int i;
+    st = swarmik_abc_init(&h->abc, &cfg->swarm, &h->problem, swarmik_seed_derive(seed, (uint64_t)a),
+                          NULL);
+    if (st != SWARMIK_OK)
+        return st;
+    (void)swarmik_abc_run(&h->abc);
+    for (i = 0; i < robot->n; i++)
+        q[i] = h->abc.result.x[i];
+    st = swarmik_refine(robot, h->ik.target, q, &cfg->refine, &rr);
+    if (st != SWARMIK_OK)
+        return st;
+    *err = rr.error;
+    *evals = h->abc.result.evaluations + rr.evaluations;
+    return SWARMIK_OK;
+}
+
+swarmik_status swarmik_hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
+                                    const swarmik_robot *robot, const swarmik_real target[3],
+                                    uint64_t seed, const swarmik_hooks *hooks)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS], err;
+    swarmik_result *res;
+    swarmik_status st;
+    double t0;
+    long a, evals;
+    int i;
+    if (h == NULL)
+        return SWARMIK_EINVAL;
+    st = check_hybrid(cfg);
+    if (st != SWARMIK_OK)
+        return st;
+    st = swarmik_ik_init(&h->ik, robot, target, &h->problem);
+    if (st != SWARMIK_OK)
+        return st;
+    res = &h->result;
+    t0 = clock_now(hooks);
+    res->dim = robot->n;
+    for (i = 0; i < SWARMIK_MAX_DIM; i++)
+        res->x[i] = 0;
+    res->f = R_HUGE;
+    res->iterations = res->best_iteration = res->evaluations = res->best_evaluation = 0;
+    res->solution_time_s = res->compute_time_s = -1.0;
+    res->stop = SWARMIK_STOP_NONE;
+    for (a = 1; res->stop == SWARMIK_STOP_NONE; a++) {
+        st = attempt(h, cfg, robot, seed, a, q, &err, &evals);
+        if (st != SWARMIK_OK)
+            return st;
+        res->iterations = a;
+        res->evaluations += evals;
+        if (err < res->f) {
+            for (i = 0; i < robot->n; i++)
+                res->x[i] = q[i];
+            res->f = err;
+            res->best_iteration = a;
+            res->best_evaluation = res->evaluations;
+            if (t0 >= 0)
+                res->solution_time_s = clock_now(hooks) - t0;
+        }
+        if (res->f <= cfg->tol && swarmik_robot_within_limits(robot, res->x))
+            res->stop = SWARMIK_STOP_TOLERANCE;
+        else if (cfg->max_evaluations > 0 && res->evaluations >= cfg->max_evaluations)
+            res->stop = SWARMIK_STOP_EVALUATIONS;
+        else if (a >= cfg->max_attempts)
+            res->stop = SWARMIK_STOP_ITERATIONS;
+    }
+    if (t0 >= 0)
+        res->compute_time_s = clock_now(hooks) - t0;
+    return SWARMIK_DONE;
+}

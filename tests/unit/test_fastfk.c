@@ -1,0 +1,233 @@
+/* test_fastfk.c - the fast FK paths against the reference path and libm. */
+#include <math.h>
+#include <string.h>
+#include "suites.h"
+
+static void random_q(swarmik_rng *rng, const swarmik_robot *r, swarmik_real q[])
+{
+    int j;
+    for (j = 0; j < r->n; j++)
+        q[j] = swarmik_rng_range(rng, r->joint[j].qmin, r->joint[j].qmax);
+}
+
+/* Error of v against the double-precision libm value in units of the
+ * build's epsilon times max(|ref|, 2^-10), the measure kinematics.h states. */
+static double ulps(swarmik_real v, double ref)
+{
+    double scale = fabs(ref) > 1.0 / 1024 ? fabs(ref) : 1.0 / 1024;
+    return fabs((double)v - ref) / (scale * (double)SWARMIK_REAL_EPSILON);
+}
+
+static double worst_ulps(double x)
+{
+    swarmik_real s, c, xr = (swarmik_real)x;
+    double es, ec;
+    swarmik_sincos_fast(xr, &s, &c);
+    /* the truth for the argument the build actually holds */
+    es = ulps(s, sin((double)xr));
+    ec = ulps(c, cos((double)xr));
+    return es > ec ? es : ec;
+}
+
+/* A dense sweep of |x| <= 4 pi, the multiples of pi/2 and their neighbours, and random points. */
+START_TEST(sincos_fast_ulp_bound)
+{
+    const double pi = 3.14159265358979323846;
+    swarmik_rng rng;
+    double worst = 0, w;
+    long i;
+    int k;
+    for (i = -200000; i <= 200000; i++) {
+        w = worst_ulps(4 * pi * (double)i / 200000.0);
+        if (w > worst)
+            worst = w;
+    }
+    for (k = -8; k <= 8; k++) {
+        double x = k * pi / 2;
+        swarmik_real xr = (swarmik_real)x;
+        int step;
+        for (step = -50; step <= 50; step++) {
+            w = worst_ulps((double)xr + step * (double)SWARMIK_REAL_EPSILON * (fabs(x) + 1));
+            if (w > worst)
+                worst = w;
+        }
+    }
+    swarmik_rng_seed(&rng, 11, 12);
+    for (i = 0; i < 200000; i++) {
+        w = worst_ulps((double)swarmik_rng_range(&rng, SWARMIK_R(-100), SWARMIK_R(100)));
+        if (w > worst)
+            worst = w;
+    }
+    ck_assert_msg(worst <= SWARMIK_FAST_TRIG_ULP, "worst error %.3f ulp > %d", worst,
+                  SWARMIK_FAST_TRIG_ULP);
+}
+END_TEST
+
+/* Beyond the fast range and for NaN/inf it is libm. */
+START_TEST(sincos_fast_outside_range_is_libm)
+{
+    swarmik_real s, c, x = SWARMIK_R(1e6);
+    swarmik_sincos_fast(x, &s, &c);
+    ck_assert(s == (swarmik_real)sin((double)x) || fabs((double)s - sin((double)x)) < 1e-6);
+    swarmik_sincos_fast((swarmik_real)NAN, &s, &c);
+    ck_assert(s != s && c != c);
+    swarmik_sincos_fast((swarmik_real)INFINITY, &s, &c);
+    ck_assert(s != s && c != c);
+}
+END_TEST
+
+/* Fast FK equals reference FK to rounding; frames (4x4 products) agree with both. */
+START_TEST(fast_fk_matches_reference)
+{
+    swarmik_robot r;
+    swarmik_rng rng;
+    swarmik_real q[7], a[3], b[3], o[8][3];
+    double worst = 0, worst_frames = 0;
+    int i, k;
+    swarmik_robot_paper(&r);
+    swarmik_rng_seed(&rng, 3, 4);
+    for (i = 0; i < 20000; i++) {
+        random_q(&rng, &r, q);
+        swarmik_fk_position(&r, q, a);
+        swarmik_fk_position_fast(&r, q, b);
+        swarmik_fk_frames(&r, q, o);
+        for (k = 0; k < 3; k++) {
+            double d = fabs((double)a[k] - (double)b[k]), e = fabs((double)a[k] - (double)o[7][k]);
+            worst = d > worst ? d : worst;
+            worst_frames = e > worst_frames ? e : worst_frames;
+        }
+    }
+    ck_assert_msg(worst <= 8 * TOL_POS, "fast FK off by %g m", worst);
+    ck_assert_msg(worst_frames <= 8 * TOL_POS, "frames off by %g m", worst_frames);
+}
+END_TEST
+
+/* A general twist (not a multiple of 90 deg) takes the general branch: check it by hand. */
+START_TEST(general_twist_by_hand)
+{
+    /* one joint, a = 1, alpha = 30 deg, d = 0.5, then a second link a = 1 along x:
+     * frame 1 rotates y into (0, cos30, sin30); the end (1,0,0) of link 2 at q2 = 90 deg
+     * lies along frame 1's y: (1, 0, 0.5) + (0, cos30, sin30). */
+    swarmik_dh t[2] = {{1, (swarmik_real)(30 * 3.14159265358979323846 / 180), SWARMIK_R(0.5), 0, -4, 4},
+                       {1, 0, 0, 0, -4, 4}};
+    swarmik_robot r;
+    swarmik_real q[2] = {0, (swarmik_real)(3.14159265358979323846 / 2)}, p[3], pf[3];
+    ck_assert_int_eq(swarmik_robot_init(&r, 2, t), SWARMIK_OK);
+    swarmik_fk_position(&r, q, p);
+    swarmik_fk_position_fast(&r, q, pf);
+    ck_near(p[0], 1.0, TOL_POS);
+    ck_near(p[1], cos(30 * 3.14159265358979323846 / 180), TOL_POS);
+    ck_near(p[2], 0.5 + 0.5, TOL_POS);
+    ck_near(pf[0], p[0], TOL_POS);
+    ck_near(pf[1], p[1], TOL_POS);
+    ck_near(pf[2], p[2], TOL_POS);
+}
+END_TEST
+
+/* The one-joint path from cached cos/sin gives exactly the full FK's bits. */
+START_TEST(one_joint_move_is_bit_exact)
+{
+    swarmik_robot r;
+    swarmik_rng rng;
+    swarmik_real q[7], cs[14], cs2[14], pair[2], a[3], b[3];
+    int i, j;
+    swarmik_robot_paper(&r);
+    swarmik_rng_seed(&rng, 5, 6);
+    for (i = 0; i < 5000; i++) {
+        random_q(&rng, &r, q);
+        swarmik_fk_trig(&r, q, cs);
+        j = (int)swarmik_rng_below(&rng, 7);
+        q[j] = swarmik_rng_range(&rng, r.joint[j].qmin, r.joint[j].qmax);
+        swarmik_fk_trig(&r, q, cs2);
+        pair[0] = cs2[2 * j];
+        pair[1] = cs2[2 * j + 1];
+        swarmik_fk_position_cs1(&r, cs, j, pair, a);
+        swarmik_fk_position(&r, q, b);
+        ck_assert(memcmp(a, b, sizeof a) == 0);
+    }
+}
+END_TEST
+
+static void ik_problem(swarmik_robot *r, swarmik_ik *ik, swarmik_problem *p)
+{
+    swarmik_real target[3];
+    swarmik_robot_paper(r);
+    paper_target(target);
+    ck_assert_int_eq(swarmik_ik_init(ik, r, target, p), SWARMIK_OK);
+}
+
+static swarmik_abc a1, a2;
+
+/* ABC with incremental evaluation gives the same bits as without, both variants. */
+START_TEST(abc_incremental_same_bits)
+{
+    swarmik_robot r;
+    swarmik_ik ik;
+    swarmik_problem p;
+    swarmik_abc_config c;
+    int v;
+    ik_problem(&r, &ik, &p);
+    ck_assert_ptr_nonnull(swarmik_problem_incremental(&p));
+    for (v = 0; v < 2; v++) {
+        swarmik_abc_config_default(&c);
+        c.variant = v ? SWARMIK_ABC_GBEST : SWARMIK_ABC_STANDARD;
+        c.max_cycles = 150;
+        ck_assert_int_eq(swarmik_abc_init(&a1, &c, &p, 99, NULL), SWARMIK_OK);
+        c.incremental = 0;
+        ck_assert_int_eq(swarmik_abc_init(&a2, &c, &p, 99, NULL), SWARMIK_OK);
+        ck_assert_ptr_nonnull(a1.inc);
+        ck_assert_ptr_null(a2.inc);
+        swarmik_abc_run(&a1);
+        swarmik_abc_run(&a2);
+        ck_assert(a1.result.f == a2.result.f);
+        ck_assert(memcmp(a1.result.x, a2.result.x, sizeof a1.result.x) == 0);
+        ck_assert(memcmp(a1.f, a2.f, sizeof a1.f) == 0);
+        ck_assert_int_eq(a1.result.evaluations, a2.result.evaluations);
+        ck_assert_int_eq(a1.result.best_iteration, a2.result.best_iteration);
+    }
+}
+END_TEST
+
+/* The fast objective solves too, and a caller's objective has no incremental form. */
+START_TEST(fast_objective_and_caller_objectives)
+{
+    swarmik_robot r;
+    swarmik_ik ik;
+    swarmik_problem p, sp;
+    swarmik_abc_config c;
+    swarmik_real lo[3], hi[3], q[7];
+    ik_problem(&r, &ik, &p);
+    p.objective = swarmik_ik_objective_fast;
+    ck_assert_ptr_nonnull(swarmik_problem_incremental(&p));
+    swarmik_abc_config_default(&c);
+    c.max_cycles = 300;
+    ck_assert_int_eq(swarmik_abc_init(&a1, &c, &p, 5, NULL), SWARMIK_OK);
+    swarmik_abc_run(&a1);
+    memcpy(q, a1.result.x, sizeof q);
+    /* its reported error is the reference objective's, to rounding */
+    ck_near(a1.result.f, swarmik_ik_objective(&ik, q, 7), 8 * TOL_POS);
+    ck_assert(a1.result.f < 0.05);
+    sphere_problem(&sp, lo, hi, 3, 10);
+    ck_assert_ptr_null(swarmik_problem_incremental(&sp));
+    ck_assert_int_eq(swarmik_abc_init(&a1, &c, &sp, 5, NULL), SWARMIK_OK);
+    ck_assert_ptr_null(a1.inc);
+    c.incremental = 2;
+    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
+}
+END_TEST
+
+Suite *fastfk_suite(void)
+{
+    Suite *s = suite_create("fastfk");
+    TCase *tc = tcase_create("fastfk");
+    tcase_set_timeout(tc, 60);
+    tcase_add_test(tc, sincos_fast_ulp_bound);
+    tcase_add_test(tc, sincos_fast_outside_range_is_libm);
+    tcase_add_test(tc, fast_fk_matches_reference);
+    tcase_add_test(tc, general_twist_by_hand);
+    tcase_add_test(tc, one_joint_move_is_bit_exact);
+    tcase_add_test(tc, abc_incremental_same_bits);
+    tcase_add_test(tc, fast_objective_and_caller_objectives);
+    suite_add_tcase(s, tc);
+    return s;
+}
