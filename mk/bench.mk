@@ -1,0 +1,44 @@
+# mk/bench.mk - make bench: speed and precision on this machine, beside Orocos KDL.
+#
+#   make bench                  everything in one run (about 15 s): FK ns, paper-setting
+#                               solves, the 100-point study, refined/hybrid on 1000 targets,
+#                               then the KDL peer on the same targets when KDL is installed
+#   make bench BENCH_REPS=9     more repetitions (every figure is a median over them)
+#
+# The KDL peer (src/tools/kdl_peer.cpp) needs liborocos-kdl-dev and g++
+# (scripts/deps.sh bench); without them it is skipped with a message.
+
+BENCH := $(BUILD)/bench
+KDL_PEER := $(BUILD)/kdl_peer
+BENCH_REPS ?= 5
+BENCH_TARGETS ?= 1000
+BENCH_SEED ?= 1
+CXX ?= g++
+KDL_CXXFLAGS ?= -O2
+
+.PHONY: bench
+
+$(BENCH): src/tools/bench.c $(LIB) $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ src/tools/bench.c $(LIB) -lm
+
+$(KDL_PEER): src/tools/kdl_peer.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
+	    -o $@ src/tools/kdl_peer.cpp $$(pkg-config --libs orocos-kdl)
+
+bench: $(BENCH)
+	@echo "make bench: $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
+	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
+	    --targets-out $(BUILD)/bench-targets.csv | tee $(BUILD)/bench.out
+	@if sh scripts/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
+	    $(MAKE) --no-print-directory $(KDL_PEER) >/dev/null && \
+	    echo && echo "== peer: Orocos KDL ChainIkSolverPos_LMA, position-only weights, random restarts, same targets" && \
+	    echo "mode,targets,ok_1e-6,ok_1e-9,within_limits,median_us,mean_us,p99_us" && \
+	    $(KDL_PEER) $(BUILD)/bench-targets.csv --reps $(BENCH_REPS) --seed $(BENCH_SEED) | tee $(BUILD)/bench-kdl.out && \
+	    awk -F, '/^hybrid,/ { h = $$6; ok = $$4 } /^kdl_lma_restarts,/ { k = $$6 } \
+	        END { if (h > 0 && k > 0) printf "\nhybrid vs KDL: median %.2f us vs %.2f us (%.1fx faster), hybrid ok at 1e-9: %s\n", h, k, k / h, ok }' \
+	        $(BUILD)/bench.out $(BUILD)/bench-kdl.out; \
+	else \
+	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh scripts/deps.sh bench)"; \
+	fi

@@ -1,0 +1,400 @@
+/*
+ * bench.c - swarmik speed and precision on this machine (make bench).
+ *
+ *   bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]
+ *
+ * Prints, one section after another:
+ *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
+ *           incremental one-joint move; median of N repetitions
+ *   paper   ms per solve at the paper's settings: ABC NP=100 x 500 cycles
+ *           (standard, gbest-guided, and standard without the incremental
+ *           path), PSO 300 x 500 (libm and fast trig); median of N solves
+ *   study   seconds for the 100-point study, ABC and PSO at paper settings
+ *   ik      the refined and combined modes on --targets sampled reachable
+ *           targets (uniform joints within limits, FK): success at 1e-6 and
+ *           1e-9 m within limits, median / mean / p99 microseconds per
+ *           target (each target's median over N repetitions for hybrid)
+ * --targets-out writes the targets as id,x,y,z for the KDL peer (kdl_peer.cpp),
+ * which prints the same ik columns.  Times come from CLOCK_MONOTONIC; the
+ * machine may be shared, so read medians, and use callgrind for comparisons.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "swarmik.h"
+
+#define MAX_REPS 101
+#define MAX_TARGETS 100000
+#define FK_VECTORS 1024
+#define FK_CALLS 400000L
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double clock_hook(void *ctx)
+{
+    (void)ctx;
+    return now_s();
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : (x > y ? 1 : 0);
+}
+
+/* Sorts v in place. */
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The p-th percentile by the nearest-rank rule on sorted v. */
+static double percentile(const double *sorted, int n, double p)
+{
+    int k = (int)ceil(p / 100.0 * n) - 1;
+    return sorted[k < 0 ? 0 : (k >= n ? n - 1 : k)];
+}
+
+static swarmik_robot robot;
+static swarmik_real fkq[FK_VECTORS][SWARMIK_MAX_JOINTS];
+static volatile double sink;
+
+static void random_joints(swarmik_rng *rng, swarmik_real q[])
+{
+    int j;
+    for (j = 0; j < robot.n; j++)
+        q[j] = swarmik_rng_range(rng, robot.joint[j].qmin, robot.joint[j].qmax);
+}
+
+static double fk_ns(void (*fk)(const swarmik_robot *, const swarmik_real *, swarmik_real *))
+{
+    swarmik_real p[3];
+    double acc = 0, t;
+    long i;
+    t = now_s();
+    for (i = 0; i < FK_CALLS; i++) {
+        fk(&robot, fkq[i & (FK_VECTORS - 1)], p);
+        acc += (double)p[0];
+    }
+    t = now_s() - t;
+    sink = acc;
+    return t / (double)FK_CALLS * 1e9;
+}
+
+/* ABC's move: one joint changed, the others' cos/sin from the cache. */
+static double move_ns(swarmik_objective_fn objective)
+{
+    static swarmik_real cache[FK_VECTORS][2 * SWARMIK_MAX_JOINTS];
+    swarmik_real target[3] = {SWARMIK_R(0.3), SWARMIK_R(0.4), SWARMIK_R(0.5)}, q[SWARMIK_MAX_JOINTS];
+    swarmik_real slot[SWARMIK_INC_SLOT];
+    swarmik_problem prob;
+    swarmik_ik ik;
+    const swarmik_incremental *inc;
+    double acc = 0, t;
+    long i;
+    int k;
+    swarmik_ik_init(&ik, &robot, target, &prob);
+    prob.objective = objective;
+    inc = swarmik_problem_incremental(&prob);
+    for (k = 0; k < FK_VECTORS; k++)
+        (void)inc->full(&ik, fkq[k], robot.n, cache[k]);
+    t = now_s();
+    for (i = 0; i < FK_CALLS; i++) {
+        int v = (int)(i & (FK_VECTORS - 1)), j = (int)(i % robot.n);
+        memcpy(q, fkq[v], sizeof q);
+        q[j] = fkq[(v + 1) & (FK_VECTORS - 1)][j];
+        acc += (double)inc->move(&ik, q, robot.n, cache[v], j, slot);
+    }
+    t = now_s() - t;
+    sink = acc;
+    return t / (double)FK_CALLS * 1e9;
+}
+
+static void bench_fk(int reps)
+{
+    double ref[MAX_REPS], fast[MAX_REPS], mv[MAX_REPS], mvf[MAX_REPS];
+    swarmik_rng rng;
+    int r, k;
+    swarmik_rng_seed(&rng, 7, 1);
+    for (k = 0; k < FK_VECTORS; k++)
+        random_joints(&rng, fkq[k]);
+    for (r = 0; r < reps; r++) {
+        ref[r] = fk_ns(swarmik_fk_position);
+        fast[r] = fk_ns(swarmik_fk_position_fast);
+        mv[r] = move_ns(swarmik_ik_objective);
+        mvf[r] = move_ns(swarmik_ik_objective_fast);
+    }
+    printf("\n== fk: ns per position FK evaluation (median of %d x %ld calls; target <= 60 ns)\n",
+           reps, FK_CALLS);
+    printf("fk_reference_libm_ns,%.1f\n", median(ref, reps));
+    printf("fk_fast_sincos_ns,%.1f\n", median(fast, reps));
+    printf("abc_move_incremental_libm_ns,%.1f\n", median(mv, reps));
+    printf("abc_move_incremental_fast_ns,%.1f\n", median(mvf, reps));
+}
+
+static void paper_target(swarmik_real target[3])
+{
+    static const double deg[SWARMIK_PAPER_JOINTS] = {45, 0, 45, 0, 45, 0, 0};
+    swarmik_real q[SWARMIK_PAPER_JOINTS];
+    int j;
+    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+        q[j] = swarmik_deg2rad((swarmik_real)deg[j]);
+    swarmik_fk_position(&robot, q, target);
+}
+
+static swarmik_abc abc;
+static swarmik_pso pso;
+
+/* One ABC solve at the paper's settings; returns seconds, *f the error. */
+static double abc_solve(const swarmik_real target[3], swarmik_abc_variant variant, int incremental,
+                        uint64_t seed, double *f)
+{
+    swarmik_abc_config cfg;
+    swarmik_problem prob;
+    swarmik_ik ik;
+    double t;
+    swarmik_abc_config_default(&cfg);
+    cfg.variant = variant;
+    cfg.incremental = incremental;
+    swarmik_ik_init(&ik, &robot, target, &prob);
+    t = now_s();
+    swarmik_abc_init(&abc, &cfg, &prob, seed, NULL);
+    swarmik_abc_run(&abc);
+    t = now_s() - t;
+    *f = (double)abc.result.f;
+    return t;
+}
+
+static double pso_solve(const swarmik_real target[3], swarmik_objective_fn objective, uint64_t seed,
+                        double *f)
+{
+    swarmik_pso_config cfg;
+    swarmik_problem prob;
+    swarmik_ik ik;
+    double t;
+    swarmik_pso_config_default(&cfg);
+    swarmik_ik_init(&ik, &robot, target, &prob);
+    prob.objective = objective;
+    t = now_s();
+    swarmik_pso_init(&pso, &cfg, &prob, seed, NULL);
+    swarmik_pso_run(&pso);
+    t = now_s() - t;
+    *f = (double)pso.result.f;
+    return t;
+}
+
+static void paper_row(const char *name, double t[], double f[], int reps)
+{
+    printf("%s,%.3f,%.3g\n", name, 1e3 * median(t, reps), median(f, reps));
+}
+
+static void bench_paper(int reps, uint64_t seed)
+{
+    double t[MAX_REPS], f[MAX_REPS], fi[MAX_REPS] = {0}, fs[MAX_REPS];
+    swarmik_real target[3];
+    int r, same = 1;
+    paper_target(target);
+    printf("\n== paper: one solve at the paper's settings, manual target 45,0,45,0,45,0,0 deg\n");
+    printf("== (median of %d seeds; targets: ABC <= 2.5 ms, PSO <= 10 ms)\n", reps);
+    printf("solver,ms_per_solve,median_error_m\n");
+    for (r = 0; r < reps; r++)
+        t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 1, seed + (uint64_t)r, &fi[r]);
+    memcpy(fs, fi, (size_t)reps * sizeof fs[0]);
+    paper_row("abc_np100_500", t, fs, reps); /* median() sorts: keep fi in seed order */
+    for (r = 0; r < reps; r++) {
+        t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 0, seed + (uint64_t)r, &f[r]);
+        if (f[r] != fi[r])
+            same = 0;
+    }
+    paper_row("abc_np100_500_no_incremental", t, f, reps);
+    for (r = 0; r < reps; r++)
+        t[r] = abc_solve(target, SWARMIK_ABC_GBEST, 1, seed + (uint64_t)r, &f[r]);
+    paper_row("gbest_abc_np100_500", t, f, reps);
+    for (r = 0; r < reps; r++)
+        t[r] = pso_solve(target, swarmik_ik_objective, seed + (uint64_t)r, &f[r]);
+    paper_row("pso_300x500", t, f, reps);
+    for (r = 0; r < reps; r++)
+        t[r] = pso_solve(target, swarmik_ik_objective_fast, seed + (uint64_t)r, &f[r]);
+    paper_row("pso_300x500_fast_sincos", t, f, reps);
+    printf("abc_incremental_same_results,%s\n", same ? "yes" : "NO");
+}
+
+/* Uniform joints within limits, FK: reachable targets, seeded. */
+static void sample_targets(swarmik_real (*tg)[3], int n, uint64_t seed)
+{
+    swarmik_rng rng;
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    int i;
+    swarmik_rng_seed(&rng, seed, 54);
+    for (i = 0; i < n; i++) {
+        random_joints(&rng, q);
+        swarmik_fk_position(&robot, q, tg[i]);
+    }
+}
+
+static void bench_study(int reps, uint64_t seed)
+{
+    static swarmik_real tg[100][3];
+    double t[MAX_REPS], ta[MAX_REPS], tp[MAX_REPS], f;
+    int r, i;
+    sample_targets(tg, 100, seed + 1000);
+    for (r = 0; r < reps; r++) {
+        ta[r] = tp[r] = 0;
+        for (i = 0; i < 100; i++) {
+            ta[r] += abc_solve(tg[i], SWARMIK_ABC_STANDARD, 1, swarmik_seed_derive(seed, (uint64_t)i), &f);
+            tp[r] += pso_solve(tg[i], swarmik_ik_objective, swarmik_seed_derive(seed, (uint64_t)i), &f);
+        }
+        t[r] = ta[r] + tp[r];
+    }
+    printf("\n== study: the 100-point study, ABC (NP=100 x 500) and PSO (300 x 500), one thread\n");
+    printf("== (median of %d runs; target < 2 s)\n", reps);
+    printf("study_abc_s,%.3f\n", median(ta, reps));
+    printf("study_pso_s,%.3f\n", median(tp, reps));
+    printf("study_total_s,%.3f\n", median(t, reps));
+}
+
+static void ik_header(int n)
+{
+    printf("\n== ik: %d sampled reachable targets; success = error <= tol within joint limits\n", n);
+    printf("mode,targets,ok_1e-6,ok_1e-9,within_limits,median_us,mean_us,p99_us\n");
+}
+
+static void ik_row(const char *mode, int n, int ok6, int ok9, int inlim, double *us)
+{
+    double mean = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        mean += us[i];
+    mean /= n;
+    qsort(us, (size_t)n, sizeof *us, cmp_double);
+    printf("%s,%d,%.1f%%,%.1f%%,%.1f%%,%.2f,%.2f,%.2f\n", mode, n, 100.0 * ok6 / n, 100.0 * ok9 / n,
+           100.0 * inlim / n, percentile(us, n, 50), mean, percentile(us, n, 99));
+}
+
+static void count(double err, const swarmik_real q[], int *ok6, int *ok9, int *inlim)
+{
+    int in = swarmik_robot_within_limits(&robot, q);
+    *inlim += in;
+    *ok6 += in && err <= 1e-6;
+    *ok9 += in && err <= 1e-9;
+}
+
+/* The paper's ABC, then swarmik_refine on its best (the CLI's --refine). */
+static void bench_abc_refine(swarmik_real (*tg)[3], int n, uint64_t seed, double *us)
+{
+    swarmik_refine_config rc;
+    swarmik_refine_result rr;
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    int i, j, ok6 = 0, ok9 = 0, inlim = 0;
+    double f;
+    swarmik_refine_config_default(&rc);
+    for (i = 0; i < n; i++) {
+        double t = now_s();
+        (void)abc_solve(tg[i], SWARMIK_ABC_STANDARD, 1, swarmik_seed_derive(seed, (uint64_t)i), &f);
+        for (j = 0; j < robot.n; j++)
+            q[j] = abc.result.x[j];
+        swarmik_refine(&robot, tg[i], q, &rc, &rr);
+        us[i] = (now_s() - t) * 1e6;
+        count((double)rr.error, q, &ok6, &ok9, &inlim);
+    }
+    ik_row("abc_paper+refine", n, ok6, ok9, inlim, us);
+}
+
+static swarmik_hybrid hyb;
+
+static void bench_hybrid(swarmik_real (*tg)[3], int n, int reps, uint64_t seed, double *us,
+                         double *scratch)
+{
+    swarmik_hybrid_config hc;
+    swarmik_hooks hooks = {clock_hook, NULL, NULL, NULL};
+    int i, r, ok6 = 0, ok9 = 0, inlim = 0;
+    long attempts = 0, worst = 0;
+    swarmik_hybrid_config_default(&hc);
+    for (i = 0; i < n; i++) {
+        for (r = 0; r < reps; r++) {
+            double t = now_s();
+            swarmik_hybrid_solve(&hyb, &hc, &robot, tg[i], swarmik_seed_derive(seed, (uint64_t)i),
+                                 &hooks);
+            scratch[r] = (now_s() - t) * 1e6;
+        }
+        us[i] = median(scratch, reps);
+        count((double)hyb.result.f, hyb.result.x, &ok6, &ok9, &inlim);
+        attempts += hyb.result.iterations;
+        if (hyb.result.iterations > worst)
+            worst = hyb.result.iterations;
+    }
+    ik_row("hybrid", n, ok6, ok9, inlim, us);
+    printf("hybrid_attempts_mean,%.2f\nhybrid_attempts_max,%ld\n", (double)attempts / n, worst);
+}
+
+static void bench_ik(int n, int reps, uint64_t seed, const char *out)
+{
+    static swarmik_real tg[MAX_TARGETS][3];
+    static double us[MAX_TARGETS];
+    double scratch[MAX_REPS];
+    int i;
+    sample_targets(tg, n, seed);
+    if (out != NULL) {
+        FILE *fp = fopen(out, "w");
+        if (fp == NULL) {
+            perror(out);
+            exit(1);
+        }
+        fprintf(fp, "id,x,y,z\n");
+        for (i = 0; i < n; i++)
+            fprintf(fp, "%d,%.17g,%.17g,%.17g\n", i, (double)tg[i][0], (double)tg[i][1],
+                    (double)tg[i][2]);
+        fclose(fp);
+    }
+    ik_header(n);
+    bench_hybrid(tg, n, reps, seed, us, scratch);
+    bench_abc_refine(tg, n, seed, us);
+}
+
+static long arg_long(const char *s, long lo, long hi, const char *what)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (*s == '\0' || *end != '\0' || v < lo || v > hi) {
+        fprintf(stderr, "bench: %s must be an integer in %ld..%ld, not '%s'\n", what, lo, hi, s);
+        exit(2);
+    }
+    return v;
+}
+
+int main(int argc, char **argv)
+{
+    int reps = 5, targets = 1000, i;
+    uint64_t seed = 1;
+    const char *out = NULL;
+    for (i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--reps") == 0 && i + 1 < argc)
+            reps = (int)arg_long(argv[++i], 1, MAX_REPS, "--reps");
+        else if (strcmp(argv[i], "--targets") == 0 && i + 1 < argc)
+            targets = (int)arg_long(argv[++i], 1, MAX_TARGETS, "--targets");
+        else if (strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
+            seed = (uint64_t)arg_long(argv[++i], 0, 2147483647L, "--seed");
+        else if (strcmp(argv[i], "--targets-out") == 0 && i + 1 < argc)
+            out = argv[++i];
+        else {
+            fprintf(stderr, "usage: bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]\n");
+            return 2;
+        }
+    }
+    swarmik_robot_paper(&robot);
+    printf("swarmik bench: %s precision, the paper's 7-DOF arm, one thread\n", SWARMIK_REAL_NAME);
+    bench_fk(reps);
+    bench_paper(reps, seed);
+    bench_study(reps < 3 ? reps : 3, seed);
+    bench_ik(targets, reps, seed, out);
+    return 0;
+}
