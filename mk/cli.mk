@@ -1,0 +1,23 @@
+# mk/cli.mk - the command line: its test driver and its man page.
+#
+#   cli-test       (in make test, both precisions) tests/cli/run.sh drives $(CLI):
+#                  every subcommand, option and bad-input case, output and exit status
+#   install-man    (in make install) swarmik.1 into $(MANDIR)/man1
+
+MANDIR ?= $(PREFIX)/share/man
+
+.PHONY: cli-test install-man uninstall-man
+
+check-one: cli-test
+
+cli-test: $(CLI)
+	@sh tests/cli/run.sh $(CLI) $(REAL)
+
+install: install-man
+install-man:
+	$(INSTALL) -d $(DESTDIR)$(MANDIR)/man1
+	$(INSTALL) -m 644 swarmik.1 $(DESTDIR)$(MANDIR)/man1/swarmik.1
+
+uninstall: uninstall-man
+uninstall-man:
+	rm -f $(DESTDIR)$(MANDIR)/man1/swarmik.1
