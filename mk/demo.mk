@@ -1,14 +1,18 @@
 # mk/demo.mk - reproducing the paper: make validate, make demo, make plots.
 #
 #   make validate   ABC on the Karaboga & Akay (2009) benchmarks, ours beside published
-#   make demo       the paper's single target and 100-point study, CSV + PNG + REPORT.md
-#   make plots      redraw the PNGs from the CSVs under results/
+#   make demo       the paper's single target and 100-point study: CSV, PNG, REPORT.md
+#   make plots      redraw the PNGs from the CSV files under $(RESULTS)
+#   demo-test       (in make test) a small demo run: the CSV files have the columns
+#                   the gnuplot scripts read, REPORT.md's numbers are the CSVs'
 #
-# RESULTS is where the demo writes (git-ignored).
+# RESULTS is where the demo writes (git-ignored); DEMO_ENV passes SEEDS=,
+# POINT_SEEDS=, JOBS= ... to scripts/demo.sh.
 
 RESULTS ?= results
 VALIDATE := $(BUILD)/validate
 VALIDATE_ARGS ?=
+DEMO_ENV ?=
 
 .PHONY: validate demo plots demo-test
 
@@ -18,3 +22,23 @@ $(VALIDATE): src/tools/validate.c $(LIB) $(HEADERS)
 
 validate: $(VALIDATE)
 	$(VALIDATE) $(VALIDATE_ARGS)
+
+# The figures need gnuplot: install it when missing (scripts/deps.sh), and
+# when that cannot be done say so and still succeed with CSV and report.
+demo: $(CLI)
+	@$(DEMO_ENV) SWARMIK=$(CLI) RESULTS=$(RESULTS) sh scripts/demo.sh
+	@if sh scripts/deps.sh plots; then \
+	    RESULTS=$(RESULTS) sh scripts/plots.sh; \
+	else \
+	    echo "demo: plots skipped (no gnuplot); CSV files and REPORT.md are in $(RESULTS)/."; \
+	    echo "demo: for the figures: sudo apt-get install -y gnuplot-nox && make plots"; \
+	fi
+
+plots:
+	@sh scripts/deps.sh plots
+	@RESULTS=$(RESULTS) sh scripts/plots.sh
+
+check-one: demo-test
+
+demo-test: $(CLI)
+	@SWARMIK=$(CLI) REAL=$(REAL) WORK=$(BUILD)/demo-test sh tests/demo/test_demo.sh

@@ -1,0 +1,96 @@
+#!/bin/sh
+# tests/demo/test_demo.sh - the demo's inputs and outputs, on a small run.
+#
+#   SWARMIK=build/swarmik REAL=double WORK=build/demo-test sh tests/demo/test_demo.sh
+#
+# 1. data/targets100.csv: 100 rows with ids 1..100 whose x,y,z is the FK of
+#    their own angles (checked with swarmik fk) and, in double, what
+#    `swarmik sample -n 100 --seed 2019` prints (so anyone can regenerate it).
+# 2. scripts/demo.sh on 2 runs of the single target and 6 of the points, then
+#    scripts/check_columns.sh: every CSV has the columns the gnuplot scripts read.
+# 3. REPORT.md's ABC median error is the median of single_abc.csv's error_m,
+#    recomputed here another way (sort, then the middle rows).
+# 4. With gnuplot installed, scripts/plots.sh draws 7 PNG files without a warning.
+set -u
+SWARMIK=${SWARMIK:-build/swarmik}
+REAL=${REAL:-double}
+WORK=${WORK:-build/demo-test}
+TARGETS=data/targets100.csv
+export LC_ALL=C
+fails=0
+checks=0
+ok() { checks=$((checks + 1)); }
+fail() { checks=$((checks + 1)); fails=$((fails + 1)); echo "demo-test: FAIL: $*"; }
+
+rm -rf "$WORK"
+mkdir -p "$WORK"
+
+# --- 1. the committed targets ---------------------------------------------------
+if [ "$(head -n 1 "$TARGETS")" = "id,x,y,z,q1,q2,q3,q4,q5,q6,q7" ] &&
+   [ "$(awk -F, 'NR > 1 && $1 == NR - 1 { n++ } END { print n }' "$TARGETS")" = 100 ] &&
+   [ "$(wc -l < "$TARGETS")" -eq 101 ]; then ok; else fail "$TARGETS: want header id,x,y,z,q1..q7 and ids 1..100"; fi
+
+# swarmik fk reads the q1..q7 columns of the file itself and keeps the id.
+"$SWARMIK" fk "$TARGETS" > "$WORK/fk.csv" 2> "$WORK/fk.err"
+worst=$(awk -F, 'NR == FNR { if (FNR > 1) { x[$1] = $2; y[$1] = $3; z[$1] = $4 } next }
+        FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        { k = $c["id"]; if (!(k in x)) { print "missing"; exit }
+          d = sqrt((x[k] - $c["x"])^2 + (y[k] - $c["y"])^2 + (z[k] - $c["z"])^2)
+          if (d > w) w = d; n++ }
+        END { if (n != 100) print "rows=" n; else printf "%.3g", w + 0 }' "$TARGETS" "$WORK/fk.csv")
+if awk -v w="$worst" 'BEGIN { exit !(w ~ /^[0-9.e+-]+$/ && w + 0 < 1e-6) }'; then ok; else
+    fail "$TARGETS: FK of the rows' angles vs their x,y,z: $worst (want < 1e-6 m on 100 rows)"; fi
+
+# The angles come from the PRNG alone and must match to the digit; x,y,z is
+# FK output, so allow for a last-digit change should the FK code change.
+if [ "$REAL" = double ]; then
+    "$SWARMIK" sample -n 100 --seed 2019 > "$WORK/sample.csv" 2> "$WORK/sample.err"
+    diffs=$(awk -F, 'NR == FNR { row[FNR] = $0; next }
+        { split(row[FNR], a, ","); if (FNR == 1) { if (row[1] != $0) n++; next }
+          for (i = 1; i <= 11; i++) {
+              d = a[i] - $i; if (d < 0) d = -d
+              if ((i == 1 || i > 4) ? a[i] != $i : d > 1e-9) n++ } }
+        END { print n + (FNR != 101) }' "$TARGETS" "$WORK/sample.csv")
+    if [ "$diffs" = 0 ]; then ok; else
+        fail "$TARGETS differs from 'swarmik sample -n 100 --seed 2019' in $diffs places (see $WORK/sample.csv)"; fi
+fi
+
+# --- 2. a small demo and the columns the plots read --------------------------------
+head -n 7 "$TARGETS" > "$WORK/targets6.csv"
+if SWARMIK=$SWARMIK RESULTS=$WORK/results SEEDS=2 POINT_SEEDS=2 TARGETS=$WORK/targets6.csv \
+        sh scripts/demo.sh > "$WORK/demo.out" 2> "$WORK/demo.err"; then ok; else
+    fail "scripts/demo.sh failed: $(cat "$WORK/demo.err")"; fi
+if sh scripts/check_columns.sh "$WORK/results" > "$WORK/columns.out"; then ok; else
+    fail "columns: $(cat "$WORK/columns.out")"; fi
+for f in single_abc single_pso points_abc points_pso; do
+    want=$([ "${f#points}" != "$f" ] && echo 13 || echo 3)   # rows + header
+    if [ "$(wc -l < "$WORK/results/$f.csv")" -eq "$want" ]; then ok; else
+        fail "$f.csv has $(wc -l < "$WORK/results/$f.csv") lines, want $want"; fi
+done
+if [ "$(awk 'END { print NR }' "$WORK/results/conv_abc.csv")" -eq 502 ]; then ok; else
+    fail "conv_abc.csv should hold iterations 0..500 and a header"; fi
+
+# --- 3. the report's numbers are the run's -------------------------------------------
+col=$(head -n 1 "$WORK/results/single_abc.csv" | tr ',' '\n' | grep -nx error_m | cut -d: -f1)
+median=$(tail -n +2 "$WORK/results/single_abc.csv" | cut -d, -f"$col" | sort -g |
+         awk '{ v[NR] = $1 } END { printf "%.3g", (v[1] + v[2]) / 2 }')
+if grep -q "^| our ABC | 100 | 500 | .* | $median \[" "$WORK/results/REPORT.md"; then ok; else
+    fail "REPORT.md's ABC error is not the CSV's median $median: $(grep '^| our ABC' "$WORK/results/REPORT.md")"; fi
+if grep -q '^## Verdict' "$WORK/results/REPORT.md" && grep -q 'Table 2 prints decimal commas' "$WORK/results/REPORT.md"
+then ok; else fail "REPORT.md lacks the verdict or the errata"; fi
+
+# --- 4. the plots, when gnuplot is here --------------------------------------------
+if command -v gnuplot >/dev/null 2>&1; then
+    if RESULTS=$WORK/results sh scripts/plots.sh > "$WORK/plots.out" 2>&1; then ok; else
+        fail "plots: $(cat "$WORK/plots.out")"; fi
+    n=0
+    for p in "$WORK"/results/fig*.png; do
+        [ "$(od -An -c -N4 "$p" 2>/dev/null | tr -d ' ')" = "211PNG" ] && n=$((n + 1))
+    done
+    if [ "$n" -eq 7 ]; then ok; else fail "want 7 PNG files, found $n"; fi
+else
+    echo "demo-test: gnuplot not installed: the plots themselves were not drawn"
+fi
+
+echo "demo-test ($REAL): $checks checks, $fails failures"
+[ "$fails" -eq 0 ]
