@@ -42,3 +42,9 @@ bench: $(BENCH)
 	else \
 	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh scripts/deps.sh bench)"; \
 	fi
+
+# The command line's hybrid solver and --refine (in make test, both precisions).
+.PHONY: refine-cli-test
+check-one: refine-cli-test
+refine-cli-test: $(CLI)
+	@sh tests/cli/refine.sh $(CLI) $(REAL)

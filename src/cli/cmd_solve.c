@@ -14,10 +14,13 @@
 #include "robotfile.h"
 #include "table.h"
 
+/* Targets farther out would overflow squared distances in float; no arm is this large. */
+#define CLI_MAX_COORD 1e15
+
 enum {
     OPT_SOLVER = 1, OPT_POP, OPT_ITERS, OPT_LIMIT, OPT_SELECTION, OPT_VARIANT, OPT_C1, OPT_C2,
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_SEED, OPT_ROBOT, OPT_TRACE,
-    OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION
+    OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION, OPT_REFINE
 };
 
 static const cli_option solve_options[] = {
@@ -41,6 +44,7 @@ static const cli_option solve_options[] = {
     {"strict", 0, 0, OPT_STRICT},
     {"progress", 0, 0, OPT_PROGRESS},
     {"quiet", 'q', 0, OPT_QUIET},
+    {"refine", 0, 0, OPT_REFINE},
     {"help", 'h', 0, OPT_HELP},
     {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
@@ -79,6 +83,8 @@ void cli_help_solve(FILE *out)
             "      --vmax F         PSO velocity clamp, share of each joint's range (0.5)\n"
             "  -t, --tol T          stop a row once its error is <= T metres; default 0 runs\n"
             "                       the whole budget, as the paper did\n"
+            "      --refine         polish each answer with bounded Levenberg-Marquardt\n"
+            "                       (within the joint limits; solver column NAME+refine)\n"
             "  -s, --seed S         run seed, 0..2^64-1 (default 1)\n"
             "  -r, --robot FILE     DH table CSV (default: the paper's 7-DOF arm)\n"
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
@@ -212,7 +218,7 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         case OPT_SOLVER:
             a->solver = cli_solver_find(s.arg);
             if (a->solver == NULL) {
-                snprintf(err, errlen, "--solver '%.40s': expected abc, pso or gabc", s.arg);
+                snprintf(err, errlen, "--solver '%.40s': expected abc, pso, gabc or hybrid", s.arg);
                 return CLI_PARSE_USAGE;
             }
             break;
@@ -228,6 +234,7 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         case OPT_STRICT: a->strict = 1; break;
         case OPT_PROGRESS: a->progress = 1; break;
         case OPT_QUIET: a->progress = -1; break;
+        case OPT_REFINE: a->refine = 1; break;
         case OPT_HELP: return CLI_PARSE_HELP;
         case OPT_VERSION: return CLI_PARSE_VERSION;
         case CLI_OPT_OPERAND:
@@ -321,11 +328,34 @@ static const char *row_status(const solve_run *run, const swarmik_real target[3]
     return "ok";
 }
 
+/* --refine: polish the solver's answer; *out is r with the refined x, f and work. */
+static const swarmik_result *refine_answer(const solve_run *run, const swarmik_real target[3],
+                                           const swarmik_result *r, swarmik_result *out)
+{
+    swarmik_refine_config cfg;
+    swarmik_refine_result rr;
+    double t0 = run->a->no_times ? -1.0 : cli_clock(NULL);
+    *out = *r;
+    swarmik_refine_config_default(&cfg);
+    if (swarmik_refine(run->robot, target, out->x, &cfg, &rr) != SWARMIK_OK || !(rr.error <= r->f)) {
+        *out = *r; /* never worse than the swarm's answer */
+        return out;
+    }
+    out->f = rr.error;
+    out->evaluations += rr.evaluations;
+    if (t0 >= 0 && out->compute_time_s >= 0) {
+        out->compute_time_s += cli_clock(NULL) - t0;
+        out->solution_time_s = out->compute_time_s;
+    }
+    return out;
+}
+
 /* Solve the current row's target and write its output row. */
 static int solve_target(solve_run *run, const swarmik_real target[3])
 {
     const cli_solver *sv = run->a->solver;
     const swarmik_result *r;
+    swarmik_result refined;
     swarmik_hooks hooks;
     swarmik_problem problem;
     swarmik_ik ik;
@@ -348,9 +378,13 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
     for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS && sv->step() == SWARMIK_OK; guard++)
         ;
     r = sv->result();
+    if (run->a->refine)
+        r = refine_answer(run, target, r, &refined);
     bad |= cli_put_u64(row, sizeof row, &pos, run->id);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
     bad |= cli_put_str(row, sizeof row, &pos, sv->name);
+    if (run->a->refine)
+        bad |= cli_put_str(row, sizeof row, &pos, "+refine");
     for (k = 0; k < 3; k++) {
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, (double)target[k]);
@@ -399,6 +433,10 @@ static int solve_row(solve_run *run)
         cli_num r = cli_parse_real(f, &v);
         if (r != CLI_NUM_OK) {
             cli_report(run->t.in.name, run->t.in.line, "%s: '%s' %s", axis[k], f, cli_num_phrase(r));
+            return -1;
+        }
+        if (v > CLI_MAX_COORD || v < -CLI_MAX_COORD) {
+            cli_report(run->t.in.name, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f, CLI_MAX_COORD);
             return -1;
         }
         target[k] = (swarmik_real)v;

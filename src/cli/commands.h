@@ -58,6 +58,7 @@ typedef struct cli_solve_args {
     int no_times;
     int strict;
     int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
+    int refine;          /* --refine: polish each answer (refine.h) */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

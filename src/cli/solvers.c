@@ -158,6 +158,9 @@ const cli_solver cli_solvers[] = {
      pso_configure, pso_init, pso_step, pso_result},
     {"gabc", "gbest-guided ABC (Zhu & Kwong 2010), colony NP default 100", ABC_PARAMS,
      gabc_configure, abc_init, abc_step, abc_result},
+    {"hybrid", "small ABC swarm + Levenberg-Marquardt + restarts until --tol (1e-9 m)",
+     CLI_P_POP | CLI_P_ITERS | CLI_P_TOL,
+     cli_hybrid_configure, cli_hybrid_init, cli_hybrid_step, cli_hybrid_result},
     {NULL, NULL, 0, NULL, NULL, NULL, NULL}
 };
 

@@ -54,6 +54,12 @@ typedef struct cli_solver {
     const swarmik_result *(*result)(void);
 } cli_solver;
 
+/* The hybrid entry (solver_hybrid.c): small swarm + refinement + restarts. */
+int cli_hybrid_configure(const cli_solver_params *p, char *err, size_t errlen);
+swarmik_status cli_hybrid_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks);
+swarmik_status cli_hybrid_step(void);
+const swarmik_result *cli_hybrid_result(void);
+
 /* The table, ended by an entry with a NULL name. */
 extern const cli_solver cli_solvers[];
 

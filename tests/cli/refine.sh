@@ -1,0 +1,78 @@
+#!/bin/sh
+# tests/cli/refine.sh SWARMIK [REAL] - `solve --solver hybrid` and `solve --refine`.
+#
+# Reachable targets from `swarmik sample`; each answer's angles are run
+# through tests/cli/fk.awk (forward kinematics written apart from the C code)
+# and must land on the target, within the joint limits.  The printed angles
+# have 9 significant digits (about 1e-7 deg), so the check is 1e-6 m in
+# double (the library's own error_m column must be <= 1e-9) and 1e-4 m in float.
+set -u
+S=${1:?usage: refine.sh SWARMIK [double|float]}
+REAL=${2:-double}
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+ARM=$ROOT/data/paper_arm.csv
+T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-refine.XXXXXX")
+trap 'rm -rf "$T"' EXIT INT TERM
+if [ "$REAL" = float ]; then TOL=2e-5 POS=1e-4; else TOL=1e-9 POS=1e-6; fi
+passed=0 failed=0
+
+check() { # NAME CONDITION-RESULT(ok or a message)
+    if [ "$2" = ok ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $2" >&2; fi
+}
+
+# answers FILE SOLVER: every row ok, error_m <= TOL, FK of the angles on target, within limits.
+answers() {
+    awk -v robot="$ARM" -f "$HERE/fk.awk" "$1" >"$T/ref" || { check "$2 fk.awk" "awk failed"; return; }
+    check "$2 rows" "$(awk -F, -v s="$2" -v tol="$TOL" -v pos="$POS" '
+        NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        function bad(m) { if (!msg) msg = "row " n ": " m }
+        { n++
+          if ($(c["solver"]) != s) bad("solver " $(c["solver"]))
+          if ($(c["status"]) != "ok") bad("status " $(c["status"]))
+          if ($(c["error_m"]) + 0 > tol + 0) bad("error_m " $(c["error_m"]))
+          dx = $(c["fx"]) - $(c["x"]); dy = $(c["fy"]) - $(c["y"]); dz = $(c["fz"]) - $(c["z"])
+          if (sqrt(dx * dx + dy * dy + dz * dz) > pos + 0) bad("FK of the angles is off target")
+          if ($(c["inlim"]) != 1) bad("outside the limits") }
+        END { print msg ? msg : (n ? "ok" : "no rows") }' "$T/ref")"
+    check "$2 row count" "$( [ "$(($(wc -l <"$1") - 1))" -eq 25 ] && echo ok || echo "$(wc -l <"$1") lines")"
+}
+
+"$S" sample -n 25 --seed 3 >"$T/targets" || check "sample" "exit $?"
+cut -d, -f1-4 "$T/targets" >"$T/xyz"
+
+"$S" solve --solver hybrid --no-times "$T/xyz" >"$T/hybrid" 2>"$T/err"
+check "hybrid exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
+answers "$T/hybrid" hybrid
+
+"$S" solve --solver hybrid --no-times "$T/xyz" >"$T/hybrid2" 2>/dev/null
+check "hybrid same seed same bytes" "$(cmp -s "$T/hybrid" "$T/hybrid2" && echo ok || echo differ)"
+"$S" solve --solver hybrid --no-times --seed 9 --pop 20 --iters 50 "$T/xyz" >"$T/hybrid3" 2>/dev/null
+answers "$T/hybrid3" hybrid
+
+"$S" solve --solver abc --iters 30 --refine --no-times "$T/xyz" >"$T/refined" 2>"$T/err"
+check "refine exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
+answers "$T/refined" abc+refine
+
+# --refine never makes an answer worse, and keeps it within the limits (a local method:
+# from a poor swarm answer it need not reach the target; the hybrid restarts for that).
+"$S" solve --solver pso --pop 20 --iters 10 --no-times "$T/xyz" >"$T/raw" 2>/dev/null
+"$S" solve --solver pso --pop 20 --iters 10 --refine --no-times "$T/xyz" >"$T/refined" 2>/dev/null
+awk -v robot="$ARM" -f "$HERE/fk.awk" "$T/refined" >"$T/ref"
+check "pso+refine no worse, within limits" "$(awk -F, '
+    FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    FILENAME == ARGV[1] { raw[$1] = $(c["error_m"]); next }
+    { n++; if ($(c["error_m"]) + 0 > raw[$1] + 0) bad = "row " n " worse"
+      if ($(c["inlim"]) != 1) bad = "row " n " outside the limits"
+      if ($(c["error_m"]) + 0 < raw[$1] / 1000) better++ }
+    END { print bad ? bad : (n == 25 && better > 0 ? "ok" : "n=" n " better=" better) }' "$T/raw" "$T/ref")"
+
+"$S" solve --solver hybrid --limit 3 "$T/xyz" >/dev/null 2>"$T/err"
+check "hybrid --limit refused" "$( [ $? -eq 2 ] && grep -q 'limit' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+"$S" solve --solver hybrid --pop 5 "$T/xyz" >/dev/null 2>"$T/err"
+check "hybrid odd --pop refused" "$( [ $? -eq 2 ] && grep -q 'even' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+"$S" solve --help >"$T/help" 2>&1
+check "help lists hybrid and --refine" "$(grep -q hybrid "$T/help" && grep -q -- --refine "$T/help" && echo ok || echo missing)"
+
+echo "refine-cli ($REAL): $passed checks, $failed failures"
+[ "$failed" -eq 0 ]
