@@ -40,5 +40,5 @@ plots:
 
 check-one: demo-test
 
-demo-test: $(CLI)
-	@SWARMIK=$(CLI) REAL=$(REAL) WORK=$(BUILD)/demo-test sh tests/demo/test_demo.sh
+demo-test: $(CLI) $(VALIDATE)
+	@SWARMIK=$(CLI) VALIDATE=$(VALIDATE) REAL=$(REAL) WORK=$(BUILD)/demo-test sh tests/demo/test_demo.sh

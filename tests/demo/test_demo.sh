@@ -11,8 +11,11 @@
 # 3. REPORT.md's ABC median error is the median of single_abc.csv's error_m,
 #    recomputed here another way (sort, then the middle rows).
 # 4. With gnuplot installed, scripts/plots.sh draws 7 PNG files without a warning.
+# 5. make validate's tool on a small budget: ABC gets Sphere (D=30) below 1e-4
+#    in 50,000 evaluations, and 1 or 2 worker processes print the same table.
 set -u
 SWARMIK=${SWARMIK:-build/swarmik}
+VALIDATE=${VALIDATE:-}
 REAL=${REAL:-double}
 WORK=${WORK:-build/demo-test}
 TARGETS=data/targets100.csv
@@ -90,6 +93,16 @@ if command -v gnuplot >/dev/null 2>&1; then
     if [ "$n" -eq 7 ]; then ok; else fail "want 7 PNG files, found $n"; fi
 else
     echo "demo-test: gnuplot not installed: the plots themselves were not drawn"
+fi
+
+# --- 5. the validation tool ---------------------------------------------------------
+if [ -n "$VALIDATE" ]; then
+    "$VALIDATE" --runs 2 --evals 50000 --jobs 1 > "$WORK/val1" 2>&1
+    "$VALIDATE" --runs 2 --evals 50000 --jobs 2 > "$WORK/val2" 2>&1
+    if [ "$(tail -n +3 "$WORK/val1")" = "$(tail -n +3 "$WORK/val2")" ] && [ "$(grep -c '^ABC ' "$WORK/val1")" -eq 5 ]
+    then ok; else fail "validate: 1 and 2 jobs disagree, or not 5 ABC rows: $(cat "$WORK/val1")"; fi
+    if awk '$1 == "ABC" && $2 == "Sphere" { found = 1; bad = !($3 + 0 < 1e-4) } END { exit !(found && !bad) }' "$WORK/val1"
+    then ok; else fail "validate: ABC Sphere mean not below 1e-4: $(grep Sphere "$WORK/val1")"; fi
 fi
 
 echo "demo-test ($REAL): $checks checks, $fails failures"
