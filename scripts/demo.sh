@@ -37,6 +37,8 @@ die() { echo "demo: $*" >&2; exit 1; }
 [ -x "$SWARMIK" ] || die "$SWARMIK is missing: run make first"
 [ -r "$TARGETS" ] || die "$TARGETS is missing"
 mkdir -p "$OUT/tmp"
+# Figures of an earlier run would not match this run's numbers.
+rm -f "$OUT"/fig*.png
 start=$(date +%s)
 
 # The paper's settings: population, 500 iterations, tolerance 0 (never stop early).

@@ -9,7 +9,9 @@ set title "Fig. 10: the arm in the manual pose and in the ABC and PSO solutions"
 set xlabel "x (m)" offset 0,-1
 set ylabel "y (m)" offset 1,0
 set zlabel "z (m)" rotate parallel
-set view 78, 30, 1.0, 1.1
+set view 68, 38, 1.0, 1.1
+set grid x y z vertical lc rgb "#cccccc"
+set border 4095 lc rgb "#888888"
 set xyplane at 0
 set xtics 0.25
 set ytics 0.25
