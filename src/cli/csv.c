@@ -25,7 +25,8 @@ cli_line cli_reader_next(cli_reader *r)
     size_t n = 0;
     int c, nul = 0;
     while ((c = getc(r->fp)) != EOF && c != '\n') {
-        if (n == CLI_LINE_MAX) {
+        /* buf[CLI_LINE_MAX] may take the '\r' of a full-length CRLF line, dropped below. */
+        if (n > CLI_LINE_MAX || (n == CLI_LINE_MAX && c != '\r')) {
             skip_rest(r->fp);
             r->line++;
             r->len = 0;

@@ -191,7 +191,7 @@ run "sample operand" 2 $NUL "$S" sample 12
 err_has "no operands"
 "$S" sample -n 20 --seed 5 | "$S" fk >"$T/sfk"
 cut -d, -f1-4 "$T/s5" >"$T/s5.xyz"
-same "$T/sfk" "$T/s5.xyz" "sample | fk and sample's own x,y,z"
+current="sample | fk"; same "$T/sfk" "$T/s5.xyz" "sample | fk and sample's own x,y,z"
 
 # ---- solve ---------------------------------------------------------------
 HDR="id,solver,x,y,z,q1,q2,q3,q4,q5,q6,q7,error_m,iterations,best_iteration,evaluations"
@@ -292,6 +292,15 @@ run "--progress" 0 "$T/t5" "$S" solve --iters 3 --progress
 err_has "5 rows"
 run "--quiet" 0 "$T/t5" "$S" solve --iters 3 --progress --quiet
 err_empty
+if command -v script >/dev/null 2>&1 && script -qec true /dev/null >/dev/null 2>&1; then
+    # util-linux script(1) gives the command a terminal: progress shows there by itself.
+    run "progress on a terminal" 0 $NUL script -qec "'$S' solve --iters 3 '$T/t5' >/dev/null" /dev/null
+    out_has "5 rows"; out_has "rows/s"; out_has "s left"
+    run "--quiet on a terminal" 0 $NUL script -qec "'$S' solve --quiet --iters 3 '$T/t5' >/dev/null" /dev/null
+    out_empty
+else
+    echo "cli tests: script(1) not found: the terminal progress check skipped"
+fi
 
 # ---- bad input -------------------------------------------------------------
 run "empty input" 65 "$T/empty" "$S" solve
@@ -331,6 +340,10 @@ ok_if "strict stops at the first" "$(grep -c 'swarmik:' "$T/err" | awk '{ print 
 sed 's/$/\r/' "$T/t5" >"$T/t5.crlf"
 run "CRLF" 0 "$T/t5.crlf" "$S" solve --iters 30 --no-times
 same "$T/out" "$T/solved" "CRLF and LF results"
+sed 's/$/\r/' "$T/poses.csv" >"$T/poses.crlf"
+"$S" fk <"$T/poses.csv" >"$T/poses.out"
+run "CRLF, the last column used" 0 "$T/poses.crlf" "$S" fk
+same "$T/out" "$T/poses.out" "fk of CRLF and LF input"
 # A line longer than the reader's buffer (4096 bytes) is reported and skipped whole.
 {
     echo "id,x,y,z,pad"
@@ -341,6 +354,20 @@ same "$T/out" "$T/solved" "CRLF and LF results"
 run "long line" 65 "$T/long.csv" "$S" solve --iters 3 --no-times
 err_has "swarmik: <stdin>:3: line longer than 4096 bytes, skipped"
 ok_if "rows around the long line solved, nothing from it" "$( [ "$(cut -d, -f1 "$T/out" | sed 1d | tr '\n' ' ')" = "1 3 " ] && echo ok || echo bad)"
+# The buffer's edge: 4096 bytes are a line (with LF or CRLF), 4097 are too many.
+pad() { awk -v n="$1" 'BEGIN { printf "1,0.3,0.2,0.6,"; for (i = 14; i < n; i++) printf "7" }'; }
+{ echo "id,x,y,z,pad"; pad 4096; echo; } >"$T/edge.csv"
+run "a line of 4096 bytes" 0 "$T/edge.csv" "$S" solve --iters 3 --no-times
+out_lines 2; err_empty
+{ echo "id,x,y,z,pad"; pad 4096; printf '\r\n'; } >"$T/edge_crlf.csv"
+run "a line of 4096 bytes and CRLF" 0 "$T/edge_crlf.csv" "$S" solve --iters 3 --no-times
+out_lines 2; err_empty
+{ echo "id,x,y,z,pad"; pad 4097; echo; } >"$T/edge1.csv"
+run "a line of 4097 bytes" 65 "$T/edge1.csv" "$S" solve --iters 3 --no-times
+out_lines 1; err_has "<stdin>:2: line longer than 4096 bytes"
+printf 'id,x,y,z\n1,1e300,0,0\n2,0.3,0.2,0.6\n' >"$T/huge.csv"
+run "a target beyond 1e15 m" 65 "$T/huge.csv" "$S" solve --iters 3 --no-times
+err_has "<stdin>:2: x: '1e300'"; out_lines 2
 # Comments and blank lines are skipped; quoted fields are read (RFC 4180).
 printf '# targets\n"id","x",y,z,"note"\n\n1,0.3,"0.2",0.6,"a, ""quoted"" note"\n# done\n2, 0.1 ,-0.4,0.5,plain\n' >"$T/quoted.csv"
 run "quotes, comments, blanks" 0 "$T/quoted.csv" "$S" solve --iters 3 --no-times
