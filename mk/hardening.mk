@@ -9,7 +9,7 @@
 #
 # None of these is part of `make test`; CI (.ci/run) runs them after it.
 
-.PHONY: sanitize analyze cppcheck clang-tidy stack
+.PHONY: sanitize analyze loops cppcheck clang-tidy stack
 
 # --- sanitizers -----------------------------------------------------------
 # float-cast-overflow is not in gcc's "undefined" group; a real converted to
@@ -36,7 +36,12 @@ CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 \
     --inline-suppr --suppressions-list=mk/cppcheck-suppressions.txt \
     --error-exitcode=1 --quiet
 
-analyze: cppcheck clang-tidy
+analyze: loops cppcheck clang-tidy
+
+# Every library loop with its condition; fails on while/do/goto or a for without one.
+loops:
+	@mkdir -p $(O); awk -f scripts/loop_bounds.awk src/lib/*.c > $(O)/loops.txt || { cat $(O)/loops.txt; exit 1; }
+	@tail -1 $(O)/loops.txt; echo "loops: the list is in $(O)/loops.txt"
 
 cppcheck:
 	@sh scripts/deps.sh analyze
@@ -46,16 +51,20 @@ cppcheck:
 	        $(ANALYZE_SRC) tests/unit/*.c || exit 1; \
 	done
 
-# clang-tidy prints "N warnings generated" for the suppressed system-header
-# noise; drop those lines, keep its exit status.
+# One clang-tidy process per file: clang-tidy 14 given several files reports
+# a false "uninitialized va_list" in a later one (valist checker state leaks
+# between translation units).  It prints "N warnings generated" for the
+# suppressed system-header noise; drop those lines, keep its exit status.
 clang-tidy:
 	@sh scripts/deps.sh analyze
 	@for r in DOUBLE FLOAT; do \
 	    echo "clang-tidy (SWARMIK_REAL_$$r)"; \
-	    out=$$(clang-tidy --quiet $(ANALYZE_SRC) -- -std=c99 $(ANALYZE_INC) \
-	        -DSWARMIK_REAL_$$r 2>&1); rc=$$?; \
-	    printf '%s\n' "$$out" | grep -v '^[0-9]* warnings* generated\.$$'; \
-	    [ $$rc = 0 ] || exit 1; \
+	    for f in $(ANALYZE_SRC); do \
+	        out=$$(clang-tidy --quiet $$f -- -std=c99 $(ANALYZE_INC) -DSWARMIK_REAL_$$r 2>&1); \
+	        rc=$$?; \
+	        printf '%s\n' "$$out" | grep -v '^[0-9]* warnings* generated\.$$' | grep . ; \
+	        [ $$rc = 0 ] || exit 1; \
+	    done; \
 	done
 
 # --- stack use ------------------------------------------------------------
@@ -80,3 +89,67 @@ stack:
 	    > $(STACK_O)/public.txt
 	@awk -v root=$(STACK_O) -f scripts/stack_usage.awk $(STACK_O)/public.txt \
 	    $$(find $(STACK_O) -name '*.ci' | sort)
+
+# --- fuzzing ----------------------------------------------------------------
+# tests/fuzz/fuzz_*.c: one libFuzzer target per parser of outside input, linked
+# with the CLI's objects except main.o.  Two ways to run them:
+#   make fuzz        clang + libFuzzer + ASan/UBSan, each target FUZZ_SECONDS
+#                    (default 60) from tests/fuzz/corpus/NAME, new inputs kept
+#                    in build/fuzz/corpus/NAME, crashes in build/fuzz/crash-NAME-*
+#   fuzz-replay      part of `make test` (both precisions) and so of
+#                    `make sanitize`: every seed and every past crash
+#                    (tests/fuzz/regress/NAME) replayed by tests/fuzz/replay.c
+FUZZ_NAMES := $(patsubst tests/fuzz/%.c,%,$(sort $(wildcard tests/fuzz/fuzz_*.c)))
+FUZZ_O ?= build/fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_MAXLEN ?= 8192
+FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
+# The CLI without main.o, as an archive: each target links only the parts it calls.
+CLI_PARTS = $(BUILD)/fuzz/libcli.a
+
+.PHONY: fuzz fuzz-bins fuzz-replay
+.PRECIOUS: $(BUILD)/obj/fuzz/%.o
+
+$(BUILD)/fuzz/libcli.a: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
+	@mkdir -p $(@D)
+	rm -f $@
+	$(AR) $(ARFLAGS) $@ $^
+
+$(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c tests/fuzz/fuzz.h $(HEADERS) $(wildcard src/cli/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Isrc/cli -c $< -o $@
+
+$(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_PARTS) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $^ -lm
+
+check-one: fuzz-replay
+fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
+	@for t in $(FUZZ_NAMES); do \
+	    $(BUILD)/fuzz/replay/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t || exit 1; \
+	done
+
+$(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $^ -lm
+
+fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
+
+fuzz:
+	@sh scripts/deps.sh fuzz
+	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=double CC=clang \
+	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
+	@for t in $(FUZZ_NAMES); do \
+	    mkdir -p $(FUZZ_O)/corpus/$$t; \
+	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	    $(FUZZ_O)/fuzz/libfuzzer/$$t -max_total_time=$(FUZZ_SECONDS) -max_len=$(FUZZ_MAXLEN) \
+	        -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+	        $$( [ -f tests/fuzz/$$t.dict ] && echo -dict=tests/fuzz/$$t.dict ) \
+	        -artifact_prefix=$(FUZZ_O)/crash-$$t- \
+	        $(FUZZ_O)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
+	        > $(FUZZ_O)/$$t.log 2>&1 \
+	    || { tail -40 $(FUZZ_O)/$$t.log; echo "fuzz: $$t FAILED, input in $(FUZZ_O)/crash-$$t-*"; exit 1; }; \
+	    awk '/stat::number_of_executed_units/ { e = $$2 } /stat::peak_rss_mb/ { m = $$2 } \
+	        END { printf "  %s runs, peak RSS %s MB, no crash; ", e, m }' $(FUZZ_O)/$$t.log; \
+	    echo "corpus $$(ls $(FUZZ_O)/corpus/$$t | wc -l) files"; \
+	done

@@ -18,7 +18,7 @@ case $group in
 test)     pkgs="check pkg-config";        probe='pkg-config --exists check' ;;
 plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
 firmware) pkgs="qemu-system-arm";         probe='command -v qemu-system-arm' ;;
-fuzz)     pkgs="clang libclang-rt-14-dev"; probe='clang -fsanitize=fuzzer -x c /dev/null -o /dev/null 2>/dev/null' ;;
+fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
 bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
 memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;

@@ -313,7 +313,7 @@ swarmik_status swarmik_hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_conf
     res->iterations = res->best_iteration = res->evaluations = res->best_evaluation = 0;
     res->solution_time_s = res->compute_time_s = -1.0;
     res->stop = SWARMIK_STOP_NONE;
-    for (a = 1; res->stop == SWARMIK_STOP_NONE; a++) {
+    for (a = 1; a <= cfg->max_attempts && res->stop == SWARMIK_STOP_NONE; a++) {
         st = attempt(h, cfg, robot, seed, a, q, &err, &evals);
         if (st != SWARMIK_OK)
             return st;

@@ -53,6 +53,8 @@ static int cmp_double(const void *a, const void *b)
 /* Sorts v in place. */
 static double median(double *v, int n)
 {
+    if (n < 1)
+        return 0.0;
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }

@@ -210,7 +210,8 @@ static int gather(const options *o, double val[2][NFUNCS][MAX_RUNS])
         int s, f, status;
         long run;
         double v;
-        while (in[k] != NULL && fscanf(in[k], "%d %d %ld %lg", &s, &f, &run, &v) == 4) {
+        /* Our own worker's output, and range-checked below. */
+        while (in[k] != NULL && fscanf(in[k], "%d %d %ld %lg", &s, &f, &run, &v) == 4) { /* NOLINT(cert-err34-c) */
             if (s < 0 || s > 1 || f < 0 || f >= NFUNCS || run < 0 || run >= o->runs)
                 ok = 0;
             else {

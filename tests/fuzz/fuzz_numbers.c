@@ -1,0 +1,67 @@
+/*
+ * fuzz_numbers.c - the number parsers and printers of src/cli/common.c,
+ * which every value on the command line and in every CSV field goes through.
+ *
+ * Any string: a parser accepts it only with a finite value that fits the
+ * build's precision (reals) or lies in the asked range (integers); printing
+ * never writes past the buffer and never reports success for a cut value.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <float.h>
+#include <math.h>
+#include <string.h>
+#include "fuzz.h"
+#include "cli.h"
+
+#define TEXT_MAX 512
+
+/* Print v into a buffer of cap bytes (inside a larger one, to catch overruns). */
+static void check_put(double v, long lv, uint64_t uv, size_t cap)
+{
+    char buf[96];
+    size_t pos = 0;
+    int rc;
+    memset(buf, 'X', sizeof buf);
+    rc = cli_put_real(buf, cap, &pos, v);
+    if (rc == 0)
+        rc = cli_put_str(buf, cap, &pos, ",");
+    if (rc == 0)
+        rc = cli_put_long(buf, cap, &pos, lv);
+    if (rc == 0)
+        rc = cli_put_u64(buf, cap, &pos, uv);
+    fuzz_check(pos < cap && buf[pos] == '\0' && strlen(buf) == pos);
+    fuzz_check(buf[cap] == 'X');
+    if (rc == 0)
+        fuzz_check(strchr(buf, ',') != NULL);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    char text[TEXT_MAX + 1];
+    size_t n = size < TEXT_MAX ? size : TEXT_MAX;
+    double v = 0;
+    long lv = 0;
+    uint64_t uv = 0;
+    cli_num r;
+    memcpy(text, data, n);
+    text[n] = '\0';
+    r = cli_parse_real(text, &v);
+    if (r == CLI_NUM_OK) {
+        fuzz_check(isfinite(v));
+#ifdef SWARMIK_REAL_FLOAT
+        fuzz_check(fabs(v) <= (double)FLT_MAX);
+#endif
+    } else {
+        v = 0;
+    }
+    fuzz_check(cli_num_phrase(r) != NULL);
+    r = cli_parse_long(text, -1000, SWARMIK_MAX_ITERATIONS, &lv);
+    if (r == CLI_NUM_OK)
+        fuzz_check(lv >= -1000 && lv <= SWARMIK_MAX_ITERATIONS);
+    else
+        lv = 0;
+    if (cli_parse_u64(text, &uv) == CLI_NUM_OK)
+        fuzz_check(text[strspn(text, " \t")] >= '0' && text[strspn(text, " \t")] <= '9');
+    check_put(v, lv, uv, 1 + (size > 0 ? data[0] % 64 : 0));
+    return 0;
+}
