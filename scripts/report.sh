@@ -163,7 +163,8 @@ rows of ours enter the verdict and the figures.
 
 Times: the paper ran MATLAB; ours are one C process per solver on a shared 2-core machine (the
 demo runs two solves at once), measured with the tool's clock, so only their ratio means much.
-An error of 0 means the solver hit the target to the last bit of double precision.
+An error of 0 means the solver hit the target to the last bit of the build's precision (see the version above).
+The single-target runs also write a per-iteration trace (Figs. 6-9), which is in their times.
 
 ## The 100-point study (Figs. 11 and 12)
 
