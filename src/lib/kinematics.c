@@ -78,31 +78,19 @@ void swarmik_fk_position_cs(const swarmik_robot *robot, const swarmik_real cs[],
     chain_cs(robot, cs, p);
 }
 
-/*
- * The chain from joint `from` (with pair, or cs's own pair when pair is NULL)
- * down to joint 0, starting at the point P_{from+1} = start and recording
- * every P_k (k = from..0) in pts.  The same joint steps in the same order as
- * chain_cs, so equal inputs give equal bits.
- */
-void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
-                      const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3])
+/* The chain with joint j's pair taken from pair[] instead of cs (a select, not a branch). */
+void swarmik_fk_position_cs1(const swarmik_robot *robot, const swarmik_real cs[], int j,
+                             const swarmik_real pair[2], swarmik_real p[3])
 {
-    swarmik_real x = start[0], y = start[1], z = start[2];
+    swarmik_real x = 0, y = 0, z = 0;
     int i;
-    if (from < 0 || from >= robot->n)
-        return;
-    if (pair == NULL)
-        pair = &cs[2 * from];
-    chain_joint(robot, from, pair[0], pair[1], &x, &y, &z);
-    pts[from][0] = x;
-    pts[from][1] = y;
-    pts[from][2] = z;
-    for (i = from - 1; i >= 0; i--) {
-        chain_joint(robot, i, cs[2 * i], cs[2 * i + 1], &x, &y, &z);
-        pts[i][0] = x;
-        pts[i][1] = y;
-        pts[i][2] = z;
+    for (i = robot->n - 1; i >= 0; i--) {
+        const swarmik_real *t = (i == j) ? pair : &cs[2 * i];
+        chain_joint(robot, i, t[0], t[1], &x, &y, &z);
     }
+    p[0] = x;
+    p[1] = y;
+    p[2] = z;
 }
 
 void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
