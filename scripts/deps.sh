@@ -3,7 +3,8 @@
 #
 #   test      check pkg-config       (make test; required)
 #   plots     gnuplot-nox            (make demo/plots; optional)
-#   firmware  qemu-system-arm        (make firmware-run; optional)
+#   firmware  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
+#                                    (make firmware, firmware-run; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   analyze   cppcheck clang-tidy    (make analyze; optional)
@@ -17,7 +18,8 @@ group=${1:-test}
 case $group in
 test)     pkgs="check pkg-config";        probe='pkg-config --exists check' ;;
 plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
-firmware) pkgs="qemu-system-arm";         probe='command -v qemu-system-arm' ;;
+firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
+          probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
 fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
 bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;

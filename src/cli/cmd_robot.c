@@ -72,7 +72,6 @@ int cli_cmd_robot(int argc, char **argv)
         printf("a,alpha,d,theta,min,max\n");
     for (i = 0; i < robot.n; i++) {
         const swarmik_dh *j = &robot.joint[i];
-        double conv = 1.0;
         print_value((double)j->a, exact, ",");
         if (!exact) {
             print_value((double)swarmik_rad2deg(j->alpha), 0, ",");
@@ -82,7 +81,7 @@ int cli_cmd_robot(int argc, char **argv)
             print_value((double)swarmik_rad2deg(j->qmax), 0, "\n");
             continue;
         }
-        print_value((double)j->alpha * conv, 1, ",");
+        print_value((double)j->alpha, 1, ",");
         print_value((double)j->d, 1, ",");
         print_value((double)j->theta_offset, 1, ",");
         print_value((double)j->qmin, 1, ",");
