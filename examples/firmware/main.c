@@ -1,0 +1,193 @@
+/*
+ * main.c - swarmik on a Cortex-M4F: the paper's target solved by ABC and PSO.
+ *
+ * Dereli & Koker (2019): the target is the forward kinematics of the manual
+ * pose 45, 0, 45, 0, 45, 0, 0 degrees of their 7-DOF arm; ABC with a colony
+ * of 100 for 500 cycles, PSO with 300 particles for 500 iterations.  Every
+ * state is static (no heap), the solvers advance one iteration per call of
+ * the control loop, and the result goes out through semihosting.
+ *
+ * Each error is measured twice: by the float FK the solver used, and by an
+ * independent double-precision FK of the paper's Table 1 (Eq. 1 as 4x4
+ * products, soft-float on this FPU, once per solve).  The float FK cannot
+ * see below its own rounding, about 1e-7 m; the double one can.
+ *
+ * Exit status 0 only when both double-checked errors are within the bounds:
+ *   ABC <= 5e-3 m: ABC at the paper's settings does not reach the float
+ *     floor; over seeds 0..199 on the host its error has median 4.8e-4 m
+ *     (the paper's Table 3: 4.75e-4) and maximum 2.8e-3 m;
+ *   PSO <= 1e-6 m: PSO reaches the float floor, the rounding of the float
+ *     FK itself (below 5e-7 m, see tests/unit/test_precision.c).
+ * A wrong solver lands decimetres away, so either bound catches it.
+ */
+#include <math.h>
+#include <stddef.h>
+#include "swarmik.h"
+#include "semihost.h"
+
+#ifndef SWARMIK_REAL_FLOAT
+#error "the firmware example is the float build (REAL=float)"
+#endif
+
+/* -DABC_BOUND_M=0 (or PSO_) shows the failure path: exit status 1. */
+#ifndef ABC_BOUND_M
+#define ABC_BOUND_M 5e-3
+#endif
+#ifndef PSO_BOUND_M
+#define PSO_BOUND_M 1e-6
+#endif
+#define SEED 1u
+
+/* Everything the solvers need, in .bss: sizes fixed by SWARMIK_MAX_* at build time. */
+static swarmik_robot robot;
+static swarmik_ik ik;
+static swarmik_problem problem;
+static swarmik_abc abc;
+static swarmik_pso pso;
+
+static long ticks;
+
+/* Where a real control loop would read encoders and drive the motors. */
+static void control_tick(void)
+{
+    ticks++;
+}
+
+static void put_vector(const char *name, const swarmik_real v[], int n, int degrees)
+{
+    int i;
+    fw_puts(name);
+    for (i = 0; i < n; i++) {
+        fw_puts(i == 0 ? " " : ", ");
+        fw_put_fixed(degrees ? swarmik_rad2deg(v[i]) : v[i], 4);
+    }
+    fw_puts("\n");
+}
+
+/* The paper's Table 1 in double: a, alpha (deg), d; the reference FK's own copy. */
+static const double paper_dh[SWARMIK_PAPER_JOINTS][3] = {
+    {0.0, -90, 0.5}, {0.2, 90, 0.0}, {0.25, -90, 0.0}, {0.3, 90, 0.0},
+    {0.2, -90, 0.0}, {0.2, 0, 0.0}, {0.1, 0, 0.05},
+};
+
+/* Position of Eq. 2, T = A1 ... A7 with A_i of Eq. 1, in double. */
+static void fk_double(const double q[SWARMIK_PAPER_JOINTS], double p[3])
+{
+    double T[3][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+    int i, r, c;
+    for (i = 0; i < SWARMIK_PAPER_JOINTS; i++) {
+        double al = paper_dh[i][1] * (3.14159265358979323846 / 180.0);
+        double ct = cos(q[i]), st = sin(q[i]), ca = cos(al), sa = sin(al);
+        double A[3][4];
+        A[0][0] = ct; A[0][1] = -st * ca; A[0][2] = st * sa;  A[0][3] = paper_dh[i][0] * ct;
+        A[1][0] = st; A[1][1] = ct * ca;  A[1][2] = -ct * sa; A[1][3] = paper_dh[i][0] * st;
+        A[2][0] = 0;  A[2][1] = sa;       A[2][2] = ca;       A[2][3] = paper_dh[i][2];
+        for (r = 0; r < 3; r++) {
+            double row[4];
+            for (c = 0; c < 4; c++)
+                row[c] = T[r][0] * A[0][c] + T[r][1] * A[1][c] + T[r][2] * A[2][c];
+            row[3] += T[r][3];
+            for (c = 0; c < 4; c++)
+                T[r][c] = row[c];
+        }
+    }
+    for (r = 0; r < 3; r++)
+        p[r] = T[r][3];
+}
+
+static double error_double(const swarmik_real q[], const swarmik_real target_q[])
+{
+    double a[SWARMIK_PAPER_JOINTS], b[SWARMIK_PAPER_JOINTS], pa[3], pb[3];
+    int i;
+    for (i = 0; i < SWARMIK_PAPER_JOINTS; i++) {
+        a[i] = (double)q[i];
+        b[i] = (double)target_q[i];
+    }
+    fk_double(a, pa);
+    fk_double(b, pb);
+    return sqrt((pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
+                (pa[2] - pb[2]) * (pa[2] - pb[2]));
+}
+
+/* Print one solver's answer; 1 when its double-checked error is within bound. */
+static int report(const char *name, const swarmik_result *r, const swarmik_real target[3],
+                  const swarmik_real target_q[], double bound)
+{
+    swarmik_real p[3];
+    double err;
+    swarmik_fk_position(&robot, r->x, p);
+    err = error_double(r->x, target_q);
+    fw_puts(name);
+    fw_puts(": ");
+    fw_put_long(r->iterations);
+    fw_puts(" iterations in ");
+    fw_put_long(ticks);
+    fw_puts(" control ticks, best at iteration ");
+    fw_put_long(r->best_iteration);
+    fw_puts(", ");
+    fw_put_long(r->evaluations);
+    fw_puts(" evaluations\n");
+    put_vector("  q (deg):", r->x, r->dim, 1);
+    put_vector("  x,y,z (m):", p, 3, 0);
+    fw_puts("  error_m: ");
+    fw_put_sci(swarmik_distance(p, target), 3);
+    fw_puts(" (float FK), ");
+    fw_put_sci((float)err, 3);
+    fw_puts(" (double FK)");
+    fw_puts(err <= bound ? " <= " : " > ");
+    fw_put_sci((float)bound, 1);
+    fw_puts(err <= bound ? " ok\n" : " FAIL\n");
+    return err <= bound;
+}
+
+static int solve_abc(const swarmik_real target[3], const swarmik_real target_q[])
+{
+    swarmik_abc_config cfg;
+    swarmik_abc_config_default(&cfg); /* NP 100, 500 cycles, limit (NP/2)*D */
+    if (swarmik_abc_init(&abc, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
+        fw_puts("swarmik-fw: ABC init failed\n");
+        return 0;
+    }
+    ticks = 0;
+    while (swarmik_abc_step(&abc) == SWARMIK_OK) /* one cycle per control tick */
+        control_tick();
+    control_tick();
+    return report("ABC (NP 100, 500 cycles)", &abc.result, target, target_q, ABC_BOUND_M);
+}
+
+static int solve_pso(const swarmik_real target[3], const swarmik_real target_q[])
+{
+    swarmik_pso_config cfg;
+    swarmik_pso_config_default(&cfg); /* 300 particles, 500 iterations, constriction */
+    if (swarmik_pso_init(&pso, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
+        fw_puts("swarmik-fw: PSO init failed\n");
+        return 0;
+    }
+    ticks = 0;
+    while (swarmik_pso_step(&pso) == SWARMIK_OK)
+        control_tick();
+    control_tick();
+    return report("PSO (300 particles, 500 iterations)", &pso.result, target, target_q, PSO_BOUND_M);
+}
+
+int main(void)
+{
+    static const swarmik_real pose_deg[SWARMIK_PAPER_JOINTS] = {45, 0, 45, 0, 45, 0, 0};
+    swarmik_real q[SWARMIK_PAPER_JOINTS], target[3];
+    int i, ok;
+
+    fw_puts("swarmik " SWARMIK_VERSION " firmware example: Cortex-M4F, " SWARMIK_REAL_NAME "\n");
+    swarmik_robot_paper(&robot);
+    for (i = 0; i < SWARMIK_PAPER_JOINTS; i++)
+        q[i] = swarmik_deg2rad(pose_deg[i]);
+    swarmik_fk_position(&robot, q, target);
+    put_vector("target (m), FK of 45,0,45,0,45,0,0 deg:", target, 3, 0);
+    if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK) {
+        fw_puts("swarmik-fw: cannot set up the IK problem\n");
+        return 2;
+    }
+    ok = solve_abc(target, q);
+    ok = solve_pso(target, q) && ok;
+    fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
+    return ok ? 0 : 1;
+}
