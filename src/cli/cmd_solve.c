@@ -412,6 +412,8 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
         return -1;
     }
     fputs(row, stdout);
+    /* A row costs milliseconds: hand it on at once, so a pipeline sees rows as they come. */
+    fflush(stdout);
     return 0;
 }
 
