@@ -29,15 +29,33 @@ static void fpu_enable(void)
     __asm__ volatile("dsb\n\tisb" ::: "memory");
 }
 
+/* An initialised variable lives in .data, loaded in flash and copied to RAM. */
+#define DATA_CANARY 0x5a17c0deu
+static volatile uint32_t data_canary = DATA_CANARY;
+
+/* Words between two linker symbols, counted on addresses: comparing pointers
+ * to different objects would be undefined in C. */
+static uint32_t words(const uint32_t *start, const uint32_t *end)
+{
+    return (uint32_t)(((uintptr_t)end - (uintptr_t)start) / sizeof(uint32_t));
+}
+
 void fw_reset(void)
 {
-    uint32_t *src = __data_load, *dst = __data_start;
+    uint32_t i, n;
     fpu_enable();
     /* Plain word loops (built with -fno-tree-loop-distribute-patterns: no memcpy). */
-    while (dst < __data_end)
-        *dst++ = *src++;
-    for (dst = __bss_start; dst < __bss_end; dst++)
-        *dst = 0;
+    n = words(__data_start, __data_end);
+    for (i = 0; i < n; i++)
+        __data_start[i] = __data_load[i];
+    n = words(__bss_start, __bss_end);
+    for (i = 0; i < n; i++)
+        __bss_start[i] = 0;
+    /* RAM starts zeroed under QEMU: only a working copy gives this value. */
+    if (data_canary != DATA_CANARY) {
+        fw_puts("swarmik-fw: .data was not copied\n");
+        fw_exit(4);
+    }
     fw_exit(main());
 }
 
