@@ -23,13 +23,6 @@ static const command commands[] = {
     {NULL, NULL, NULL, NULL}
 };
 
-void cli_print_version(FILE *out)
-{
-    fprintf(out, "swarmik %s (%s; at most %d joints, population %d, %ld iterations)\n",
-            SWARMIK_VERSION, SWARMIK_REAL_NAME, SWARMIK_MAX_JOINTS, SWARMIK_MAX_POP,
-            (long)SWARMIK_MAX_ITERATIONS);
-}
-
 static void usage(FILE *out)
 {
     const command *c;
