@@ -176,8 +176,8 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
     for (i = 0; i < t->ncols; i++) {
         long k = q_number(t->names[i]);
         if (k == 0 || k > robot->n) {
-            cli_report(t->in.name, 0, "unknown column '%s': the robot has joints q1..q%d",
-                       t->names[i], robot->n);
+            cli_report(t->in.name, t->header_line,
+                       "unknown column '%s': the robot has joints q1..q%d", t->names[i], robot->n);
             return -1;
         }
     }
@@ -185,7 +185,8 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
         snprintf(name, sizeof name, "q%d", j + 1);
         col[j] = cli_table_column(t, name);
         if (col[j] == -1)
-            cli_report(t->in.name, 0, "missing column '%s' (the robot has %d joints)", name, robot->n);
+            cli_report(t->in.name, t->header_line, "missing column '%s' (the robot has %d joints)",
+                       name, robot->n);
         if (col[j] < 0)
             return -1;
     }

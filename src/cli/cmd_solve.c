@@ -453,7 +453,8 @@ static int map_columns(solve_run *run)
     for (k = 0; k < 3; k++) {
         run->xcol[k] = cli_table_column(&run->t, axis[k]);
         if (run->xcol[k] == -1)
-            cli_report(run->t.in.name, 0, "missing column '%s' (targets need x,y,z)", axis[k]);
+            cli_report(run->t.in.name, run->t.header_line, "missing column '%s' (targets need x,y,z)",
+                       axis[k]);
         if (run->xcol[k] < 0)
             return -1;
     }

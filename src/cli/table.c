@@ -9,6 +9,7 @@ int cli_table_begin(cli_table *t, FILE *fp, const char *name)
     int n, i;
     cli_reader_init(&t->in, fp, name);
     t->ncols = 0;
+    t->header_line = 0;
     t->ordinal = 0;
     t->good = 0;
     t->ioerr = 0;
@@ -21,6 +22,7 @@ int cli_table_begin(cli_table *t, FILE *fp, const char *name)
         cli_report(name, t->in.line, "cannot read the header line");
         return CLI_EXIT_DATAERR;
     }
+    t->header_line = t->in.line;
     memcpy(t->header, t->in.buf, t->in.len + 1);
     n = cli_csv_split(t->header, t->names, CLI_MAX_FIELDS);
     if (n < 0) {
@@ -47,7 +49,7 @@ int cli_table_column(cli_table *t, const char *name)
         if (strcmp(t->names[i], name) != 0)
             continue;
         if (found >= 0) {
-            cli_report(t->in.name, 0, "header: column '%s' appears twice", name);
+            cli_report(t->in.name, t->header_line, "header: column '%s' appears twice", name);
             return -2;
         }
         found = i;
@@ -87,7 +89,7 @@ int cli_table_end(cli_table *t)
     if (t->ioerr)
         return CLI_EXIT_DATAERR;
     if (t->ordinal == 0) {
-        cli_report(t->in.name, 0, "no data rows after the header");
+        cli_report(t->in.name, t->header_line, "no data rows after the header");
         return CLI_EXIT_DATAERR;
     }
     return 0;

@@ -16,6 +16,7 @@ typedef struct cli_table {
     char header[CLI_LINE_MAX + 1];   /* the header line; names point into it */
     char *names[CLI_MAX_FIELDS];
     int ncols;
+    long header_line;                /* its line number, for messages */
     char *fields[CLI_MAX_FIELDS];    /* the current row, pointing into in.buf */
     long ordinal;                    /* data rows met so far, bad ones included */
     long good;                       /* rows returned */

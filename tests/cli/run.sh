@@ -158,10 +158,10 @@ run "fk csv --frames" 0 "$T/poses.csv" "$S" fk --frames
 line_is 1 "id,frame,x,y,z"; out_lines $((3 * 8 + 1)); line_is 2 "1,0,0,0,0"; line_is 18 "3,0,0,0,0"
 printf 'id,q1,q2,q3,q4,q5,q6\n1,0,0,0,0,0,0\n' >"$T/noq7.csv"
 run "fk missing column" 65 "$T/noq7.csv" "$S" fk
-err_has "swarmik: <stdin>: missing column 'q7'"; out_empty
+err_has "swarmik: <stdin>:1: missing column 'q7'"; out_empty
 printf 'q1,q2,q3,q4,q5,q6,q7,q8\n0,0,0,0,0,0,0,0\n' >"$T/q8.csv"
 run "fk unknown column" 65 "$T/q8.csv" "$S" fk "$T/q8.csv"
-err_has "$T/q8.csv: unknown column 'q8'"
+err_has "$T/q8.csv:1: unknown column 'q8'"
 printf 'q1,q2,q3,q4,q5,q6,q7\n45,0,45,0,45,0,0\n0,0,200,0,0,0,0\n0,0,0,0,0,0,0\n' >"$T/lim.csv"
 run "fk row outside limits" 65 "$T/lim.csv" "$S" fk
 err_has "swarmik: <stdin>:3: q3 = 200 is outside the joint's limits [-90, 120] degrees"
@@ -309,16 +309,16 @@ run "empty file" 65 $NUL "$S" fk "$T/empty"
 err_has "$T/empty: empty input"
 printf 'id,x,y,z\n' >"$T/header.csv"
 run "header only" 65 "$T/header.csv" "$S" solve --iters 3
-err_has "no data rows after the header"; out_lines 1
+err_has "<stdin>:1: no data rows after the header"; out_lines 1
 printf 'id,x,z\n1,0.3,0.5\n' >"$T/nox.csv"
 run "missing column" 65 "$T/nox.csv" "$S" solve
-err_has "missing column 'y'"; out_empty
+err_has "swarmik: <stdin>:1: missing column 'y'"; out_empty
 printf 'id,x,y,z,x\n1,0.3,0.2,0.5,0\n' >"$T/twice.csv"
 run "column twice" 65 "$T/twice.csv" "$S" solve
-err_has "column 'x' appears twice"
+err_has "<stdin>:1: header: column 'x' appears twice"
 printf 'id,x,,z\n1,0.3,0.2,0.5\n' >"$T/noname.csv"
 run "column without a name" 65 "$T/noname.csv" "$S" solve
-err_has "column 3 has no name"
+err_has "<stdin>:1: header: column 3 has no name"
 printf 'id,x,y,z,comment\n1,0.3,0.2,0.6,first\n2,0.3,zero,0.6,bad\n3,0.3,0.2,nan,bad\n4,inf,0.2,0.6,bad\n5,0.1,-0.4,0.5,ok\n6,0.3,0.2\n7,0.3,0.2,0.6,x,extra\n8,,0.2,0.6,empty\n9,1e999,0,0,huge\n-1,0.3,0.2,0.6,neg id\n11,0.3,0.2,0.6,last\n' >"$T/bad.csv"
 run "bad rows" 65 "$T/bad.csv" "$S" solve --iters 3 --no-times
 err_has "swarmik: <stdin>:3: y: 'zero' is not a number"
