@@ -199,6 +199,19 @@ static int check_accepted(const cli_solve_args *a, char *err, size_t errlen)
     return 0;
 }
 
+/* "--solver 'x': expected one of abc, pso, ..." from the table. */
+static void unknown_solver(const char *name, char *err, size_t errlen)
+{
+    const cli_solver *sv;
+    size_t pos;
+    snprintf(err, errlen, "--solver '%.40s': expected one of", name);
+    for (sv = cli_solvers; sv->name != NULL; sv++) {
+        pos = strlen(err);
+        if (pos + 1 < errlen)
+            snprintf(err + pos, errlen - pos, "%s %s", sv == cli_solvers ? "" : ",", sv->name);
+    }
+}
+
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
 {
     cli_opts s;
@@ -218,7 +231,7 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         case OPT_SOLVER:
             a->solver = cli_solver_find(s.arg);
             if (a->solver == NULL) {
-                snprintf(err, errlen, "--solver '%.40s': expected abc, pso, gabc or hybrid", s.arg);
+                unknown_solver(s.arg, err, errlen);
                 return CLI_PARSE_USAGE;
             }
             break;
