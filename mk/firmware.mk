@@ -58,7 +58,7 @@ FW_ALL_CFLAGS = -Iinclude -DSWARMIK_REAL_FLOAT $(FW_LIMITS) $(SWARMIK_WARN) \
 # mem* should the compiler emit them (see firmware-check), and libgcc.
 FW_LDFLAGS = $(FW_CPU) -nostdlib -T $(FW_DIR)/mps2-an386.ld -Wl,--gc-sections \
              -Wl,-Map=$(FW_BUILD)/swarmik-fw.map
-FW_QEMU := qemu-system-arm -M mps2-an386 -display none -monitor none -serial null \
+FW_QEMU := qemu-system-arm -M mps2-an386 -icount shift=0 -display none -monitor none -serial null \
            -semihosting-config enable=on,target=native
 
 RV_O := $(O)/firmware

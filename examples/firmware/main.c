@@ -22,6 +22,7 @@
  */
 #include <math.h>
 #include <stddef.h>
+#include <stdint.h>
 #include "swarmik.h"
 #include "semihost.h"
 
@@ -51,6 +52,64 @@ static long ticks;
 static void control_tick(void)
 {
     ticks++;
+}
+
+/*
+ * SysTick as a step meter, clocked by the core (CLKSOURCE = 1): on a board
+ * it counts core cycles.  Under `qemu -icount shift=0` (make firmware-run)
+ * an instruction takes 1 ns of virtual time and SysTick runs at the board's
+ * 25 MHz, so one tick is 40 instructions (measured: a 2-instruction loop of
+ * 10^6 turns reads 50000 ticks).  -DMETER_UNITS_PER_TICK=1 on a board.
+ */
+#ifndef METER_UNITS_PER_TICK
+#define METER_UNITS_PER_TICK 40
+#define METER_UNIT "instructions"
+#else
+#define METER_UNIT "cycles"
+#endif
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010u)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014u)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018u)
+#define SYST_MASK 0xFFFFFFu /* a 24-bit down-counter */
+
+struct meter {
+    long steps;
+    uint32_t init, max;
+    uint64_t sum;
+};
+
+static void meter_start(void)
+{
+    SYST_RVR = SYST_MASK;
+    SYST_CVR = 0;
+    SYST_CSR = 5u; /* enable, core clock, no interrupt */
+}
+
+/* Ticks since `before` (one wrap at most: a step is far below 2^24 ticks). */
+static uint32_t meter_since(uint32_t before)
+{
+    return (before - SYST_CVR) & SYST_MASK;
+}
+
+static void meter_step(struct meter *m, uint32_t before)
+{
+    uint32_t dt = meter_since(before);
+    m->steps++;
+    m->sum += dt;
+    m->max = dt > m->max ? dt : m->max;
+}
+
+static void put_meter(const struct meter *m)
+{
+    fw_puts("  " METER_UNIT ": init ");
+    fw_put_long((long)m->init * METER_UNITS_PER_TICK);
+    fw_puts(", per step mean ");
+    fw_put_long((long)(m->sum / (uint64_t)(m->steps > 0 ? m->steps : 1)) * METER_UNITS_PER_TICK);
+    fw_puts(", max ");
+    fw_put_long((long)m->max * METER_UNITS_PER_TICK);
+    fw_puts(" (SysTick, +-");
+    fw_put_long(METER_UNITS_PER_TICK);
+    fw_puts(")\n");
 }
 
 static void put_vector(const char *name, const swarmik_real v[], int n, int degrees)
@@ -110,8 +169,8 @@ static double error_double(const swarmik_real q[], const swarmik_real target_q[]
 }
 
 /* Print one solver's answer; 1 when its double-checked error is within bound. */
-static int report(const char *name, const swarmik_result *r, const swarmik_real target[3],
-                  const swarmik_real target_q[], double bound)
+static int report(const char *name, const swarmik_result *r, const struct meter *m,
+                  const swarmik_real target[3], const swarmik_real target_q[], double bound)
 {
     swarmik_real p[3];
     double err;
@@ -129,6 +188,7 @@ static int report(const char *name, const swarmik_result *r, const swarmik_real 
     fw_puts(" evaluations\n");
     put_vector("  q (deg):", r->x, r->dim, 1);
     put_vector("  x,y,z (m):", p, 3, 0);
+    put_meter(m);
     fw_puts("  error_m: ");
     fw_put_sci(swarmik_distance(p, target), 3);
     fw_puts(" (float FK), ");
@@ -143,31 +203,48 @@ static int report(const char *name, const swarmik_result *r, const swarmik_real 
 static int solve_abc(const swarmik_real target[3], const swarmik_real target_q[])
 {
     swarmik_abc_config cfg;
+    struct meter m = {0, 0, 0, 0};
+    swarmik_status st;
+    uint32_t t;
     swarmik_abc_config_default(&cfg); /* NP 100, 500 cycles, limit (NP/2)*D */
+    t = SYST_CVR;
     if (swarmik_abc_init(&abc, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
         fw_puts("swarmik-fw: ABC init failed\n");
         return 0;
     }
+    m.init = meter_since(t);
     ticks = 0;
-    while (swarmik_abc_step(&abc) == SWARMIK_OK) /* one cycle per control tick */
+    do { /* one cycle per control tick */
+        t = SYST_CVR;
+        st = swarmik_abc_step(&abc);
+        meter_step(&m, t);
         control_tick();
-    control_tick();
-    return report("ABC (NP 100, 500 cycles)", &abc.result, target, target_q, ABC_BOUND_M);
+    } while (st == SWARMIK_OK);
+    return report("ABC (NP 100, 500 cycles)", &abc.result, &m, target, target_q, ABC_BOUND_M);
 }
 
 static int solve_pso(const swarmik_real target[3], const swarmik_real target_q[])
 {
     swarmik_pso_config cfg;
+    struct meter m = {0, 0, 0, 0};
+    swarmik_status st;
+    uint32_t t;
     swarmik_pso_config_default(&cfg); /* 300 particles, 500 iterations, constriction */
+    t = SYST_CVR;
     if (swarmik_pso_init(&pso, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
         fw_puts("swarmik-fw: PSO init failed\n");
         return 0;
     }
+    m.init = meter_since(t);
     ticks = 0;
-    while (swarmik_pso_step(&pso) == SWARMIK_OK)
+    do { /* one iteration per control tick */
+        t = SYST_CVR;
+        st = swarmik_pso_step(&pso);
+        meter_step(&m, t);
         control_tick();
-    control_tick();
-    return report("PSO (300 particles, 500 iterations)", &pso.result, target, target_q, PSO_BOUND_M);
+    } while (st == SWARMIK_OK);
+    return report("PSO (300 particles, 500 iterations)", &pso.result, &m, target, target_q,
+                  PSO_BOUND_M);
 }
 
 int main(void)
@@ -177,6 +254,7 @@ int main(void)
     int i, ok;
 
     fw_puts("swarmik " SWARMIK_VERSION " firmware example: Cortex-M4F, " SWARMIK_REAL_NAME "\n");
+    meter_start();
     swarmik_robot_paper(&robot);
     for (i = 0; i < SWARMIK_PAPER_JOINTS; i++)
         q[i] = swarmik_deg2rad(pose_deg[i]);
