@@ -153,3 +153,44 @@ fuzz:
 	        END { printf "  %s runs, peak RSS %s MB, no crash; ", e, m }' $(FUZZ_O)/$$t.log; \
 	    echo "corpus $$(ls $(FUZZ_O)/corpus/$$t | wc -l) files"; \
 	done
+
+# --- valgrind ---------------------------------------------------------------
+# The CLI tests (tests/cli/run.sh) drive a wrapper that runs the real binary
+# under memcheck; the fuzz replays run under it too.  Any memcheck error, or
+# a definite or indirect leak, fails.  Both precisions; output under
+# build/memcheck.  The binary is built -O1 -g so reports point at lines.
+MEMCHECK_O ?= build/memcheck
+VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
+    --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
+    --log-file=$(abspath $(BUILD))/vg/%p.log
+
+.PHONY: memcheck memcheck-one
+
+memcheck:
+	@sh scripts/deps.sh memcheck
+	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=double CFLAGS='-O1 -g' memcheck-one
+	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=float CFLAGS='-O1 -g' memcheck-one
+	@echo "memcheck: CLI tests and fuzz replays clean under valgrind, double and float"
+
+memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
+	@rm -rf $(BUILD)/vg && mkdir -p $(BUILD)/vg
+	@printf '#!/bin/sh\nexec %s %s "$$@"\n' '$(VALGRIND)' '$(abspath $(CLI))' > $(BUILD)/vg/swarmik
+	@chmod +x $(BUILD)/vg/swarmik
+	@sh tests/cli/run.sh $(BUILD)/vg/swarmik $(REAL)
+	@for t in $(FUZZ_NAMES); do \
+	    $(VALGRIND) $(BUILD)/fuzz/replay/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
+	        >/dev/null || exit 1; \
+	done
+	@bad=0; for f in $(BUILD)/vg/*.log; do \
+	    if [ -s "$$f" ]; then bad=1; cat "$$f"; fi; \
+	done; \
+	n=$$(ls $(BUILD)/vg/*.log | wc -l); \
+	if [ $$bad = 0 ]; then echo "memcheck ($(REAL)): $$n processes, no errors, no leaks"; \
+	else echo "memcheck ($(REAL)): errors above"; exit 1; fi
+
+# --- determinism ------------------------------------------------------------
+# In make test (both precisions) and so also under the sanitizers.
+.PHONY: determinism-test
+check-one: determinism-test
+determinism-test: $(CLI)
+	@sh tests/determinism/run.sh $(CLI) $(REAL)
