@@ -26,14 +26,14 @@
 
 /*
  * Incremental evaluation of one-joint moves (fastik.h) keeps a cache of
- * SWARMIK_INC_SLOT reals per variable beside each food source.  Build with
- * -DSWARMIK_ABC_INCREMENTAL=0 to drop that memory (and the speed-up).
+ * SWARMIK_INC_CACHE(SWARMIK_MAX_DIM) reals beside each food source.  Build
+ * with -DSWARMIK_ABC_INCREMENTAL=0 to drop that memory (and the speed-up).
  */
 #ifndef SWARMIK_ABC_INCREMENTAL
 #define SWARMIK_ABC_INCREMENTAL 1
 #endif
 #if SWARMIK_ABC_INCREMENTAL
-#define SWARMIK_ABC_CACHE (SWARMIK_MAX_DIM * SWARMIK_INC_SLOT)
+#define SWARMIK_ABC_CACHE SWARMIK_INC_CACHE(SWARMIK_MAX_DIM)
 #else
 #define SWARMIK_ABC_CACHE 1
 #endif
@@ -66,10 +66,10 @@ typedef struct swarmik_abc_config {
 
 /*
  * Solver state, caller-owned.  Size: about
- * (SWARMIK_ABC_MAX_FOODS * (3 * SWARMIK_MAX_DIM + 3) + 2 * SWARMIK_MAX_DIM) reals
- * with the incremental cache (SWARMIK_ABC_MAX_FOODS * (SWARMIK_MAX_DIM + 3) + ...
- * without): 128 KiB (48 KiB) in double with the default limits, 5.2 KiB (2.4 KiB)
- * in float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100.  sizeof tells exactly.
+ * SWARMIK_ABC_MAX_FOODS * (6 * SWARMIK_MAX_DIM + 6) reals with the
+ * incremental cache (SWARMIK_ABC_MAX_FOODS * (SWARMIK_MAX_DIM + 3) without):
+ * 245 KiB (48 KiB) in double with the default limits, 9.6 KiB (2.4 KiB) in
+ * float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100.  sizeof tells exactly.
  */
 typedef struct swarmik_abc {
     swarmik_abc_config cfg;
@@ -83,10 +83,9 @@ typedef struct swarmik_abc {
     swarmik_real f[SWARMIK_ABC_MAX_FOODS];
     swarmik_real fit[SWARMIK_ABC_MAX_FOODS];
     long trial[SWARMIK_ABC_MAX_FOODS];
-    swarmik_real candidate[SWARMIK_MAX_DIM];
     const swarmik_incremental *inc;               /* NULL: full evaluations */
     swarmik_real cache[SWARMIK_ABC_MAX_FOODS][SWARMIK_ABC_CACHE];
-    swarmik_real slot[SWARMIK_INC_SLOT];          /* the candidate's new slot */
+    swarmik_real scratch[SWARMIK_ABC_CACHE];      /* the candidate's cache changes */
     swarmik_result result;
 } swarmik_abc;
 

@@ -3,12 +3,15 @@
  *
  * Two independent speed-ups of swarmik_ik_objective (Eq. 13):
  *
- *  - Incremental evaluation.  ABC changes one joint per move, so the cosines
- *    and sines of the other joints are those of the source being moved.  A
- *    swarmik_incremental keeps a per-variable cache (slot j depends on x[j]
- *    only) beside each point and re-evaluates a one-variable move with one
- *    sine/cosine pair instead of n.  The IK one gives the same bits as the
- *    full objective, so ABC's results do not change at all (tested).
+ *  - Incremental evaluation.  ABC changes one joint per move, so the other
+ *    joints' work can be reused from the source being moved.  A
+ *    swarmik_incremental keeps a cache beside each point: for IK the cosine
+ *    and sine of every joint and the end point expressed in every frame
+ *    along the back-to-front chain (P_k = A_k ... A_{n-1} 0).  A move of
+ *    joint j then costs one sine/cosine pair and the joints j..0 of the
+ *    chain, not n pairs and n joints.  The arithmetic is the same, in the
+ *    same order, so the results are the same bits as full evaluations and
+ *    ABC's answers do not change at all (tested).
  *
  *  - swarmik_ik_objective_fast: the same objective with swarmik_sincos_fast
  *    instead of libm (error bound in kinematics.h).  Opt in by setting
@@ -20,18 +23,21 @@
 
 #include "swarmik/problem.h"
 
-/* Reals cached per variable (cos and sin of a joint angle). */
-#define SWARMIK_INC_SLOT 2
+/* Most reals one point's cache may need: IK needs 2n + 3(n + 1). */
+#define SWARMIK_INC_CACHE(dim) (5 * (dim) + 3)
 
 typedef struct swarmik_incremental {
-    /* f(x), and cache[SLOT*j .. SLOT*j+SLOT-1] for every j. */
+    /* f(x), filling x's cache. */
     swarmik_real (*full)(void *ctx, const swarmik_real x[], int dim, swarmik_real cache[]);
     /*
      * f(x) for an x that differs from the cached point only in x[j]; cache
-     * is the cached point's, and x[j]'s own slot is written to slot[].
+     * is the cached point's (unchanged).  What a cache for x would hold
+     * differently is written to scratch (same layout, same size).
      */
     swarmik_real (*move)(void *ctx, const swarmik_real x[], int dim, const swarmik_real cache[],
-                         int j, swarmik_real slot[]);
+                         int j, swarmik_real scratch[]);
+    /* The moved point replaces the cached one: bring cache up to date from scratch. */
+    void (*accept)(void *ctx, int dim, int j, const swarmik_real scratch[], swarmik_real cache[]);
 } swarmik_incremental;
 
 /*

@@ -24,9 +24,15 @@ void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swa
  */
 void swarmik_fk_trig(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
 void swarmik_fk_position_cs(const swarmik_robot *robot, const swarmik_real cs[], swarmik_real p[3]);
-/* The same with joint j's (cos, sin) taken from pair[] instead of cs[2j..]. */
-void swarmik_fk_position_cs1(const swarmik_robot *robot, const swarmik_real cs[], int j,
-                             const swarmik_real pair[2], swarmik_real p[3]);
+/*
+ * The chain state: P_n = 0 and P_k = Rz Tz Tx Rx of joint k applied to
+ * P_{k+1}, so P_0 is the end-effector position.  swarmik_fk_chain starts at
+ * start = P_{from+1}, applies joint `from` with pair[] (cos, sin; NULL: cs's
+ * own) and then joints from-1..0 with cs, and writes P_k to pts[k] for
+ * k = from..0.  Same steps, same order as swarmik_fk_position: same bits.
+ */
+void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
+                      const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3]);
 
 /*
  * Sine and cosine of x with one shared range reduction and polynomial

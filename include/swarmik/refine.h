@@ -45,7 +45,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
                               swarmik_refine_result *out);
 
 typedef struct swarmik_hybrid_config {
-    swarmik_abc_config swarm;     /* per attempt; default colony 10, 8 cycles */
+    swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
     swarmik_real tol;             /* success: error <= tol (m); default 1e-9 (1e-5 in float) */
     long max_attempts;            /* swarm + refine rounds; default 200 */

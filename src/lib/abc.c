@@ -94,8 +94,10 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     abc->cfg = *cfg;
     abc->problem = *problem;
     abc->foods = cfg->colony / 2;
-    abc->inc = (SWARMIK_ABC_INCREMENTAL && cfg->incremental) ? swarmik_problem_incremental(problem)
-                                                             : NULL;
+    abc->inc = (SWARMIK_ABC_INCREMENTAL && cfg->incremental &&
+                SWARMIK_INC_CACHE(problem->dim) <= SWARMIK_ABC_CACHE)
+                   ? swarmik_problem_incremental(problem)
+                   : NULL;
     abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
     swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
     swarmik_solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
@@ -107,28 +109,25 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     return SWARMIK_OK;
 }
 
-/* f(candidate), where candidate is source i with parameter j changed. */
+/* f(x_i) just after parameter j of source i was changed (the cache still holds the old x_i). */
 static swarmik_real evaluate_move(swarmik_abc *abc, int i, int j)
 {
 #if SWARMIK_ABC_INCREMENTAL
     if (abc->inc != NULL)
-        return abc->inc->move(abc->problem.ctx, abc->candidate, abc->problem.dim, abc->cache[i], j,
-                              abc->slot);
+        return abc->inc->move(abc->problem.ctx, abc->x[i], abc->problem.dim, abc->cache[i], j,
+                              abc->scratch);
 #else
-    (void)i;
     (void)j;
 #endif
-    return swarmik_problem_eval(&abc->problem, abc->candidate);
+    return swarmik_problem_eval(&abc->problem, abc->x[i]);
 }
 
-/* The candidate replaces source i: its new slot goes into i's cache. */
-static void accept_slot(swarmik_abc *abc, int i, int j)
+/* The candidate replaces source i: bring i's cache up to date. */
+static void accept_cache(swarmik_abc *abc, int i, int j)
 {
 #if SWARMIK_ABC_INCREMENTAL
-    int m;
     if (abc->inc != NULL)
-        for (m = 0; m < SWARMIK_INC_SLOT; m++)
-            abc->cache[i][SWARMIK_INC_SLOT * j + m] = abc->slot[m];
+        abc->inc->accept(abc->problem.ctx, abc->problem.dim, j, abc->scratch, abc->cache[i]);
 #else
     (void)abc;
     (void)i;
@@ -142,8 +141,7 @@ static void move_source(swarmik_abc *abc, int i)
     const int dim = abc->problem.dim;
     int j = (int)swarmik_rng_below(&abc->rng, (uint32_t)dim);
     int k = (int)swarmik_rng_below(&abc->rng, (uint32_t)(abc->foods - 1));
-    swarmik_real phi, v, f;
-    int m;
+    swarmik_real phi, v, f, old;
     if (k >= i)
         k++;
     phi = (swarmik_rng_unit(&abc->rng) - SWARMIK_R(0.5)) * SWARMIK_R(2);
@@ -151,18 +149,19 @@ static void move_source(swarmik_abc *abc, int i)
     if (abc->cfg.variant == SWARMIK_ABC_GBEST)
         v += swarmik_rng_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
     v = swarmik_solver_clamp(v, abc->problem.lo[j], abc->problem.hi[j]);
-    for (m = 0; m < dim; m++)
-        abc->candidate[m] = abc->x[i][m];
-    abc->candidate[j] = v;
+    /* The candidate is source i with x_ij = v: built in place (no copy of the
+     * other D-1 parameters) and undone when greedy selection rejects it. */
+    old = abc->x[i][j];
+    abc->x[i][j] = v;
     f = evaluate_move(abc, i, j);
-    swarmik_solver_offer(&abc->result, abc->candidate, f);
+    swarmik_solver_offer(&abc->result, abc->x[i], f);
     if (fitness(f) > abc->fit[i]) {
-        accept_slot(abc, i, j);
-        abc->x[i][j] = v;
+        accept_cache(abc, i, j);
         abc->f[i] = f;
         abc->fit[i] = fitness(f);
         abc->trial[i] = 0;
     } else {
+        abc->x[i][j] = old;
         abc->trial[i]++;
     }
 }

@@ -1,36 +1,8 @@
 /* kinematics.c - forward kinematics in the standard DH convention (Eq. 1-3). */
 #include "swarmik/kinematics.h"
+#include <stddef.h>
 #include "rmath.h"
-
-/*
- * One joint of the position chain: p <- Rz(theta) (Rx(alpha) p + (a, 0, d)),
- * given cos and sin of theta.  DH twists are nearly always multiples of 90
- * degrees, for which robot.c stores cos/sin alpha exactly as 0 or +-1; the
- * two special cases skip multiplications by 0 and 1 that cannot change a
- * non-zero result (only the sign of an exact zero), so every path below gives
- * the same bits as the general formula.  This keeps the serial dependency
- * chain short: it, not the arithmetic, bounds the speed of position FK.
- */
-static inline void chain_joint(const swarmik_robot *robot, int i, swarmik_real c, swarmik_real s,
-                               swarmik_real *x, swarmik_real *y, swarmik_real *z)
-{
-    const swarmik_dh *j = &robot->joint[i];
-    swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
-    swarmik_real ux = *x + j->a, uy, uz;
-    if (sa == 0) {
-        uy = ca * *y;
-        uz = ca * *z + j->d;
-    } else if (ca == 0) {
-        uy = -sa * *z;
-        uz = sa * *y + j->d;
-    } else {
-        uy = ca * *y - sa * *z;
-        uz = sa * *y + ca * *z + j->d;
-    }
-    *x = c * ux - s * uy;
-    *y = s * ux + c * uy;
-    *z = uz;
-}
+#include "chain.h"
 
 /* The chain from the end point back to the base, from cached cos/sin pairs. */
 static inline void chain_cs(const swarmik_robot *robot, const swarmik_real cs[], swarmik_real p[3])
@@ -40,7 +12,7 @@ static inline void chain_cs(const swarmik_robot *robot, const swarmik_real cs[],
     /* cs[0 .. 2n-1] were filled for this robot->n; the analyzer assumes libm
      * calls may have changed robot->n in between. */
     for (i = robot->n - 1; i >= 0; i--)
-        chain_joint(robot, i, cs[2 * i], cs[2 * i + 1], &x, &y, &z); /* NOLINT(clang-analyzer-core.CallAndMessage) */
+        swarmik_chain_joint(robot, i, cs[2 * i], cs[2 * i + 1], &x, &y, &z); /* NOLINT(clang-analyzer-core.CallAndMessage) */
     p[0] = x;
     p[1] = y;
     p[2] = z;
@@ -78,19 +50,12 @@ void swarmik_fk_position_cs(const swarmik_robot *robot, const swarmik_real cs[],
     chain_cs(robot, cs, p);
 }
 
-/* The chain with joint j's pair taken from pair[] instead of cs (a select, not a branch). */
-void swarmik_fk_position_cs1(const swarmik_robot *robot, const swarmik_real cs[], int j,
-                             const swarmik_real pair[2], swarmik_real p[3])
+void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
+                      const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3])
 {
-    swarmik_real x = 0, y = 0, z = 0;
-    int i;
-    for (i = robot->n - 1; i >= 0; i--) {
-        const swarmik_real *t = (i == j) ? pair : &cs[2 * i];
-        chain_joint(robot, i, t[0], t[1], &x, &y, &z);
-    }
-    p[0] = x;
-    p[1] = y;
-    p[2] = z;
+    if (from < 0 || from >= robot->n)
+        return;
+    swarmik_chain_from(robot, cs, from, pair != NULL ? pair : &cs[2 * from], start, pts);
 }
 
 void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
@@ -101,87 +66,133 @@ void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[]
 }
 
 /*
- * Fast sine and cosine together: one Cody-Waite reduction by pi/2 and the
- * minimax kernels of fdlibm (k_sin.c, k_cos.c; Sun Microsystems 1993) in
- * double, Cephes' sinf/cosf kernels (S. Moshier) in float.  Outside
- * +-SWARMIK_FAST_TRIG_RANGE, and for NaN or infinity, it falls back to libm.
- * tests/unit/test_fastfk.c measures the error against libm (bound in kinematics.h).
+ * Fast sine and cosine together, by a table: x = k pi/32 + r with |r| <=
+ * pi/64 (Cody-Waite reduction in three parts, exact products for the
+ * range below), sin and cos of k pi/32 from a 64-entry table (correctly
+ * rounded, made with mpmath), and short Taylor polynomials in r:
+ *   sin x = S + (S (cos r - 1) + C sin r),  cos x = C + (C (cos r - 1) - S sin r).
+ * No data-dependent branches: swarm angles are random, so a branch on the
+ * quadrant would mispredict; k is rounded with the 1.5 * 2^52 shifter
+ * (IEEE round-to-nearest; not valid under -ffast-math).  Outside
+ * +-FT_RANGE, and for NaN or infinity, libm.  tests/unit/test_fastfk.c
+ * measures the error against libm (the bound is in kinematics.h).
  */
+static const swarmik_real ft_table[64][2] = { /* sin, cos of k pi/32 */
+    {SWARMIK_R(0.0), SWARMIK_R(1)},
+    {SWARMIK_R(0.098017140329560604), SWARMIK_R(0.99518472667219693)},
+    {SWARMIK_R(0.19509032201612828), SWARMIK_R(0.98078528040323043)},
+    {SWARMIK_R(0.29028467725446239), SWARMIK_R(0.95694033573220882)},
+    {SWARMIK_R(0.38268343236508978), SWARMIK_R(0.92387953251128674)},
+    {SWARMIK_R(0.47139673682599764), SWARMIK_R(0.88192126434835505)},
+    {SWARMIK_R(0.55557023301960218), SWARMIK_R(0.83146961230254524)},
+    {SWARMIK_R(0.63439328416364549), SWARMIK_R(0.77301045336273699)},
+    {SWARMIK_R(0.70710678118654757), SWARMIK_R(0.70710678118654757)},
+    {SWARMIK_R(0.77301045336273699), SWARMIK_R(0.63439328416364549)},
+    {SWARMIK_R(0.83146961230254524), SWARMIK_R(0.55557023301960218)},
+    {SWARMIK_R(0.88192126434835505), SWARMIK_R(0.47139673682599764)},
+    {SWARMIK_R(0.92387953251128674), SWARMIK_R(0.38268343236508978)},
+    {SWARMIK_R(0.95694033573220882), SWARMIK_R(0.29028467725446239)},
+    {SWARMIK_R(0.98078528040323043), SWARMIK_R(0.19509032201612828)},
+    {SWARMIK_R(0.99518472667219693), SWARMIK_R(0.098017140329560604)},
+    {SWARMIK_R(1), SWARMIK_R(0.0)},
+    {SWARMIK_R(0.99518472667219693), SWARMIK_R(-0.098017140329560604)},
+    {SWARMIK_R(0.98078528040323043), SWARMIK_R(-0.19509032201612828)},
+    {SWARMIK_R(0.95694033573220882), SWARMIK_R(-0.29028467725446239)},
+    {SWARMIK_R(0.92387953251128674), SWARMIK_R(-0.38268343236508978)},
+    {SWARMIK_R(0.88192126434835505), SWARMIK_R(-0.47139673682599764)},
+    {SWARMIK_R(0.83146961230254524), SWARMIK_R(-0.55557023301960218)},
+    {SWARMIK_R(0.77301045336273699), SWARMIK_R(-0.63439328416364549)},
+    {SWARMIK_R(0.70710678118654757), SWARMIK_R(-0.70710678118654757)},
+    {SWARMIK_R(0.63439328416364549), SWARMIK_R(-0.77301045336273699)},
+    {SWARMIK_R(0.55557023301960218), SWARMIK_R(-0.83146961230254524)},
+    {SWARMIK_R(0.47139673682599764), SWARMIK_R(-0.88192126434835505)},
+    {SWARMIK_R(0.38268343236508978), SWARMIK_R(-0.92387953251128674)},
+    {SWARMIK_R(0.29028467725446239), SWARMIK_R(-0.95694033573220882)},
+    {SWARMIK_R(0.19509032201612828), SWARMIK_R(-0.98078528040323043)},
+    {SWARMIK_R(0.098017140329560604), SWARMIK_R(-0.99518472667219693)},
+    {SWARMIK_R(0.0), SWARMIK_R(-1)},
+    {SWARMIK_R(-0.098017140329560604), SWARMIK_R(-0.99518472667219693)},
+    {SWARMIK_R(-0.19509032201612828), SWARMIK_R(-0.98078528040323043)},
+    {SWARMIK_R(-0.29028467725446239), SWARMIK_R(-0.95694033573220882)},
+    {SWARMIK_R(-0.38268343236508978), SWARMIK_R(-0.92387953251128674)},
+    {SWARMIK_R(-0.47139673682599764), SWARMIK_R(-0.88192126434835505)},
+    {SWARMIK_R(-0.55557023301960218), SWARMIK_R(-0.83146961230254524)},
+    {SWARMIK_R(-0.63439328416364549), SWARMIK_R(-0.77301045336273699)},
+    {SWARMIK_R(-0.70710678118654757), SWARMIK_R(-0.70710678118654757)},
+    {SWARMIK_R(-0.77301045336273699), SWARMIK_R(-0.63439328416364549)},
+    {SWARMIK_R(-0.83146961230254524), SWARMIK_R(-0.55557023301960218)},
+    {SWARMIK_R(-0.88192126434835505), SWARMIK_R(-0.47139673682599764)},
+    {SWARMIK_R(-0.92387953251128674), SWARMIK_R(-0.38268343236508978)},
+    {SWARMIK_R(-0.95694033573220882), SWARMIK_R(-0.29028467725446239)},
+    {SWARMIK_R(-0.98078528040323043), SWARMIK_R(-0.19509032201612828)},
+    {SWARMIK_R(-0.99518472667219693), SWARMIK_R(-0.098017140329560604)},
+    {SWARMIK_R(-1), SWARMIK_R(0.0)},
+    {SWARMIK_R(-0.99518472667219693), SWARMIK_R(0.098017140329560604)},
+    {SWARMIK_R(-0.98078528040323043), SWARMIK_R(0.19509032201612828)},
+    {SWARMIK_R(-0.95694033573220882), SWARMIK_R(0.29028467725446239)},
+    {SWARMIK_R(-0.92387953251128674), SWARMIK_R(0.38268343236508978)},
+    {SWARMIK_R(-0.88192126434835505), SWARMIK_R(0.47139673682599764)},
+    {SWARMIK_R(-0.83146961230254524), SWARMIK_R(0.55557023301960218)},
+    {SWARMIK_R(-0.77301045336273699), SWARMIK_R(0.63439328416364549)},
+    {SWARMIK_R(-0.70710678118654757), SWARMIK_R(0.70710678118654757)},
+    {SWARMIK_R(-0.63439328416364549), SWARMIK_R(0.77301045336273699)},
+    {SWARMIK_R(-0.55557023301960218), SWARMIK_R(0.83146961230254524)},
+    {SWARMIK_R(-0.47139673682599764), SWARMIK_R(0.88192126434835505)},
+    {SWARMIK_R(-0.38268343236508978), SWARMIK_R(0.92387953251128674)},
+    {SWARMIK_R(-0.29028467725446239), SWARMIK_R(0.95694033573220882)},
+    {SWARMIK_R(-0.19509032201612828), SWARMIK_R(0.98078528040323043)},
+    {SWARMIK_R(-0.098017140329560604), SWARMIK_R(0.99518472667219693)},
+};
 #ifdef SWARMIK_REAL_FLOAT
 #define FT_RANGE SWARMIK_R(4096)
-#define FT_PIO2_1 SWARMIK_R(1.5703125)                /* 8 bits: k * it is exact */
-#define FT_PIO2_2 SWARMIK_R(4.837512969970703125e-4)
-#define FT_PIO2_3 SWARMIK_R(7.54978995489188216e-8)
-static inline swarmik_real kernel_sin(swarmik_real r, swarmik_real z)
+#define FT_SHIFTER SWARMIK_R(12582912.0)      /* 1.5 * 2^23 */
+#define FT_P1 SWARMIK_R(0.09814453125)        /* pi/32 in 8 + 24 + 24 bits (Cephes' DP1..3 / 8) */
+#define FT_P2 SWARMIK_R(3.0234456062316894531e-05)
+#define FT_P3 SWARMIK_R(4.7186187218074263e-09)
+static inline swarmik_real poly_sin(swarmik_real r, swarmik_real z)
 {
-    return r + r * z * (SWARMIK_R(-1.6666654611e-1) +
-                        z * (SWARMIK_R(8.3321608736e-3) + z * SWARMIK_R(-1.9515295891e-4)));
+    return r + r * z * (SWARMIK_R(-1.0 / 6.0) + z * SWARMIK_R(1.0 / 120.0));
 }
-static inline swarmik_real kernel_cos(swarmik_real z)
+static inline swarmik_real poly_cos_m1(swarmik_real z)
 {
-    return SWARMIK_R(1) - SWARMIK_R(0.5) * z +
-           z * z * (SWARMIK_R(4.166664568298827e-2) +
-                    z * (SWARMIK_R(-1.388731625493765e-3) + z * SWARMIK_R(2.443315711809948e-5)));
+    return z * (SWARMIK_R(-0.5) + z * SWARMIK_R(1.0 / 24.0));
 }
 #else
-#define FT_RANGE SWARMIK_R(65536)
-#define FT_PIO2_1 1.57079632673412561417e+00   /* first 33 bits of pi/2 */
-#define FT_PIO2_2 6.07710050630396597660e-11   /* next 33 bits */
-#define FT_PIO2_3 2.02226624879595063154e-21   /* pi/2 - PIO2_1 - PIO2_2 */
-static inline double kernel_sin(double r, double z)
+#define FT_RANGE 65536.0
+#define FT_SHIFTER 6755399441055744.0          /* 1.5 * 2^52 */
+#define FT_P1 (1.57079632673412561417e+00 / 16) /* pi/32 in 33 + 33 + 53 bits (fdlibm's pio2 / 16) */
+#define FT_P2 (6.07710050630396597660e-11 / 16)
+#define FT_P3 (2.02226624879595063154e-21 / 16)
+static inline double poly_sin(double r, double z)
 {
-    double v = z * r;
-    double t = 8.33333333332248946124e-03 +
-               z * (-1.98412698298579493134e-04 +
-                    z * (2.75573137070700676789e-06 +
-                         z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)));
-    return r + v * (-1.66666666666666324348e-01 + z * t);
+    return r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
 }
-static inline double kernel_cos(double z)
+static inline double poly_cos_m1(double z)
 {
-    double t = z * (4.16666666666666019037e-02 +
-                    z * (-1.38888888888741095749e-03 +
-                         z * (2.48015872894767294178e-05 +
-                              z * (-2.75573143513906633035e-07 +
-                                   z * (2.08757232129817482790e-09 +
-                                        z * -1.13596475577881948265e-11)))));
-    double hz = 0.5 * z, w = 1.0 - hz;
-    return w + (((1.0 - w) - hz) + z * t);
+    return z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
 }
 #endif
-#define FT_2OPI SWARMIK_R(6.36619772367581343076e-01)
-#ifdef SWARMIK_REAL_FLOAT
-#define FT_SHIFTER SWARMIK_R(12582912.0) /* 1.5 * 2^23 */
-#else
-#define FT_SHIFTER 6755399441055744.0   /* 1.5 * 2^52 */
-#endif
+#define FT_32OPI SWARMIK_R(10.185916357881301489) /* 32 / pi */
 
-/*
- * No data-dependent branches (joint angles are random in a swarm, so a
- * branch on the sign or the quadrant mispredicts half the time): k is
- * rounded with the 1.5 * 2^52 shifter (needs IEEE round-to-nearest, no
- * -ffast-math), the quadrant swaps sin and cos through a two-slot table and
- * the signs are products with exactly +-1.
- */
 static inline void sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c)
 {
-    swarmik_real fk, r, z, t[2], sgn_s, sgn_c;
+    swarmik_real fk, r, z, sr, cm1, ts, tc;
     unsigned long k;
     if (!(x >= -FT_RANGE && x <= FT_RANGE)) {
         *s = r_sin(x);
         *c = r_cos(x);
         return;
     }
-    fk = (x * FT_2OPI + FT_SHIFTER) - FT_SHIFTER;
-    k = (unsigned long)(long)fk;
-    r = ((x - fk * FT_PIO2_1) - fk * FT_PIO2_2) - fk * FT_PIO2_3;
+    fk = (x * FT_32OPI + FT_SHIFTER) - FT_SHIFTER;
+    k = (unsigned long)(long)fk & 63u;
+    r = ((x - fk * FT_P1) - fk * FT_P2) - fk * FT_P3;
     z = r * r;
-    t[0] = kernel_sin(r, z);
-    t[1] = kernel_cos(z);
-    sgn_s = (swarmik_real)(1 - (int)(k & 2u));
-    sgn_c = (swarmik_real)(1 - (int)((k + 1u) & 2u));
-    *s = sgn_s * t[k & 1u];
-    *c = sgn_c * t[(k & 1u) ^ 1u];
+    sr = poly_sin(r, z);
+    cm1 = poly_cos_m1(z);
+    ts = ft_table[k][0];
+    tc = ft_table[k][1];
+    *s = ts + (ts * cm1 + tc * sr);
+    *c = tc + (tc * cm1 - ts * sr);
 }
 
 void swarmik_sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c)

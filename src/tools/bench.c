@@ -95,9 +95,9 @@ static double fk_ns(void (*fk)(const swarmik_robot *, const swarmik_real *, swar
 /* ABC's move: one joint changed, the others' cos/sin from the cache. */
 static double move_ns(swarmik_objective_fn objective)
 {
-    static swarmik_real cache[FK_VECTORS][2 * SWARMIK_MAX_JOINTS];
+    static swarmik_real cache[FK_VECTORS][SWARMIK_INC_CACHE(SWARMIK_MAX_JOINTS)];
     swarmik_real target[3] = {SWARMIK_R(0.3), SWARMIK_R(0.4), SWARMIK_R(0.5)}, q[SWARMIK_MAX_JOINTS];
-    swarmik_real slot[SWARMIK_INC_SLOT];
+    swarmik_real scratch[SWARMIK_INC_CACHE(SWARMIK_MAX_JOINTS)];
     swarmik_problem prob;
     swarmik_ik ik;
     const swarmik_incremental *inc;
@@ -114,7 +114,7 @@ static double move_ns(swarmik_objective_fn objective)
         int v = (int)(i & (FK_VECTORS - 1)), j = (int)(i % robot.n);
         memcpy(q, fkq[v], sizeof q);
         q[j] = fkq[(v + 1) & (FK_VECTORS - 1)][j];
-        acc += (double)inc->move(&ik, q, robot.n, cache[v], j, slot);
+        acc += (double)inc->move(&ik, q, robot.n, cache[v], j, scratch);
     }
     t = now_s() - t;
     sink = acc;
@@ -157,8 +157,8 @@ static swarmik_abc abc;
 static swarmik_pso pso;
 
 /* One ABC solve at the paper's settings; returns seconds, *f the error. */
-static double abc_solve(const swarmik_real target[3], swarmik_abc_variant variant, int incremental,
-                        uint64_t seed, double *f)
+static double abc_solve_with(const swarmik_real target[3], swarmik_abc_variant variant,
+                             int incremental, swarmik_objective_fn objective, uint64_t seed, double *f)
 {
     swarmik_abc_config cfg;
     swarmik_problem prob;
@@ -168,12 +168,19 @@ static double abc_solve(const swarmik_real target[3], swarmik_abc_variant varian
     cfg.variant = variant;
     cfg.incremental = incremental;
     swarmik_ik_init(&ik, &robot, target, &prob);
+    prob.objective = objective;
     t = now_s();
     swarmik_abc_init(&abc, &cfg, &prob, seed, NULL);
     swarmik_abc_run(&abc);
     t = now_s() - t;
     *f = (double)abc.result.f;
     return t;
+}
+
+static double abc_solve(const swarmik_real target[3], swarmik_abc_variant variant, int incremental,
+                        uint64_t seed, double *f)
+{
+    return abc_solve_with(target, variant, incremental, swarmik_ik_objective, seed, f);
 }
 
 static double pso_solve(const swarmik_real target[3], swarmik_objective_fn objective, uint64_t seed,
@@ -218,6 +225,10 @@ static void bench_paper(int reps, uint64_t seed)
             same = 0;
     }
     paper_row("abc_np100_500_no_incremental", t, f, reps);
+    for (r = 0; r < reps; r++)
+        t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective_fast,
+                              seed + (uint64_t)r, &f[r]);
+    paper_row("abc_np100_500_fast_sincos", t, f, reps);
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_GBEST, 1, seed + (uint64_t)r, &f[r]);
     paper_row("gbest_abc_np100_500", t, f, reps);
@@ -313,14 +324,16 @@ static void bench_abc_refine(swarmik_real (*tg)[3], int n, uint64_t seed, double
 
 static swarmik_hybrid hyb;
 
-static void bench_hybrid(swarmik_real (*tg)[3], int n, int reps, uint64_t seed, double *us,
-                         double *scratch)
+static void bench_hybrid(const char *mode, long cycles, swarmik_real (*tg)[3], int n, int reps,
+                         uint64_t seed, double *us, double *scratch)
 {
     swarmik_hybrid_config hc;
     swarmik_hooks hooks = {clock_hook, NULL, NULL, NULL};
     int i, r, ok6 = 0, ok9 = 0, inlim = 0;
     long attempts = 0, worst = 0;
     swarmik_hybrid_config_default(&hc);
+    if (cycles >= 0)
+        hc.swarm.max_cycles = cycles;
     for (i = 0; i < n; i++) {
         for (r = 0; r < reps; r++) {
             double t = now_s();
@@ -334,8 +347,8 @@ static void bench_hybrid(swarmik_real (*tg)[3], int n, int reps, uint64_t seed, 
         if (hyb.result.iterations > worst)
             worst = hyb.result.iterations;
     }
-    ik_row("hybrid", n, ok6, ok9, inlim, us);
-    printf("hybrid_attempts_mean,%.2f\nhybrid_attempts_max,%ld\n", (double)attempts / n, worst);
+    ik_row(mode, n, ok6, ok9, inlim, us);
+    printf("%s_attempts_mean,%.2f\n%s_attempts_max,%ld\n", mode, (double)attempts / n, mode, worst);
 }
 
 static void bench_ik(int n, int reps, uint64_t seed, const char *out)
@@ -358,7 +371,8 @@ static void bench_ik(int n, int reps, uint64_t seed, const char *out)
         fclose(fp);
     }
     ik_header(n);
-    bench_hybrid(tg, n, reps, seed, us, scratch);
+    bench_hybrid("hybrid", -1, tg, n, reps, seed, us, scratch);
+    bench_hybrid("hybrid_init_only", 0, tg, n, reps, seed, us, scratch);
     bench_abc_refine(tg, n, seed, us);
 }
 

@@ -124,26 +124,61 @@ START_TEST(general_twist_by_hand)
 }
 END_TEST
 
-/* The one-joint path from cached cos/sin gives exactly the full FK's bits. */
+/* The chain restarted at joint j from the recorded P_{j+1} gives exactly the full FK's bits. */
 START_TEST(one_joint_move_is_bit_exact)
 {
     swarmik_robot r;
     swarmik_rng rng;
-    swarmik_real q[7], cs[14], cs2[14], pair[2], a[3], b[3];
+    swarmik_real q[7], cs[14], cs2[14], pts[8][3], pts2[8][3], b[3];
     int i, j;
     swarmik_robot_paper(&r);
     swarmik_rng_seed(&rng, 5, 6);
     for (i = 0; i < 5000; i++) {
         random_q(&rng, &r, q);
         swarmik_fk_trig(&r, q, cs);
+        pts[7][0] = pts[7][1] = pts[7][2] = 0;
+        swarmik_fk_chain(&r, cs, 6, NULL, pts[7], pts);
+        swarmik_fk_position(&r, q, b);
+        ck_assert(memcmp(pts[0], b, sizeof b) == 0);
         j = (int)swarmik_rng_below(&rng, 7);
         q[j] = swarmik_rng_range(&rng, r.joint[j].qmin, r.joint[j].qmax);
         swarmik_fk_trig(&r, q, cs2);
-        pair[0] = cs2[2 * j];
-        pair[1] = cs2[2 * j + 1];
-        swarmik_fk_position_cs1(&r, cs, j, pair, a);
+        swarmik_fk_chain(&r, cs, j, &cs2[2 * j], pts[j + 1], pts2);
         swarmik_fk_position(&r, q, b);
-        ck_assert(memcmp(a, b, sizeof a) == 0);
+        ck_assert(memcmp(pts2[0], b, sizeof b) == 0);
+    }
+}
+END_TEST
+
+/* A long random walk of accepted and rejected one-joint moves keeps the cache exact. */
+START_TEST(incremental_cache_stays_exact)
+{
+    swarmik_robot r;
+    swarmik_ik ik;
+    swarmik_problem p;
+    swarmik_rng rng;
+    swarmik_real target[3] = {SWARMIK_R(0.2), SWARMIK_R(0.5), SWARMIK_R(0.6)}, q[7], qc[7];
+    swarmik_real cache[SWARMIK_INC_CACHE(7)], scratch[SWARMIK_INC_CACHE(7)];
+    const swarmik_incremental *inc;
+    int i, j;
+    swarmik_robot_paper(&r);
+    ck_assert_int_eq(swarmik_ik_init(&ik, &r, target, &p), SWARMIK_OK);
+    inc = swarmik_problem_incremental(&p);
+    ck_assert_ptr_nonnull(inc);
+    swarmik_rng_seed(&rng, 8, 9);
+    random_q(&rng, &r, q);
+    ck_assert(inc->full(&ik, q, 7, cache) == swarmik_problem_eval(&p, q));
+    for (i = 0; i < 20000; i++) {
+        swarmik_real f;
+        memcpy(qc, q, sizeof q);
+        j = (int)swarmik_rng_below(&rng, 7);
+        qc[j] = swarmik_rng_range(&rng, r.joint[j].qmin, r.joint[j].qmax);
+        f = inc->move(&ik, qc, 7, cache, j, scratch);
+        ck_assert(f == swarmik_problem_eval(&p, qc));
+        if (swarmik_rng_below(&rng, 3) == 0) {
+            inc->accept(&ik, 7, j, scratch, cache);
+            memcpy(q, qc, sizeof q);
+        }
     }
 }
 END_TEST
@@ -226,6 +261,7 @@ Suite *fastfk_suite(void)
     tcase_add_test(tc, fast_fk_matches_reference);
     tcase_add_test(tc, general_twist_by_hand);
     tcase_add_test(tc, one_joint_move_is_bit_exact);
+    tcase_add_test(tc, incremental_cache_stays_exact);
     tcase_add_test(tc, abc_incremental_same_bits);
     tcase_add_test(tc, fast_objective_and_caller_objectives);
     suite_add_tcase(s, tc);

@@ -1,0 +1,48 @@
+/* chain.h - the position chain of DH joints, inline (private to the library). */
+#ifndef SWARMIK_CHAIN_H
+#define SWARMIK_CHAIN_H
+
+#include "swarmik/robot.h"
+
+/*
+ * One joint of the position chain: p <- Rz(theta) (Rx(alpha) p + (a, 0, d)),
+ * given cos and sin of theta.  Every FK path (full, fast, incremental)
+ * goes through this one function, so equal inputs give equal bits.
+ */
+static inline void swarmik_chain_joint(const swarmik_robot *robot, int i, swarmik_real c,
+                                       swarmik_real s, swarmik_real *x, swarmik_real *y,
+                                       swarmik_real *z)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
+    swarmik_real ux = *x + j->a;
+    swarmik_real uy = ca * *y - sa * *z;
+    swarmik_real uz = sa * *y + ca * *z + j->d;
+    *x = c * ux - s * uy;
+    *y = s * ux + c * uy;
+    *z = uz;
+}
+
+/*
+ * Joint `from` with pair (cos, sin), then joints from-1..0 with cs, starting
+ * at the chain state P_{from+1} = start; P_k is written to pts[k].
+ */
+static inline void swarmik_chain_from(const swarmik_robot *robot, const swarmik_real cs[], int from,
+                                      const swarmik_real pair[2], const swarmik_real start[3],
+                                      swarmik_real pts[][3])
+{
+    swarmik_real x = start[0], y = start[1], z = start[2];
+    int i;
+    swarmik_chain_joint(robot, from, pair[0], pair[1], &x, &y, &z);
+    pts[from][0] = x;
+    pts[from][1] = y;
+    pts[from][2] = z;
+    for (i = from - 1; i >= 0; i--) {
+        swarmik_chain_joint(robot, i, cs[2 * i], cs[2 * i + 1], &x, &y, &z);
+        pts[i][0] = x;
+        pts[i][1] = y;
+        pts[i][2] = z;
+    }
+}
+
+#endif
