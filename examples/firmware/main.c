@@ -99,6 +99,17 @@ static void meter_step(struct meter *m, uint32_t before)
     m->max = dt > m->max ? dt : m->max;
 }
 
+/* The meter against a loop of known length: 2 instructions per turn. */
+static void meter_check(void)
+{
+    uint32_t turns = 100000, t = SYST_CVR;
+    __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(turns) : : "cc");
+    t = meter_since(t);
+    fw_puts("meter check: a loop of 200000 instructions reads ");
+    fw_put_long((long)t * METER_UNITS_PER_TICK);
+    fw_puts(" " METER_UNIT "\n");
+}
+
 static void put_meter(const struct meter *m)
 {
     fw_puts("  " METER_UNIT ": init ");
@@ -255,6 +266,7 @@ int main(void)
 
     fw_puts("swarmik " SWARMIK_VERSION " firmware example: Cortex-M4F, " SWARMIK_REAL_NAME "\n");
     meter_start();
+    meter_check();
     swarmik_robot_paper(&robot);
     for (i = 0; i < SWARMIK_PAPER_JOINTS; i++)
         q[i] = swarmik_deg2rad(pose_deg[i]);
