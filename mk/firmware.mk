@@ -15,6 +15,8 @@
 # `make CROSS_COMPILE=arm-none-eabi- REAL=float lib` also builds for the
 # Cortex-M4F (under build/arm-none-eabi-float/, default limits): the flags
 # below are added for any arm-none-eabi- prefix.  Set FW_CPU for another core.
+# make tracks files, not flags: after changing FW_CPU, FW_LIMITS or FW_OPT,
+# build into a fresh O= (or make clean).
 
 FW_CROSS ?= arm-none-eabi-
 FW_CPU ?= -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
