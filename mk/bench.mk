@@ -48,3 +48,19 @@ bench: $(BENCH)
 check-one: refine-cli-test
 refine-cli-test: $(CLI)
 	@sh tests/cli/refine.sh $(CLI) $(REAL)
+
+# make bench-callgrind: instructions per solve under valgrind's callgrind, which do not
+# depend on the load of a shared machine (the way to compare two versions of the code).
+BENCH_SOLVES ?= fk fk-fast abc abc-fast abc-full gabc pso pso-fast hybrid refine
+.PHONY: bench-callgrind
+bench-callgrind: $(BENCH)
+	@if ! command -v valgrind >/dev/null 2>&1; then \
+	    echo "bench-callgrind: skipped: valgrind is not installed"; exit 0; fi; \
+	base=$$(valgrind --tool=callgrind --callgrind-out-file=/dev/null $(BENCH) --solve none 2>&1 | \
+	    awk '/refs:/ { gsub(",", "", $$NF); print $$NF }'); \
+	echo "solve,instructions (callgrind Ir, minus the $$base of an empty run)"; \
+	for s in $(BENCH_SOLVES); do \
+	    n=$$(valgrind --tool=callgrind --callgrind-out-file=/dev/null $(BENCH) --solve $$s 2>&1 | \
+	        awk '/refs:/ { gsub(",", "", $$NF); print $$NF }'); \
+	    echo "$$s,$$((n - base))"; \
+	done

@@ -2,6 +2,10 @@
  * bench.c - swarmik speed and precision on this machine (make bench).
  *
  *   bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]
+ *   bench --solve WHAT   one solve only, for instruction counts under callgrind
+ *                        (make bench-callgrind): fk (1000 reference FKs), fk-fast (1000),
+ *                        abc, abc-fast, abc-full (no incremental path), gabc,
+ *                        pso, pso-fast, hybrid, refine (paper ABC + LM)
  *
  * Prints, one section after another:
  *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
@@ -254,25 +258,38 @@ static void sample_targets(swarmik_real (*tg)[3], int n, uint64_t seed)
     }
 }
 
+/* The 100-point study with objective fn for both solvers; *ta, *tp: seconds per solver. */
+static void study_once(swarmik_real (*tg)[3], swarmik_objective_fn fn, uint64_t seed, double *ta,
+                       double *tp)
+{
+    double f;
+    int i;
+    *ta = *tp = 0;
+    for (i = 0; i < 100; i++) {
+        uint64_t s = swarmik_seed_derive(seed, (uint64_t)i);
+        *ta += abc_solve_with(tg[i], SWARMIK_ABC_STANDARD, 1, fn, s, &f);
+        *tp += pso_solve(tg[i], fn, s, &f);
+    }
+}
+
 static void bench_study(int reps, uint64_t seed)
 {
     static swarmik_real tg[100][3];
-    double t[MAX_REPS], ta[MAX_REPS], tp[MAX_REPS], f;
-    int r, i;
+    double t[MAX_REPS], ta[MAX_REPS], tp[MAX_REPS], tf[MAX_REPS], dummy;
+    int r;
     sample_targets(tg, 100, seed + 1000);
     for (r = 0; r < reps; r++) {
-        ta[r] = tp[r] = 0;
-        for (i = 0; i < 100; i++) {
-            ta[r] += abc_solve(tg[i], SWARMIK_ABC_STANDARD, 1, swarmik_seed_derive(seed, (uint64_t)i), &f);
-            tp[r] += pso_solve(tg[i], swarmik_ik_objective, swarmik_seed_derive(seed, (uint64_t)i), &f);
-        }
+        study_once(tg, swarmik_ik_objective, seed, &ta[r], &tp[r]);
         t[r] = ta[r] + tp[r];
+        study_once(tg, swarmik_ik_objective_fast, seed, &tf[r], &dummy);
+        tf[r] += dummy;
     }
     printf("\n== study: the 100-point study, ABC (NP=100 x 500) and PSO (300 x 500), one thread\n");
     printf("== (median of %d runs; target < 2 s)\n", reps);
     printf("study_abc_s,%.3f\n", median(ta, reps));
     printf("study_pso_s,%.3f\n", median(tp, reps));
     printf("study_total_s,%.3f\n", median(t, reps));
+    printf("study_total_fast_sincos_s,%.3f\n", median(tf, reps));
 }
 
 static void ik_header(int n)
@@ -376,6 +393,58 @@ static void bench_ik(int n, int reps, uint64_t seed, const char *out)
     bench_abc_refine(tg, n, seed, us);
 }
 
+/* One unit of work, nothing printed but its result: callgrind counts it (make bench-callgrind). */
+static int solve_one(const char *what)
+{
+    swarmik_real target[3], p[3], q[SWARMIK_MAX_JOINTS];
+    swarmik_hybrid_config hc;
+    swarmik_refine_config rc;
+    swarmik_rng rng;
+    double f = 0;
+    int i, j;
+    paper_target(target);
+    swarmik_rng_seed(&rng, 7, 1);
+    for (i = 0; i < FK_VECTORS; i++) /* in every mode, so the baseline run counts it too */
+        random_joints(&rng, fkq[i]);
+    if (strcmp(what, "fk") == 0 || strcmp(what, "fk-fast") == 0) {
+        for (i = 0; i < 1000; i++) {
+            if (what[2] == '\0')
+                swarmik_fk_position(&robot, fkq[i], p);
+            else
+                swarmik_fk_position_fast(&robot, fkq[i], p);
+            f += (double)p[0];
+        }
+    } else if (strcmp(what, "abc") == 0) {
+        abc_solve(target, SWARMIK_ABC_STANDARD, 1, 1, &f);
+    } else if (strcmp(what, "abc-fast") == 0) {
+        abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective_fast, 1, &f);
+    } else if (strcmp(what, "abc-full") == 0) {
+        abc_solve(target, SWARMIK_ABC_STANDARD, 0, 1, &f);
+    } else if (strcmp(what, "gabc") == 0) {
+        abc_solve(target, SWARMIK_ABC_GBEST, 1, 1, &f);
+    } else if (strcmp(what, "pso") == 0) {
+        pso_solve(target, swarmik_ik_objective, 1, &f);
+    } else if (strcmp(what, "pso-fast") == 0) {
+        pso_solve(target, swarmik_ik_objective_fast, 1, &f);
+    } else if (strcmp(what, "hybrid") == 0) {
+        swarmik_hybrid_config_default(&hc);
+        swarmik_hybrid_solve(&hyb, &hc, &robot, target, 1, NULL);
+        f = (double)hyb.result.f;
+    } else if (strcmp(what, "refine") == 0) {
+        abc_solve(target, SWARMIK_ABC_STANDARD, 1, 1, &f);
+        for (j = 0; j < robot.n; j++)
+            q[j] = abc.result.x[j];
+        swarmik_refine_config_default(&rc);
+        swarmik_refine(&robot, target, q, &rc, NULL);
+    } else if (strcmp(what, "none") != 0) { /* none: the baseline of bench-callgrind */
+        fprintf(stderr, "bench: --solve '%s': expected fk, fk-fast, abc, abc-fast, abc-full, gabc, "
+                        "pso, pso-fast, hybrid or refine\n", what);
+        return 2;
+    }
+    sink = f;
+    return 0;
+}
+
 static long arg_long(const char *s, long lo, long hi, const char *what)
 {
     char *end;
@@ -391,7 +460,7 @@ int main(int argc, char **argv)
 {
     int reps = 5, targets = 1000, i;
     uint64_t seed = 1;
-    const char *out = NULL;
+    const char *out = NULL, *solve = NULL;
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--reps") == 0 && i + 1 < argc)
             reps = (int)arg_long(argv[++i], 1, MAX_REPS, "--reps");
@@ -401,12 +470,17 @@ int main(int argc, char **argv)
             seed = (uint64_t)arg_long(argv[++i], 0, 2147483647L, "--seed");
         else if (strcmp(argv[i], "--targets-out") == 0 && i + 1 < argc)
             out = argv[++i];
+        else if (strcmp(argv[i], "--solve") == 0 && i + 1 < argc)
+            solve = argv[++i];
         else {
-            fprintf(stderr, "usage: bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]\n");
+            fprintf(stderr, "usage: bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]\n"
+                            "       bench --solve WHAT\n");
             return 2;
         }
     }
     swarmik_robot_paper(&robot);
+    if (solve != NULL)
+        return solve_one(solve);
     printf("swarmik bench: %s precision, the paper's 7-DOF arm, one thread\n", SWARMIK_REAL_NAME);
     bench_fk(reps);
     bench_paper(reps, seed);
