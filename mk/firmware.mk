@@ -149,13 +149,16 @@ size: $(FW_LIB) $(FW_IMAGE)
 
 # make test: whatever the installed tools allow; the rest says why it was skipped.
 test: firmware-test
+# The compiler alone is not enough: libm comes with libnewlib-arm-none-eabi.
+FW_HAVE = command -v $(FW_CC) >/dev/null 2>&1 && \
+          test -f "$$($(FW_CC) $(FW_CPU) -print-file-name=libm.a)"
 firmware-test:
-	@if command -v $(FW_CC) >/dev/null 2>&1; then \
+	@if $(FW_HAVE); then \
 	    $(MAKE) -s --no-print-directory firmware-check || exit 1; \
 	    if command -v qemu-system-arm >/dev/null 2>&1; then \
 	        $(MAKE) -s --no-print-directory firmware-run || exit 1; \
 	    else echo "firmware-run: skipped, qemu-system-arm not installed (sh scripts/deps.sh firmware)"; fi; \
-	else echo "firmware: skipped, $(FW_CC) not installed (sh scripts/deps.sh firmware)"; fi
+	else echo "firmware: skipped, $(FW_CC) or its newlib not installed (sh scripts/deps.sh firmware)"; fi
 	@if command -v $(RV_CROSS)gcc >/dev/null 2>&1; then \
 	    $(MAKE) -s --no-print-directory firmware-riscv || exit 1; \
 	else echo "firmware-riscv: skipped, $(RV_CROSS)gcc not installed"; fi
