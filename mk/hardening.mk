@@ -12,19 +12,30 @@
 .PHONY: sanitize analyze loops cppcheck clang-tidy stack
 
 # --- sanitizers -----------------------------------------------------------
-# float-cast-overflow is not in gcc's "undefined" group; a real converted to
-# an integer out of range is undefined behaviour we want to hear about.
+# Every report also goes to a file under $(SANITIZE_O)/reports, and any file
+# there fails the target: a test that ignores an exit status (a pipe, a
+# 2>/dev/null) cannot hide a report.  exitcode 86 keeps a sanitizer's exit
+# apart from the CLI's own statuses.  clang by default: gcc 12's combined
+# ASan+UBSan runtime ignores log_path for UBSan reports (SANITIZE_CC=gcc
+# works too, then a UBSan report is seen only through the exit status).
+# float-cast-overflow is named because gcc's "undefined" group lacks it.
 SANITIZE_O ?= build/sanitize
+SANITIZE_CC ?= clang
 SANITIZE_FLAGS := -O1 -g -fno-omit-frame-pointer \
     -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1 \
-    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+SANITIZE_LOG = $(abspath $(SANITIZE_O))/reports/report
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG) \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG)
 
 sanitize: deps-test
-	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=double \
+	@sh scripts/deps.sh fuzz
+	@rm -rf $(SANITIZE_O)/reports && mkdir -p $(SANITIZE_O)/reports
+	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=double CC=$(SANITIZE_CC) \
 	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
-	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=float \
+	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=float CC=$(SANITIZE_CC) \
 	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
+	@if [ -n "$$(ls $(SANITIZE_O)/reports)" ]; then \
+	    cat $(SANITIZE_O)/reports/*; echo "sanitize: reports above"; exit 1; fi
 	@echo "sanitize: all suites clean under ASan+UBSan, double and float"
 
 # --- static analysis ------------------------------------------------------
