@@ -9,10 +9,10 @@
  *
  * Prints, one section after another:
  *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
- *           incremental one-joint move; median of N repetitions
+ *           incremental one-joint move; median of 5N samples of 100000 calls
  *   paper   ms per solve at the paper's settings: ABC NP=100 x 500 cycles
- *           (standard, gbest-guided, and standard without the incremental
- *           path), PSO 300 x 500 (libm and fast trig); median of N solves
+ *           (standard, gbest-guided, without the incremental path, with
+ *           fast trig), PSO 300 x 500 (libm and fast trig); median of 5N solves
  *   study   seconds for the 100-point study, ABC and PSO at paper settings
  *   ik      the refined and combined modes on --targets sampled reachable
  *           targets (uniform joints within limits, FK): success at 1e-6 and
@@ -31,9 +31,10 @@
 #include "swarmik.h"
 
 #define MAX_REPS 101
+#define MAX_SAMPLES (5 * MAX_REPS) /* short samples filter out bursts of other load */
 #define MAX_TARGETS 100000
 #define FK_VECTORS 1024
-#define FK_CALLS 400000L
+#define FK_CALLS 100000L
 
 static double now_s(void)
 {
@@ -61,6 +62,13 @@ static double median(double *v, int n)
         return 0.0;
     qsort(v, (size_t)n, sizeof *v, cmp_double);
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* Sorts v in place (as median does). */
+static double minimum(double *v, int n)
+{
+    (void)median(v, n);
+    return n > 0 ? v[0] : 0.0;
 }
 
 /* The p-th percentile by the nearest-rank rule on sorted v. */
@@ -127,7 +135,7 @@ static double move_ns(swarmik_objective_fn objective)
 
 static void bench_fk(int reps)
 {
-    double ref[MAX_REPS], fast[MAX_REPS], mv[MAX_REPS], mvf[MAX_REPS];
+    double ref[MAX_SAMPLES], fast[MAX_SAMPLES], mv[MAX_SAMPLES], mvf[MAX_SAMPLES];
     swarmik_rng rng;
     int r, k;
     swarmik_rng_seed(&rng, 7, 1);
@@ -139,12 +147,13 @@ static void bench_fk(int reps)
         mv[r] = move_ns(swarmik_ik_objective);
         mvf[r] = move_ns(swarmik_ik_objective_fast);
     }
-    printf("\n== fk: ns per position FK evaluation (median of %d x %ld calls; target <= 60 ns)\n",
+    printf("\n== fk: ns per position FK evaluation (%d samples of %ld calls; target <= 60 ns)\n",
            reps, FK_CALLS);
-    printf("fk_reference_libm_ns,%.1f\n", median(ref, reps));
-    printf("fk_fast_sincos_ns,%.1f\n", median(fast, reps));
-    printf("abc_move_incremental_libm_ns,%.1f\n", median(mv, reps));
-    printf("abc_move_incremental_fast_ns,%.1f\n", median(mvf, reps));
+    printf("path,median_ns,min_ns\n");
+    printf("fk_reference_libm,%.1f,%.1f\n", median(ref, reps), minimum(ref, reps));
+    printf("fk_fast_sincos,%.1f,%.1f\n", median(fast, reps), minimum(fast, reps));
+    printf("abc_move_incremental_libm,%.1f,%.1f\n", median(mv, reps), minimum(mv, reps));
+    printf("abc_move_incremental_fast,%.1f,%.1f\n", median(mvf, reps), minimum(mvf, reps));
 }
 
 static void paper_target(swarmik_real target[3])
@@ -207,18 +216,19 @@ static double pso_solve(const swarmik_real target[3], swarmik_objective_fn objec
 
 static void paper_row(const char *name, double t[], double f[], int reps)
 {
-    printf("%s,%.3f,%.3g\n", name, 1e3 * median(t, reps), median(f, reps));
+    double m = median(t, reps);
+    printf("%s,%.3f,%.3f,%.3g\n", name, 1e3 * m, 1e3 * minimum(t, reps), median(f, reps));
 }
 
 static void bench_paper(int reps, uint64_t seed)
 {
-    double t[MAX_REPS], f[MAX_REPS], fi[MAX_REPS] = {0}, fs[MAX_REPS];
+    double t[MAX_SAMPLES], f[MAX_SAMPLES], fi[MAX_SAMPLES] = {0}, fs[MAX_SAMPLES];
     swarmik_real target[3];
     int r, same = 1;
     paper_target(target);
     printf("\n== paper: one solve at the paper's settings, manual target 45,0,45,0,45,0,0 deg\n");
-    printf("== (median of %d seeds; targets: ABC <= 2.5 ms, PSO <= 10 ms)\n", reps);
-    printf("solver,ms_per_solve,median_error_m\n");
+    printf("== (%d seeds; targets: ABC <= 2.5 ms, PSO <= 10 ms; min = least disturbed by other load)\n", reps);
+    printf("solver,median_ms,min_ms,median_error_m\n");
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 1, seed + (uint64_t)r, &fi[r]);
     memcpy(fs, fi, (size_t)reps * sizeof fs[0]);
@@ -482,8 +492,8 @@ int main(int argc, char **argv)
     if (solve != NULL)
         return solve_one(solve);
     printf("swarmik bench: %s precision, the paper's 7-DOF arm, one thread\n", SWARMIK_REAL_NAME);
-    bench_fk(reps);
-    bench_paper(reps, seed);
+    bench_fk(5 * reps);
+    bench_paper(5 * reps, seed);
     bench_study(reps < 3 ? reps : 3, seed);
     bench_ik(targets, reps, seed, out);
     return 0;
