@@ -277,7 +277,6 @@ typedef struct solve_run {
     int xcol[3], id_col;
     FILE *trace;
     uint64_t id;
-    int trace_failed;
 } solve_run;
 
 static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarmik_real *x, int n)

@@ -132,7 +132,7 @@ int cli_csv_split(char *line, char *fields[], int max)
     int n = 0;
     for (;;) {
         char *field;
-        int sep;
+        char sep;
         while (blank(*p))
             p++;
         if (*p == '"') {

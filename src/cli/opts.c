@@ -73,8 +73,12 @@ int cli_opts_next(cli_opts *s, const cli_option *opts)
     if (w[1] == '-') {
         const char *name = w + 2, *eq;
         if (*name == '\0') {
+            /* The word after "--" is an operand whatever it looks like (no recursion). */
             s->only_operands = 1;
-            return cli_opts_next(s, opts);
+            if (s->index >= s->argc)
+                return CLI_OPT_END;
+            s->word = s->arg = s->argv[s->index++];
+            return CLI_OPT_OPERAND;
         }
         eq = strchr(name, '=');
         o = find_long(opts, name, eq != NULL ? (size_t)(eq - name) : strlen(name));
