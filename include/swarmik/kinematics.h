@@ -35,18 +35,16 @@ void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int f
                       const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3]);
 
 /*
- * Sine and cosine of x with one shared range reduction and polynomial
- * kernels (fdlibm's in double, Cephes' in float), libm beyond
- * |x| > 65536 (4096 in float) and for NaN/inf.  Error against libm, measured
- * by tests/unit/test_fastfk.c over |x| <= 4 pi: at most SWARMIK_FAST_TRIG_ULP
- * units in the last place of the larger of |result| and 2^-10 (so that a
- * value near a zero of sin or cos is judged by its absolute error).
+ * Sine and cosine of x together, fast: a 64-entry table of sin/cos(k pi/32)
+ * and short polynomials (kinematics.c), libm beyond |x| > 65536 (4096 in
+ * float) and for NaN/inf.  Error bound, checked by tests/unit/test_fastfk.c
+ * against libm over |x| <= 4 pi, at multiples of pi/2 and at random points
+ * in [-100, 100]:
+ *   |fast - libm| <= SWARMIK_FAST_TRIG_ULP * SWARMIK_REAL_EPSILON * max(|libm|, 2^-10)
+ * (about 2 ulp; the 2^-10 floor judges values near a zero of sin or cos by
+ * absolute error).  Measured worst: 1.27 (double), 1.40 (float).
  */
-#ifdef SWARMIK_REAL_FLOAT
 #define SWARMIK_FAST_TRIG_ULP 2
-#else
-#define SWARMIK_FAST_TRIG_ULP 2
-#endif
 void swarmik_sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c);
 
 /* The same as swarmik_fk_trig / swarmik_fk_position with swarmik_sincos_fast. */
