@@ -68,8 +68,9 @@ typedef struct swarmik_abc_config {
  * Solver state, caller-owned.  Size: about
  * SWARMIK_ABC_MAX_FOODS * (6 * SWARMIK_MAX_DIM + 6) reals with the
  * incremental cache (SWARMIK_ABC_MAX_FOODS * (SWARMIK_MAX_DIM + 3) without):
- * 245 KiB (48 KiB) in double with the default limits, 9.6 KiB (2.4 KiB) in
- * float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100.  sizeof tells exactly.
+ * 249 KiB (46 KiB) in double with the default limits, 10 KiB in float for
+ * -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_JOINTS=7 -DSWARMIK_MAX_POP=100.  sizeof
+ * tells exactly.
  */
 typedef struct swarmik_abc {
     swarmik_abc_config cfg;
