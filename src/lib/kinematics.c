@@ -20,12 +20,22 @@ static inline void chain_cs(const swarmik_robot *robot, const swarmik_real cs[],
 
 static inline void sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c);
 
-/* Reference path: libm's cos and sin of every joint, then the chain. */
+/*
+ * Reference path: libm's cos and sin of each joint, then its chain step, in
+ * one loop (joint i-1's trigonometry overlaps joint i's step).  The values
+ * are those of swarmik_fk_trig and the steps those of chain_cs: same bits.
+ */
 void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
 {
-    swarmik_real cs[2 * SWARMIK_MAX_JOINTS];
-    swarmik_fk_trig(robot, q, cs);
-    chain_cs(robot, cs, p);
+    swarmik_real x = 0, y = 0, z = 0;
+    int i;
+    for (i = robot->n - 1; i >= 0; i--) {
+        swarmik_real th = q[i] + robot->joint[i].theta_offset;
+        swarmik_chain_joint(robot, i, r_cos(th), r_sin(th), &x, &y, &z);
+    }
+    p[0] = x;
+    p[1] = y;
+    p[2] = z;
 }
 
 void swarmik_fk_trig(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[])
@@ -58,11 +68,18 @@ void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int f
     swarmik_chain_from(robot, cs, from, pair != NULL ? pair : &cs[2 * from], start, pts);
 }
 
+/* As swarmik_fk_position, with swarmik_sincos_fast. */
 void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
 {
-    swarmik_real cs[2 * SWARMIK_MAX_JOINTS];
-    swarmik_fk_trig_fast(robot, q, cs);
-    chain_cs(robot, cs, p);
+    swarmik_real x = 0, y = 0, z = 0, c, s;
+    int i;
+    for (i = robot->n - 1; i >= 0; i--) {
+        sincos_fast(q[i] + robot->joint[i].theta_offset, &s, &c);
+        swarmik_chain_joint(robot, i, c, s, &x, &y, &z);
+    }
+    p[0] = x;
+    p[1] = y;
+    p[2] = z;
 }
 
 /*
