@@ -7,9 +7,11 @@
 # of frames below it ("worst"), following direct calls inside the library.
 # Callees outside the graph:
 #   libm and compiler builtins (sin, cos, memmove, ...): counted as 0 bytes;
-#   indirect calls (the objective and the clock/trace hooks): counted as the
-#   library's own IK objective, swarmik_ik_objective; a caller's own objective
-#   or hook adds its own depth instead.
+#   indirect calls (objectives, incremental evaluators, clock/trace hooks):
+#   counted as the deepest of the library's own callbacks, which are its
+#   static functions never called directly (so only through a pointer) and
+#   its public objectives (swarmik_ik_objective*, the benchmark functions);
+#   a caller's own objective or hook adds its own depth instead.
 # A dynamic (alloca/VLA) frame or a recursive call makes the exit status 1.
 # The column heading is the first folder below -v root=DIR (the build's O=).
 # Usage: awk -v root=build/stack -f scripts/stack_usage.awk public.txt build/stack/*/obj/lib/*.ci
@@ -40,13 +42,35 @@ FNR == 1 {
 /^edge:/ {
     s = field($0, "sourcename"); d = field($0, "targetname")
     if (!((b, s, d) in seen)) { seen[b, s, d] = 1; n = ++ncallee[b, s]; callee[b, s, n] = d }
+    called[b, d] = 1
     next
+}
+
+# The deepest callback of build bb (see the top); computed once per build.
+function indirect(bb, level,    k, t, v, best) {
+    if (bb in ind_memo) return ind_memo[bb]
+    if (bb in ind_busy) return 0      # a callback that itself calls through a pointer
+    ind_busy[bb] = 1
+    best = 0
+    for (k in own) {
+        split(k, key, SUBSEP)
+        if (key[1] != bb) continue
+        t = key[2]
+        if ((t ~ /:/ && !((bb, t) in called)) ||
+            t ~ /^swarmik_(ik_objective|sphere|rosenbrock|rastrigin|griewank|ackley)/) {
+            v = depth(bb, t, level + 1)
+            if (v > best) best = v
+        }
+    }
+    delete ind_busy[bb]
+    ind_memo[bb] = best
+    return best
 }
 
 # Own frame of t plus its deepest callee, in build bb.
 function depth(bb, t, level,    best, k, v) {
     if (level > 64) { bad = 1; return 0 }
-    if (t == "__indirect_call") t = "swarmik_ik_objective"
+    if (t == "__indirect_call") return indirect(bb, level)
     if (!((bb, t) in own)) return 0
     best = 0
     for (k = 1; k <= ncallee[bb, t]; k++) {
