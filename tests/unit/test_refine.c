@@ -162,6 +162,41 @@ START_TEST(hybrid_solves_every_reachable_target)
 }
 END_TEST
 
+/* Random 6-joint arms with general twists, theta offsets and asymmetric limits: the
+ * Jacobian and the limit handling are not tuned to the paper's arm. */
+START_TEST(hybrid_on_random_arms)
+{
+    swarmik_rng rng;
+    swarmik_hybrid_config c;
+    int arm, i, j;
+    swarmik_hybrid_config_default(&c);
+    swarmik_rng_seed(&rng, 51, 52);
+    for (arm = 0; arm < 6; arm++) {
+        swarmik_dh t[6];
+        swarmik_robot r;
+        for (j = 0; j < 6; j++) {
+            t[j].a = swarmik_rng_range(&rng, 0, SWARMIK_R(0.4));
+            t[j].alpha = swarmik_rng_range(&rng, -3, 3);
+            t[j].d = swarmik_rng_range(&rng, SWARMIK_R(-0.2), SWARMIK_R(0.3));
+            t[j].theta_offset = swarmik_rng_range(&rng, -1, 1);
+            t[j].qmin = swarmik_rng_range(&rng, -3, SWARMIK_R(-0.5));
+            t[j].qmax = swarmik_rng_range(&rng, SWARMIK_R(0.5), 3);
+        }
+        ck_assert_int_eq(swarmik_robot_init(&r, 6, t), SWARMIK_OK);
+        for (i = 0; i < 25; i++) {
+            swarmik_real q[6], p[3];
+            random_q(&rng, &r, q);
+            swarmik_fk_position(&r, q, p);
+            ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, p, (uint64_t)i, NULL), SWARMIK_DONE);
+            ck_assert(swarmik_robot_within_limits(&r, h1.result.x));
+            ck_assert_msg((double)h1.result.f <= EXACT_TOL, "arm %d target %d: %g", arm, i,
+                          (double)h1.result.f);
+            ck_assert(frame_error(&r, h1.result.x, p) <= EXACT_TOL + 8 * TOL_POS);
+        }
+    }
+}
+END_TEST
+
 START_TEST(hybrid_deterministic_and_bounded)
 {
     swarmik_robot r;
@@ -195,6 +230,7 @@ Suite *refine_suite(void)
     tcase_add_test(tc, target_needing_a_limit);
     tcase_add_test(tc, already_solved_and_bad_input);
     tcase_add_test(tc, hybrid_solves_every_reachable_target);
+    tcase_add_test(tc, hybrid_on_random_arms);
     tcase_add_test(tc, hybrid_deterministic_and_bounded);
     suite_add_tcase(s, tc);
     return s;
