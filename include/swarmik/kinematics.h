@@ -17,9 +17,10 @@ void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swa
  *
  * swarmik_fk_trig fills cs[2i] = cos, cs[2i+1] = sin of joint i's angle
  * (q[i] + theta offset) with libm; swarmik_fk_position_cs runs the position
- * chain from such a table.  swarmik_fk_position is exactly trig + chain, so
- * a caller that changes one joint and recomputes only its pair gets the same
- * bits as a full call (ABC's incremental evaluation does this).
+ * chain from such a table.  swarmik_fk_position does the same arithmetic
+ * (the same libm values, the same chain steps, in one loop), so a caller that
+ * changes one joint and recomputes only its pair gets the same bits as a
+ * full call (ABC's incremental evaluation does this).
  * cs must hold 2 * robot->n reals.
  */
 void swarmik_fk_trig(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
