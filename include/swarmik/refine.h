@@ -71,7 +71,9 @@ typedef struct swarmik_hybrid {
 /*
  * Solve IK of robot (kept by pointer) towards target with the combined mode.
  * Deterministic in seed.  hooks: only the clock is used (for the times in
- * result); may be NULL.
+ * result); may be NULL.  Returns SWARMIK_DONE (see result.stop), or
+ * SWARMIK_EINVAL / SWARMIK_ETOOBIG for a bad config and the errors of
+ * swarmik_ik_init for a bad robot or target.
  */
 swarmik_status swarmik_hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
                                     const swarmik_robot *robot, const swarmik_real target[3],
