@@ -41,7 +41,7 @@ sanitize: deps-test
 # --- static analysis ------------------------------------------------------
 # Shipped code and the fuzz targets; the unit tests too for cppcheck (its
 # suppressions file says which false positives Check's macros cause).
-ANALYZE_SRC = $(wildcard src/lib/*.c src/cli/*.c src/tools/*.c tests/fuzz/*.c)
+ANALYZE_SRC = $(wildcard src/lib/*.c src/cli/*.c src/tools/*.c tests/fuzz/*.c tests/limits/*.c)
 ANALYZE_INC := -Iinclude -Isrc/lib -Isrc/cli
 CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 \
     --inline-suppr --suppressions-list=mk/cppcheck-suppressions.txt \
@@ -205,3 +205,14 @@ memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 check-one: determinism-test
 determinism-test: $(CLI)
 	@sh tests/determinism/run.sh $(CLI) $(REAL)
+
+# --- bounded work -------------------------------------------------------------
+# tests/limits/limits.c: settings past the compile-time limits, or whose work
+# would overflow a 32-bit long, are refused at init (in make test).
+.PHONY: limits-test
+check-one: limits-test
+$(BUILD)/limits: tests/limits/limits.c $(HEADERS) $(LIB)
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) -lm
+limits-test: $(BUILD)/limits
+	@$(BUILD)/limits

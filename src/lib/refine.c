@@ -258,7 +258,17 @@ static swarmik_status check_hybrid(const swarmik_hybrid_config *cfg)
     if (cfg->max_attempts > SWARMIK_MAX_ITERATIONS || cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
         return SWARMIK_ETOOBIG;
     st = swarmik_abc_config_check(&cfg->swarm);
-    return st;
+    if (st != SWARMIK_OK)
+        return st;
+    if (cfg->refine.max_iterations < 0 || cfg->refine.max_iterations > SWARMIK_MAX_ITERATIONS)
+        return SWARMIK_EINVAL;
+    /* Without a budget the evaluation count must still fit a 32-bit long (Cortex-M):
+     * per attempt at most (NP + 1) per cycle and init, plus the refinement's. */
+    if (cfg->max_evaluations == 0 &&
+        ((long long)cfg->swarm.colony + 1) * ((long long)cfg->swarm.max_cycles + 1) +
+                cfg->refine.max_iterations + 2 > 2147483647LL / cfg->max_attempts)
+        return SWARMIK_ETOOBIG;
+    return SWARMIK_OK;
 }
 
 static double clock_now(const swarmik_hooks *hooks)

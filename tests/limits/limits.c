@@ -1,0 +1,95 @@
+/*
+ * limits.c - bounded work: a solve too large for the compile-time limits, or
+ * one whose work would overflow the library's counters, is refused at init
+ * with SWARMIK_ETOOBIG, never started (mk/hardening.mk runs this in make test).
+ * The largest accepted settings are accepted: the limits are exact, not loose.
+ */
+#include <stdio.h>
+#include "swarmik.h"
+
+static int failures;
+
+#define EXPECT(cond) \
+    do { \
+        if (!(cond)) { \
+            printf("limits: %s:%d: %s\n", __FILE__, __LINE__, #cond); \
+            failures++; \
+        } \
+    } while (0)
+
+static swarmik_abc abc;
+static swarmik_pso pso;
+static swarmik_hybrid hybrid;
+
+static void abc_limits(const swarmik_problem *p)
+{
+    swarmik_abc_config c;
+    swarmik_abc_config_default(&c);
+    c.colony = SWARMIK_MAX_POP + 2;
+    EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
+    EXPECT(swarmik_abc_step(&abc) == SWARMIK_EINVAL); /* a refused state cannot run */
+    c.colony = SWARMIK_MAX_POP;
+    c.max_cycles = SWARMIK_MAX_ITERATIONS + 1;
+    EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
+    c.max_cycles = SWARMIK_MAX_ITERATIONS;
+    c.max_evaluations = SWARMIK_MAX_EVALUATIONS + 1;
+    EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
+    c.max_evaluations = 0;
+    EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_OK);
+    /* The worst ABC solve still counts in a 32-bit long: (NP + 1) per cycle. */
+    EXPECT((double)(SWARMIK_MAX_POP + 1) * (double)(SWARMIK_MAX_ITERATIONS + 1) < 2147483647.0);
+}
+
+static void pso_limits(const swarmik_problem *p)
+{
+    swarmik_pso_config c;
+    swarmik_pso_config_default(&c);
+    c.particles = SWARMIK_MAX_POP + 1;
+    EXPECT(swarmik_pso_init(&pso, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
+    EXPECT(swarmik_pso_step(&pso) == SWARMIK_EINVAL);
+    c.particles = SWARMIK_MAX_POP;
+    c.max_iterations = SWARMIK_MAX_ITERATIONS + 1;
+    EXPECT(swarmik_pso_init(&pso, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
+    c.max_iterations = SWARMIK_MAX_ITERATIONS;
+    EXPECT(swarmik_pso_init(&pso, &c, p, 1, NULL) == SWARMIK_OK);
+    EXPECT((double)SWARMIK_MAX_POP * (double)(SWARMIK_MAX_ITERATIONS + 1) < 2147483647.0);
+}
+
+static void hybrid_limits(const swarmik_robot *robot, const swarmik_real target[3])
+{
+    swarmik_hybrid_config c;
+    swarmik_hybrid_config_default(&c);
+    c.max_attempts = SWARMIK_MAX_ITERATIONS + 1;
+    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_ETOOBIG);
+    /* Each attempt within the limits, but all of them together past 2^31 evaluations. */
+    c.max_attempts = 10000;
+    c.swarm.colony = SWARMIK_MAX_POP;
+    c.swarm.max_cycles = 10000;
+    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_ETOOBIG);
+    /* An evaluation budget bounds the count: then it is accepted, and stops after
+     * the attempt that spends it (tol 0 is never met). */
+    c.max_evaluations = 20000;
+    c.swarm.max_cycles = 100;
+    c.tol = 0;
+    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_DONE);
+    EXPECT(hybrid.result.stop == SWARMIK_STOP_EVALUATIONS);
+    EXPECT(hybrid.result.evaluations <= 20000 + (SWARMIK_MAX_POP + 1) * 101L + 62);
+    c.refine.max_iterations = -1;
+    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_EINVAL);
+}
+
+int main(void)
+{
+    static swarmik_robot robot;
+    static swarmik_ik ik;
+    swarmik_problem p;
+    swarmik_real q[SWARMIK_PAPER_JOINTS] = {0}, target[3];
+    swarmik_robot_paper(&robot);
+    swarmik_fk_position(&robot, q, target);
+    EXPECT(swarmik_ik_init(&ik, &robot, target, &p) == SWARMIK_OK);
+    abc_limits(&p);
+    pso_limits(&p);
+    hybrid_limits(&robot, target);
+    printf("limits (%s): %s\n", SWARMIK_REAL_NAME, failures == 0 ? "all refused or accepted as expected" : "FAILED");
+    return failures == 0 ? 0 : 1;
+}
