@@ -25,14 +25,18 @@ void swarmik_rng_seed(swarmik_rng *rng, uint64_t initstate, uint64_t initseq)
 /* pcg32_boundedrand_r: reject draws below 2^32 mod bound, so no value is favoured. */
 uint32_t swarmik_rng_below(swarmik_rng *rng, uint32_t bound)
 {
-    uint32_t threshold, r;
+    uint32_t threshold = 0u, r = 0u;
     int tries;
     if (bound == 0u)
         return 0u;
-    threshold = (uint32_t)(-bound) % bound;
     /* Each try fails with probability < 1/2; 64 misses in a row is < 2^-64. */
     for (tries = 0; tries < 64; tries++) {
         r = swarmik_rng_u32(rng);
+        /* threshold < bound, so r >= bound is accepted without dividing for it */
+        if (r >= bound)
+            return r % bound;
+        if (threshold == 0u)
+            threshold = (uint32_t)(-bound) % bound;
         if (r >= threshold)
             return r % bound;
     }
