@@ -102,11 +102,13 @@ stack:
 	    $$(find $(STACK_O) -name '*.ci' | sort)
 
 # --- fuzzing ----------------------------------------------------------------
-# tests/fuzz/fuzz_*.c: one libFuzzer target per parser of outside input, linked
+# tests/fuzz/fuzz_*.c: one libFuzzer target per parser of outside input and one
+# for the library API (fuzz_solve); the parser targets link
 # with the CLI's objects except main.o.  Two ways to run them:
 #   make fuzz        clang + libFuzzer + ASan/UBSan, each target FUZZ_SECONDS
-#                    (default 60) from tests/fuzz/corpus/NAME, new inputs kept
-#                    in build/fuzz/corpus/NAME, crashes in build/fuzz/crash-NAME-*
+#                    (default 60) in each precision from tests/fuzz/corpus/NAME,
+#                    new inputs kept in build/fuzz[/float]/corpus/NAME, crashes
+#                    in build/fuzz[/float]/crash-NAME-*
 #   fuzz-replay      part of `make test` (both precisions) and so of
 #                    `make sanitize`: every seed and every past crash
 #                    (tests/fuzz/regress/NAME) replayed by tests/fuzz/replay.c
@@ -150,19 +152,24 @@ fuzz:
 	@sh scripts/deps.sh fuzz
 	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=double CC=clang \
 	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
-	@for t in $(FUZZ_NAMES); do \
-	    mkdir -p $(FUZZ_O)/corpus/$$t; \
-	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
-	    $(FUZZ_O)/fuzz/libfuzzer/$$t -max_total_time=$(FUZZ_SECONDS) -max_len=$(FUZZ_MAXLEN) \
+	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=float CC=clang \
+	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
+	@for r in double float; do \
+	  b=$(FUZZ_O); [ $$r = float ] && b=$(FUZZ_O)/float; \
+	  for t in $(FUZZ_NAMES); do \
+	    mkdir -p $$b/corpus/$$t; \
+	    echo "fuzz: $$t ($$r) for $(FUZZ_SECONDS) s"; \
+	    $$b/fuzz/libfuzzer/$$t -max_total_time=$(FUZZ_SECONDS) -max_len=$(FUZZ_MAXLEN) \
 	        -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
 	        $$( [ -f tests/fuzz/$$t.dict ] && echo -dict=tests/fuzz/$$t.dict ) \
-	        -artifact_prefix=$(FUZZ_O)/crash-$$t- \
-	        $(FUZZ_O)/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
-	        > $(FUZZ_O)/$$t.log 2>&1 \
-	    || { tail -40 $(FUZZ_O)/$$t.log; echo "fuzz: $$t FAILED, input in $(FUZZ_O)/crash-$$t-*"; exit 1; }; \
+	        -artifact_prefix=$$b/crash-$$t- \
+	        $$b/corpus/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
+	        > $$b/$$t.log 2>&1 \
+	    || { tail -40 $$b/$$t.log; echo "fuzz: $$t ($$r) FAILED, input in $$b/crash-$$t-*"; exit 1; }; \
 	    awk '/stat::number_of_executed_units/ { e = $$2 } /stat::peak_rss_mb/ { m = $$2 } \
-	        END { printf "  %s runs, peak RSS %s MB, no crash; ", e, m }' $(FUZZ_O)/$$t.log; \
-	    echo "corpus $$(ls $(FUZZ_O)/corpus/$$t | wc -l) files"; \
+	        END { printf "  %s runs, peak RSS %s MB, no crash; ", e, m }' $$b/$$t.log; \
+	    echo "corpus $$(ls $$b/corpus/$$t | wc -l) files"; \
+	  done; \
 	done
 
 # --- valgrind ---------------------------------------------------------------

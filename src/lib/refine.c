@@ -332,7 +332,9 @@ swarmik_status swarmik_hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_conf
             return st;
         res->iterations = a;
         res->evaluations += evals;
-        if (err < res->f) {
+        /* The first attempt always counts, as ABC and PSO keep their first point:
+         * with an error of inf or NaN, x would otherwise stay 0, maybe off limits. */
+        if (err < res->f || a == 1) {
             for (i = 0; i < robot->n; i++)
                 res->x[i] = q[i];
             res->f = err;
