@@ -87,6 +87,8 @@ int main(int argc, char **argv)
     int i, bad = 0;
     for (i = 1; i < argc; i++)
         bad |= run_path(argv[i], &count);
-    printf("replay: %s: %ld inputs%s\n", argc > 0 ? argv[0] : "?", count, bad ? ", some unreadable" : "");
+    /* stderr: a target may have sent stdout elsewhere (fuzz_cli reads it back). */
+    fprintf(stderr, "replay: %s: %ld inputs%s\n", argc > 0 ? argv[0] : "?", count,
+            bad ? ", some unreadable" : "");
     return bad ? 1 : 0;
 }
