@@ -25,7 +25,7 @@ uint32_t swarmik_rng_u32(swarmik_rng *rng);
 /* A uniform integer in [0, bound), without modulo bias; 0 when bound is 0. */
 uint32_t swarmik_rng_below(swarmik_rng *rng, uint32_t bound);
 
-/* A uniform real in [0, 1): 53 random bits in double, 24 in float. */
+/* A uniform real in [0, 1) from one 32-bit draw: 32 random bits in double, 24 in float. */
 swarmik_real swarmik_rng_unit(swarmik_rng *rng);
 
 /* A uniform real in [lo, hi]. */

@@ -2,6 +2,7 @@
 #include <stddef.h>
 #include "swarmik/pso.h"
 #include "solver_internal.h"
+#include "rng_inline.h"
 #include "rmath.h"
 
 void swarmik_pso_config_default(swarmik_pso_config *cfg)
@@ -123,22 +124,28 @@ static swarmik_real inertia(const swarmik_pso *pso)
 
 static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real chi)
 {
-    const swarmik_real *g = pso->result.x;
+    /* Locals, so the compiler need not reload them after every store to x and v. */
+    const swarmik_real *g = pso->result.x, *lo = pso->problem.lo, *hi = pso->problem.hi;
+    const swarmik_real c1 = pso->cfg.c1, c2 = pso->cfg.c2;
+    swarmik_real *xi = pso->x[i], *vi = pso->v[i];
+    const swarmik_real *pi = pso->p[i];
+    swarmik_rng rng = pso->rng;
+    const int dim = pso->problem.dim;
     int j;
-    for (j = 0; j < pso->problem.dim; j++) {
-        swarmik_real r1 = swarmik_rng_unit(&pso->rng), r2 = swarmik_rng_unit(&pso->rng);
-        swarmik_real x = pso->x[i][j];
-        swarmik_real v = chi * (w * pso->v[i][j] + pso->cfg.c1 * r1 * (pso->p[i][j] - x) +
-                                pso->cfg.c2 * r2 * (g[j] - x));
+    for (j = 0; j < dim; j++) {
+        swarmik_real r1 = swarmik_pcg32_unit(&rng), r2 = swarmik_pcg32_unit(&rng);
+        swarmik_real x = xi[j];
+        swarmik_real v = chi * (w * vi[j] + c1 * r1 * (pi[j] - x) + c2 * r2 * (g[j] - x));
         v = swarmik_solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
         x += v;
-        if (x < pso->problem.lo[j] || x > pso->problem.hi[j]) {
-            x = swarmik_solver_clamp(x, pso->problem.lo[j], pso->problem.hi[j]);
+        if (x < lo[j] || x > hi[j]) {
+            x = swarmik_solver_clamp(x, lo[j], hi[j]);
             v = 0;
         }
-        pso->x[i][j] = x;
-        pso->v[i][j] = v;
+        xi[j] = x;
+        vi[j] = v;
     }
+    pso->rng = rng;
 }
 
 swarmik_status swarmik_pso_step(swarmik_pso *pso)

@@ -1,16 +1,10 @@
 /* rng.c - PCG32 (PCG-XSH-RR 64/32), after O'Neill's pcg32_random_r. */
 #include "swarmik/rng.h"
-
-#define PCG_MULT 6364136223846793005ULL
+#include "rng_inline.h"
 
 uint32_t swarmik_rng_u32(swarmik_rng *rng)
 {
-    uint64_t old = rng->state;
-    uint32_t xorshifted, rot;
-    rng->state = old * PCG_MULT + rng->inc;
-    xorshifted = (uint32_t)(((old >> 18u) ^ old) >> 27u);
-    rot = (uint32_t)(old >> 59u);
-    return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
+    return swarmik_pcg32_next(rng);
 }
 
 void swarmik_rng_seed(swarmik_rng *rng, uint64_t initstate, uint64_t initseq)
@@ -45,13 +39,7 @@ uint32_t swarmik_rng_below(swarmik_rng *rng, uint32_t bound)
 
 swarmik_real swarmik_rng_unit(swarmik_rng *rng)
 {
-#ifdef SWARMIK_REAL_FLOAT
-    return (swarmik_real)(swarmik_rng_u32(rng) >> 8) * SWARMIK_R(5.9604644775390625e-08); /* 2^-24 */
-#else
-    uint64_t hi = swarmik_rng_u32(rng) >> 5;  /* 27 bits */
-    uint64_t lo = swarmik_rng_u32(rng) >> 6;  /* 26 bits */
-    return (swarmik_real)((hi << 26) | lo) * 1.1102230246251565e-16; /* 2^-53 */
-#endif
+    return swarmik_pcg32_unit(rng);
 }
 
 swarmik_real swarmik_rng_range(swarmik_rng *rng, swarmik_real lo, swarmik_real hi)
