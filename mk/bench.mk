@@ -51,7 +51,7 @@ refine-cli-test: $(CLI)
 
 # make bench-callgrind: instructions per solve under valgrind's callgrind, which do not
 # depend on the load of a shared machine (the way to compare two versions of the code).
-BENCH_SOLVES ?= fk fk-fast abc abc-fast abc-full gabc pso pso-fast hybrid refine
+BENCH_SOLVES ?= fk fk-fast abc abc-libm abc-full gabc pso pso-libm hybrid refine
 .PHONY: bench-callgrind
 bench-callgrind: $(BENCH)
 	@if ! command -v valgrind >/dev/null 2>&1; then \

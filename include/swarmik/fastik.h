@@ -14,9 +14,9 @@
  *    ABC's answers do not change at all (tested).
  *
  *  - swarmik_ik_objective_fast: the same objective with swarmik_sincos_fast
- *    instead of libm (error bound in kinematics.h).  Opt in by setting
- *    problem.objective to it after swarmik_ik_init; results then differ from
- *    the reference path by rounding.
+ *    instead of libm (error bound in kinematics.h).  swarmik_ik_init installs
+ *    it; set problem.objective = swarmik_ik_objective after swarmik_ik_init
+ *    for the libm reference (results differ by rounding only).
  */
 #ifndef SWARMIK_FASTIK_H
 #define SWARMIK_FASTIK_H

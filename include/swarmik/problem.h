@@ -44,13 +44,15 @@ typedef struct swarmik_ik {
 
 /*
  * Set up IK of robot (kept by pointer, must outlive ik) towards target[3]
- * and fill *problem to minimise it.  SWARMIK_EINVAL for NULLs or an empty
+ * and fill *problem to minimise it with swarmik_ik_objective_fast (fastik.h:
+ * sin/cos within 2 ulp of libm); set problem->objective = swarmik_ik_objective
+ * afterwards for the libm reference path.  SWARMIK_EINVAL for NULLs or an empty
  * robot, SWARMIK_ENOTFINITE for a NaN or infinite target.
  */
 swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
                                const swarmik_real target[3], swarmik_problem *problem);
 
-/* The IK objective itself: ctx is a swarmik_ik. */
+/* The IK objective with libm's sin/cos, the reference: ctx is a swarmik_ik. */
 swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim);
 
 #endif /* SWARMIK_PROBLEM_H */

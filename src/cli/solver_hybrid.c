@@ -46,7 +46,8 @@ int cli_hybrid_configure(const cli_solver_params *p, char *err, size_t errlen)
 /* The command line always builds position IK (swarmik_ik_init): take its robot and target. */
 swarmik_status cli_hybrid_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
 {
-    if (problem == NULL || problem->objective != swarmik_ik_objective || problem->ctx == NULL)
+    if (problem == NULL || problem->ctx == NULL ||
+        (problem->objective != swarmik_ik_objective && problem->objective != swarmik_ik_objective_fast))
         return SWARMIK_EINVAL;
     hybrid_ik = (const swarmik_ik *)problem->ctx;
     hybrid_seed = seed;

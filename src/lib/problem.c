@@ -2,6 +2,7 @@
 #include <stddef.h>
 #include "swarmik/problem.h"
 #include "swarmik/kinematics.h"
+#include "swarmik/fastik.h"
 #include "rmath.h"
 
 swarmik_status swarmik_problem_check(const swarmik_problem *problem)
@@ -45,7 +46,9 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
         ik->lo[i] = robot->joint[i].qmin;
         ik->hi[i] = robot->joint[i].qmax;
     }
-    problem->objective = swarmik_ik_objective;
+    /* The fast sin/cos path: within 2 ulp of libm (kinematics.h), and what
+     * brings ABC and PSO within their time targets. */
+    problem->objective = swarmik_ik_objective_fast;
     problem->ctx = ik;
     problem->dim = robot->n;
     problem->lo = ik->lo;

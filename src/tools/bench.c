@@ -4,15 +4,17 @@
  *   bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]
  *   bench --solve WHAT   one solve only, for instruction counts under callgrind
  *                        (make bench-callgrind): fk (1000 reference FKs), fk-fast (1000),
- *                        abc, abc-fast, abc-full (no incremental path), gabc,
- *                        pso, pso-fast, hybrid, refine (paper ABC + LM)
+ *                        abc, abc-libm, abc-full (no incremental path), gabc,
+ *                        pso, pso-libm, hybrid, refine (paper ABC + LM); abc and
+ *                        pso use the default objective (fast sin/cos)
  *
  * Prints, one section after another:
  *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
  *           incremental one-joint move; median of 5N samples of 100000 calls
  *   paper   ms per solve at the paper's settings: ABC NP=100 x 500 cycles
- *           (standard, gbest-guided, without the incremental path, with
- *           fast trig), PSO 300 x 500 (libm and fast trig); median of 5N solves
+ *           (default objective with fast sin/cos: standard, without the
+ *           incremental path, gbest-guided; and the libm reference), PSO
+ *           300 x 500 (default and libm); median of 5N solves
  *   study   seconds for the 100-point study, ABC and PSO at paper settings
  *   ik      the refined and combined modes on --targets sampled reachable
  *           targets (uniform joints within limits, FK): success at 1e-6 and
@@ -193,7 +195,7 @@ static double abc_solve_with(const swarmik_real target[3], swarmik_abc_variant v
 static double abc_solve(const swarmik_real target[3], swarmik_abc_variant variant, int incremental,
                         uint64_t seed, double *f)
 {
-    return abc_solve_with(target, variant, incremental, swarmik_ik_objective, seed, f);
+    return abc_solve_with(target, variant, incremental, swarmik_ik_objective_fast, seed, f);
 }
 
 static double pso_solve(const swarmik_real target[3], swarmik_objective_fn objective, uint64_t seed,
@@ -240,18 +242,18 @@ static void bench_paper(int reps, uint64_t seed)
     }
     paper_row("abc_np100_500_no_incremental", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective_fast,
+        t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective,
                               seed + (uint64_t)r, &f[r]);
-    paper_row("abc_np100_500_fast_sincos", t, f, reps);
+    paper_row("abc_np100_500_libm", t, f, reps);
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_GBEST, 1, seed + (uint64_t)r, &f[r]);
     paper_row("gbest_abc_np100_500", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = pso_solve(target, swarmik_ik_objective, seed + (uint64_t)r, &f[r]);
+        t[r] = pso_solve(target, swarmik_ik_objective_fast, seed + (uint64_t)r, &f[r]);
     paper_row("pso_300x500", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = pso_solve(target, swarmik_ik_objective_fast, seed + (uint64_t)r, &f[r]);
-    paper_row("pso_300x500_fast_sincos", t, f, reps);
+        t[r] = pso_solve(target, swarmik_ik_objective, seed + (uint64_t)r, &f[r]);
+    paper_row("pso_300x500_libm", t, f, reps);
     printf("abc_incremental_same_results,%s\n", same ? "yes" : "NO");
 }
 
@@ -289,9 +291,9 @@ static void bench_study(int reps, uint64_t seed)
     int r;
     sample_targets(tg, 100, seed + 1000);
     for (r = 0; r < reps; r++) {
-        study_once(tg, swarmik_ik_objective, seed, &ta[r], &tp[r]);
+        study_once(tg, swarmik_ik_objective_fast, seed, &ta[r], &tp[r]);
         t[r] = ta[r] + tp[r];
-        study_once(tg, swarmik_ik_objective_fast, seed, &tf[r], &dummy);
+        study_once(tg, swarmik_ik_objective, seed, &tf[r], &dummy);
         tf[r] += dummy;
     }
     printf("\n== study: the 100-point study, ABC (NP=100 x 500) and PSO (300 x 500), one thread\n");
@@ -299,7 +301,7 @@ static void bench_study(int reps, uint64_t seed)
     printf("study_abc_s,%.3f\n", median(ta, reps));
     printf("study_pso_s,%.3f\n", median(tp, reps));
     printf("study_total_s,%.3f\n", median(t, reps));
-    printf("study_total_fast_sincos_s,%.3f\n", median(tf, reps));
+    printf("study_total_libm_s,%.3f\n", median(tf, reps));
 }
 
 static void ik_header(int n)
@@ -426,16 +428,16 @@ static int solve_one(const char *what)
         }
     } else if (strcmp(what, "abc") == 0) {
         abc_solve(target, SWARMIK_ABC_STANDARD, 1, 1, &f);
-    } else if (strcmp(what, "abc-fast") == 0) {
-        abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective_fast, 1, &f);
+    } else if (strcmp(what, "abc-libm") == 0) {
+        abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective, 1, &f);
     } else if (strcmp(what, "abc-full") == 0) {
         abc_solve(target, SWARMIK_ABC_STANDARD, 0, 1, &f);
     } else if (strcmp(what, "gabc") == 0) {
         abc_solve(target, SWARMIK_ABC_GBEST, 1, 1, &f);
     } else if (strcmp(what, "pso") == 0) {
-        pso_solve(target, swarmik_ik_objective, 1, &f);
-    } else if (strcmp(what, "pso-fast") == 0) {
         pso_solve(target, swarmik_ik_objective_fast, 1, &f);
+    } else if (strcmp(what, "pso-libm") == 0) {
+        pso_solve(target, swarmik_ik_objective, 1, &f);
     } else if (strcmp(what, "hybrid") == 0) {
         swarmik_hybrid_config_default(&hc);
         swarmik_hybrid_solve(&hyb, &hc, &robot, target, 1, NULL);
@@ -447,8 +449,8 @@ static int solve_one(const char *what)
         swarmik_refine_config_default(&rc);
         swarmik_refine(&robot, target, q, &rc, NULL);
     } else if (strcmp(what, "none") != 0) { /* none: the baseline of bench-callgrind */
-        fprintf(stderr, "bench: --solve '%s': expected fk, fk-fast, abc, abc-fast, abc-full, gabc, "
-                        "pso, pso-fast, hybrid or refine\n", what);
+        fprintf(stderr, "bench: --solve '%s': expected fk, fk-fast, abc, abc-libm, abc-full, gabc, "
+                        "pso, pso-libm, hybrid or refine\n", what);
         return 2;
     }
     sink = f;

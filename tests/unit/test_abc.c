@@ -160,7 +160,7 @@ START_TEST(solves_paper_target)
         ck_assert(swarmik_robot_within_limits(&r, abc.result.x));
         swarmik_fk_position(&r, abc.result.x, reach);
         err[s] = (double)swarmik_distance(reach, t);
-        ck_near(err[s], abc.result.f, 1e-12); /* the reported error is the real one */
+        ck_near(err[s], abc.result.f, TOL_POS); /* the reported error is the real one */
         ck_assert_int_eq(abc.result.iterations, 500);
         ck_assert_int_le(abc.result.best_iteration, 500);
         /* 50 initial sources, 100 moves a cycle, at most one scout a cycle */

@@ -164,7 +164,7 @@ START_TEST(solves_paper_target)
         ck_assert(swarmik_robot_within_limits(&r, pso.result.x));
         swarmik_fk_position(&r, pso.result.x, reach);
         err[s] = (double)swarmik_distance(reach, t);
-        ck_near(err[s], pso.result.f, 1e-12);
+        ck_near(err[s], pso.result.f, TOL_POS);
         ck_assert_int_eq(pso.result.evaluations, 300 * 501);
     }
     qsort(err, 5, sizeof err[0], cmp_double);
