@@ -61,8 +61,9 @@ cli_num cli_parse_long(const char *s, long min, long max, long *out);
 cli_num cli_parse_u64(const char *s, uint64_t *out);
 
 /*
- * Numbers in the output: %.9g, which is exact for float and ample for the
- * metre and degree values IK works in.  Appends to buf at *pos (bounded by
+ * Numbers in the output: the fewest significant digits (15..17 in double,
+ * 6..9 in float) that read back to exactly the value written, so answers
+ * keep their precision through a CSV.  Appends to buf at *pos (bounded by
  * cap); returns 0, or -1 when buf is full.
  */
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v);

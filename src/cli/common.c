@@ -143,14 +143,34 @@ static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
     return 0;
 }
 
+/* The build's own precision: a value read back must be the value written. */
+#ifdef SWARMIK_REAL_FLOAT
+#define SHORTEST_DIGITS 6
+#define ROUNDTRIP_DIGITS 9
+#define SAME_VALUE(a, b) ((float)(a) == (float)(b))
+#else
+#define SHORTEST_DIGITS 15
+#define ROUNDTRIP_DIGITS 17
+#define SAME_VALUE(a, b) ((a) == (b))
+#endif
+
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
 {
+    char tmp[40];
+    int digits;
     if (*pos >= cap)
         return -1;
     /* -0 prints as 0: the sign of a zero means nothing in a position. */
     if (v == 0.0)
         v = 0.0;
-    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%.9g", v));
+    /* The fewest digits that read back to the same value, so a 1e-9 m answer
+     * survives the CSV and short values stay short. */
+    for (digits = SHORTEST_DIGITS; digits < ROUNDTRIP_DIGITS; digits++) {
+        snprintf(tmp, sizeof tmp, "%.*g", digits, v);
+        if (!isfinite(v) || SAME_VALUE(strtod(tmp, NULL), v))
+            break;
+    }
+    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%.*g", digits, v));
 }
 
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)

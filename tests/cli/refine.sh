@@ -4,8 +4,8 @@
 # Reachable targets from `swarmik sample`; each answer's angles are run
 # through tests/cli/fk.awk (forward kinematics written apart from the C code)
 # and must land on the target, within the joint limits.  The printed angles
-# have 9 significant digits (about 1e-7 deg), so the check is 1e-6 m in
-# double (the library's own error_m column must be <= 1e-9) and 1e-4 m in float.
+# read back exactly, so the check is 2e-9 m in double (the library's own
+# error_m column must be <= 1e-9) and 1e-4 m in float.
 set -u
 S=${1:?usage: refine.sh SWARMIK [double|float]}
 REAL=${2:-double}
@@ -14,7 +14,7 @@ ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
 T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-refine.XXXXXX")
 trap 'rm -rf "$T"' EXIT INT TERM
-if [ "$REAL" = float ]; then TOL=2e-5 POS=1e-4; else TOL=1e-9 POS=1e-6; fi
+if [ "$REAL" = float ]; then TOL=2e-5 POS=1e-4; else TOL=1e-9 POS=2e-9; fi
 passed=0 failed=0
 
 check() { # NAME CONDITION-RESULT(ok or a message)

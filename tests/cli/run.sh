@@ -144,7 +144,11 @@ run "fk --frames" 0 $NUL "$S" fk --frames 45 0 45 0 45 0 0
 line_is 1 "frame,x,y,z"; out_lines 9; line_is 2 "0,0,0,0"; line_is 3 "1,0,0,0.5"
 end=$(sed -n 9p "$T/out" | cut -d, -f2-)
 "$S" fk 45 0 45 0 45 0 0 | sed -n 2p >"$T/pos"
-ok_if "last frame is the end effector" "$( [ "$end" = "$(cat "$T/pos")" ] && echo ok || echo "$end")"
+# frames multiply forward, fk chains backward: equal to rounding, not to the bit
+for k in 1 2 3; do
+    ok_if "last frame is the end effector ($k)" \
+        "$(near "$(echo "$end" | cut -d, -f$k)" "$(cut -d, -f$k "$T/pos")")"
+done
 
 # ---- fk from CSV ---------------------------------------------------------
 run "fk csv" 0 "$T/poses.csv" "$S" fk
