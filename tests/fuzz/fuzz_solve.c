@@ -48,21 +48,20 @@ static swarmik_real take_real(bytes *b)
     return (swarmik_real)((int)take_u8(b) - 128) / SWARMIK_R(64);
 }
 
-static void check_result(const swarmik_robot *robot, swarmik_ik *ik, const swarmik_result *r,
-                         long max_iterations)
+static void check_result(const swarmik_robot *robot, const swarmik_problem *problem,
+                         const swarmik_result *r, long max_iterations)
 {
     swarmik_real f;
     fuzz_check(r->iterations >= 0 && r->iterations <= max_iterations);
     fuzz_check(r->best_iteration >= 0 && r->best_iteration <= r->iterations);
     fuzz_check(r->evaluations >= r->best_evaluation && r->best_evaluation >= 1);
     fuzz_check(swarmik_robot_within_limits(robot, r->x));
-    f = swarmik_ik_objective(ik, r->x, robot->n);
-    if (f == f)
-        fuzz_check(r->f == f);
+    /* The problem's own objective (swarmik_ik_init picks it), NaN mapped as the solvers do. */
+    f = swarmik_problem_eval(problem, r->x);
+    fuzz_check(r->f == f);
 }
 
-static void run_abc(bytes *b, const swarmik_robot *robot, swarmik_ik *ik,
-                    const swarmik_problem *problem)
+static void run_abc(bytes *b, const swarmik_robot *robot, const swarmik_problem *problem)
 {
     static swarmik_abc abc;
     swarmik_abc_config c;
@@ -84,11 +83,10 @@ static void run_abc(bytes *b, const swarmik_robot *robot, swarmik_ik *ik,
     fuzz_check(st == SWARMIK_OK);
     fuzz_check(swarmik_abc_run(&abc) == SWARMIK_DONE && abc.result.stop != SWARMIK_STOP_NONE);
     fuzz_check(swarmik_abc_step(&abc) == SWARMIK_DONE);
-    check_result(robot, ik, &abc.result, c.max_cycles);
+    check_result(robot, problem, &abc.result, c.max_cycles);
 }
 
-static void run_pso(bytes *b, const swarmik_robot *robot, swarmik_ik *ik,
-                    const swarmik_problem *problem)
+static void run_pso(bytes *b, const swarmik_robot *robot, const swarmik_problem *problem)
 {
     static swarmik_pso pso;
     swarmik_pso_config c;
@@ -112,7 +110,7 @@ static void run_pso(bytes *b, const swarmik_robot *robot, swarmik_ik *ik,
     }
     fuzz_check(st == SWARMIK_OK);
     fuzz_check(swarmik_pso_run(&pso) == SWARMIK_DONE && pso.result.stop != SWARMIK_STOP_NONE);
-    check_result(robot, ik, &pso.result, c.max_iterations);
+    check_result(robot, problem, &pso.result, c.max_iterations);
 }
 
 static void run_refine(bytes *b, const swarmik_robot *robot, const swarmik_real target[3])
@@ -178,8 +176,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         target[i] = take_real(&b);
     if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK)
         return 0;
-    run_abc(&b, &robot, &ik, &problem);
-    run_pso(&b, &robot, &ik, &problem);
+    run_abc(&b, &robot, &problem);
+    run_pso(&b, &robot, &problem);
     run_refine(&b, &robot, target);
     return 0;
 }
