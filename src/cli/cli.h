@@ -14,25 +14,29 @@
 #define CLI_EXIT_USAGE 2     /* bad command line; usage on stderr */
 #define CLI_EXIT_DATAERR 65  /* some input row (or the robot file) was bad */
 #define CLI_EXIT_NOINPUT 66  /* an input file could not be opened */
+#define CLI_EXIT_OSERR 71    /* out of memory for a command's working buffers */
 #define CLI_EXIT_IOERR 74    /* writing the output failed */
 
 /* The name messages give standard input. */
 #define CLI_STDIN_NAME "<stdin>"
 
-/* Silence every message (the fuzz targets set this). */
-extern int cli_silent;
+/*
+ * Messages go to the stream msg the caller passes down (stderr in the tool);
+ * msg NULL drops them (the fuzz targets).  No switch of its own: whoever
+ * runs a command or a parser decides where its messages go.
+ */
 
 /* "swarmik: FILE:LINE: what" (line 0 leaves out the line). */
-void cli_report(const char *file, long line, const char *fmt, ...)
+void cli_report(FILE *msg, const char *file, long line, const char *fmt, ...)
 #ifdef __GNUC__
-    __attribute__((format(printf, 3, 4)))
+    __attribute__((format(printf, 4, 5)))
 #endif
     ;
 
 /* "swarmik: what" */
-void cli_error(const char *fmt, ...)
+void cli_error(FILE *msg, const char *fmt, ...)
 #ifdef __GNUC__
-    __attribute__((format(printf, 1, 2)))
+    __attribute__((format(printf, 2, 3)))
 #endif
     ;
 
@@ -72,14 +76,14 @@ int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
 
 
-/* Open FILE for reading ("-" or NULL is stdin); NULL after a message. */
-FILE *cli_open_input(const char *path, const char **name);
+/* Open FILE for reading ("-" or NULL is stdin); NULL after a message on msg. */
+FILE *cli_open_input(FILE *msg, const char *path, const char **name);
 void cli_close_input(FILE *fp);
 
 /* Seconds on CLOCK_MONOTONIC; the library's clock hook (ctx unused). */
 double cli_clock(void *ctx);
 
-/* Flush stdout and report a write error: returns 0 or CLI_EXIT_IOERR. */
-int cli_finish_output(void);
+/* Flush stdout and report a write error on msg: returns 0 or CLI_EXIT_IOERR. */
+int cli_finish_output(FILE *msg);
 
 #endif

@@ -7,6 +7,7 @@
  * rounded to 9 digits on the way (as `sample` prints them).
  */
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 #include "cli.h"
 #include "commands.h"
@@ -131,7 +132,7 @@ static void write_header(int with_id, int frames)
 }
 
 /* fk Q1 ... QN */
-static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a)
+static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, FILE *msg)
 {
     swarmik_real q[SWARMIK_MAX_JOINTS];
     char err[200];
@@ -140,18 +141,18 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a)
         double v;
         cli_num r = cli_parse_real(a->operands[j], &v);
         if (r != CLI_NUM_OK) {
-            cli_error("fk: q%d: '%s' %s", j + 1, a->operands[j], cli_num_phrase(r));
+            cli_error(msg, "fk: q%d: '%s' %s", j + 1, a->operands[j], cli_num_phrase(r));
             return CLI_EXIT_USAGE;
         }
         if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
-            cli_error("fk: %s", err);
+            cli_error(msg, "fk: %s", err);
             return CLI_EXIT_DATAERR;
         }
     }
     write_header(0, a->frames);
     if (write_position(robot, q, a->frames, NULL) != 0)
         return CLI_EXIT_DATAERR;
-    return cli_finish_output();
+    return cli_finish_output(msg);
 }
 
 /* Columns named like joint angles: q followed by digits only. */
@@ -176,7 +177,7 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
     for (i = 0; i < t->ncols; i++) {
         long k = q_number(t->names[i]);
         if (k == 0 || k > robot->n) {
-            cli_report(t->in.name, t->header_line,
+            cli_report(t->in.msg, t->in.name, t->header_line,
                        "unknown column '%s': the robot has joints q1..q%d", t->names[i], robot->n);
             return -1;
         }
@@ -185,8 +186,8 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
         snprintf(name, sizeof name, "q%d", j + 1);
         col[j] = cli_table_column(t, name);
         if (col[j] == -1)
-            cli_report(t->in.name, t->header_line, "missing column '%s' (the robot has %d joints)",
-                       name, robot->n);
+            cli_report(t->in.msg, t->in.name, t->header_line,
+                       "missing column '%s' (the robot has %d joints)", name, robot->n);
         if (col[j] < 0)
             return -1;
     }
@@ -208,7 +209,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
     uint64_t idv = (uint64_t)s->t.ordinal;
     int j;
     if (s->id_col >= 0 && cli_parse_u64(s->t.fields[s->id_col], &idv) != CLI_NUM_OK) {
-        cli_report(s->t.in.name, s->t.in.line, "id '%s' is not a non-negative integer",
+        cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "id '%s' is not a non-negative integer",
                    s->t.fields[s->id_col]);
         return -1;
     }
@@ -221,51 +222,68 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
         double v;
         cli_num r = cli_parse_real(f, &v);
         if (r != CLI_NUM_OK) {
-            cli_report(s->t.in.name, s->t.in.line, "q%d: '%s' %s", j + 1, f, cli_num_phrase(r));
+            cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "q%d: '%s' %s", j + 1, f,
+                       cli_num_phrase(r));
             return -1;
         }
         if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
-            cli_report(s->t.in.name, s->t.in.line, "%s", err);
+            cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "%s", err);
             return -1;
         }
     }
     if (write_position(robot, q, a->frames, id) != 0) {
-        cli_report(s->t.in.name, s->t.in.line, "output row too long");
+        cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "output row too long");
         return -1;
     }
     return 0;
 }
 
-static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path)
+/* Rows of the table in s, already begun; returns the exit status. */
+static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a, FILE *msg)
 {
-    static fk_stream s;
-    const char *name;
-    FILE *fp = cli_open_input(path, &name);
-    int rc, bad = 0, r;
-    if (fp == NULL)
-        return CLI_EXIT_NOINPUT;
-    rc = cli_table_begin(&s.t, fp, name);
-    if (rc == 0 && map_joint_columns(&s.t, robot, s.col) != 0)
-        rc = CLI_EXIT_DATAERR;
-    if (rc == 0 && (s.id_col = cli_table_column(&s.t, "id")) == -2)
-        rc = CLI_EXIT_DATAERR;
-    if (rc != 0) {
-        cli_close_input(fp);
-        return rc;
-    }
-    write_header(s.id_col >= 0 || a->frames, a->frames);
-    while ((r = cli_table_next(&s.t)) != 0) {
-        if (r > 0 && fk_row(&s, robot, a) == 0)
+    int bad = 0, r, rc;
+    if (map_joint_columns(&s->t, robot, s->col) != 0)
+        return CLI_EXIT_DATAERR;
+    s->id_col = cli_table_column(&s->t, "id");
+    if (s->id_col == -2)
+        return CLI_EXIT_DATAERR;
+    write_header(s->id_col >= 0 || a->frames, a->frames);
+    while ((r = cli_table_next(&s->t)) != 0) {
+        if (r > 0 && fk_row(s, robot, a) == 0)
             continue;
         bad = 1;
         if (ferror(stdout))
             break;
     }
-    if (cli_table_end(&s.t) != 0)
+    if (cli_table_end(&s->t) != 0)
         bad = 1;
-    cli_close_input(fp);
-    rc = cli_finish_output();
+    rc = cli_finish_output(msg);
     return rc != 0 ? rc : (bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK);
+}
+
+static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path, FILE *msg)
+{
+    fk_stream *s;
+    const char *name;
+    FILE *fp;
+    int rc;
+    /* About 9 KiB of line buffers: on the heap, once per command. */
+    s = malloc(sizeof *s);
+    if (s == NULL) {
+        cli_error(msg, "fk: out of memory");
+        return CLI_EXIT_OSERR;
+    }
+    fp = cli_open_input(msg, path, &name);
+    if (fp == NULL) {
+        free(s);
+        return CLI_EXIT_NOINPUT;
+    }
+    rc = cli_table_begin(&s->t, fp, name, msg);
+    if (rc == 0)
+        rc = fk_rows(s, robot, a, msg);
+    cli_close_input(fp);
+    free(s);
+    return rc;
 }
 
 static int looks_numeric(const char *s)
@@ -274,7 +292,7 @@ static int looks_numeric(const char *s)
     return cli_parse_real(s, &v) != CLI_NUM_SYNTAX;
 }
 
-int cli_cmd_fk(int argc, char **argv)
+int cli_cmd_fk(int argc, char **argv, FILE *msg)
 {
     cli_fk_args a;
     swarmik_robot robot;
@@ -285,19 +303,21 @@ int cli_cmd_fk(int argc, char **argv)
         return CLI_EXIT_OK;
     }
     if (rc != CLI_PARSE_OK) {
-        cli_error("fk: %s", err);
-        cli_help_fk(stderr);
+        cli_error(msg, "fk: %s", err);
+        if (msg != NULL)
+            cli_help_fk(msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(a.robot, &robot);
+    rc = cli_robot_load(msg, a.robot, &robot);
     if (rc != 0)
         return rc;
     /* N angles, unless N is 1 and the one operand reads as a file name. */
     if (a.noperands == robot.n && (robot.n > 1 || looks_numeric(a.operands[0])))
-        return fk_from_arguments(&robot, &a);
+        return fk_from_arguments(&robot, &a, msg);
     if (a.noperands <= 1)
-        return fk_from_stream(&robot, &a, a.noperands == 1 ? a.operands[0] : NULL);
-    cli_error("fk: expected %d joint angles or one FILE, got %d operands", robot.n, a.noperands);
-    cli_help_fk(stderr);
+        return fk_from_stream(&robot, &a, a.noperands == 1 ? a.operands[0] : NULL, msg);
+    cli_error(msg, "fk: expected %d joint angles or one FILE, got %d operands", robot.n, a.noperands);
+    if (msg != NULL)
+        cli_help_fk(msg);
     return CLI_EXIT_USAGE;
 }

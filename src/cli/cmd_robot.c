@@ -40,7 +40,7 @@ static void print_value(double v, int exact, const char *sep)
         printf("%.9g%s", v == 0.0 ? 0.0 : v, sep);
 }
 
-int cli_cmd_robot(int argc, char **argv)
+int cli_cmd_robot(int argc, char **argv, FILE *msg)
 {
     swarmik_robot robot;
     cli_opts s;
@@ -57,12 +57,13 @@ int cli_cmd_robot(int argc, char **argv)
             cli_help_robot(stdout);
             return CLI_EXIT_OK;
         } else {
-            cli_error("robot: %s", id == CLI_OPT_OPERAND ? "takes no operands" : s.err);
-            cli_help_robot(stderr);
+            cli_error(msg, "robot: %s", id == CLI_OPT_OPERAND ? "takes no operands" : s.err);
+            if (msg != NULL)
+                cli_help_robot(msg);
             return CLI_EXIT_USAGE;
         }
     }
-    rc = cli_robot_load(path, &robot);
+    rc = cli_robot_load(msg, path, &robot);
     if (rc != 0)
         return rc;
     cli_robot_reach(&robot, center, &radius);
@@ -87,5 +88,5 @@ int cli_cmd_robot(int argc, char **argv)
         print_value((double)j->qmin, 1, ",");
         print_value((double)j->qmax, 1, "\n");
     }
-    return cli_finish_output();
+    return cli_finish_output(msg);
 }

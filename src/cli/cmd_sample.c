@@ -118,7 +118,7 @@ static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id)
     return 0;
 }
 
-int cli_cmd_sample(int argc, char **argv)
+int cli_cmd_sample(int argc, char **argv, FILE *msg)
 {
     cli_sample_args a;
     swarmik_robot robot;
@@ -130,11 +130,12 @@ int cli_cmd_sample(int argc, char **argv)
         return CLI_EXIT_OK;
     }
     if (rc != CLI_PARSE_OK) {
-        cli_error("sample: %s", err);
-        cli_help_sample(stderr);
+        cli_error(msg, "sample: %s", err);
+        if (msg != NULL)
+            cli_help_sample(msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(a.robot, &robot);
+    rc = cli_robot_load(msg, a.robot, &robot);
     if (rc != 0)
         return rc;
     fputs("id,x,y,z", stdout);
@@ -143,11 +144,11 @@ int cli_cmd_sample(int argc, char **argv)
     fputc('\n', stdout);
     for (i = 1; i <= a.n; i++) {
         if (sample_row(&robot, a.seed, (uint64_t)i) != 0) {
-            cli_error("sample: row %ld does not fit the output buffer", i);
+            cli_error(msg, "sample: row %ld does not fit the output buffer", i);
             return CLI_EXIT_DATAERR;
         }
         if (ferror(stdout))
             break;
     }
-    return cli_finish_output();
+    return cli_finish_output(msg);
 }

@@ -6,6 +6,7 @@
  * the rows of one process).  The row id is the `id` column, or else the data
  * row's number (1 for the first row after the header, bad rows counted).
  */
+#include <stdlib.h>
 #include <string.h>
 #include "cli.h"
 #include "commands.h"
@@ -97,8 +98,9 @@ void cli_help_solve(FILE *out)
             "  -h, --help           this help\n"
             "  -V, --version        the version\n"
             "\n"
-            "status: ok             the answer (with --tol, an error within T)\n"
-            "        not_converged  --tol T was given and the error is still above T\n"
+            "status: ok             the answer (within the solver's tolerance, if it has one)\n"
+            "        not_converged  the error is above the solver's tolerance: --tol T, or\n"
+            "                       the hybrid's own (1e-9 m; 1e-5 m in float) without it\n"
             "        unreachable    the target is farther from the first joint's axis point\n"
             "                       (0,0,d1) than |a1| + sum sqrt(a^2+d^2) of the other\n"
             "                       joints: no pose reaches it; solved best-effort anyway\n"
@@ -262,21 +264,25 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
             return CLI_PARSE_USAGE;
         }
     }
-    if (check_accepted(a, err, errlen) != 0 || a->solver->configure(&a->params, err, errlen) != 0)
+    if (check_accepted(a, err, errlen) != 0 ||
+        a->solver->configure(&a->config, &a->params, err, errlen) != 0)
         return CLI_PARSE_USAGE;
     return CLI_PARSE_OK;
 }
 
 /* ---- the run ---- */
 
+/* One `solve` command's working state: large (the solver's), so malloc'd once. */
 typedef struct solve_run {
     const cli_solve_args *a;
     const swarmik_robot *robot;
+    FILE *msg;                /* messages (stderr; NULL: none) */
     double center[3], radius;
     cli_table t;
     int xcol[3], id_col;
     FILE *trace;
     uint64_t id;
+    cli_solver_ctx solver;    /* the current row's solve */
 } solve_run;
 
 static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarmik_real *x, int n)
@@ -335,7 +341,7 @@ static const char *row_status(const solve_run *run, const swarmik_real target[3]
     double dz = (double)target[2] - run->center[2];
     if (dx * dx + dy * dy + dz * dz > run->radius * run->radius)
         return "unreachable";
-    if (run->a->params.tol > 0 && (double)f > run->a->params.tol)
+    if (run->a->config.success_tol > 0 && (double)f > run->a->config.success_tol)
         return "not_converged";
     return "ok";
 }
@@ -381,15 +387,17 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
     hooks.trace = run->trace != NULL ? trace_row : NULL;
     hooks.trace_ctx = run;
     if (st == SWARMIK_OK)
-        st = sv->init(&problem, swarmik_seed_derive(run->a->seed, run->id), &hooks);
+        st = sv->init(&run->solver, &run->a->config, &problem,
+                      swarmik_seed_derive(run->a->seed, run->id), &hooks);
     if (st != SWARMIK_OK) {
-        cli_report(run->t.in.name, run->t.in.line, "cannot solve this target: %s", swarmik_status_name(st));
+        cli_report(run->msg, run->t.in.name, run->t.in.line, "cannot solve this target: %s",
+                   swarmik_status_name(st));
         return -1;
     }
     /* The library bounds every solve; the guard only makes that visible here. */
-    for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS && sv->step() == SWARMIK_OK; guard++)
+    for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS && sv->step(&run->solver) == SWARMIK_OK; guard++)
         ;
-    r = sv->result();
+    r = sv->result(&run->solver);
     if (run->a->refine)
         r = refine_answer(run, target, r, &refined);
     bad |= cli_put_u64(row, sizeof row, &pos, run->id);
@@ -420,7 +428,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
     bad |= cli_put_str(row, sizeof row, &pos, row_status(run, target, r->f));
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (bad) {
-        cli_report(run->t.in.name, run->t.in.line, "output row too long");
+        cli_report(run->msg, run->t.in.name, run->t.in.line, "output row too long");
         return -1;
     }
     fputs(row, stdout);
@@ -437,7 +445,7 @@ static int solve_row(solve_run *run)
     int k;
     run->id = (uint64_t)run->t.ordinal;
     if (run->id_col >= 0 && cli_parse_u64(run->t.fields[run->id_col], &run->id) != CLI_NUM_OK) {
-        cli_report(run->t.in.name, run->t.in.line, "id '%s' is not a non-negative integer",
+        cli_report(run->msg, run->t.in.name, run->t.in.line, "id '%s' is not a non-negative integer",
                    run->t.fields[run->id_col]);
         return -1;
     }
@@ -446,11 +454,13 @@ static int solve_row(solve_run *run)
         double v;
         cli_num r = cli_parse_real(f, &v);
         if (r != CLI_NUM_OK) {
-            cli_report(run->t.in.name, run->t.in.line, "%s: '%s' %s", axis[k], f, cli_num_phrase(r));
+            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' %s", axis[k], f,
+                       cli_num_phrase(r));
             return -1;
         }
         if (v > CLI_MAX_COORD || v < -CLI_MAX_COORD) {
-            cli_report(run->t.in.name, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f, CLI_MAX_COORD);
+            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f,
+                       CLI_MAX_COORD);
             return -1;
         }
         target[k] = (swarmik_real)v;
@@ -465,8 +475,8 @@ static int map_columns(solve_run *run)
     for (k = 0; k < 3; k++) {
         run->xcol[k] = cli_table_column(&run->t, axis[k]);
         if (run->xcol[k] == -1)
-            cli_report(run->t.in.name, run->t.header_line, "missing column '%s' (targets need x,y,z)",
-                       axis[k]);
+            cli_report(run->msg, run->t.in.name, run->t.header_line,
+                       "missing column '%s' (targets need x,y,z)", axis[k]);
         if (run->xcol[k] < 0)
             return -1;
     }
@@ -478,10 +488,10 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
 {
     cli_progress prog;
     int r, bad = 0;
-    if (cli_table_begin(&run->t, fp, name) != 0 || map_columns(run) != 0)
+    if (cli_table_begin(&run->t, fp, name, run->msg) != 0 || map_columns(run) != 0)
         return CLI_EXIT_DATAERR;
     write_headers(run);
-    cli_progress_begin(&prog, run->a->progress, fp);
+    cli_progress_begin(&prog, run->a->progress, fp, run->msg);
     while ((r = cli_table_next(&run->t)) != 0) {
         if (r < 0 || solve_row(run) != 0) {
             bad = 1;
@@ -498,15 +508,40 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
     return bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK;
 }
 
-int cli_cmd_solve(int argc, char **argv)
+/* Open the input (and the trace), solve every row, close, flush: the exit status. */
+static int solve_file(solve_run *run)
 {
-    static solve_run run;
-    static cli_solve_args a;
-    swarmik_robot robot;
+    const cli_solve_args *a = run->a;
     const char *name;
+    int rc, out;
+    FILE *fp = cli_open_input(run->msg, a->input, &name);
+    if (fp == NULL)
+        return CLI_EXIT_NOINPUT;
+    if (a->trace != NULL && (run->trace = fopen(a->trace, "w")) == NULL) {
+        cli_error(run->msg, "--trace %s: cannot open for writing", a->trace);
+        cli_close_input(fp);
+        return CLI_EXIT_USAGE;
+    }
+    rc = solve_stream(run, fp, name);
+    cli_close_input(fp);
+    if (run->trace != NULL) {
+        int failed = fflush(run->trace) != 0 || ferror(run->trace);
+        if (fclose(run->trace) != 0 || failed) {
+            cli_error(run->msg, "--trace %s: write error", a->trace);
+            rc = CLI_EXIT_IOERR;
+        }
+    }
+    out = cli_finish_output(run->msg);
+    return out != 0 ? out : rc;
+}
+
+int cli_cmd_solve(int argc, char **argv, FILE *msg)
+{
+    cli_solve_args a;
+    swarmik_robot robot;
+    solve_run *run;
     char err[200];
-    FILE *fp;
-    int rc = cli_solve_parse(argc, argv, &a, err, sizeof err), out;
+    int rc = cli_solve_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
         cli_help_solve(stdout);
         return CLI_EXIT_OK;
@@ -516,34 +551,25 @@ int cli_cmd_solve(int argc, char **argv)
         return CLI_EXIT_OK;
     }
     if (rc != CLI_PARSE_OK) {
-        cli_error("solve: %s", err);
-        fputs("usage: swarmik solve [options] [FILE]   (swarmik solve --help for more)\n", stderr);
+        cli_error(msg, "solve: %s", err);
+        if (msg != NULL)
+            fputs("usage: swarmik solve [options] [FILE]   (swarmik solve --help for more)\n", msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(a.robot, &robot);
+    rc = cli_robot_load(msg, a.robot, &robot);
     if (rc != 0)
         return rc;
-    memset(&run, 0, sizeof run);
-    run.a = &a;
-    run.robot = &robot;
-    cli_robot_reach(&robot, run.center, &run.radius);
-    fp = cli_open_input(a.input, &name);
-    if (fp == NULL)
-        return CLI_EXIT_NOINPUT;
-    if (a.trace != NULL && (run.trace = fopen(a.trace, "w")) == NULL) {
-        cli_error("--trace %s: cannot open for writing", a.trace);
-        cli_close_input(fp);
-        return CLI_EXIT_USAGE;
+    /* Hundreds of KiB (the solver's state): once per command, zeroed, freed below. */
+    run = calloc(1, sizeof *run);
+    if (run == NULL) {
+        cli_error(msg, "solve: out of memory (%lu bytes)", (unsigned long)sizeof *run);
+        return CLI_EXIT_OSERR;
     }
-    rc = solve_stream(&run, fp, name);
-    cli_close_input(fp);
-    if (run.trace != NULL) {
-        int failed = fflush(run.trace) != 0 || ferror(run.trace);
-        if (fclose(run.trace) != 0 || failed) {
-            cli_error("--trace %s: write error", a.trace);
-            rc = CLI_EXIT_IOERR;
-        }
-    }
-    out = cli_finish_output();
-    return out != 0 ? out : rc;
+    run->a = &a;
+    run->robot = &robot;
+    run->msg = msg;
+    cli_robot_reach(&robot, run->center, &run->radius);
+    rc = solve_file(run);
+    free(run);
+    return rc;
 }

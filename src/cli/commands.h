@@ -1,7 +1,8 @@
 /*
  * commands.h - the subcommands of swarmik.  Each takes the words after its
- * name and returns the exit status.  Each also has a parse function that
- * only fills a struct (no output, no exit), for tests and fuzzing.
+ * name and the stream for its messages (stderr in the tool, NULL for none)
+ * and returns the exit status.  Each also has a parse function that only
+ * fills a struct (no output, no exit), for tests and fuzzing.
  */
 #ifndef SWARMIK_CLI_COMMANDS_H
 #define SWARMIK_CLI_COMMANDS_H
@@ -18,10 +19,10 @@
 /* "swarmik 0.1.0 (double)" and the build's limits. */
 void cli_print_version(FILE *out);
 
-int cli_cmd_sample(int argc, char **argv);
-int cli_cmd_fk(int argc, char **argv);
-int cli_cmd_solve(int argc, char **argv);
-int cli_cmd_robot(int argc, char **argv);
+int cli_cmd_sample(int argc, char **argv, FILE *msg);
+int cli_cmd_fk(int argc, char **argv, FILE *msg);
+int cli_cmd_solve(int argc, char **argv, FILE *msg);
+int cli_cmd_robot(int argc, char **argv, FILE *msg);
 
 void cli_help_sample(FILE *out);
 void cli_help_fk(FILE *out);
@@ -51,6 +52,7 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
 typedef struct cli_solve_args {
     const cli_solver *solver;
     cli_solver_params params;
+    cli_solver_config config;  /* solver->configure's result: its settings and success_tol */
     uint64_t seed;
     const char *robot;
     const char *trace;

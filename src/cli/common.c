@@ -10,33 +10,31 @@
 #include <time.h>
 #include "cli.h"
 
-int cli_silent = 0;
-
-void cli_report(const char *file, long line, const char *fmt, ...)
+void cli_report(FILE *msg, const char *file, long line, const char *fmt, ...)
 {
     va_list ap;
-    if (cli_silent)
+    if (msg == NULL)
         return;
     if (line > 0)
-        fprintf(stderr, "swarmik: %s:%ld: ", file, line);
+        fprintf(msg, "swarmik: %s:%ld: ", file, line);
     else
-        fprintf(stderr, "swarmik: %s: ", file);
+        fprintf(msg, "swarmik: %s: ", file);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    vfprintf(msg, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    fputc('\n', msg);
 }
 
-void cli_error(const char *fmt, ...)
+void cli_error(FILE *msg, const char *fmt, ...)
 {
     va_list ap;
-    if (cli_silent)
+    if (msg == NULL)
         return;
-    fputs("swarmik: ", stderr);
+    fputs("swarmik: ", msg);
     va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
+    vfprintf(msg, fmt, ap);
     va_end(ap);
-    fputc('\n', stderr);
+    fputc('\n', msg);
 }
 
 const char *cli_num_phrase(cli_num r)
@@ -194,7 +192,7 @@ int cli_put_long(char *buf, size_t cap, size_t *pos, long v)
     return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%ld", v));
 }
 
-FILE *cli_open_input(const char *path, const char **name)
+FILE *cli_open_input(FILE *msg, const char *path, const char **name)
 {
     FILE *fp;
     if (path == NULL || strcmp(path, "-") == 0) {
@@ -204,7 +202,7 @@ FILE *cli_open_input(const char *path, const char **name)
     *name = path;
     fp = fopen(path, "r");
     if (fp == NULL)
-        cli_error("%s: cannot open: %s", path, strerror(errno));
+        cli_error(msg, "%s: cannot open: %s", path, strerror(errno));
     return fp;
 }
 
@@ -223,10 +221,10 @@ double cli_clock(void *ctx)
     return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
-int cli_finish_output(void)
+int cli_finish_output(FILE *msg)
 {
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        cli_error("error writing the output: %s", strerror(errno));
+        cli_error(msg, "error writing the output: %s", strerror(errno));
         return CLI_EXIT_IOERR;
     }
     return CLI_EXIT_OK;

@@ -3,10 +3,11 @@
 #include "csv.h"
 #include "cli.h"
 
-void cli_reader_init(cli_reader *r, FILE *fp, const char *name)
+void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)
 {
     r->fp = fp;
     r->name = name;
+    r->msg = msg;
     r->line = 0;
     r->len = 0;
     r->buf[0] = '\0';
@@ -66,13 +67,13 @@ cli_line cli_reader_next_data(cli_reader *r)
                 return CLI_LINE_OK;
             break;
         case CLI_LINE_TOOLONG:
-            cli_report(r->name, r->line, "line longer than %d bytes, skipped", CLI_LINE_MAX);
+            cli_report(r->msg, r->name, r->line, "line longer than %d bytes, skipped", CLI_LINE_MAX);
             return st;
         case CLI_LINE_NUL:
-            cli_report(r->name, r->line, "line holds a NUL byte, skipped");
+            cli_report(r->msg, r->name, r->line, "line holds a NUL byte, skipped");
             return st;
         case CLI_LINE_IOERR:
-            cli_report(r->name, r->line + 1, "read error");
+            cli_report(r->msg, r->name, r->line + 1, "read error");
             return st;
         case CLI_LINE_EOF:
             return st;

@@ -30,12 +30,14 @@ typedef enum cli_line {
 typedef struct cli_reader {
     FILE *fp;
     const char *name;           /* for messages: a path or "<stdin>" */
+    FILE *msg;                  /* where they go (cli_report); NULL: nowhere */
     long line;                  /* number of the line last read, from 1 */
     size_t len;                 /* its length */
     char buf[CLI_LINE_MAX + 1]; /* the line, NUL-terminated, without its end */
 } cli_reader;
 
-void cli_reader_init(cli_reader *r, FILE *fp, const char *name);
+/* Read fp; messages about its lines name it name and go to msg (NULL: none). */
+void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg);
 
 /* Read the next line. */
 cli_line cli_reader_next(cli_reader *r);

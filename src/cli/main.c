@@ -10,7 +10,7 @@
 
 typedef struct command {
     const char *name;
-    int (*run)(int argc, char **argv);
+    int (*run)(int argc, char **argv, FILE *msg);
     void (*help)(FILE *out);
     const char *summary;
 } command;
@@ -56,7 +56,7 @@ static int help(int argc, char **argv)
     }
     c = find(argv[0]);
     if (c == NULL || argc > 1) {
-        cli_error("help: unknown command '%s'", argv[0]);
+        cli_error(stderr, "help: unknown command '%s'", argv[0]);
         usage(stderr);
         return CLI_EXIT_USAGE;
     }
@@ -77,13 +77,13 @@ int main(int argc, char **argv)
         return help(argc - 2, argv + 2);
     if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "-V") == 0) {
         cli_print_version(stdout);
-        return cli_finish_output();
+        return cli_finish_output(stderr);
     }
     c = find(argv[1]);
     if (c == NULL) {
-        cli_error("unknown command '%s'", argv[1]);
+        cli_error(stderr, "unknown command '%s'", argv[1]);
         usage(stderr);
         return CLI_EXIT_USAGE;
     }
-    return c->run(argc - 2, argv + 2);
+    return c->run(argc - 2, argv + 2, stderr);
 }

@@ -1,16 +1,15 @@
-/* progress.c - a progress line on stderr (see progress.h). */
+/* progress.c - a progress line on the message stream (see progress.h). */
 #define _POSIX_C_SOURCE 200809L
 #include <sys/stat.h>
 #include <unistd.h>
 #include "cli.h"
 #include "progress.h"
 
-void cli_progress_begin(cli_progress *p, int mode, FILE *in)
+void cli_progress_begin(cli_progress *p, int mode, FILE *in, FILE *out)
 {
     struct stat st;
-    p->enabled = mode > 0 || (mode == 0 && isatty(STDERR_FILENO));
-    if (cli_silent)
-        p->enabled = 0;
+    p->enabled = out != NULL && (mode > 0 || (mode == 0 && isatty(fileno(out))));
+    p->out = out;
     p->in = in;
     p->size = -1;
     if (p->enabled && fstat(fileno(in), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
@@ -25,14 +24,14 @@ static void draw(cli_progress *p, double now)
 {
     double dt = now - p->t0;
     double rate = dt > 0 ? (double)p->rows / dt : 0.0;
-    fprintf(stderr, "\rswarmik: %ld rows, %.1f rows/s", p->rows, rate);
+    fprintf(p->out, "\rswarmik: %ld rows, %.1f rows/s", p->rows, rate);
     if (p->size > 0) {
         long at = ftell(p->in);
         double share = at > 0 ? (double)at / (double)p->size : 0.0;
         if (share > 0 && share <= 1.0)
-            fprintf(stderr, ", %.0f s left  ", dt * (1.0 - share) / share);
+            fprintf(p->out, ", %.0f s left  ", dt * (1.0 - share) / share);
     }
-    fflush(stderr);
+    fflush(p->out);
     p->drawn = 1;
 }
 
@@ -54,5 +53,5 @@ void cli_progress_end(cli_progress *p)
     if (!p->enabled)
         return;
     draw(p, cli_clock(NULL));
-    fputc('\n', stderr);
+    fputc('\n', p->out);
 }

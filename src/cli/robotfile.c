@@ -35,10 +35,11 @@ static void default_order(robot_reader *rr)
 static int read_header(robot_reader *rr, char *fields[], int nf)
 {
     const char *name = rr->in.name;
+    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     int i, k;
     if (nf != ROBOT_COLUMNS) {
-        cli_report(name, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)",
+        cli_report(msg, name, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)",
                    nf, ROBOT_COLUMNS);
         return -1;
     }
@@ -49,12 +50,12 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
             if (strcmp(fields[i], column_name[k]) == 0)
                 break;
         if (k == ROBOT_COLUMNS) {
-            cli_report(name, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max)",
+            cli_report(msg, name, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max)",
                        fields[i]);
             return -1;
         }
         if (rr->order[k] >= 0) {
-            cli_report(name, line, "robot column '%s' appears twice", fields[i]);
+            cli_report(msg, name, line, "robot column '%s' appears twice", fields[i]);
             return -1;
         }
         rr->order[k] = i;
@@ -66,11 +67,12 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
 static int read_joint(robot_reader *rr, char *fields[], int nf)
 {
     const char *name = rr->in.name;
+    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     double v[ROBOT_COLUMNS];
     int k;
     if (nf != ROBOT_COLUMNS) {
-        cli_report(name, line, "%s fields in a robot row: %d, expected %d (a,alpha,d,theta,min,max)",
+        cli_report(msg, name, line, "%s fields in a robot row: %d, expected %d (a,alpha,d,theta,min,max)",
                    nf < ROBOT_COLUMNS ? "too few" : "too many", nf, ROBOT_COLUMNS);
         return -1;
     }
@@ -78,16 +80,16 @@ static int read_joint(robot_reader *rr, char *fields[], int nf)
         const char *f = fields[rr->order[k]];
         cli_num r = cli_parse_real(f, &v[k]);
         if (r != CLI_NUM_OK) {
-            cli_report(name, line, "robot column '%s': '%s' %s", column_name[k], f, cli_num_phrase(r));
+            cli_report(msg, name, line, "robot column '%s': '%s' %s", column_name[k], f, cli_num_phrase(r));
             return -1;
         }
     }
     if (v[4] > v[5]) {
-        cli_report(name, line, "joint %d: min %.9g is above max %.9g", rr->n + 1, v[4], v[5]);
+        cli_report(msg, name, line, "joint %d: min %.9g is above max %.9g", rr->n + 1, v[4], v[5]);
         return -1;
     }
     if (rr->n >= SWARMIK_MAX_JOINTS) {
-        cli_report(name, line, "more than %d joints (SWARMIK_MAX_JOINTS of this build)",
+        cli_report(msg, name, line, "more than %d joints (SWARMIK_MAX_JOINTS of this build)",
                    SWARMIK_MAX_JOINTS);
         return -1;
     }
@@ -112,7 +114,7 @@ static void read_line(robot_reader *rr)
     char *fields[CLI_MAX_FIELDS];
     int nf = cli_csv_split(rr->in.buf, fields, CLI_MAX_FIELDS);
     if (nf < 0) {
-        cli_report(rr->in.name, rr->in.line, "unterminated quoted field");
+        cli_report(rr->in.msg, rr->in.name, rr->in.line, "unterminated quoted field");
         rr->bad = 1;
         return;
     }
@@ -134,13 +136,13 @@ static void read_line(robot_reader *rr)
     rr->n++;
 }
 
-int cli_robot_read(FILE *fp, const char *name, swarmik_robot *robot)
+int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
 {
-    static robot_reader rr; /* holds a 4 KiB line: off the stack */
+    robot_reader rr; /* 4 KiB of line buffer: fine on the CLI's stack, and reentrant */
     cli_line st;
     swarmik_status ss;
     memset(&rr, 0, sizeof rr);
-    cli_reader_init(&rr.in, fp, name);
+    cli_reader_init(&rr.in, fp, name, msg);
     default_order(&rr);
     robot->n = 0;
     while ((st = cli_reader_next_data(&rr.in)) != CLI_LINE_EOF) {
@@ -152,20 +154,20 @@ int cli_robot_read(FILE *fp, const char *name, swarmik_robot *robot)
             break;
     }
     if (rr.n == 0 && !rr.bad) {
-        cli_report(name, 0, "robot file has no joints");
+        cli_report(msg, name, 0, "robot file has no joints");
         return CLI_EXIT_DATAERR;
     }
     if (rr.bad)
         return CLI_EXIT_DATAERR;
     ss = swarmik_robot_init(robot, rr.n, rr.table);
     if (ss != SWARMIK_OK) {
-        cli_report(name, 0, "robot rejected: %s", swarmik_status_name(ss));
+        cli_report(msg, name, 0, "robot rejected: %s", swarmik_status_name(ss));
         return CLI_EXIT_DATAERR;
     }
     return 0;
 }
 
-int cli_robot_load(const char *path, swarmik_robot *robot)
+int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot)
 {
     const char *name;
     FILE *fp;
@@ -174,10 +176,10 @@ int cli_robot_load(const char *path, swarmik_robot *robot)
         swarmik_robot_paper(robot);
         return 0;
     }
-    fp = cli_open_input(path, &name);
+    fp = cli_open_input(msg, path, &name);
     if (fp == NULL)
         return CLI_EXIT_NOINPUT;
-    rc = cli_robot_read(fp, name, robot);
+    rc = cli_robot_read(fp, name, msg, robot);
     cli_close_input(fp);
     return rc;
 }

@@ -16,13 +16,14 @@
 #include "swarmik.h"
 
 /*
- * Read a robot from fp (name is for messages).  Returns 0, or
- * CLI_EXIT_DATAERR after one message per bad line (robot->n is then 0).
+ * Read a robot from fp (name is for messages, which go to msg; NULL: none).
+ * Returns 0, or CLI_EXIT_DATAERR after one message per bad line (robot->n
+ * is then 0).
  */
-int cli_robot_read(FILE *fp, const char *name, swarmik_robot *robot);
+int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot);
 
-/* --robot PATH, or the paper's arm for NULL; returns 0 or an exit code. */
-int cli_robot_load(const char *path, swarmik_robot *robot);
+/* --robot PATH, or the paper's arm for NULL; returns 0 or an exit code (messages to msg). */
+int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);
 
 /*
  * A sound bound on the reach: every end-effector position lies within

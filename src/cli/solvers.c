@@ -1,8 +1,8 @@
 /*
  * solvers.c - the solver table and its ABC, gbest-ABC and PSO entries.
  *
- * The states are large (tens to hundreds of KiB) and one row is solved at
- * a time, so each solver keeps one static state.
+ * The entries keep nothing of their own: settings go into the caller's
+ * cli_solver_config, solves into the caller's cli_solver_ctx.
  */
 #include <stdio.h>
 #include <string.h>
@@ -45,106 +45,108 @@ static int check_budget(const cli_solver_params *p, long pop, char *err, size_t 
 
 /* ---- ABC (standard and gbest-guided) ---- */
 
-static swarmik_abc abc_state;
-static swarmik_abc_config abc_cfg;
-
-static int abc_configure_variant(const cli_solver_params *p, swarmik_abc_variant variant,
-                                 char *err, size_t errlen)
+static int abc_configure_variant(cli_solver_config *out, const cli_solver_params *p,
+                                 swarmik_abc_variant variant, char *err, size_t errlen)
 {
-    swarmik_abc_config_default(&abc_cfg);
+    swarmik_abc_config *cfg = &out->u.abc;
+    swarmik_abc_config_default(cfg);
     if (p->pop > 0)
-        abc_cfg.colony = (int)(p->pop > SWARMIK_MAX_POP ? SWARMIK_MAX_POP + 1 : p->pop);
-    if (check_budget(p, p->pop > 0 ? p->pop : abc_cfg.colony, err, errlen) != 0)
+        cfg->colony = (int)(p->pop > SWARMIK_MAX_POP ? SWARMIK_MAX_POP + 1 : p->pop);
+    if (check_budget(p, p->pop > 0 ? p->pop : cfg->colony, err, errlen) != 0)
         return -1;
-    if (abc_cfg.colony < 4 || abc_cfg.colony % 2 != 0) {
+    if (cfg->colony < 4 || cfg->colony % 2 != 0) {
         snprintf(err, errlen, "--pop %d: an ABC colony (employed + onlooker bees) must be even and at least 4",
-                 abc_cfg.colony);
+                 cfg->colony);
         return -1;
     }
-    abc_cfg.max_cycles = p->iters;
-    abc_cfg.limit = p->limit;
-    abc_cfg.tol = (swarmik_real)p->tol;
-    abc_cfg.selection = p->selection;
-    abc_cfg.variant = variant;
-    if (swarmik_abc_config_check(&abc_cfg) != SWARMIK_OK) {
+    cfg->max_cycles = p->iters;
+    cfg->limit = p->limit;
+    cfg->tol = (swarmik_real)p->tol;
+    cfg->selection = p->selection;
+    cfg->variant = variant;
+    if (swarmik_abc_config_check(cfg) != SWARMIK_OK) {
         snprintf(err, errlen, "the ABC settings are not valid");
         return -1;
     }
+    out->success_tol = p->tol; /* 0 without --tol: the whole budget, no criterion */
     return 0;
 }
 
-static int abc_configure(const cli_solver_params *p, char *err, size_t errlen)
+static int abc_configure(cli_solver_config *cfg, const cli_solver_params *p, char *err, size_t errlen)
 {
-    return abc_configure_variant(p, SWARMIK_ABC_STANDARD, err, errlen);
+    return abc_configure_variant(cfg, p, SWARMIK_ABC_STANDARD, err, errlen);
 }
 
-static int gabc_configure(const cli_solver_params *p, char *err, size_t errlen)
+static int gabc_configure(cli_solver_config *cfg, const cli_solver_params *p, char *err, size_t errlen)
 {
-    return abc_configure_variant(p, SWARMIK_ABC_GBEST, err, errlen);
+    return abc_configure_variant(cfg, p, SWARMIK_ABC_GBEST, err, errlen);
 }
 
-static swarmik_status abc_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
+static swarmik_status abc_init(cli_solver_ctx *ctx, const cli_solver_config *cfg,
+                               const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
 {
-    return swarmik_abc_init(&abc_state, &abc_cfg, problem, seed, hooks);
+    ctx->cfg = cfg;
+    return swarmik_abc_init(&ctx->state.abc, &cfg->u.abc, problem, seed, hooks);
 }
 
-static swarmik_status abc_step(void)
+static swarmik_status abc_step(cli_solver_ctx *ctx)
 {
-    return swarmik_abc_step(&abc_state);
+    return swarmik_abc_step(&ctx->state.abc);
 }
 
-static const swarmik_result *abc_result(void)
+static const swarmik_result *abc_result(const cli_solver_ctx *ctx)
 {
-    return &abc_state.result;
+    return &ctx->state.abc.result;
 }
 
 /* ---- PSO ---- */
 
-static swarmik_pso pso_state;
-static swarmik_pso_config pso_cfg;
-
-static int pso_configure(const cli_solver_params *p, char *err, size_t errlen)
+static int pso_configure(cli_solver_config *out, const cli_solver_params *p, char *err, size_t errlen)
 {
-    swarmik_pso_config_default(&pso_cfg);
+    swarmik_pso_config *cfg = &out->u.pso;
+    swarmik_pso_config_default(cfg);
     if (p->variant == SWARMIK_PSO_INERTIA)
-        swarmik_pso_config_inertia(&pso_cfg);
-    if (check_budget(p, p->pop > 0 ? p->pop : pso_cfg.particles, err, errlen) != 0)
+        swarmik_pso_config_inertia(cfg);
+    if (check_budget(p, p->pop > 0 ? p->pop : cfg->particles, err, errlen) != 0)
         return -1;
     if (p->pop > 0)
-        pso_cfg.particles = (int)p->pop;
-    if (pso_cfg.particles < 2) {
-        snprintf(err, errlen, "--pop %d: PSO needs at least 2 particles", pso_cfg.particles);
+        cfg->particles = (int)p->pop;
+    if (cfg->particles < 2) {
+        snprintf(err, errlen, "--pop %d: PSO needs at least 2 particles", cfg->particles);
         return -1;
     }
-    pso_cfg.max_iterations = p->iters;
+    cfg->max_iterations = p->iters;
     /* Only the constants given override the variant's own. */
-    if (p->given & CLI_P_C1) pso_cfg.c1 = (swarmik_real)p->c1;
-    if (p->given & CLI_P_C2) pso_cfg.c2 = (swarmik_real)p->c2;
-    if (p->given & CLI_P_CHI) pso_cfg.chi = (swarmik_real)p->chi;
-    if (p->given & CLI_P_WSTART) pso_cfg.w_start = (swarmik_real)p->w_start;
-    if (p->given & CLI_P_WEND) pso_cfg.w_end = (swarmik_real)p->w_end;
-    if (p->given & CLI_P_VMAX) pso_cfg.vmax_frac = (swarmik_real)p->vmax;
-    pso_cfg.tol = (swarmik_real)p->tol;
-    if (swarmik_pso_config_check(&pso_cfg) != SWARMIK_OK) {
+    if (p->given & CLI_P_C1) cfg->c1 = (swarmik_real)p->c1;
+    if (p->given & CLI_P_C2) cfg->c2 = (swarmik_real)p->c2;
+    if (p->given & CLI_P_CHI) cfg->chi = (swarmik_real)p->chi;
+    if (p->given & CLI_P_WSTART) cfg->w_start = (swarmik_real)p->w_start;
+    if (p->given & CLI_P_WEND) cfg->w_end = (swarmik_real)p->w_end;
+    if (p->given & CLI_P_VMAX) cfg->vmax_frac = (swarmik_real)p->vmax;
+    cfg->tol = (swarmik_real)p->tol;
+    if (swarmik_pso_config_check(cfg) != SWARMIK_OK) {
         snprintf(err, errlen, "the PSO settings are not valid (c1, c2, chi must be >= 0, vmax > 0)");
         return -1;
     }
+    out->success_tol = p->tol; /* 0 without --tol: the whole budget, no criterion */
     return 0;
 }
 
-static swarmik_status pso_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
+static swarmik_status pso_init(cli_solver_ctx *ctx, const cli_solver_config *cfg,
+                               const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks)
 {
-    return swarmik_pso_init(&pso_state, &pso_cfg, problem, seed, hooks);
+    ctx->cfg = cfg;
+    return swarmik_pso_init(&ctx->state.pso, &cfg->u.pso, problem, seed, hooks);
 }
 
-static swarmik_status pso_step(void)
+static swarmik_status pso_step(cli_solver_ctx *ctx)
 {
-    return swarmik_pso_step(&pso_state);
+    return swarmik_pso_step(&ctx->state.pso);
 }
 
-static const swarmik_result *pso_result(void)
+static const swarmik_result *pso_result(const cli_solver_ctx *ctx)
 {
-    return &pso_state.result;
+    return &ctx->state.pso.result;
 }
 
 #define ABC_PARAMS (CLI_P_POP | CLI_P_ITERS | CLI_P_LIMIT | CLI_P_SELECTION | CLI_P_TOL)

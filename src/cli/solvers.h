@@ -1,10 +1,13 @@
 /*
  * solvers.h - the solvers `swarmik solve` offers, one table entry each.
  *
- * To add a solver (a hybrid, a refinement stage, ...) write its five
- * functions in its own file and add one line to cli_solvers[] in solvers.c.
- * The command line parses every tuning option into cli_solver_params; an
- * entry says which of them it uses (CLI_P_*), and solve refuses the others.
+ * To add a solver (a hybrid, a refinement stage, ...) write its four
+ * functions in its own file, add its config and state to the unions below
+ * and one line to cli_solvers[] in solvers.c.  The command line parses every
+ * tuning option into cli_solver_params; an entry says which of them it uses
+ * (CLI_P_*), and solve refuses the others.  No entry keeps state of its own:
+ * configure writes a cli_solver_config, the others work on the caller's
+ * cli_solver_ctx.
  */
 #ifndef SWARMIK_CLI_SOLVERS_H
 #define SWARMIK_CLI_SOLVERS_H
@@ -40,25 +43,63 @@ typedef struct cli_solver_params {
 /* Fill in the defaults common to all solvers. */
 void cli_solver_params_default(cli_solver_params *p);
 
+/*
+ * What configure makes of the params, once, before any row: the solver's own
+ * settings and the tolerance that defines its success.  It belongs to the
+ * parsed command line (cli_solve_args) and is read-only from then on.
+ */
+typedef struct cli_solver_config {
+    union {
+        swarmik_abc_config abc;       /* abc, gabc */
+        swarmik_pso_config pso;       /* pso */
+        swarmik_hybrid_config hybrid; /* hybrid */
+    } u;
+    double success_tol; /* an error above it is not_converged; 0: no criterion */
+} cli_solver_config;
+
+/* The hybrid's solve in progress: the library runs it in one call from step(). */
+typedef struct cli_hybrid_run {
+    swarmik_hybrid state;
+    const swarmik_ik *ik;      /* from init's problem; NULL once solved */
+    uint64_t seed;
+    swarmik_hooks hooks;
+} cli_hybrid_run;
+
+/*
+ * One solve in progress, owned by the caller.  Large (hundreds of KiB with
+ * the default limits: sizeof tells), so allocate it, never on the stack.
+ * One context serves any number of rows, one after the other.
+ */
+typedef struct cli_solver_ctx {
+    const cli_solver_config *cfg; /* set by init, kept by pointer */
+    union {
+        swarmik_abc abc;
+        swarmik_pso pso;
+        cli_hybrid_run hybrid;
+    } state;
+} cli_solver_ctx;
+
 typedef struct cli_solver {
     const char *name;     /* --solver NAME, and the `solver` column */
     const char *summary;  /* one line for --help */
     unsigned accepts;     /* CLI_P_* options it uses */
-    /* Check the params once, before any row: 0, or -1 with a message in err. */
-    int (*configure)(const cli_solver_params *p, char *err, size_t errlen);
-    /* Start one solve; the problem and hooks are copied. */
-    swarmik_status (*init)(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks);
+    /* Check the params once, before any row, into cfg: 0, or -1 with a message in err. */
+    int (*configure)(cli_solver_config *cfg, const cli_solver_params *p, char *err, size_t errlen);
+    /* Start one solve in ctx; the problem and hooks are copied, cfg must outlive the solve. */
+    swarmik_status (*init)(cli_solver_ctx *ctx, const cli_solver_config *cfg,
+                           const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks);
     /* One iteration: SWARMIK_OK for more, SWARMIK_DONE when finished. */
-    swarmik_status (*step)(void);
+    swarmik_status (*step)(cli_solver_ctx *ctx);
     /* The answer so far. */
-    const swarmik_result *(*result)(void);
+    const swarmik_result *(*result)(const cli_solver_ctx *ctx);
 } cli_solver;
 
 /* The hybrid entry (solver_hybrid.c): small swarm + refinement + restarts. */
-int cli_hybrid_configure(const cli_solver_params *p, char *err, size_t errlen);
-swarmik_status cli_hybrid_init(const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks);
-swarmik_status cli_hybrid_step(void);
-const swarmik_result *cli_hybrid_result(void);
+int cli_hybrid_configure(cli_solver_config *out, const cli_solver_params *p, char *err, size_t errlen);
+swarmik_status cli_hybrid_init(cli_solver_ctx *ctx, const cli_solver_config *cfg,
+                               const swarmik_problem *problem, uint64_t seed, const swarmik_hooks *hooks);
+swarmik_status cli_hybrid_step(cli_solver_ctx *ctx);
+const swarmik_result *cli_hybrid_result(const cli_solver_ctx *ctx);
 
 /* The table, ended by an entry with a NULL name. */
 extern const cli_solver cli_solvers[];

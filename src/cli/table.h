@@ -23,8 +23,11 @@ typedef struct cli_table {
     int ioerr;                       /* reading failed (reported) */
 } cli_table;
 
-/* Read the header.  0, or CLI_EXIT_DATAERR after a message (empty input, bad header). */
-int cli_table_begin(cli_table *t, FILE *fp, const char *name);
+/*
+ * Read the header.  0, or CLI_EXIT_DATAERR after a message (empty input, bad
+ * header).  This and every later message about the table go to msg (NULL: none).
+ */
+int cli_table_begin(cli_table *t, FILE *fp, const char *name, FILE *msg);
 
 /* The index of column name: -1 when absent; a message and -2 when it appears twice. */
 int cli_table_column(cli_table *t, const char *name);

@@ -35,6 +35,7 @@ static void check_solve(int argc, char **argv)
     static cli_solve_args a;
     static swarmik_robot robot;
     static swarmik_ik ik;
+    static cli_solver_ctx ctx;
     swarmik_problem problem;
     swarmik_real target[3] = {SWARMIK_R(0.4), SWARMIK_R(0.2), SWARMIK_R(0.6)};
     swarmik_status st;
@@ -48,13 +49,13 @@ static void check_solve(int argc, char **argv)
     fuzz_check(a.params.pop <= SWARMIK_MAX_POP && a.params.iters <= SWARMIK_MAX_ITERATIONS);
     swarmik_robot_paper(&robot);
     fuzz_check(swarmik_ik_init(&ik, &robot, target, &problem) == SWARMIK_OK);
-    fuzz_check(a.solver->init(&problem, a.seed, NULL) == SWARMIK_OK);
+    fuzz_check(a.solver->init(&ctx, &a.config, &problem, a.seed, NULL) == SWARMIK_OK);
     /* The hybrid's one step is its whole solve (up to --iters attempts): too long here. */
     if (strcmp(a.solver->name, "hybrid") == 0)
         return;
-    st = a.solver->step();
+    st = a.solver->step(&ctx);
     fuzz_check(st == SWARMIK_OK || st == SWARMIK_DONE);
-    fuzz_check(swarmik_robot_within_limits(&robot, a.solver->result()->x));
+    fuzz_check(swarmik_robot_within_limits(&robot, a.solver->result(&ctx)->x));
 }
 
 static void check_fk(int argc, char **argv)
@@ -88,7 +89,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size_t n = size < TEXT_MAX ? size : TEXT_MAX;
     char *p = text, *nl;
     int argc = 0, first = 0;
-    cli_silent = 1;
     memcpy(text, data, n);
     text[n] = '\0';
     /* One word per line (a NUL also ends a word, as it would in argv). */

@@ -89,7 +89,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     unsigned pick = size > 0 ? data[0] : 0;
     FILE *fp;
     int rc;
-    cli_silent = 1;
     if (setup() != 0)
         return 0;
     fp = fopen(in_path, "wb");
@@ -105,10 +104,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (pick % 6 < 4) {
         solve_argv[1] = solver[pick % 6];
         solve_argv[10] = in_path;
-        rc = cli_cmd_solve(11, solve_argv);
+        rc = cli_cmd_solve(11, solve_argv, NULL);
     } else {
         fk_argv[0] = in_path;
-        rc = cli_cmd_fk(pick % 6 == 4 ? 1 : 2, fk_argv);
+        rc = cli_cmd_fk(pick % 6 == 4 ? 1 : 2, fk_argv, NULL);
     }
     fflush(stdout);
     fuzz_check(rc == 0 || rc == CLI_EXIT_DATAERR);

@@ -58,10 +58,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     swarmik_real lo[SWARMIK_MAX_JOINTS], hi[SWARMIK_MAX_JOINTS], mid[SWARMIK_MAX_JOINTS], p[3];
     FILE *fp = fuzz_stream(data, size);
     int i;
-    cli_silent = 1;
     if (fp == NULL)
         return 0;
-    i = cli_robot_read(fp, "fuzz", &robot);
+    i = cli_robot_read(fp, "fuzz", NULL, &robot);
     fclose(fp);
     if (i != 0) {
         fuzz_check(i == CLI_EXIT_DATAERR && robot.n == 0);

@@ -40,10 +40,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int col[4], k, r;
     size_t rows = 0;
     FILE *fp = fuzz_stream(data, size);
-    cli_silent = 1;
     if (fp == NULL)
         return 0;
-    if (cli_table_begin(&t, fp, "fuzz") != 0) {
+    if (cli_table_begin(&t, fp, "fuzz", NULL) != 0) {
         fclose(fp);
         return 0;
     }
