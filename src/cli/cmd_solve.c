@@ -83,7 +83,7 @@ void cli_help_solve(FILE *out)
             "      --w-start W, --w-end W   PSO inertia weight, first and last iteration\n"
             "      --vmax F         PSO velocity clamp, share of each joint's range (0.5)\n"
             "  -t, --tol T          stop a row once its error is <= T metres; default 0 runs\n"
-            "                       the whole budget, as the paper did\n"
+            "                       the whole budget, as the paper did (the hybrid: 1e-9 m)\n"
             "      --refine         polish each answer with bounded Levenberg-Marquardt\n"
             "                       (within the joint limits; solver column NAME+refine)\n"
             "  -s, --seed S         run seed, 0..2^64-1 (default 1)\n"
