@@ -64,6 +64,9 @@ cli_num cli_parse_long(const char *s, long min, long max, long *out);
 /* An unsigned 64-bit integer (ids and seeds), decimal, no sign. */
 cli_num cli_parse_u64(const char *s, uint64_t *out);
 
+/* The --seed option's value: 0, or -1 with the usage message in err. */
+int cli_parse_seed(const char *arg, uint64_t *seed, char *err, size_t errlen);
+
 /*
  * Numbers in the output: the fewest significant digits (15..17 in double,
  * 6..9 in float) that read back to exactly the value written, so answers

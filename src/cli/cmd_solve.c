@@ -238,10 +238,8 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
             }
             break;
         case OPT_SEED:
-            if (cli_parse_u64(s.arg, &a->seed) != CLI_NUM_OK) {
-                snprintf(err, errlen, "--seed '%.40s': expected an integer from 0 to 2^64-1", s.arg);
+            if (cli_parse_seed(s.arg, &a->seed, err, errlen) != 0)
                 return CLI_PARSE_USAGE;
-            }
             break;
         case OPT_ROBOT: a->robot = s.arg; break;
         case OPT_TRACE: a->trace = s.arg; break;

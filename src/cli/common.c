@@ -130,6 +130,14 @@ cli_num cli_parse_u64(const char *s, uint64_t *out)
     return CLI_NUM_OK;
 }
 
+int cli_parse_seed(const char *arg, uint64_t *seed, char *err, size_t errlen)
+{
+    if (cli_parse_u64(arg, seed) == CLI_NUM_OK)
+        return 0;
+    snprintf(err, errlen, "--seed '%.40s': expected an integer from 0 to 2^64-1", arg);
+    return -1;
+}
+
 /* Append what snprintf made of one value; -1 when it did not fit. */
 static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
 {
