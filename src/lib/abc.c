@@ -184,7 +184,9 @@ static void onlookers_karaboga(swarmik_abc *abc)
             maxfit = abc->fit[i];
     i = 0;
     for (scans = 0; placed < abc->foods && scans < (long)ONLOOKER_MAX_PASSES * abc->foods; scans++) {
-        swarmik_real p = SWARMIK_R(0.9) * abc->fit[i] / maxfit + SWARMIK_R(0.1);
+        /* Every source infinitely bad (fit 0): all equally likely, not 0/0. */
+        swarmik_real p = maxfit > 0 ? SWARMIK_R(0.9) * abc->fit[i] / maxfit + SWARMIK_R(0.1)
+                                    : SWARMIK_R(1);
         if (swarmik_rng_unit(&abc->rng) < p) {
             move_source(abc, i);
             placed++;
@@ -203,6 +205,10 @@ static void onlookers_roulette(swarmik_abc *abc)
         int i;
         for (i = 0; i < abc->foods; i++)
             sum += abc->fit[i];
+        if (!(sum > 0)) { /* every source infinitely bad: pick one uniformly */
+            move_source(abc, (int)swarmik_rng_below(&abc->rng, (uint32_t)abc->foods));
+            continue;
+        }
         r = swarmik_rng_unit(&abc->rng) * sum;
         for (i = 0; i < abc->foods - 1; i++) {
             acc += abc->fit[i];

@@ -240,6 +240,38 @@ START_TEST(zero_cycles_is_init_only)
 }
 END_TEST
 
+/* An objective that is NaN everywhere (infinitely bad after swarmik_problem_eval). */
+static swarmik_real nowhere_objective(void *ctx, const swarmik_real x[], int dim)
+{
+    (void)ctx;
+    (void)x;
+    (void)dim;
+    return (swarmik_real)NAN;
+}
+
+/* With every fitness 0 the onlookers must still each make a move (no 0/0
+ * probabilities), under both selection rules, and the best stays in bounds. */
+START_TEST(all_sources_infinitely_bad)
+{
+    swarmik_abc_config c;
+    swarmik_real lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
+    swarmik_problem p = {nowhere_objective, NULL, 3, lo, hi};
+    int sel;
+    for (sel = 0; sel < 2; sel++) {
+        swarmik_abc_config_default(&c);
+        c.colony = 10;
+        c.max_cycles = 20;
+        c.selection = sel ? SWARMIK_ABC_SELECT_ROULETTE : SWARMIK_ABC_SELECT_KARABOGA;
+        ck_assert_int_eq(swarmik_abc_init(&abc, &c, &p, 7u, NULL), SWARMIK_OK);
+        ck_assert_int_eq(swarmik_abc_run(&abc), SWARMIK_DONE);
+        /* 5 initial sources, then 5 employed and 5 onlooker moves a cycle, <= 1 scout */
+        ck_assert_int_ge(abc.result.evaluations, 5 + 20 * 10);
+        ck_assert_int_le(abc.result.evaluations, 5 + 20 * 11);
+        ck_assert(inside_box(&p, abc.result.x));
+    }
+}
+END_TEST
+
 Suite *abc_suite(void)
 {
     Suite *s = suite_create("abc");
@@ -253,6 +285,7 @@ Suite *abc_suite(void)
     tcase_add_test(tc, solves_paper_target);
     tcase_add_test(tc, tolerance_budget_trace_clock);
     tcase_add_test(tc, zero_cycles_is_init_only);
+    tcase_add_test(tc, all_sources_infinitely_bad);
     suite_add_tcase(s, tc);
     return s;
 }
