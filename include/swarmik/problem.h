@@ -25,7 +25,8 @@ typedef struct swarmik_problem {
     const swarmik_real *hi;  /* upper bounds, dim values, hi[j] >= lo[j] */
 } swarmik_problem;
 
-/* Check a problem: SWARMIK_EINVAL, SWARMIK_ETOOBIG, SWARMIK_ENOTFINITE or SWARMIK_EBOUNDS. */
+/* Check a problem: SWARMIK_EINVAL, SWARMIK_ETOOBIG, SWARMIK_ENOTFINITE (also for a
+ * range hi - lo that overflows) or SWARMIK_EBOUNDS. */
 swarmik_status swarmik_problem_check(const swarmik_problem *problem);
 
 /* Evaluate, mapping NaN to +infinity so that comparisons stay total. */

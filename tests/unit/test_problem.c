@@ -31,6 +31,17 @@ START_TEST(problem_check)
     ck_assert_int_eq(swarmik_problem_check(&p), SWARMIK_EBOUNDS);
     lo[1] = (swarmik_real)-INFINITY;
     ck_assert_int_eq(swarmik_problem_check(&p), SWARMIK_ENOTFINITE);
+    /* finite bounds whose width overflows */
+#ifdef SWARMIK_REAL_FLOAT
+    lo[1] = -3e38f;
+    hi[1] = 3e38f;
+#else
+    lo[1] = -1e308;
+    hi[1] = 1e308;
+#endif
+    ck_assert_int_eq(swarmik_problem_check(&p), SWARMIK_ENOTFINITE);
+    hi[1] = lo[1];
+    ck_assert_int_eq(swarmik_problem_check(&p), SWARMIK_OK);
 }
 END_TEST
 
