@@ -36,7 +36,8 @@ typedef struct swarmik_robot {
 /*
  * Build a robot from n table rows.  Fails with SWARMIK_EINVAL for n < 1 or a
  * NULL pointer, SWARMIK_ETOOBIG for n > SWARMIK_MAX_JOINTS, SWARMIK_ENOTFINITE
- * for a NaN or infinite entry and SWARMIK_EBOUNDS for qmin > qmax.  On
+ * for a NaN or infinite entry (or a range qmax - qmin that overflows) and
+ * SWARMIK_EBOUNDS for qmin > qmax.  On
  * failure *robot is left with n = 0.
  */
 swarmik_status swarmik_robot_init(swarmik_robot *robot, int n, const swarmik_dh table[]);

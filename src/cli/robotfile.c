@@ -99,6 +99,11 @@ static int read_joint(robot_reader *rr, char *fields[], int nf)
     rr->table[rr->n].theta_offset = table_deg2rad(v[3]);
     rr->table[rr->n].qmin = table_deg2rad(v[4]);
     rr->table[rr->n].qmax = table_deg2rad(v[5]);
+    if (!isfinite((double)(rr->table[rr->n].qmax - rr->table[rr->n].qmin))) {
+        cli_report(msg, name, line, "joint %d: the range from min %.9g to max %.9g is too large",
+                   rr->n + 1, v[4], v[5]);
+        return -1;
+    }
     return 0;
 }
 

@@ -34,7 +34,8 @@ swarmik_real swarmik_rad2deg(swarmik_real radians)
 static swarmik_status check_row(const swarmik_dh *row)
 {
     if (!r_finite(row->a) || !r_finite(row->alpha) || !r_finite(row->d) ||
-        !r_finite(row->theta_offset) || !r_finite(row->qmin) || !r_finite(row->qmax))
+        !r_finite(row->theta_offset) || !r_finite(row->qmin) || !r_finite(row->qmax) ||
+        !r_finite(row->qmax - row->qmin)) /* the solvers scale by the range */
         return SWARMIK_ENOTFINITE;
     if (row->qmin > row->qmax)
         return SWARMIK_EBOUNDS;

@@ -418,6 +418,14 @@ err_has "$T/many.csv:18: more than 16 joints (SWARMIK_MAX_JOINTS of this build)"
 printf 'a,alpha,d,theta,min,max\n0.1,0,0,0,90,-90\n' >"$T/minmax.csv"
 run "robot min above max" 65 $NUL "$S" sample --robot "$T/minmax.csv"
 err_has "$T/minmax.csv:2: joint 1: min 90 is above max -90"
+printf 'a,alpha,d,theta,min,max\n0.1,0,0,0,-1e308,1e308\n' >"$T/wide.csv"
+run "robot range overflows" 65 $NUL "$S" sample --robot "$T/wide.csv"
+if [ "$REAL" = float ]; then # beyond float already: refused as a number
+    err_has "$T/wide.csv:2: robot column 'min': '-1e308' is not a finite number"
+else
+    err_has "$T/wide.csv:2: joint 1: the range from min -1e+308 to max 1e+308 is too large"
+fi
+out_empty
 printf 'a,alpha,d,theta,min,max\n0.1,0,zero,0,-90,90\n0.1,0,0,0,-90\n0.1,0,0,0,-90,inf\n' >"$T/badrobot.csv"
 run "robot bad rows" 65 $NUL "$S" fk --robot "$T/badrobot.csv" 0 0 0
 err_has "$T/badrobot.csv:2: robot column 'd': 'zero' is not a number"

@@ -60,6 +60,15 @@ START_TEST(init_rejects_bad_tables)
     row[1].d = (swarmik_real)INFINITY;
     ck_assert_int_eq(swarmik_robot_init(&r, 2, row), SWARMIK_ENOTFINITE);
     row[1].d = 0;
+#ifdef SWARMIK_REAL_FLOAT
+    row[1].qmin = -3e38f; /* finite limits whose range overflows */
+    row[1].qmax = 3e38f;
+#else
+    row[1].qmin = -1e308;
+    row[1].qmax = 1e308;
+#endif
+    ck_assert_int_eq(swarmik_robot_init(&r, 2, row), SWARMIK_ENOTFINITE);
+    row[1].qmin = SWARMIK_R(-1);
     row[1].qmax = row[1].qmin; /* a locked joint is allowed */
     ck_assert_int_eq(swarmik_robot_init(&r, 2, row), SWARMIK_OK);
 }
