@@ -21,3 +21,10 @@ install-man:
 uninstall: uninstall-man
 uninstall-man:
 	rm -f $(DESTDIR)$(MANDIR)/man1/swarmik.1
+
+# golden-test (in make test, both precisions): answers bit-identical to the
+# files in tests/golden/ (made before the solver interface moved, issue 10).
+.PHONY: golden-test
+check-one: golden-test
+golden-test: $(CLI)
+	@sh tests/golden/run.sh $(CLI) $(REAL)
