@@ -4,10 +4,12 @@
 #   make REAL=float      the same in single precision, under build/float/
 #   make test            Check unit suites (and the other suites) in both precisions
 #   make install         PREFIX=/usr/local DESTDIR= : library, headers, tool
-#   make O=/tmp/out      build somewhere else than build/
+#   make O=/tmp/out      build somewhere else than build/ (every output goes
+#                        under O, and make clean removes O: give it its own folder)
 #
-# CC, CFLAGS, CPPFLAGS, LDFLAGS, CROSS_COMPILE, PREFIX and DESTDIR are yours;
-# the flags swarmik needs live in SWARMIK_* variables and are always added.
+# CC, CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS, CROSS_COMPILE, PREFIX and DESTDIR are
+# yours; the flags swarmik needs live in SWARMIK_* variables and are always
+# added.  CFLAGS reach the link lines too (-fsanitize=..., -flto, -m32).
 
 REAL ?= double
 ifeq ($(filter $(REAL),double float),)
@@ -40,7 +42,14 @@ SWARMIK_WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-prom
                 -Wstrict-prototypes -Wmissing-prototypes
 SWARMIK_CPPFLAGS := -Iinclude $(SWARMIK_REALDEF)
 SWARMIK_CFLAGS := $(SWARMIK_WARN)
+SWARMIK_LDLIBS := -lm
 ALL_CFLAGS = $(SWARMIK_CPPFLAGS) $(CPPFLAGS) $(SWARMIK_CFLAGS) $(CFLAGS)
+# Each object also writes its header dependencies (OBJ.d, read at the end);
+# every object rule lists its OBJ.d so that a missing one rebuilds the object.
+COMPILE = $(CC) -MMD -MP $(ALL_CFLAGS)
+# LINK objects... $(LINK_LIBS): the library's own needs, then the user's LDLIBS.
+LINK = $(CC) $(SWARMIK_CFLAGS) $(CFLAGS) $(LDFLAGS)
+LINK_LIBS = $(SWARMIK_LDLIBS) $(LDLIBS)
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
@@ -61,28 +70,33 @@ all: lib cli
 lib: $(LIB)
 cli: $(CLI)
 
-$(BUILD)/obj/lib/%.o: src/lib/%.c $(HEADERS) $(wildcard src/lib/*.h)
+$(BUILD)/obj/lib/%.o: src/lib/%.c $(BUILD)/obj/lib/%.d
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(COMPILE) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(@D)
 	rm -f $@
 	$(AR) $(ARFLAGS) $@ $^
 
-$(BUILD)/obj/cli/%.o: src/cli/%.c $(HEADERS) $(wildcard src/cli/*.h)
+$(BUILD)/obj/cli/%.o: src/cli/%.c $(BUILD)/obj/cli/%.d
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -c $< -o $@
+	$(COMPILE) -c $< -o $@
 
 $(CLI): $(CLI_OBJ) $(LIB)
-	$(CC) $(LDFLAGS) -o $@ $(CLI_OBJ) $(LIB) -lm
+	$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(LINK_LIBS)
 
-$(BUILD)/obj/unit/%.o: tests/unit/%.c $(HEADERS) $(wildcard tests/unit/*.h)
+$(BUILD)/obj/unit/%.o: tests/unit/%.c $(BUILD)/obj/unit/%.d
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Wno-missing-prototypes -Wno-double-promotion $(CHECK_CFLAGS) -c $< -o $@
+	$(COMPILE) -Wno-missing-prototypes -Wno-double-promotion $(CHECK_CFLAGS) -c $< -o $@
 
 $(UNIT): $(UNIT_OBJ) $(LIB)
-	$(CC) $(LDFLAGS) -o $@ $(UNIT_OBJ) $(LIB) $(CHECK_LIBS) -lm
+	$(LINK) -o $@ $(UNIT_OBJ) $(LIB) $(CHECK_LIBS) $(LINK_LIBS)
+
+# src/tools/*.c: one program each (bench, validate; mk/bench.mk, mk/demo.mk).
+$(BUILD)/obj/tools/%.o: src/tools/%.c $(BUILD)/obj/tools/%.d
+	@mkdir -p $(@D)
+	$(COMPILE) -c $< -o $@
 
 # make test: install what the tests need (once), then every suite in both precisions.
 test: deps-test
@@ -111,8 +125,22 @@ uninstall:
 	      $(DESTDIR)$(PREFIX)/bin/swarmik
 	rm -rf $(DESTDIR)$(PREFIX)/include/swarmik
 
+# clean removes the output root O whole, but never /, the home folder, or a
+# folder that holds this source tree (a mistyped O= must not cost the work).
 clean:
-	rm -rf build
+	@o=$$(cd '$(O)' 2>/dev/null && pwd -P) || exit 0; \
+	case "$$(pwd -P)/" in "$$o"/*) bad=1 ;; *) bad= ;; esac; \
+	if [ -n "$$bad" ] || [ "$$o" = / ] || [ "$$o" = "$$(cd ~ 2>/dev/null && pwd -P)" ]; then \
+	    echo "clean: not removing O=$(O) ($$o): it holds the sources or is / or home" >&2; exit 1; fi
+	rm -rf '$(O)'
 
 # Each later area (cli, demo, firmware, bench, hardening) keeps its rules in mk/.
 -include $(sort $(wildcard mk/*.mk))
+
+# Header dependencies written by -MMD -MP (a deleted header is no error).
+# Each area adds its objects' .d files to DEPFILES; a missing one is made by
+# this empty rule, which makes its object out of date (so an object built
+# before it had a .d file is rebuilt once, then tracked).
+DEPFILES += $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(UNIT_OBJ:.o=.d)
+$(DEPFILES):
+-include $(wildcard $(DEPFILES))

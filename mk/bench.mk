@@ -18,9 +18,9 @@ KDL_CXXFLAGS ?= -O2
 
 .PHONY: bench
 
-$(BENCH): src/tools/bench.c $(LIB) $(HEADERS)
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ src/tools/bench.c $(LIB) -lm
+DEPFILES += $(BUILD)/obj/tools/bench.d
+$(BENCH): $(BUILD)/obj/tools/bench.o $(LIB)
+	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 $(KDL_PEER): src/tools/kdl_peer.cpp
 	@mkdir -p $(@D)

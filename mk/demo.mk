@@ -16,9 +16,9 @@ DEMO_ENV ?=
 
 .PHONY: validate demo plots demo-test
 
-$(VALIDATE): src/tools/validate.c $(LIB) $(HEADERS)
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ src/tools/validate.c $(LIB) -lm
+DEPFILES += $(BUILD)/obj/tools/validate.d
+$(VALIDATE): $(BUILD)/obj/tools/validate.o $(LIB)
+	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 validate: $(VALIDATE)
 	$(VALIDATE) $(VALIDATE_ARGS)

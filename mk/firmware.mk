@@ -81,9 +81,10 @@ $(FW_LIB): fw-force
 	@$(MAKE) --no-print-directory O=$(FW_O) CROSS_COMPILE=$(FW_CROSS) CC=$(FW_CC) \
 	    AR=$(FW_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib
 
-$(FW_BUILD)/obj/fw/%.o: $(FW_DIR)/%.c $(HEADERS) $(FW_DIR)/semihost.h
+DEPFILES += $(FW_OBJ:.o=.d)
+$(FW_BUILD)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_BUILD)/obj/fw/%.d
 	@mkdir -p $(@D)
-	$(FW_CC) $(FW_ALL_CFLAGS) -c $< -o $@
+	$(FW_CC) -MMD -MP $(FW_ALL_CFLAGS) -c $< -o $@
 
 $(FW_IMAGE): $(FW_OBJ) $(FW_LIB) $(FW_DIR)/mps2-an386.ld
 	$(FW_CC) $(FW_LDFLAGS) -o $@ $(FW_OBJ) $(FW_LIB) -lm -lc_nano -lgcc

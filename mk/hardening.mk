@@ -1,7 +1,7 @@
 # mk/hardening.mk - sanitizers, valgrind, fuzzing, static analysis, stack use.
 #
 #   make sanitize   every suite of `make test` (both precisions) built with
-#                   ASan + UBSan, any report fatal; output under build/sanitize
+#                   ASan + UBSan, any report fatal; output under $(O)/sanitize
 #   make analyze    cppcheck and clang-tidy (.clang-tidy), both precisions;
 #                   any finding fails
 #   make stack      -fstack-usage/-fcallgraph-info table of every public
@@ -19,7 +19,7 @@
 # ASan+UBSan runtime ignores log_path for UBSan reports (SANITIZE_CC=gcc
 # works too, then a UBSan report is seen only through the exit status).
 # float-cast-overflow is named because gcc's "undefined" group lacks it.
-SANITIZE_O ?= build/sanitize
+SANITIZE_O ?= $(O)/sanitize
 SANITIZE_CC ?= clang
 SANITIZE_FLAGS := -O1 -g -fno-omit-frame-pointer \
     -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
@@ -82,7 +82,7 @@ clang-tidy:
 # Own frame and worst chain below each public function (scripts/stack_usage.awk
 # says what it counts).  -O2 as the default build; the Cortex-M4F column
 # appears when arm-none-eabi-gcc is installed.
-STACK_O ?= build/stack
+STACK_O ?= $(O)/stack
 STACK_FLAGS := -O2 -fstack-usage -fcallgraph-info=su
 STACK_M4 := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
 
@@ -107,13 +107,13 @@ stack:
 # with the CLI's objects except main.o.  Two ways to run them:
 #   make fuzz        clang + libFuzzer + ASan/UBSan, each target FUZZ_SECONDS
 #                    (default 60) in each precision from tests/fuzz/corpus/NAME,
-#                    new inputs kept in build/fuzz[/float]/corpus/NAME, crashes
-#                    in build/fuzz[/float]/crash-NAME-*
+#                    new inputs kept in $(O)/fuzz[/float]/corpus/NAME, crashes
+#                    in $(O)/fuzz[/float]/crash-NAME-*
 #   fuzz-replay      part of `make test` (both precisions) and so of
 #                    `make sanitize`: every seed and every past crash
 #                    (tests/fuzz/regress/NAME) replayed by tests/fuzz/replay.c
 FUZZ_NAMES := $(patsubst tests/fuzz/%.c,%,$(sort $(wildcard tests/fuzz/fuzz_*.c)))
-FUZZ_O ?= build/fuzz
+FUZZ_O ?= $(O)/fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_MAXLEN ?= 8192
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -128,13 +128,14 @@ $(BUILD)/fuzz/libcli.a: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
 	rm -f $@
 	$(AR) $(ARFLAGS) $@ $^
 
-$(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c tests/fuzz/fuzz.h $(HEADERS) $(wildcard src/cli/*.h)
+DEPFILES += $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz/%.d) $(BUILD)/obj/fuzz/replay.d
+$(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Isrc/cli -c $< -o $@
+	$(COMPILE) -Isrc/cli -c $< -o $@
 
 $(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $^ -lm
+	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 check-one: fuzz-replay
 fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
@@ -144,7 +145,7 @@ fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 
 $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -fsanitize=fuzzer -o $@ $^ -lm
+	$(LINK) -fsanitize=fuzzer -o $@ $^ $(LINK_LIBS)
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 
@@ -176,8 +177,8 @@ fuzz:
 # The CLI tests (tests/cli/run.sh) drive a wrapper that runs the real binary
 # under memcheck; the fuzz replays run under it too.  Any memcheck error, or
 # a definite or indirect leak, fails.  Both precisions; output under
-# build/memcheck.  The binary is built -O1 -g so reports point at lines.
-MEMCHECK_O ?= build/memcheck
+# $(O)/memcheck.  The binary is built -O1 -g so reports point at lines.
+MEMCHECK_O ?= $(O)/memcheck
 VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
     --log-file=$(abspath $(BUILD))/vg/%p.log
@@ -218,8 +219,11 @@ determinism-test: $(CLI)
 # would overflow a 32-bit long, are refused at init (in make test).
 .PHONY: limits-test
 check-one: limits-test
-$(BUILD)/limits: tests/limits/limits.c $(HEADERS) $(LIB)
+DEPFILES += $(BUILD)/obj/limits/limits.d
+$(BUILD)/obj/limits/%.o: tests/limits/%.c $(BUILD)/obj/limits/%.d
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) -lm
+	$(COMPILE) -c $< -o $@
+$(BUILD)/limits: $(BUILD)/obj/limits/limits.o $(LIB)
+	$(LINK) -o $@ $^ $(LINK_LIBS)
 limits-test: $(BUILD)/limits
 	@$(BUILD)/limits
