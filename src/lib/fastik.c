@@ -106,6 +106,11 @@ const swarmik_incremental *swarmik_problem_incremental(const swarmik_problem *pr
 {
     if (problem == NULL || problem->ctx == NULL)
         return NULL;
+    /* The cached chain is the paper's (no base, tool, P_i, prismatic or modified joints). */
+    if ((problem->objective == swarmik_ik_objective ||
+         problem->objective == swarmik_ik_objective_fast) &&
+        ((const swarmik_ik *)problem->ctx)->robot->general)
+        return NULL;
     if (problem->objective == swarmik_ik_objective)
         return &ik_incremental;
     if (problem->objective == swarmik_ik_objective_fast)

@@ -30,6 +30,20 @@ typedef struct chain_state {
     swarmik_real o[SWARMIK_MAX_JOINTS][3];   /* origin of frame i-1 */
 } chain_state;
 
+/* The same for a general robot (base, P_i, tool, modified or prismatic joints). */
+static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
+                         const swarmik_real target[3], chain_state *cs)
+{
+    swarmik_real T[12];
+    int r;
+    swarmik_fk_axes(robot, q, T, cs->z, cs->o);
+    for (r = 0; r < 3; r++) {
+        cs->p[r] = T[4 * r + 3];
+        cs->e[r] = target[r] - cs->p[r];
+    }
+    cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
+}
+
 /*
  * T <- T A_i with A_i of Eq. 1 written out column by column: with
  * u = c T0 + s T1 and w = c T1 - s T0 (T0..T3 the columns of T),
@@ -40,6 +54,10 @@ static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
 {
     swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
     int i, r;
+    if (robot->general) {
+        general_pass(robot, q, target, cs);
+        return;
+    }
     for (i = 0; i < robot->n; i++) {
         const swarmik_dh *j = &robot->joint[i];
         swarmik_real th = q[i] + j->theta_offset;
@@ -63,13 +81,19 @@ static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
     cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
 }
 
-/* Column i of the position Jacobian of a revolute joint: z_i x (p - o_i). */
+/* Column i of the position Jacobian: z_i x (p - o_i) for a revolute joint, z_i for a prismatic one. */
 static void jacobian(const swarmik_robot *robot, const chain_state *cs,
                      swarmik_real J[][3])
 {
     int i;
     for (i = 0; i < robot->n; i++) {
         const swarmik_real *z = cs->z[i];
+        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
+            J[i][0] = z[0];
+            J[i][1] = z[1];
+            J[i][2] = z[2];
+            continue;
+        }
         swarmik_real dx = cs->p[0] - cs->o[i][0], dy = cs->p[1] - cs->o[i][1];
         swarmik_real dz = cs->p[2] - cs->o[i][2];
         J[i][0] = z[1] * dz - z[2] * dy;
@@ -154,7 +178,8 @@ static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swar
             return 0;
         for (i = 0; i < n; i++) {
             const swarmik_dh *j = &robot->joint[i];
-            if (freej[i] && ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
+            if (freej[i] && !(robot->kind[i] & SWARMIK_JOINT_UNLIMITED) &&
+                ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
                 freej[i] = 0;
                 changed = 1;
             }
@@ -163,6 +188,23 @@ static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swar
             return 1;
     }
     return 1;
+}
+
+/*
+ * Joint i's value v kept in its range: clamped, or for an unlimited
+ * (continuous) joint wrapped into [-pi, pi] (the same angle).
+ */
+static swarmik_real keep_in_range(const swarmik_robot *robot, int i, swarmik_real v)
+{
+    if (robot->kind[i] & SWARMIK_JOINT_UNLIMITED) {
+        /* |v| is at most a few pi here (a damped step from within [-pi, pi]) */
+        int k;
+        for (k = 0; k < 64 && v > R_PI; k++)
+            v -= SWARMIK_R(2) * R_PI;
+        for (k = 0; k < 64 && v < -R_PI; k++)
+            v += SWARMIK_R(2) * R_PI;
+    }
+    return swarmik_solver_clamp(v, robot->joint[i].qmin, robot->joint[i].qmax);
 }
 
 static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_real target[3],
@@ -197,7 +239,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
         return st;
     n = robot->n;
     for (i = 0; i < n; i++)
-        q[i] = swarmik_solver_clamp(q[i], robot->joint[i].qmin, robot->joint[i].qmax);
+        q[i] = keep_in_range(robot, i, q[i]);
     forward_pass(robot, q, target, &cur);
     res.evaluations = 1;
     res.iterations = 0;
@@ -208,7 +250,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
         if (!bounded_step(robot, q, J, cur.e, lambda, dq))
             break; /* every joint frozen on a limit, or J vanished: nothing moves */
         for (i = 0; i < n; i++)
-            qt[i] = swarmik_solver_clamp(q[i] + dq[i], robot->joint[i].qmin, robot->joint[i].qmax);
+            qt[i] = keep_in_range(robot, i, q[i] + dq[i]);
         forward_pass(robot, qt, target, &trial);
         res.evaluations++;
         if (trial.err < cur.err) {

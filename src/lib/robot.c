@@ -42,22 +42,182 @@ static swarmik_status check_row(const swarmik_dh *row)
     return SWARMIK_OK;
 }
 
-/* cos/sin of a twist, exact for the multiples of 90 degrees DH tables use. */
-static void twist(swarmik_real alpha, swarmik_real *c, swarmik_real *s)
+/*
+ * cos/sin, exact for the multiples of 90 degrees DH tables use -- but only
+ * for an angle that is exactly such a multiple as the library or a robot
+ * file converts degrees (the three expressions below).  An angle merely
+ * near one (90.00005 degrees, a URDF's 1.570796) is not one.
+ */
+void swarmik_cos_sin(swarmik_real angle, swarmik_real *c, swarmik_real *s)
 {
-    swarmik_real quarter = alpha / (R_PI / SWARMIK_R(2));
+    swarmik_real quarter = angle / (R_PI / SWARMIK_R(2));
     /* Range first: casting a real beyond LONG_MAX to long is undefined behaviour. */
-    long k = r_fabs(quarter) < SWARMIK_R(1000) ?
-        (long)(quarter < 0 ? quarter - SWARMIK_R(0.5) : quarter + SWARMIK_R(0.5)) : 1000;
-    if (r_fabs(quarter - (swarmik_real)k) < SWARMIK_R(1e-6) && k > -1000 && k < 1000) {
-        static const signed char cs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-        int m = (int)(((k % 4) + 4) % 4);
-        *c = (swarmik_real)cs[m][0];
-        *s = (swarmik_real)cs[m][1];
-        return;
+    if (r_fabs(quarter) < SWARMIK_R(1000)) {
+        long k = (long)(quarter < 0 ? quarter - SWARMIK_R(0.5) : quarter + SWARMIK_R(0.5));
+        swarmik_real deg = (swarmik_real)(90 * k);
+        if (angle == deg * R_PI / SWARMIK_R(180) || angle == deg * (R_PI / SWARMIK_R(180)) ||
+            angle == (swarmik_real)k * (R_PI / SWARMIK_R(2))) {
+            static const signed char cs[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+            int m = (int)(((k % 4) + 4) % 4);
+            *c = (swarmik_real)cs[m][0];
+            *s = (swarmik_real)cs[m][1];
+            return;
+        }
     }
-    *c = r_cos(alpha);
-    *s = r_sin(alpha);
+    *c = r_cos(angle);
+    *s = r_sin(angle);
+}
+
+static const swarmik_real identity[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+
+void swarmik_transform_mul(swarmik_real C[12], const swarmik_real A[12], const swarmik_real B[12])
+{
+    swarmik_real R[12];
+    int r, c;
+    for (r = 0; r < 3; r++) {
+        const swarmik_real *a = &A[4 * r];
+        for (c = 0; c < 4; c++)
+            R[4 * r + c] = a[0] * B[c] + a[1] * B[4 + c] + a[2] * B[8 + c];
+        R[4 * r + 3] += a[3];
+    }
+    for (r = 0; r < 12; r++)
+        C[r] = R[r];
+}
+
+void swarmik_transform_rpy(swarmik_real T[12], const swarmik_real xyz[3], const swarmik_real rpy[3])
+{
+    swarmik_real cr, sr, cp, sp, cy, sy;
+    swarmik_cos_sin(rpy[0], &cr, &sr);
+    swarmik_cos_sin(rpy[1], &cp, &sp);
+    swarmik_cos_sin(rpy[2], &cy, &sy);
+    /* Rz(yaw) Ry(pitch) Rx(roll) written out */
+    T[0] = cy * cp;  T[1] = cy * sp * sr - sy * cr;  T[2] = cy * sp * cr + sy * sr;  T[3] = xyz[0];
+    T[4] = sy * cp;  T[5] = sy * sp * sr + cy * cr;  T[6] = sy * sp * cr - cy * sr;  T[7] = xyz[1];
+    T[8] = -sp;      T[9] = cp * sr;                 T[10] = cp * cr;                T[11] = xyz[2];
+}
+
+/* SWARMIK_OK, or why T is not a rigid transform. */
+static swarmik_status check_transform(const swarmik_real T[12])
+{
+#ifdef SWARMIK_REAL_FLOAT
+    const swarmik_real tol = SWARMIK_R(1e-5);
+#else
+    const swarmik_real tol = SWARMIK_R(1e-9);
+#endif
+    int r, c;
+    for (r = 0; r < 12; r++)
+        if (!r_finite(T[r]))
+            return SWARMIK_ENOTFINITE;
+    for (r = 0; r < 3; r++)
+        for (c = 0; c < 3; c++) {
+            swarmik_real dot = T[4 * r] * T[4 * c] + T[4 * r + 1] * T[4 * c + 1] +
+                               T[4 * r + 2] * T[4 * c + 2];
+            if (!(r_fabs(dot - (r == c ? SWARMIK_R(1) : SWARMIK_R(0))) <= tol))
+                return SWARMIK_EINVAL;
+        }
+    /* rows orthonormal: det is +-1; a reflection is not a rigid motion */
+    if (!(T[0] * (T[5] * T[10] - T[6] * T[9]) - T[1] * (T[4] * T[10] - T[6] * T[8]) +
+              T[2] * (T[4] * T[9] - T[5] * T[8]) > 0))
+        return SWARMIK_EINVAL;
+    return SWARMIK_OK;
+}
+
+static int is_identity(const swarmik_real T[12])
+{
+    int r;
+    for (r = 0; r < 12; r++)
+        if (T[r] != identity[r])
+            return 0;
+    return 1;
+}
+
+static void copy_transform(swarmik_real D[12], const swarmik_real S[12])
+{
+    int r;
+    for (r = 0; r < 12; r++)
+        D[r] = S[r];
+}
+
+static swarmik_status check_joint_def(const swarmik_joint_def *j)
+{
+    const unsigned known = SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_MODIFIED |
+                           SWARMIK_JOINT_UNLIMITED | SWARMIK_JOINT_PRE;
+    swarmik_dh row = j->dh;
+    swarmik_status st;
+    if ((j->kind & ~known) != 0 ||
+        /* a prismatic joint has a finite travel */
+        ((j->kind & SWARMIK_JOINT_UNLIMITED) && (j->kind & SWARMIK_JOINT_PRISMATIC)))
+        return SWARMIK_EINVAL;
+    if (j->kind & SWARMIK_JOINT_UNLIMITED) {
+        row.qmin = -R_PI;
+        row.qmax = R_PI;
+    }
+    st = check_row(&row);
+    if (st == SWARMIK_OK && (j->kind & SWARMIK_JOINT_PRE))
+        st = check_transform(j->pre);
+    return st;
+}
+
+static swarmik_status check_def(const swarmik_robot_def *def)
+{
+    swarmik_status st = SWARMIK_OK;
+    int i;
+    if (def->n < 1)
+        return SWARMIK_EINVAL;
+    if (def->n > SWARMIK_MAX_JOINTS)
+        return SWARMIK_ETOOBIG;
+    for (i = 0; i < def->n && st == SWARMIK_OK; i++)
+        st = check_joint_def(&def->joint[i]);
+    if (st == SWARMIK_OK && def->has_base)
+        st = check_transform(def->base);
+    if (st == SWARMIK_OK && def->has_tool)
+        st = check_transform(def->tool);
+    return st;
+}
+
+/* Joint i from a checked row and kind (PRE set only with a non-identity pre). */
+static void set_joint(swarmik_robot *robot, int i, const swarmik_dh *row, unsigned kind,
+                      const swarmik_real pre[12])
+{
+    robot->joint[i] = *row;
+    if (kind & SWARMIK_JOINT_UNLIMITED) {
+        robot->joint[i].qmin = -R_PI;
+        robot->joint[i].qmax = R_PI;
+    }
+    robot->kind[i] = kind;
+    copy_transform(robot->pre[i], (kind & SWARMIK_JOINT_PRE) ? pre : identity);
+    swarmik_cos_sin(row->alpha, &robot->cos_alpha[i], &robot->sin_alpha[i]);
+    swarmik_cos_sin(row->theta_offset, &robot->cos_theta[i], &robot->sin_theta[i]);
+    if (kind & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_MODIFIED | SWARMIK_JOINT_PRE))
+        robot->general = 1;
+}
+
+swarmik_status swarmik_robot_build(swarmik_robot *robot, const swarmik_robot_def *def)
+{
+    swarmik_status st;
+    int i;
+    if (robot == NULL)
+        return SWARMIK_EINVAL;
+    robot->n = 0;
+    if (def == NULL)
+        return SWARMIK_EINVAL;
+    st = check_def(def);
+    if (st != SWARMIK_OK)
+        return st;
+    robot->has_base = def->has_base && !is_identity(def->base);
+    robot->has_tool = def->has_tool && !is_identity(def->tool);
+    robot->general = robot->has_base || robot->has_tool;
+    copy_transform(robot->base, robot->has_base ? def->base : identity);
+    copy_transform(robot->tool, robot->has_tool ? def->tool : identity);
+    for (i = 0; i < def->n; i++) {
+        const swarmik_joint_def *j = &def->joint[i];
+        unsigned kind = j->kind;
+        if ((kind & SWARMIK_JOINT_PRE) && is_identity(j->pre))
+            kind &= ~SWARMIK_JOINT_PRE;
+        set_joint(robot, i, &j->dh, kind, j->pre);
+    }
+    robot->n = def->n;
+    return SWARMIK_OK;
 }
 
 swarmik_status swarmik_robot_init(swarmik_robot *robot, int n, const swarmik_dh table[])
@@ -75,10 +235,11 @@ swarmik_status swarmik_robot_init(swarmik_robot *robot, int n, const swarmik_dh 
         if (st != SWARMIK_OK)
             return st;
     }
-    for (i = 0; i < n; i++) {
-        robot->joint[i] = table[i];
-        twist(table[i].alpha, &robot->cos_alpha[i], &robot->sin_alpha[i]);
-    }
+    robot->general = robot->has_base = robot->has_tool = 0;
+    copy_transform(robot->base, identity);
+    copy_transform(robot->tool, identity);
+    for (i = 0; i < n; i++)
+        set_joint(robot, i, &table[i], 0, identity);
     robot->n = n;
     return SWARMIK_OK;
 }

@@ -15,6 +15,7 @@ Suite *pso_suite(void);
 Suite *fastfk_suite(void);
 Suite *refine_suite(void);
 Suite *precision_suite(void);
+Suite *model_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

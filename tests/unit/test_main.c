@@ -16,6 +16,7 @@ int main(void)
     srunner_add_suite(sr, fastfk_suite());
     srunner_add_suite(sr, refine_suite());
     srunner_add_suite(sr, precision_suite());
+    srunner_add_suite(sr, model_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);
