@@ -12,11 +12,13 @@
 #include "swarmik/kinematics.h"
 #include "swarmik/rng.h"
 #include "swarmik/problem.h"
-#include "swarmik/solver.h"
+#include "swarmik/result.h"
 #include "swarmik/abc.h"
 #include "swarmik/pso.h"
-#include "swarmik/testfn.h"
-#include "swarmik/fastik.h"
+#include "swarmik/hybrid.h"
+#include "swarmik/solver.h"
+#include "swarmik/ik.h"
 #include "swarmik/refine.h"
+#include "swarmik/testfn.h"
 
 #endif /* SWARMIK_H */

@@ -37,14 +37,16 @@
 #ifndef PSO_BOUND_M
 #define PSO_BOUND_M 1e-6
 #endif
+#ifndef HYBRID_BOUND_M
+#define HYBRID_BOUND_M 2e-5
+#endif
 #define SEED 1u
 
 /* Everything the solvers need, in .bss: sizes fixed by SWARMIK_MAX_* at build time. */
 static swarmik_robot robot;
 static swarmik_ik ik;
 static swarmik_problem problem;
-static swarmik_abc abc;
-static swarmik_pso pso;
+static swarmik_solver solver; /* one solve at a time: the largest solver's state */
 
 static long ticks;
 
@@ -211,51 +213,32 @@ static int report(const char *name, const swarmik_result *r, const struct meter 
     return err <= bound;
 }
 
-static int solve_abc(const swarmik_real target[3], const swarmik_real target_q[])
+/* One solve through the library's solver interface, one step per control tick. */
+static int solve(swarmik_solver_kind kind, const char *name, const swarmik_real target[3],
+                 const swarmik_real target_q[], double bound)
 {
-    swarmik_abc_config cfg;
+    swarmik_solver_config cfg;
     struct meter m = {0, 0, 0, 0};
     swarmik_status st;
     uint32_t t;
-    swarmik_abc_config_default(&cfg); /* NP 100, 500 cycles, limit (NP/2)*D */
+    swarmik_solver_config_default(&cfg, kind);
     t = SYST_CVR;
-    if (swarmik_abc_init(&abc, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
-        fw_puts("swarmik-fw: ABC init failed\n");
-        return 0;
-    }
-    m.init = meter_since(t);
-    ticks = 0;
-    do { /* one cycle per control tick */
-        t = SYST_CVR;
-        st = swarmik_abc_step(&abc);
-        meter_step(&m, t);
-        control_tick();
-    } while (st == SWARMIK_OK);
-    return report("ABC (NP 100, 500 cycles)", &abc.result, &m, target, target_q, ABC_BOUND_M);
-}
-
-static int solve_pso(const swarmik_real target[3], const swarmik_real target_q[])
-{
-    swarmik_pso_config cfg;
-    struct meter m = {0, 0, 0, 0};
-    swarmik_status st;
-    uint32_t t;
-    swarmik_pso_config_default(&cfg); /* 300 particles, 500 iterations, constriction */
-    t = SYST_CVR;
-    if (swarmik_pso_init(&pso, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) != SWARMIK_OK) {
-        fw_puts("swarmik-fw: PSO init failed\n");
+    if (swarmik_solver_init(&solver, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) !=
+        SWARMIK_OK) {
+        fw_puts("swarmik-fw: solver init failed: ");
+        fw_puts(name);
+        fw_puts("\n");
         return 0;
     }
     m.init = meter_since(t);
     ticks = 0;
     do { /* one iteration per control tick */
         t = SYST_CVR;
-        st = swarmik_pso_step(&pso);
+        st = swarmik_solver_step(&solver);
         meter_step(&m, t);
         control_tick();
     } while (st == SWARMIK_OK);
-    return report("PSO (300 particles, 500 iterations)", &pso.result, &m, target, target_q,
-                  PSO_BOUND_M);
+    return report(name, swarmik_solver_result(&solver), &m, target, target_q, bound);
 }
 
 int main(void)
@@ -276,8 +259,12 @@ int main(void)
         fw_puts("swarmik-fw: cannot set up the IK problem\n");
         return 2;
     }
-    ok = solve_abc(target, q);
-    ok = solve_pso(target, q) && ok;
+    /* The defaults: NP 100, 500 cycles, limit (NP/2)*D; 300 particles, 500 iterations,
+     * constriction; the hybrid's colony 10, one cycle per attempt, up to 200 attempts. */
+    ok = solve(SWARMIK_SOLVER_ABC, "ABC (NP 100, 500 cycles)", target, q, ABC_BOUND_M);
+    ok = solve(SWARMIK_SOLVER_PSO, "PSO (300 particles, 500 iterations)", target, q, PSO_BOUND_M) && ok;
+    ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
+               HYBRID_BOUND_M) && ok;
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }

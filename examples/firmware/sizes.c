@@ -14,3 +14,5 @@ swarmik_result size_of_swarmik_result;
 swarmik_abc size_of_swarmik_abc;
 swarmik_pso size_of_swarmik_pso;
 swarmik_rng size_of_swarmik_rng;
+swarmik_hybrid size_of_swarmik_hybrid;
+swarmik_solver size_of_swarmik_solver;

@@ -21,11 +21,11 @@
 #define SWARMIK_ABC_H
 
 #include "swarmik/rng.h"
-#include "swarmik/solver.h"
-#include "swarmik/fastik.h"
+#include "swarmik/result.h"
 
 /*
- * Incremental evaluation of one-joint moves (fastik.h) keeps a cache of
+ * Incremental evaluation of one-variable moves (the problem's optional
+ * incremental hook, problem.h; IK has one) keeps a cache of
  * SWARMIK_INC_CACHE(SWARMIK_MAX_DIM) reals beside each food source.  Build
  * with -DSWARMIK_ABC_INCREMENTAL=0 to drop that memory (and the speed-up).
  */
@@ -60,7 +60,7 @@ typedef struct swarmik_abc_config {
     swarmik_abc_selection selection;
     swarmik_abc_variant variant;
     swarmik_real gbest_c;  /* psi range of the gbest variant; default 1.5 */
-    int incremental;       /* 1 (default): use the objective's incremental form when it
+    int incremental;       /* 1 (default): use the problem's incremental hook when it
                               has one (same results, fewer sin/cos); 0: always the full one */
 } swarmik_abc_config;
 
@@ -93,8 +93,13 @@ typedef struct swarmik_abc {
 /* The paper's settings: NP 100, 500 cycles, limit (NP/2)*D, no early stop. */
 void swarmik_abc_config_default(swarmik_abc_config *cfg);
 
-/* Check a configuration: SWARMIK_EINVAL (odd or small colony, no cycles, ...) or SWARMIK_ETOOBIG. */
-swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg);
+/*
+ * Check a configuration: SWARMIK_OK, SWARMIK_EINVAL (odd or small colony,
+ * negative cycles, ...) or SWARMIK_ETOOBIG (beyond a SWARMIK_MAX_* limit);
+ * with fault non-NULL, the offending field and its rule.  The one place of
+ * the colony rule: even, 4..SWARMIK_MAX_POP.
+ */
+swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg, swarmik_config_fault *fault);
 
 /*
  * Place the initial food sources (Eq. 7) and evaluate them.  The problem is
@@ -109,5 +114,8 @@ swarmik_status swarmik_abc_step(swarmik_abc *abc);
 
 /* Cycles until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_abc_run(swarmik_abc *abc);
+
+/* The answer so far (abc->result). */
+const swarmik_result *swarmik_abc_result(const swarmik_abc *abc);
 
 #endif /* SWARMIK_ABC_H */

@@ -75,6 +75,17 @@ typedef enum swarmik_status {
     SWARMIK_ENOTFINITE = -4  /* a NaN or infinite number where one is needed */
 } swarmik_status;
 
+/*
+ * Where a configuration check failed: the field (its name in the config
+ * struct, e.g. "colony", "swarm.colony") and the rule it breaks, as text
+ * (e.g. "even, 4..320").  Both point to constant strings; field is NULL when
+ * the config pointer itself was NULL.
+ */
+typedef struct swarmik_config_fault {
+    const char *field;
+    const char *rule;
+} swarmik_config_fault;
+
 /* A short English name for a status code ("ok", "too big", ...). */
 const char *swarmik_status_name(swarmik_status status);
 

@@ -1,13 +1,17 @@
 /*
  * swarmik/problem.h - what a solver minimises: an objective over box bounds.
  *
- * The solvers know nothing of robots.  Inverse kinematics is one problem
- * (swarmik_ik_*, the paper's Eq. 13); a caller's own function is another.
+ * The solvers know nothing of robots.  A problem is an objective, its
+ * bounds and two optional hooks a problem may offer to go faster or
+ * further: an incremental form (ABC changes one variable per move) and a
+ * local refinement (the hybrid solver's second stage, and --refine).
+ * Inverse kinematics (ik.h) is one problem that sets both; a caller's own
+ * function (testfn.h, or any other) is another, usually with neither.
  */
 #ifndef SWARMIK_PROBLEM_H
 #define SWARMIK_PROBLEM_H
 
-#include "swarmik/robot.h"
+#include "swarmik/config.h"
 
 /*
  * The objective: ctx is the caller's, x holds dim variables.  It must return
@@ -16,14 +20,72 @@
  */
 typedef swarmik_real (*swarmik_objective_fn)(void *ctx, const swarmik_real x[], int dim);
 
-/* An objective with its bounds.  lo and hi point to dim values the caller keeps alive. */
+/* Most reals one point's incremental cache may need (IK needs 2n + 3(n + 1)). */
+#define SWARMIK_INC_CACHE(dim) (5 * (dim) + 3)
+
+/*
+ * Optional: the objective evaluated incrementally.  A solver keeps a cache of
+ * SWARMIK_INC_CACHE(dim) reals beside each point; the results must be the
+ * same bits as objective() (ABC's answers do not depend on the hook).
+ */
+typedef struct swarmik_incremental {
+    /* f(x), filling x's cache. */
+    swarmik_real (*full)(void *ctx, const swarmik_real x[], int dim, swarmik_real cache[]);
+    /*
+     * f(x) for an x that differs from the cached point only in x[j]; cache
+     * is the cached point's (unchanged).  What a cache for x would hold
+     * differently is written to scratch (same layout, same size).
+     */
+    swarmik_real (*move)(void *ctx, const swarmik_real x[], int dim, const swarmik_real cache[],
+                         int j, swarmik_real scratch[]);
+    /* The moved point replaces the cached one: bring cache up to date from scratch. */
+    void (*accept)(void *ctx, int dim, int j, const swarmik_real scratch[], swarmik_real cache[]);
+} swarmik_incremental;
+
+/* Settings of a local refinement (a bounded damped least-squares, for IK). */
+typedef struct swarmik_refine_config {
+    long max_iterations;  /* iterations (accepted or not); default 60 */
+    swarmik_real tol;     /* stop at f <= tol; default 1e-12 (double), 1e-6 (float) */
+    swarmik_real lambda0; /* initial damping, relative; default 1e-3 */
+} swarmik_refine_config;
+
+/* What a local refinement did. */
+typedef struct swarmik_refine_result {
+    swarmik_real error;   /* the objective at the refined point */
+    long iterations;      /* iterations done */
+    long evaluations;     /* evaluations (for IK: FK passes) done */
+    int converged;        /* 1 when error <= tol */
+} swarmik_refine_result;
+
+/* The defaults above. */
+void swarmik_refine_config_default(swarmik_refine_config *cfg);
+
+/*
+ * Optional: refine x[dim] in place, never leaving the bounds, never to a
+ * worse objective value; out may not be NULL.  SWARMIK_OK, or an error.
+ */
+typedef swarmik_status (*swarmik_refine_fn)(void *ctx, swarmik_real x[], int dim,
+                                            const swarmik_refine_config *cfg,
+                                            swarmik_refine_result *out);
+
+/*
+ * An objective with its bounds.  lo, hi (and ctx) point to memory the caller
+ * keeps alive.  Fill it with swarmik_problem_init (the hooks then are NULL)
+ * or a problem maker such as swarmik_ik_init.
+ */
 typedef struct swarmik_problem {
     swarmik_objective_fn objective;
     void *ctx;
     int dim;                 /* 1..SWARMIK_MAX_DIM */
     const swarmik_real *lo;  /* lower bounds, dim values */
     const swarmik_real *hi;  /* upper bounds, dim values, hi[j] >= lo[j] */
+    const swarmik_incremental *incremental; /* optional, NULL: none */
+    swarmik_refine_fn refine;               /* optional, NULL: none */
 } swarmik_problem;
+
+/* A problem without hooks. */
+void swarmik_problem_init(swarmik_problem *problem, swarmik_objective_fn objective, void *ctx,
+                          int dim, const swarmik_real lo[], const swarmik_real hi[]);
 
 /* Check a problem: SWARMIK_EINVAL, SWARMIK_ETOOBIG, SWARMIK_ENOTFINITE (also for a
  * range hi - lo that overflows) or SWARMIK_EBOUNDS. */
@@ -32,28 +94,7 @@ swarmik_status swarmik_problem_check(const swarmik_problem *problem);
 /* Evaluate, mapping NaN to +infinity so that comparisons stay total. */
 swarmik_real swarmik_problem_eval(const swarmik_problem *problem, const swarmik_real x[]);
 
-/*
- * Inverse kinematics for position: minimise |FK(q) - target| (Eq. 13, m)
- * over the joint limits.  Size: a robot pointer and 2*MAX_JOINTS+3 reals.
- */
-typedef struct swarmik_ik {
-    const swarmik_robot *robot;
-    swarmik_real target[3];
-    swarmik_real lo[SWARMIK_MAX_JOINTS];
-    swarmik_real hi[SWARMIK_MAX_JOINTS];
-} swarmik_ik;
-
-/*
- * Set up IK of robot (kept by pointer, must outlive ik) towards target[3]
- * and fill *problem to minimise it with swarmik_ik_objective_fast (fastik.h:
- * sin/cos within 2 ulp of libm); set problem->objective = swarmik_ik_objective
- * afterwards for the libm reference path.  SWARMIK_EINVAL for NULLs or an empty
- * robot, SWARMIK_ENOTFINITE for a NaN or infinite target.
- */
-swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
-                               const swarmik_real target[3], swarmik_problem *problem);
-
-/* The IK objective with libm's sin/cos, the reference: ctx is a swarmik_ik. */
-swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim);
+/* 1 when every x[j] lies within [lo[j], hi[j]], else 0. */
+int swarmik_problem_within_bounds(const swarmik_problem *problem, const swarmik_real x[]);
 
 #endif /* SWARMIK_PROBLEM_H */

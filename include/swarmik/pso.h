@@ -15,7 +15,7 @@
 #define SWARMIK_PSO_H
 
 #include "swarmik/rng.h"
-#include "swarmik/solver.h"
+#include "swarmik/result.h"
 
 typedef enum swarmik_pso_variant {
     SWARMIK_PSO_CONSTRICTION = 0,
@@ -59,7 +59,8 @@ void swarmik_pso_config_default(swarmik_pso_config *cfg);
 /* Switch cfg to the inertia-weight variant with its classic constants. */
 void swarmik_pso_config_inertia(swarmik_pso_config *cfg);
 
-swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg);
+/* As swarmik_abc_config_check: SWARMIK_OK, SWARMIK_EINVAL or SWARMIK_ETOOBIG, and the field. */
+swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg, swarmik_config_fault *fault);
 
 swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
                                 const swarmik_problem *problem, uint64_t seed,
@@ -69,5 +70,8 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
 swarmik_status swarmik_pso_step(swarmik_pso *pso);
 
 swarmik_status swarmik_pso_run(swarmik_pso *pso);
+
+/* The answer so far (pso->result). */
+const swarmik_result *swarmik_pso_result(const swarmik_pso *pso);
 
 #endif /* SWARMIK_PSO_H */

@@ -133,4 +133,14 @@ void swarmik_transform_mul(swarmik_real C[12], const swarmik_real A[12], const s
 /* 1 when every q[i] lies within [qmin, qmax] of joint i, else 0. */
 int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q[]);
 
+/*
+ * A sound bound on the reach: every end-effector position lies within
+ * *radius of center, on the first joint's axis at height d1:
+ * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2)
+ * (rotations keep lengths; joint limits are ignored, so this is an outer
+ * bound, widened by (n + 1) ulps so that rounding never shrinks it).  A
+ * target beyond it is unreachable (ik.h: swarmik_ik_judge).
+ */
+void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
+
 #endif /* SWARMIK_ROBOT_H */

@@ -45,7 +45,7 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     swarmik_robot robot;
     cli_opts s;
     const char *path = NULL;
-    double center[3], radius;
+    swarmik_real center[3], radius;
     int id, exact = 0, i, rc;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, robot_options)) != CLI_OPT_END) {
@@ -66,8 +66,8 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     rc = cli_robot_load(msg, path, &robot);
     if (rc != 0)
         return rc;
-    cli_robot_reach(&robot, center, &radius);
-    printf("# %d joints; reach: within %.9g m of (0,0,%.9g)\n", robot.n, radius, center[2]);
+    swarmik_robot_reach(&robot, center, &radius);
+    printf("# %d joints; reach: within %.9g m of (0,0,%.9g)\n", robot.n, (double)radius, (double)center[2]);
     printf("%s\n", exact ? "# exact: radians as C99 hex floats" : "# a_m,alpha_deg,d_m,theta_deg,min_deg,max_deg");
     if (!exact)
         printf("a,alpha,d,theta,min,max\n");

@@ -9,7 +9,6 @@
 
 #include <stdint.h>
 #include <stdio.h>
-#include "solvers.h"
 
 #define CLI_PARSE_OK 0
 #define CLI_PARSE_HELP 1    /* --help was asked for */
@@ -50,9 +49,7 @@ typedef struct cli_fk_args {
 int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen);
 
 typedef struct cli_solve_args {
-    const cli_solver *solver;
-    cli_solver_params params;
-    cli_solver_config config;  /* solver->configure's result: its settings and success_tol */
+    swarmik_solver_config config;  /* the solver and its settings, checked by the library */
     uint64_t seed;
     const char *robot;
     const char *trace;
@@ -60,7 +57,6 @@ typedef struct cli_solve_args {
     int no_times;
     int strict;
     int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
-    int refine;          /* --refine: polish each answer (refine.h) */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

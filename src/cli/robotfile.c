@@ -188,17 +188,3 @@ int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot)
     cli_close_input(fp);
     return rc;
 }
-
-void cli_robot_reach(const swarmik_robot *robot, double center[3], double *radius)
-{
-    double r = fabs((double)robot->joint[0].a);
-    int i;
-    for (i = 1; i < robot->n; i++) {
-        double a = (double)robot->joint[i].a, d = (double)robot->joint[i].d;
-        r += sqrt(a * a + d * d);
-    }
-    center[0] = 0.0;
-    center[1] = 0.0;
-    center[2] = (double)robot->joint[0].d;
-    *radius = r;
-}

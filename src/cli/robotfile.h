@@ -25,12 +25,4 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot);
 /* --robot PATH, or the paper's arm for NULL; returns 0 or an exit code (messages to msg). */
 int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);
 
-/*
- * A sound bound on the reach: every end-effector position lies within
- * *radius of center, on the first joint's axis at height d1:
- * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2)
- * (rotations keep lengths; joint limits are ignored, so this is an outer bound).
- */
-void cli_robot_reach(const swarmik_robot *robot, double center[3], double *radius);
-
 #endif

@@ -22,20 +22,56 @@ void swarmik_abc_config_default(swarmik_abc_config *cfg)
     cfg->incremental = 1;
 }
 
-swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg)
+#define RULE_COLONY "even, 4..SWARMIK_MAX_POP (" SWARMIK_XSTR(SWARMIK_MAX_POP) " in this build)"
+
+/* Every meaningless value first (SWARMIK_EINVAL), then sizes beyond the limits. */
+swarmik_status swarmik_abc_config_check(const swarmik_abc_config *cfg, swarmik_config_fault *fault)
 {
-    if (cfg == NULL || cfg->colony < 4 || cfg->colony % 2 != 0 || cfg->max_cycles < 0 ||
-        cfg->limit < 0 || cfg->max_evaluations < 0 || !(cfg->tol >= 0) ||
-        (cfg->selection != SWARMIK_ABC_SELECT_KARABOGA &&
-         cfg->selection != SWARMIK_ABC_SELECT_ROULETTE) ||
-        (cfg->variant != SWARMIK_ABC_STANDARD && cfg->variant != SWARMIK_ABC_GBEST) ||
-        (cfg->incremental != 0 && cfg->incremental != 1) ||
-        !(cfg->gbest_c >= 0) || !r_finite(cfg->gbest_c) || !r_finite(cfg->tol))
-        return SWARMIK_EINVAL;
-    if (cfg->colony > SWARMIK_MAX_POP || cfg->max_cycles > SWARMIK_MAX_ITERATIONS ||
-        cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
-        return SWARMIK_ETOOBIG;
+    if (cfg == NULL)
+        return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
+    if (cfg->colony < 4 || cfg->colony % 2 != 0)
+        return swarmik_fault(fault, "colony", RULE_COLONY, SWARMIK_EINVAL);
+    if (cfg->max_cycles < 0)
+        return swarmik_fault(fault, "max_cycles", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    if (cfg->limit < 0)
+        return swarmik_fault(fault, "limit", "0 ((NP/2) * D) or a positive count", SWARMIK_EINVAL);
+    if (cfg->max_evaluations < 0)
+        return swarmik_fault(fault, "max_evaluations", SWARMIK_RULE_BUDGET, SWARMIK_EINVAL);
+    if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
+        return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
+    if (cfg->selection != SWARMIK_ABC_SELECT_KARABOGA && cfg->selection != SWARMIK_ABC_SELECT_ROULETTE)
+        return swarmik_fault(fault, "selection",
+                             "SWARMIK_ABC_SELECT_KARABOGA or SWARMIK_ABC_SELECT_ROULETTE", SWARMIK_EINVAL);
+    if (cfg->variant != SWARMIK_ABC_STANDARD && cfg->variant != SWARMIK_ABC_GBEST)
+        return swarmik_fault(fault, "variant", "SWARMIK_ABC_STANDARD or SWARMIK_ABC_GBEST",
+                             SWARMIK_EINVAL);
+    if (cfg->incremental != 0 && cfg->incremental != 1)
+        return swarmik_fault(fault, "incremental", "0 or 1", SWARMIK_EINVAL);
+    if (!(cfg->gbest_c >= 0) || !r_finite(cfg->gbest_c))
+        return swarmik_fault(fault, "gbest_c", "a finite number >= 0", SWARMIK_EINVAL);
+    if (cfg->colony > SWARMIK_MAX_POP)
+        return swarmik_fault(fault, "colony", RULE_COLONY, SWARMIK_ETOOBIG);
+    if (cfg->max_cycles > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "max_cycles", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_ETOOBIG);
+    if (cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
+        return swarmik_fault(fault, "max_evaluations", SWARMIK_RULE_BUDGET, SWARMIK_ETOOBIG);
     return SWARMIK_OK;
+}
+
+const char *swarmik_hybrid_swarm_field(const char *abc_field)
+{
+    static const char *const names[][2] = {
+        {"colony", "swarm.colony"}, {"max_cycles", "swarm.max_cycles"}, {"limit", "swarm.limit"},
+        {"max_evaluations", "swarm.max_evaluations"}, {"tol", "swarm.tol"},
+        {"selection", "swarm.selection"}, {"variant", "swarm.variant"},
+        {"incremental", "swarm.incremental"}, {"gbest_c", "swarm.gbest_c"}};
+    size_t i;
+    for (i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (abc_field == names[i][0])
+            return names[i][1];
+    return "swarm";
 }
 
 /* Karaboga's CalculateFitness. */
@@ -85,7 +121,7 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     if (abc == NULL)
         return SWARMIK_EINVAL;
     abc->foods = 0;
-    st = swarmik_abc_config_check(cfg);
+    st = swarmik_abc_config_check(cfg, NULL);
     if (st != SWARMIK_OK)
         return st;
     st = swarmik_problem_check(problem);
@@ -96,7 +132,7 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     abc->foods = cfg->colony / 2;
     abc->inc = (SWARMIK_ABC_INCREMENTAL && cfg->incremental &&
                 SWARMIK_INC_CACHE(problem->dim) <= SWARMIK_ABC_CACHE)
-                   ? swarmik_problem_incremental(problem)
+                   ? problem->incremental
                    : NULL;
     abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
     swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
@@ -260,4 +296,9 @@ swarmik_status swarmik_abc_run(swarmik_abc *abc)
             break;
     }
     return st;
+}
+
+const swarmik_result *swarmik_abc_result(const swarmik_abc *abc)
+{
+    return &abc->result;
 }

@@ -45,4 +45,25 @@ static inline void swarmik_chain_from(const swarmik_robot *robot, const swarmik_
     }
 }
 
+/*
+ * Cached trigonometry (the incremental IK evaluation, ik.c; only for robots
+ * with general == 0, the paper's chain): swarmik_fk_trig
+ * fills cs[2i] = cos, cs[2i+1] = sin of joint i's angle (q[i] + theta
+ * offset) with libm, swarmik_fk_trig_fast with the fast sin/cos (fasttrig.h).
+ * cs must hold 2 * robot->n reals.  swarmik_fk_position does the same
+ * arithmetic (the same libm values, the same chain steps), so a caller that
+ * changes one joint and recomputes only its pair gets the same bits.
+ */
+void swarmik_fk_trig(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
+void swarmik_fk_trig_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real cs[]);
+/*
+ * The chain state: P_n = 0 and P_k = Rz Tz Tx Rx of joint k applied to
+ * P_{k+1}, so P_0 is the end-effector position.  swarmik_fk_chain starts at
+ * start = P_{from+1}, applies joint `from` with pair[] (cos, sin; NULL: cs's
+ * own) and then joints from-1..0 with cs, and writes P_k to pts[k] for
+ * k = from..0.  Same steps, same order as swarmik_fk_position: same bits.
+ */
+void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
+                      const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3]);
+
 #endif

@@ -3,22 +3,7 @@
 #include <stddef.h>
 #include "rmath.h"
 #include "chain.h"
-
-/* The chain from the end point back to the base, from cached cos/sin pairs. */
-static inline void chain_cs(const swarmik_robot *robot, const swarmik_real cs[], swarmik_real p[3])
-{
-    swarmik_real x = 0, y = 0, z = 0;
-    int i;
-    /* cs[0 .. 2n-1] were filled for this robot->n; the analyzer assumes libm
-     * calls may have changed robot->n in between. */
-    for (i = robot->n - 1; i >= 0; i--)
-        swarmik_chain_joint(robot, i, cs[2 * i], cs[2 * i + 1], &x, &y, &z); /* NOLINT(clang-analyzer-core.CallAndMessage) */
-    p[0] = x;
-    p[1] = y;
-    p[2] = z;
-}
-
-static inline void sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c);
+#include "fasttrig.h"
 
 /*
  * The position chain of a general robot (robot->general), from the end
@@ -46,7 +31,7 @@ static inline void joint_values(const swarmik_robot *robot, int i, swarmik_real 
     } else {
         swarmik_real th = qi + j->theta_offset;
         if (fast) {
-            sincos_fast(th, s, c);
+            swarmik_sincos_fast(th, s, c);
         } else {
             *c = r_cos(th);
             *s = r_sin(th);
@@ -90,7 +75,7 @@ static void general_position(const swarmik_robot *robot, const swarmik_real q[],
 /*
  * Reference path: libm's cos and sin of each joint, then its chain step, in
  * one loop (joint i-1's trigonometry overlaps joint i's step).  The values
- * are those of swarmik_fk_trig and the steps those of chain_cs: same bits.
+ * are those of swarmik_fk_trig and the steps those of swarmik_chain_from: same bits.
  */
 void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
 {
@@ -123,12 +108,7 @@ void swarmik_fk_trig_fast(const swarmik_robot *robot, const swarmik_real q[], sw
 {
     int i;
     for (i = 0; i < robot->n; i++)
-        sincos_fast(q[i] + robot->joint[i].theta_offset, &cs[2 * i + 1], &cs[2 * i]);
-}
-
-void swarmik_fk_position_cs(const swarmik_robot *robot, const swarmik_real cs[], swarmik_real p[3])
-{
-    chain_cs(robot, cs, p);
+        swarmik_sincos_fast(q[i] + robot->joint[i].theta_offset, &cs[2 * i + 1], &cs[2 * i]);
 }
 
 void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
@@ -139,7 +119,7 @@ void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int f
     swarmik_chain_from(robot, cs, from, pair != NULL ? pair : &cs[2 * from], start, pts);
 }
 
-/* As swarmik_fk_position, with swarmik_sincos_fast. */
+/* As swarmik_fk_position, with the fast sin/cos (fasttrig.h). */
 void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3])
 {
     swarmik_real x = 0, y = 0, z = 0, c, s;
@@ -149,147 +129,12 @@ void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[]
         return;
     }
     for (i = robot->n - 1; i >= 0; i--) {
-        sincos_fast(q[i] + robot->joint[i].theta_offset, &s, &c);
+        swarmik_sincos_fast(q[i] + robot->joint[i].theta_offset, &s, &c);
         swarmik_chain_joint(robot, i, c, s, &x, &y, &z);
     }
     p[0] = x;
     p[1] = y;
     p[2] = z;
-}
-
-/*
- * Fast sine and cosine together, by a table: x = k pi/32 + r with |r| <=
- * pi/64 (Cody-Waite reduction in three parts, exact products for the
- * range below), sin and cos of k pi/32 from a 64-entry table (correctly
- * rounded, made with mpmath), and short Taylor polynomials in r:
- *   sin x = S + (S (cos r - 1) + C sin r),  cos x = C + (C (cos r - 1) - S sin r).
- * No data-dependent branches: swarm angles are random, so a branch on the
- * quadrant would mispredict; k is rounded with the 1.5 * 2^52 shifter
- * (IEEE round-to-nearest; not valid under -ffast-math).  Outside
- * +-FT_RANGE, and for NaN or infinity, libm.  tests/unit/test_fastfk.c
- * measures the error against libm (the bound is in kinematics.h).
- */
-static const swarmik_real ft_table[64][2] = { /* sin, cos of k pi/32 */
-    {SWARMIK_R(0.0), SWARMIK_R(1)},
-    {SWARMIK_R(0.098017140329560604), SWARMIK_R(0.99518472667219693)},
-    {SWARMIK_R(0.19509032201612828), SWARMIK_R(0.98078528040323043)},
-    {SWARMIK_R(0.29028467725446239), SWARMIK_R(0.95694033573220882)},
-    {SWARMIK_R(0.38268343236508978), SWARMIK_R(0.92387953251128674)},
-    {SWARMIK_R(0.47139673682599764), SWARMIK_R(0.88192126434835505)},
-    {SWARMIK_R(0.55557023301960218), SWARMIK_R(0.83146961230254524)},
-    {SWARMIK_R(0.63439328416364549), SWARMIK_R(0.77301045336273699)},
-    {SWARMIK_R(0.70710678118654757), SWARMIK_R(0.70710678118654757)},
-    {SWARMIK_R(0.77301045336273699), SWARMIK_R(0.63439328416364549)},
-    {SWARMIK_R(0.83146961230254524), SWARMIK_R(0.55557023301960218)},
-    {SWARMIK_R(0.88192126434835505), SWARMIK_R(0.47139673682599764)},
-    {SWARMIK_R(0.92387953251128674), SWARMIK_R(0.38268343236508978)},
-    {SWARMIK_R(0.95694033573220882), SWARMIK_R(0.29028467725446239)},
-    {SWARMIK_R(0.98078528040323043), SWARMIK_R(0.19509032201612828)},
-    {SWARMIK_R(0.99518472667219693), SWARMIK_R(0.098017140329560604)},
-    {SWARMIK_R(1), SWARMIK_R(0.0)},
-    {SWARMIK_R(0.99518472667219693), SWARMIK_R(-0.098017140329560604)},
-    {SWARMIK_R(0.98078528040323043), SWARMIK_R(-0.19509032201612828)},
-    {SWARMIK_R(0.95694033573220882), SWARMIK_R(-0.29028467725446239)},
-    {SWARMIK_R(0.92387953251128674), SWARMIK_R(-0.38268343236508978)},
-    {SWARMIK_R(0.88192126434835505), SWARMIK_R(-0.47139673682599764)},
-    {SWARMIK_R(0.83146961230254524), SWARMIK_R(-0.55557023301960218)},
-    {SWARMIK_R(0.77301045336273699), SWARMIK_R(-0.63439328416364549)},
-    {SWARMIK_R(0.70710678118654757), SWARMIK_R(-0.70710678118654757)},
-    {SWARMIK_R(0.63439328416364549), SWARMIK_R(-0.77301045336273699)},
-    {SWARMIK_R(0.55557023301960218), SWARMIK_R(-0.83146961230254524)},
-    {SWARMIK_R(0.47139673682599764), SWARMIK_R(-0.88192126434835505)},
-    {SWARMIK_R(0.38268343236508978), SWARMIK_R(-0.92387953251128674)},
-    {SWARMIK_R(0.29028467725446239), SWARMIK_R(-0.95694033573220882)},
-    {SWARMIK_R(0.19509032201612828), SWARMIK_R(-0.98078528040323043)},
-    {SWARMIK_R(0.098017140329560604), SWARMIK_R(-0.99518472667219693)},
-    {SWARMIK_R(0.0), SWARMIK_R(-1)},
-    {SWARMIK_R(-0.098017140329560604), SWARMIK_R(-0.99518472667219693)},
-    {SWARMIK_R(-0.19509032201612828), SWARMIK_R(-0.98078528040323043)},
-    {SWARMIK_R(-0.29028467725446239), SWARMIK_R(-0.95694033573220882)},
-    {SWARMIK_R(-0.38268343236508978), SWARMIK_R(-0.92387953251128674)},
-    {SWARMIK_R(-0.47139673682599764), SWARMIK_R(-0.88192126434835505)},
-    {SWARMIK_R(-0.55557023301960218), SWARMIK_R(-0.83146961230254524)},
-    {SWARMIK_R(-0.63439328416364549), SWARMIK_R(-0.77301045336273699)},
-    {SWARMIK_R(-0.70710678118654757), SWARMIK_R(-0.70710678118654757)},
-    {SWARMIK_R(-0.77301045336273699), SWARMIK_R(-0.63439328416364549)},
-    {SWARMIK_R(-0.83146961230254524), SWARMIK_R(-0.55557023301960218)},
-    {SWARMIK_R(-0.88192126434835505), SWARMIK_R(-0.47139673682599764)},
-    {SWARMIK_R(-0.92387953251128674), SWARMIK_R(-0.38268343236508978)},
-    {SWARMIK_R(-0.95694033573220882), SWARMIK_R(-0.29028467725446239)},
-    {SWARMIK_R(-0.98078528040323043), SWARMIK_R(-0.19509032201612828)},
-    {SWARMIK_R(-0.99518472667219693), SWARMIK_R(-0.098017140329560604)},
-    {SWARMIK_R(-1), SWARMIK_R(0.0)},
-    {SWARMIK_R(-0.99518472667219693), SWARMIK_R(0.098017140329560604)},
-    {SWARMIK_R(-0.98078528040323043), SWARMIK_R(0.19509032201612828)},
-    {SWARMIK_R(-0.95694033573220882), SWARMIK_R(0.29028467725446239)},
-    {SWARMIK_R(-0.92387953251128674), SWARMIK_R(0.38268343236508978)},
-    {SWARMIK_R(-0.88192126434835505), SWARMIK_R(0.47139673682599764)},
-    {SWARMIK_R(-0.83146961230254524), SWARMIK_R(0.55557023301960218)},
-    {SWARMIK_R(-0.77301045336273699), SWARMIK_R(0.63439328416364549)},
-    {SWARMIK_R(-0.70710678118654757), SWARMIK_R(0.70710678118654757)},
-    {SWARMIK_R(-0.63439328416364549), SWARMIK_R(0.77301045336273699)},
-    {SWARMIK_R(-0.55557023301960218), SWARMIK_R(0.83146961230254524)},
-    {SWARMIK_R(-0.47139673682599764), SWARMIK_R(0.88192126434835505)},
-    {SWARMIK_R(-0.38268343236508978), SWARMIK_R(0.92387953251128674)},
-    {SWARMIK_R(-0.29028467725446239), SWARMIK_R(0.95694033573220882)},
-    {SWARMIK_R(-0.19509032201612828), SWARMIK_R(0.98078528040323043)},
-    {SWARMIK_R(-0.098017140329560604), SWARMIK_R(0.99518472667219693)},
-};
-#ifdef SWARMIK_REAL_FLOAT
-#define FT_RANGE SWARMIK_R(4096)
-#define FT_SHIFTER SWARMIK_R(12582912.0)      /* 1.5 * 2^23 */
-#define FT_P1 SWARMIK_R(0.09814453125)        /* pi/32 in 8 + 24 + 24 bits (Cephes' DP1..3 / 8) */
-#define FT_P2 SWARMIK_R(3.0234456062316894531e-05)
-#define FT_P3 SWARMIK_R(4.7186187218074263e-09)
-static inline swarmik_real poly_sin(swarmik_real r, swarmik_real z)
-{
-    return r + r * z * (SWARMIK_R(-1.0 / 6.0) + z * SWARMIK_R(1.0 / 120.0));
-}
-static inline swarmik_real poly_cos_m1(swarmik_real z)
-{
-    return z * (SWARMIK_R(-0.5) + z * SWARMIK_R(1.0 / 24.0));
-}
-#else
-#define FT_RANGE 65536.0
-#define FT_SHIFTER 6755399441055744.0          /* 1.5 * 2^52 */
-#define FT_P1 (1.57079632673412561417e+00 / 16) /* pi/32 in 33 + 33 + 53 bits (fdlibm's pio2 / 16) */
-#define FT_P2 (6.07710050630396597660e-11 / 16)
-#define FT_P3 (2.02226624879595063154e-21 / 16)
-static inline double poly_sin(double r, double z)
-{
-    return r + r * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
-}
-static inline double poly_cos_m1(double z)
-{
-    return z * (-0.5 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0))));
-}
-#endif
-#define FT_32OPI SWARMIK_R(10.185916357881301489) /* 32 / pi */
-
-static inline void sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c)
-{
-    swarmik_real fk, r, z, sr, cm1, ts, tc;
-    unsigned long k;
-    if (!(x >= -FT_RANGE && x <= FT_RANGE)) {
-        *s = r_sin(x);
-        *c = r_cos(x);
-        return;
-    }
-    fk = (x * FT_32OPI + FT_SHIFTER) - FT_SHIFTER;
-    k = (unsigned long)(long)fk & 63u;
-    r = ((x - fk * FT_P1) - fk * FT_P2) - fk * FT_P3;
-    z = r * r;
-    sr = poly_sin(r, z);
-    cm1 = poly_cos_m1(z);
-    ts = ft_table[k][0];
-    tc = ft_table[k][1];
-    *s = ts + (ts * cm1 + tc * sr);
-    *c = tc + (tc * cm1 - ts * sr);
-}
-
-void swarmik_sincos_fast(swarmik_real x, swarmik_real *s, swarmik_real *c)
-{
-    sincos_fast(x, s, c);
 }
 
 /* The top three rows of joint i's transform A_i (Eq. 1, or Craig's form). */

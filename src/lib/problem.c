@@ -1,9 +1,46 @@
-/* problem.c - objectives over box bounds, and position IK as one of them. */
+/* problem.c - objectives over box bounds. */
 #include <stddef.h>
 #include "swarmik/problem.h"
-#include "swarmik/kinematics.h"
-#include "swarmik/fastik.h"
 #include "rmath.h"
+#include "solver_internal.h"
+
+void swarmik_problem_init(swarmik_problem *problem, swarmik_objective_fn objective, void *ctx,
+                          int dim, const swarmik_real lo[], const swarmik_real hi[])
+{
+    problem->objective = objective;
+    problem->ctx = ctx;
+    problem->dim = dim;
+    problem->lo = lo;
+    problem->hi = hi;
+    problem->incremental = NULL;
+    problem->refine = NULL;
+}
+
+void swarmik_refine_config_default(swarmik_refine_config *cfg)
+{
+    cfg->max_iterations = 60;
+#ifdef SWARMIK_REAL_FLOAT
+    cfg->tol = SWARMIK_R(1e-6);
+#else
+    cfg->tol = SWARMIK_R(1e-12);
+#endif
+    cfg->lambda0 = SWARMIK_R(1e-3);
+}
+
+swarmik_status swarmik_refine_config_check(const swarmik_refine_config *cfg,
+                                           swarmik_config_fault *fault)
+{
+    if (cfg == NULL)
+        return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
+    if (cfg->max_iterations < 0 || cfg->max_iterations > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "max_iterations", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
+        return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
+    if (!(cfg->lambda0 > 0) || !r_finite(cfg->lambda0))
+        return swarmik_fault(fault, "lambda0", "a finite number > 0", SWARMIK_EINVAL);
+    return SWARMIK_OK;
+}
 
 swarmik_status swarmik_problem_check(const swarmik_problem *problem)
 {
@@ -30,39 +67,11 @@ swarmik_real swarmik_problem_eval(const swarmik_problem *problem, const swarmik_
     return f == f ? f : R_HUGE;
 }
 
-swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
-                               const swarmik_real target[3], swarmik_problem *problem)
+int swarmik_problem_within_bounds(const swarmik_problem *problem, const swarmik_real x[])
 {
-    int i;
-    if (ik == NULL || robot == NULL || target == NULL || problem == NULL || robot->n < 1)
-        return SWARMIK_EINVAL;
-    if (robot->n > SWARMIK_MAX_JOINTS)
-        return SWARMIK_ETOOBIG;
-    for (i = 0; i < 3; i++) {
-        if (!r_finite(target[i]))
-            return SWARMIK_ENOTFINITE;
-        ik->target[i] = target[i];
-    }
-    ik->robot = robot;
-    for (i = 0; i < robot->n; i++) {
-        ik->lo[i] = robot->joint[i].qmin;
-        ik->hi[i] = robot->joint[i].qmax;
-    }
-    /* The fast sin/cos path: within 2 ulp of libm (kinematics.h), and what
-     * brings ABC and PSO within their time targets. */
-    problem->objective = swarmik_ik_objective_fast;
-    problem->ctx = ik;
-    problem->dim = robot->n;
-    problem->lo = ik->lo;
-    problem->hi = ik->hi;
-    return SWARMIK_OK;
-}
-
-swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim)
-{
-    const swarmik_ik *ik = (const swarmik_ik *)ctx;
-    swarmik_real p[3];
-    (void)dim;
-    swarmik_fk_position(ik->robot, q, p);
-    return swarmik_distance(p, ik->target);
+    int j;
+    for (j = 0; j < problem->dim; j++)
+        if (!(x[j] >= problem->lo[j] && x[j] <= problem->hi[j]))
+            return 0;
+    return 1;
 }

@@ -35,18 +35,43 @@ static int finite_nonneg(swarmik_real v)
     return r_finite(v) && v >= 0;
 }
 
-swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg)
+/* Every meaningless value first (SWARMIK_EINVAL), then sizes beyond the limits. */
+swarmik_status swarmik_pso_config_check(const swarmik_pso_config *cfg, swarmik_config_fault *fault)
 {
-    if (cfg == NULL || cfg->particles < 2 || cfg->max_iterations < 0 ||
-        cfg->max_evaluations < 0 ||
-        (cfg->variant != SWARMIK_PSO_CONSTRICTION && cfg->variant != SWARMIK_PSO_INERTIA) ||
-        !finite_nonneg(cfg->chi) || !finite_nonneg(cfg->c1) || !finite_nonneg(cfg->c2) ||
-        !r_finite(cfg->w_start) || !r_finite(cfg->w_end) || !(cfg->vmax_frac > 0) ||
-        !r_finite(cfg->vmax_frac) || !finite_nonneg(cfg->tol))
-        return SWARMIK_EINVAL;
-    if (cfg->particles > SWARMIK_MAX_POP || cfg->max_iterations > SWARMIK_MAX_ITERATIONS ||
-        cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
-        return SWARMIK_ETOOBIG;
+    static const char nonneg[] = "a finite number >= 0";
+    if (cfg == NULL)
+        return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
+    if (cfg->particles < 2)
+        return swarmik_fault(fault, "particles", "an integer, 2..SWARMIK_MAX_POP (" SWARMIK_XSTR(SWARMIK_MAX_POP) " in this build)", SWARMIK_EINVAL);
+    if (cfg->max_iterations < 0)
+        return swarmik_fault(fault, "max_iterations", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    if (cfg->max_evaluations < 0)
+        return swarmik_fault(fault, "max_evaluations", SWARMIK_RULE_BUDGET, SWARMIK_EINVAL);
+    if (cfg->variant != SWARMIK_PSO_CONSTRICTION && cfg->variant != SWARMIK_PSO_INERTIA)
+        return swarmik_fault(fault, "variant", "SWARMIK_PSO_CONSTRICTION or SWARMIK_PSO_INERTIA",
+                             SWARMIK_EINVAL);
+    if (!finite_nonneg(cfg->chi))
+        return swarmik_fault(fault, "chi", nonneg, SWARMIK_EINVAL);
+    if (!finite_nonneg(cfg->c1))
+        return swarmik_fault(fault, "c1", nonneg, SWARMIK_EINVAL);
+    if (!finite_nonneg(cfg->c2))
+        return swarmik_fault(fault, "c2", nonneg, SWARMIK_EINVAL);
+    if (!r_finite(cfg->w_start))
+        return swarmik_fault(fault, "w_start", "a finite number", SWARMIK_EINVAL);
+    if (!r_finite(cfg->w_end))
+        return swarmik_fault(fault, "w_end", "a finite number", SWARMIK_EINVAL);
+    if (!(cfg->vmax_frac > 0) || !r_finite(cfg->vmax_frac))
+        return swarmik_fault(fault, "vmax_frac", "a finite number > 0", SWARMIK_EINVAL);
+    if (!finite_nonneg(cfg->tol))
+        return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
+    if (cfg->particles > SWARMIK_MAX_POP)
+        return swarmik_fault(fault, "particles", "an integer, 2..SWARMIK_MAX_POP (" SWARMIK_XSTR(SWARMIK_MAX_POP) " in this build)", SWARMIK_ETOOBIG);
+    if (cfg->max_iterations > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "max_iterations", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_ETOOBIG);
+    if (cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
+        return swarmik_fault(fault, "max_evaluations", SWARMIK_RULE_BUDGET, SWARMIK_ETOOBIG);
     return SWARMIK_OK;
 }
 
@@ -81,7 +106,7 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
     if (pso == NULL)
         return SWARMIK_EINVAL;
     pso->cfg.particles = 0;
-    st = swarmik_pso_config_check(cfg);
+    st = swarmik_pso_config_check(cfg, NULL);
     if (st != SWARMIK_OK)
         return st;
     st = swarmik_problem_check(problem);
@@ -186,4 +211,9 @@ swarmik_status swarmik_pso_run(swarmik_pso *pso)
             break;
     }
     return st;
+}
+
+const swarmik_result *swarmik_pso_result(const swarmik_pso *pso)
+{
+    return &pso->result;
 }

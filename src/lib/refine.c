@@ -1,4 +1,4 @@
-/* refine.c - bounded Levenberg-Marquardt on the position error, and the hybrid solver. */
+/* refine.c - bounded Levenberg-Marquardt on the position error. */
 #include <stddef.h>
 #include "swarmik/refine.h"
 #include "swarmik/kinematics.h"
@@ -9,17 +9,6 @@
 #define LAMBDA_DOWN SWARMIK_R(0.25)
 #define LAMBDA_MAX SWARMIK_R(1e10) /* damped this hard, no step helps: a local minimum */
 #define LAMBDA_MIN SWARMIK_R(1e-12)
-
-void swarmik_refine_config_default(swarmik_refine_config *cfg)
-{
-    cfg->max_iterations = 60;
-#ifdef SWARMIK_REAL_FLOAT
-    cfg->tol = SWARMIK_R(1e-6);
-#else
-    cfg->tol = SWARMIK_R(1e-12);
-#endif
-    cfg->lambda0 = SWARMIK_R(1e-3);
-}
 
 /* One FK pass in the state the Jacobian needs: every joint axis and origin. */
 typedef struct chain_state {
@@ -273,126 +262,3 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     return SWARMIK_OK;
 }
 
-void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
-{
-    swarmik_abc_config_default(&cfg->swarm);
-    /* Measured on 1000 targets (make bench): 5 food sources and one cycle
-     * find a basin LM finishes in ~1.05 attempts on average; longer swarms
-     * only add time. */
-    cfg->swarm.colony = 10;
-    cfg->swarm.max_cycles = 1;
-    swarmik_refine_config_default(&cfg->refine);
-#ifdef SWARMIK_REAL_FLOAT
-    cfg->tol = SWARMIK_R(1e-5);
-#else
-    cfg->tol = SWARMIK_R(1e-9);
-#endif
-    cfg->max_attempts = 200;
-    cfg->max_evaluations = 0;
-}
-
-static swarmik_status check_hybrid(const swarmik_hybrid_config *cfg)
-{
-    swarmik_status st;
-    if (cfg == NULL || cfg->max_attempts < 1 || cfg->max_evaluations < 0 || !(cfg->tol >= 0) ||
-        !r_finite(cfg->tol))
-        return SWARMIK_EINVAL;
-    if (cfg->max_attempts > SWARMIK_MAX_ITERATIONS || cfg->max_evaluations > SWARMIK_MAX_EVALUATIONS)
-        return SWARMIK_ETOOBIG;
-    st = swarmik_abc_config_check(&cfg->swarm);
-    if (st != SWARMIK_OK)
-        return st;
-    if (cfg->refine.max_iterations < 0 || cfg->refine.max_iterations > SWARMIK_MAX_ITERATIONS)
-        return SWARMIK_EINVAL;
-    /* Without a budget the evaluation count must still fit a 32-bit long (Cortex-M):
-     * per attempt at most (NP + 1) per cycle and init, plus the refinement's. */
-    if (cfg->max_evaluations == 0 &&
-        ((long long)cfg->swarm.colony + 1) * ((long long)cfg->swarm.max_cycles + 1) +
-                cfg->refine.max_iterations + 2 > 2147483647LL / cfg->max_attempts)
-        return SWARMIK_ETOOBIG;
-    return SWARMIK_OK;
-}
-
-static double clock_now(const swarmik_hooks *hooks)
-{
-    return (hooks != NULL && hooks->clock != NULL) ? hooks->clock(hooks->clock_ctx) : -1.0;
-}
-
-/* One attempt: a small swarm from a derived seed, then refinement of its best. */
-static swarmik_status attempt(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
-                              const swarmik_robot *robot, uint64_t seed, long a,
-                              swarmik_real q[], swarmik_real *err, long *evals)
-{
-    swarmik_refine_result rr;
-    swarmik_status st;
-    int i;
-    st = swarmik_abc_init(&h->abc, &cfg->swarm, &h->problem, swarmik_seed_derive(seed, (uint64_t)a),
-                          NULL);
-    if (st != SWARMIK_OK)
-        return st;
-    (void)swarmik_abc_run(&h->abc);
-    for (i = 0; i < robot->n; i++)
-        q[i] = h->abc.result.x[i];
-    st = swarmik_refine(robot, h->ik.target, q, &cfg->refine, &rr);
-    if (st != SWARMIK_OK)
-        return st;
-    *err = rr.error;
-    *evals = h->abc.result.evaluations + rr.evaluations;
-    return SWARMIK_OK;
-}
-
-swarmik_status swarmik_hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
-                                    const swarmik_robot *robot, const swarmik_real target[3],
-                                    uint64_t seed, const swarmik_hooks *hooks)
-{
-    swarmik_real q[SWARMIK_MAX_JOINTS], err;
-    swarmik_result *res;
-    swarmik_status st;
-    double t0;
-    long a, evals;
-    int i;
-    if (h == NULL)
-        return SWARMIK_EINVAL;
-    st = check_hybrid(cfg);
-    if (st != SWARMIK_OK)
-        return st;
-    st = swarmik_ik_init(&h->ik, robot, target, &h->problem);
-    if (st != SWARMIK_OK)
-        return st;
-    res = &h->result;
-    t0 = clock_now(hooks);
-    res->dim = robot->n;
-    for (i = 0; i < SWARMIK_MAX_DIM; i++)
-        res->x[i] = 0;
-    res->f = R_HUGE;
-    res->iterations = res->best_iteration = res->evaluations = res->best_evaluation = 0;
-    res->solution_time_s = res->compute_time_s = -1.0;
-    res->stop = SWARMIK_STOP_NONE;
-    for (a = 1; a <= cfg->max_attempts && res->stop == SWARMIK_STOP_NONE; a++) {
-        st = attempt(h, cfg, robot, seed, a, q, &err, &evals);
-        if (st != SWARMIK_OK)
-            return st;
-        res->iterations = a;
-        res->evaluations += evals;
-        /* The first attempt always counts, as ABC and PSO keep their first point:
-         * with an error of inf or NaN, x would otherwise stay 0, maybe off limits. */
-        if (err < res->f || a == 1) {
-            for (i = 0; i < robot->n; i++)
-                res->x[i] = q[i];
-            res->f = err;
-            res->best_iteration = a;
-            res->best_evaluation = res->evaluations;
-            if (t0 >= 0)
-                res->solution_time_s = clock_now(hooks) - t0;
-        }
-        if (res->f <= cfg->tol && swarmik_robot_within_limits(robot, res->x))
-            res->stop = SWARMIK_STOP_TOLERANCE;
-        else if (cfg->max_evaluations > 0 && res->evaluations >= cfg->max_evaluations)
-            res->stop = SWARMIK_STOP_EVALUATIONS;
-        else if (a >= cfg->max_attempts)
-            res->stop = SWARMIK_STOP_ITERATIONS;
-    }
-    if (t0 >= 0)
-        res->compute_time_s = clock_now(hooks) - t0;
-    return SWARMIK_DONE;
-}

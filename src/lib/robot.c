@@ -257,3 +257,18 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
             return 0;
     return 1;
 }
+
+void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
+{
+    swarmik_real r = r_fabs(robot->joint[0].a);
+    int i;
+    for (i = 1; i < robot->n; i++) {
+        swarmik_real a = robot->joint[i].a, d = robot->joint[i].d;
+        r += r_sqrt(a * a + d * d);
+    }
+    center[0] = 0;
+    center[1] = 0;
+    center[2] = robot->joint[0].d;
+    /* Each of the n roundings above is within half an ulp: outwards by n + 1 ulps. */
+    *radius = r * (SWARMIK_R(1) + SWARMIK_R(robot->n + 1) * SWARMIK_REAL_EPSILON);
+}

@@ -1,93 +1,256 @@
-/* solver.c - best-so-far bookkeeping, budgets, clock and trace hooks. */
+/* solver.c - one interface over every solver (solver.h): the table and the dispatch. */
 #include <stddef.h>
+#include "swarmik/solver.h"
 #include "solver_internal.h"
-#include "rmath.h"
 
-static double now(const swarmik_hooks *hooks)
+/* One row per solver kind, in enum order. */
+static const struct solver_entry {
+    const char *name;
+    const char *summary;
+} solver_table[SWARMIK_SOLVER_KINDS] = {
+    {"abc", "Artificial Bee Colony (Karaboga), colony NP default 100"},
+    {"pso", "Particle Swarm Optimization, default 300 particles"},
+    {"gabc", "gbest-guided ABC (Zhu & Kwong 2010), colony NP default 100"},
+    {"hybrid", "small ABC swarm + Levenberg-Marquardt + restarts until --tol (1e-9 m)"},
+};
+
+static int known(swarmik_solver_kind kind)
 {
-    return hooks->clock != NULL ? hooks->clock(hooks->clock_ctx) : -1.0;
+    return (unsigned)kind < (unsigned)SWARMIK_SOLVER_KINDS;
 }
 
-void swarmik_solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *t0,
-                  swarmik_result *res, int dim)
+const char *swarmik_solver_name(swarmik_solver_kind kind)
 {
-    int j;
-    if (src != NULL) {
-        *dst = *src;
-    } else {
-        dst->clock = NULL;
-        dst->clock_ctx = NULL;
-        dst->trace = NULL;
-        dst->trace_ctx = NULL;
+    return known(kind) ? solver_table[kind].name : NULL;
+}
+
+const char *swarmik_solver_summary(swarmik_solver_kind kind)
+{
+    return known(kind) ? solver_table[kind].summary : NULL;
+}
+
+/* strcmp, bounded, without libc's string functions (the firmware image links none). */
+static int same_name(const char *a, const char *b)
+{
+    int i;
+    for (i = 0; i < 64; i++) {
+        if (a[i] != b[i])
+            return 0;
+        if (a[i] == '\0')
+            return 1;
     }
-    *t0 = now(dst);
-    res->dim = dim;
-    for (j = 0; j < SWARMIK_MAX_DIM; j++)
-        res->x[j] = 0;
-    res->f = R_HUGE;
-    res->iterations = 0;
-    res->best_iteration = 0;
-    res->evaluations = 0;
-    res->best_evaluation = 0;
-    res->solution_time_s = -1.0;
-    res->compute_time_s = -1.0;
-    res->stop = SWARMIK_STOP_NONE;
+    return 0;
 }
 
-void swarmik_solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f)
+swarmik_status swarmik_solver_find(const char *name, swarmik_solver_kind *kind)
 {
-    int j;
-    res->evaluations++;
-    if (!(f < res->f) && res->best_evaluation != 0)
+    int k;
+    if (name == NULL || kind == NULL)
+        return SWARMIK_EINVAL;
+    for (k = 0; k < SWARMIK_SOLVER_KINDS; k++)
+        if (same_name(name, solver_table[k].name)) {
+            *kind = (swarmik_solver_kind)k;
+            return SWARMIK_OK;
+        }
+    return SWARMIK_EINVAL;
+}
+
+void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_kind kind)
+{
+    cfg->kind = known(kind) ? kind : SWARMIK_SOLVER_ABC;
+    switch (cfg->kind) {
+    case SWARMIK_SOLVER_PSO:
+        swarmik_pso_config_default(&cfg->u.pso);
+        break;
+    case SWARMIK_SOLVER_HYBRID:
+        swarmik_hybrid_config_default(&cfg->u.hybrid);
+        break;
+    case SWARMIK_SOLVER_GABC:
+        swarmik_abc_config_default(&cfg->u.abc);
+        cfg->u.abc.variant = SWARMIK_ABC_GBEST;
+        break;
+    case SWARMIK_SOLVER_ABC:
+    default:
+        swarmik_abc_config_default(&cfg->u.abc);
+        break;
+    }
+    cfg->refine = 0;
+    swarmik_refine_config_default(&cfg->refine_cfg);
+}
+
+swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
+                                           swarmik_config_fault *fault)
+{
+    swarmik_status st;
+    if (cfg == NULL)
+        return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
+    if (cfg->refine != 0 && cfg->refine != 1)
+        return swarmik_fault(fault, "refine", "0 or 1", SWARMIK_EINVAL);
+    if (cfg->refine) {
+        st = swarmik_refine_config_check(&cfg->refine_cfg, fault);
+        if (st != SWARMIK_OK) {
+            if (fault != NULL)
+                fault->field = "refine_cfg";
+            return st;
+        }
+    }
+    switch (cfg->kind) {
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+        if (cfg->u.abc.variant != (cfg->kind == SWARMIK_SOLVER_GABC ? SWARMIK_ABC_GBEST
+                                                                     : SWARMIK_ABC_STANDARD))
+            return swarmik_fault(fault, "variant",
+                                 "SWARMIK_ABC_STANDARD for abc, SWARMIK_ABC_GBEST for gabc",
+                                 SWARMIK_EINVAL);
+        return swarmik_abc_config_check(&cfg->u.abc, fault);
+    case SWARMIK_SOLVER_PSO:
+        return swarmik_pso_config_check(&cfg->u.pso, fault);
+    case SWARMIK_SOLVER_HYBRID:
+        return swarmik_hybrid_config_check(&cfg->u.hybrid, fault);
+    }
+    return swarmik_fault(fault, "kind", "a swarmik_solver_kind", SWARMIK_EINVAL);
+}
+
+swarmik_real swarmik_solver_tolerance(const swarmik_solver_config *cfg)
+{
+    switch (cfg->kind) {
+    case SWARMIK_SOLVER_PSO: return cfg->u.pso.tol;
+    case SWARMIK_SOLVER_HYBRID: return cfg->u.hybrid.tol;
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC: return cfg->u.abc.tol;
+    }
+    return 0;
+}
+
+swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_config *cfg,
+                                   const swarmik_problem *problem, uint64_t seed,
+                                   const swarmik_hooks *hooks)
+{
+    swarmik_status st;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    s->phase = 0; /* unusable until init succeeds */
+    st = swarmik_solver_config_check(cfg, NULL);
+    if (st != SWARMIK_OK)
+        return st;
+    if (cfg->refine && problem != NULL && problem->refine == NULL)
+        return SWARMIK_EINVAL;
+    s->kind = cfg->kind;
+    s->refine = cfg->refine;
+    s->refine_cfg = cfg->refine_cfg;
+    switch (cfg->kind) {
+    case SWARMIK_SOLVER_PSO:
+        st = swarmik_pso_init(&s->u.pso, &cfg->u.pso, problem, seed, hooks);
+        break;
+    case SWARMIK_SOLVER_HYBRID:
+        st = swarmik_hybrid_init(&s->u.hybrid, &cfg->u.hybrid, problem, seed, hooks);
+        break;
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default:
+        st = swarmik_abc_init(&s->u.abc, &cfg->u.abc, problem, seed, hooks);
+        break;
+    }
+    if (st == SWARMIK_OK)
+        s->phase = 1;
+    return st;
+}
+
+static const swarmik_result *inner_result(const swarmik_solver *s)
+{
+    switch (s->kind) {
+    case SWARMIK_SOLVER_PSO: return swarmik_pso_result(&s->u.pso);
+    case SWARMIK_SOLVER_HYBRID: return swarmik_hybrid_result(&s->u.hybrid);
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default: return swarmik_abc_result(&s->u.abc);
+    }
+}
+
+/* The inner solver's problem, hooks and start time. */
+static void inner_context(const swarmik_solver *s, const swarmik_problem **problem,
+                          const swarmik_hooks **hooks, double *t0)
+{
+    switch (s->kind) {
+    case SWARMIK_SOLVER_PSO:
+        *problem = &s->u.pso.problem, *hooks = &s->u.pso.hooks, *t0 = s->u.pso.t0;
+        break;
+    case SWARMIK_SOLVER_HYBRID:
+        *problem = &s->u.hybrid.problem, *hooks = &s->u.hybrid.hooks, *t0 = s->u.hybrid.t0;
+        break;
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default:
+        *problem = &s->u.abc.problem, *hooks = &s->u.abc.hooks, *t0 = s->u.abc.t0;
+        break;
+    }
+}
+
+/*
+ * The final refinement: the answer, refined by the problem's hook.  A
+ * refinement that does not reach at least the solver's value is dropped
+ * whole (answer and work), so the answer is never worse than the swarm's;
+ * one that does adds its evaluations and time, and the answer counts as
+ * found when it ends.
+ */
+static void refine_answer(swarmik_solver *s)
+{
+    const swarmik_result *r = inner_result(s);
+    const swarmik_problem *problem;
+    const swarmik_hooks *hooks;
+    swarmik_refine_result rr;
+    double t0, t1;
+    inner_context(s, &problem, &hooks, &t0);
+    t1 = hooks->clock != NULL ? hooks->clock(hooks->clock_ctx) : -1.0;
+    s->refined = *r;
+    if (problem->refine(problem->ctx, s->refined.x, problem->dim, &s->refine_cfg, &rr) != SWARMIK_OK ||
+        !(rr.error <= r->f)) {
+        s->refined = *r;
         return;
-    for (j = 0; j < res->dim; j++)
-        res->x[j] = x[j];
-    res->f = f;
-    res->best_iteration = res->iterations;
-    res->best_evaluation = res->evaluations;
+    }
+    s->refined.f = rr.error;
+    s->refined.evaluations += rr.evaluations;
+    if (t1 >= 0 && s->refined.compute_time_s >= 0) {
+        s->refined.compute_time_s += hooks->clock(hooks->clock_ctx) - t1;
+        s->refined.solution_time_s = s->refined.compute_time_s;
+    }
 }
 
-static swarmik_stop stop_reason(const swarmik_result *res, const swarmik_solver_limits *lim)
+swarmik_status swarmik_solver_step(swarmik_solver *s)
 {
-    if (lim->tol > 0 && res->f <= lim->tol)
-        return SWARMIK_STOP_TOLERANCE;
-    if (lim->max_evaluations > 0 && res->evaluations >= lim->max_evaluations)
-        return SWARMIK_STOP_EVALUATIONS;
-    if (res->iterations >= lim->max_iterations)
-        return SWARMIK_STOP_ITERATIONS;
-    return SWARMIK_STOP_NONE;
+    swarmik_status st;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    if (s->phase != 1)
+        return s->phase == 2 ? SWARMIK_DONE : SWARMIK_EINVAL;
+    switch (s->kind) {
+    case SWARMIK_SOLVER_PSO: st = swarmik_pso_step(&s->u.pso); break;
+    case SWARMIK_SOLVER_HYBRID: st = swarmik_hybrid_step(&s->u.hybrid); break;
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default: st = swarmik_abc_step(&s->u.abc); break;
+    }
+    if (st == SWARMIK_DONE) {
+        if (s->refine)
+            refine_answer(s);
+        s->phase = 2;
+    }
+    return st;
 }
 
-/* The times of an iteration that just ended; the best's if it was found in it. */
-static void stamp(swarmik_result *res, const swarmik_hooks *hooks, double t0)
+swarmik_status swarmik_solver_run(swarmik_solver *s)
 {
-    double t = now(hooks);
-    if (t < 0 || t0 < 0)
-        return;
-    res->compute_time_s = t - t0;
-    if (res->best_iteration == res->iterations)
-        res->solution_time_s = t - t0;
+    swarmik_status st = SWARMIK_OK;
+    long guard;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    /* Every solver stops within its own budget; the guard only makes the bound visible. */
+    for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS + 1 && st == SWARMIK_OK; guard++)
+        st = swarmik_solver_step(s);
+    return st;
 }
 
-static swarmik_status finish(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                             const swarmik_solver_limits *lim)
+const swarmik_result *swarmik_solver_result(const swarmik_solver *s)
 {
-    stamp(res, hooks, t0);
-    res->stop = stop_reason(res, lim);
-    if (hooks->trace != NULL && hooks->trace(hooks->trace_ctx, res) != 0 &&
-        res->stop == SWARMIK_STOP_NONE)
-        res->stop = SWARMIK_STOP_CALLER;
-    return res->stop == SWARMIK_STOP_NONE ? SWARMIK_OK : SWARMIK_DONE;
-}
-
-swarmik_status swarmik_solver_after_init(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                                 const swarmik_solver_limits *lim)
-{
-    return finish(res, hooks, t0, lim);
-}
-
-swarmik_status swarmik_solver_after_iteration(swarmik_result *res, const swarmik_hooks *hooks, double t0,
-                                      const swarmik_solver_limits *lim)
-{
-    return finish(res, hooks, t0, lim);
+    return (s->refine && s->phase == 2) ? &s->refined : inner_result(s);
 }

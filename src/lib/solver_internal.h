@@ -2,7 +2,7 @@
 #ifndef SWARMIK_SOLVER_INTERNAL_H
 #define SWARMIK_SOLVER_INTERNAL_H
 
-#include "swarmik/solver.h"
+#include "swarmik/result.h"
 
 /* Budgets and stop rule of one solve, resolved from a solver's config. */
 typedef struct swarmik_solver_limits {
@@ -37,5 +37,30 @@ static inline swarmik_real swarmik_solver_clamp(swarmik_real v, swarmik_real lo,
 {
     return v < lo ? lo : (v > hi ? hi : v);
 }
+
+/* The text of a limit macro, for the rules of the config checks. */
+#define SWARMIK_XSTR(x) SWARMIK_STR(x)
+#define SWARMIK_STR(x) #x
+#define SWARMIK_RULE_COUNT(lo, hi) "an integer from " #lo " to " #hi
+#define SWARMIK_RULE_BUDGET "0 (no budget) or a count up to SWARMIK_MAX_EVALUATIONS"
+#define SWARMIK_RULE_TOL "a finite number >= 0 (0: none)"
+
+/* Fill *fault (when non-NULL) and return st: the config checks' one exit. */
+static inline swarmik_status swarmik_fault(swarmik_config_fault *fault, const char *field,
+                                           const char *rule, swarmik_status st)
+{
+    if (fault != NULL) {
+        fault->field = field;
+        fault->rule = rule;
+    }
+    return st;
+}
+
+/* The hybrid's name ("swarm.colony") of an ABC config field ("colony"). */
+const char *swarmik_hybrid_swarm_field(const char *abc_field);
+
+/* Check a refinement config (problem.c). */
+swarmik_status swarmik_refine_config_check(const swarmik_refine_config *cfg,
+                                           swarmik_config_fault *fault);
 
 #endif

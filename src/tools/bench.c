@@ -107,7 +107,7 @@ static double fk_ns(void (*fk)(const swarmik_robot *, const swarmik_real *, swar
 }
 
 /* ABC's move: one joint changed, the others' cos/sin from the cache. */
-static double move_ns(swarmik_objective_fn objective)
+static double move_ns(int libm)
 {
     static swarmik_real cache[FK_VECTORS][SWARMIK_INC_CACHE(SWARMIK_MAX_JOINTS)];
     swarmik_real target[3] = {SWARMIK_R(0.3), SWARMIK_R(0.4), SWARMIK_R(0.5)}, q[SWARMIK_MAX_JOINTS];
@@ -119,8 +119,9 @@ static double move_ns(swarmik_objective_fn objective)
     long i;
     int k;
     swarmik_ik_init(&ik, &robot, target, &prob);
-    prob.objective = objective;
-    inc = swarmik_problem_incremental(&prob);
+    if (libm)
+        swarmik_ik_use_libm(&prob);
+    inc = prob.incremental;
     for (k = 0; k < FK_VECTORS; k++)
         (void)inc->full(&ik, fkq[k], robot.n, cache[k]);
     t = now_s();
@@ -146,8 +147,8 @@ static void bench_fk(int reps)
     for (r = 0; r < reps; r++) {
         ref[r] = fk_ns(swarmik_fk_position);
         fast[r] = fk_ns(swarmik_fk_position_fast);
-        mv[r] = move_ns(swarmik_ik_objective);
-        mvf[r] = move_ns(swarmik_ik_objective_fast);
+        mv[r] = move_ns(1);
+        mvf[r] = move_ns(0);
     }
     printf("\n== fk: ns per position FK evaluation (%d samples of %ld calls; target <= 60 ns)\n",
            reps, FK_CALLS);
@@ -168,52 +169,48 @@ static void paper_target(swarmik_real target[3])
     swarmik_fk_position(&robot, q, target);
 }
 
-static swarmik_abc abc;
-static swarmik_pso pso;
+static swarmik_solver solver;
 
-/* One ABC solve at the paper's settings; returns seconds, *f the error. */
-static double abc_solve_with(const swarmik_real target[3], swarmik_abc_variant variant,
-                             int incremental, swarmik_objective_fn objective, uint64_t seed, double *f)
+/* One solve by the library's solver interface, timed; libm: the reference sin/cos. */
+static double solve_with(swarmik_solver_config *cfg, const swarmik_real target[3], int libm,
+                         uint64_t seed, const swarmik_hooks *hooks, double *f)
 {
-    swarmik_abc_config cfg;
     swarmik_problem prob;
     swarmik_ik ik;
     double t;
-    swarmik_abc_config_default(&cfg);
-    cfg.variant = variant;
-    cfg.incremental = incremental;
     swarmik_ik_init(&ik, &robot, target, &prob);
-    prob.objective = objective;
+    if (libm)
+        swarmik_ik_use_libm(&prob);
     t = now_s();
-    swarmik_abc_init(&abc, &cfg, &prob, seed, NULL);
-    swarmik_abc_run(&abc);
+    swarmik_solver_init(&solver, cfg, &prob, seed, hooks);
+    swarmik_solver_run(&solver);
     t = now_s() - t;
-    *f = (double)abc.result.f;
+    *f = (double)swarmik_solver_result(&solver)->f;
     return t;
+}
+
+/* One ABC solve at the paper's settings; returns seconds, *f the error. */
+static double abc_solve_with(const swarmik_real target[3], swarmik_abc_variant variant,
+                             int incremental, int libm, uint64_t seed, double *f)
+{
+    swarmik_solver_config cfg;
+    swarmik_solver_config_default(&cfg, variant == SWARMIK_ABC_GBEST ? SWARMIK_SOLVER_GABC
+                                                                      : SWARMIK_SOLVER_ABC);
+    cfg.u.abc.incremental = incremental;
+    return solve_with(&cfg, target, libm, seed, NULL, f);
 }
 
 static double abc_solve(const swarmik_real target[3], swarmik_abc_variant variant, int incremental,
                         uint64_t seed, double *f)
 {
-    return abc_solve_with(target, variant, incremental, swarmik_ik_objective_fast, seed, f);
+    return abc_solve_with(target, variant, incremental, 0, seed, f);
 }
 
-static double pso_solve(const swarmik_real target[3], swarmik_objective_fn objective, uint64_t seed,
-                        double *f)
+static double pso_solve(const swarmik_real target[3], int libm, uint64_t seed, double *f)
 {
-    swarmik_pso_config cfg;
-    swarmik_problem prob;
-    swarmik_ik ik;
-    double t;
-    swarmik_pso_config_default(&cfg);
-    swarmik_ik_init(&ik, &robot, target, &prob);
-    prob.objective = objective;
-    t = now_s();
-    swarmik_pso_init(&pso, &cfg, &prob, seed, NULL);
-    swarmik_pso_run(&pso);
-    t = now_s() - t;
-    *f = (double)pso.result.f;
-    return t;
+    swarmik_solver_config cfg;
+    swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_PSO);
+    return solve_with(&cfg, target, libm, seed, NULL, f);
 }
 
 static void paper_row(const char *name, double t[], double f[], int reps)
@@ -242,17 +239,16 @@ static void bench_paper(int reps, uint64_t seed)
     }
     paper_row("abc_np100_500_no_incremental", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective,
-                              seed + (uint64_t)r, &f[r]);
+        t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, 1, seed + (uint64_t)r, &f[r]);
     paper_row("abc_np100_500_libm", t, f, reps);
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_GBEST, 1, seed + (uint64_t)r, &f[r]);
     paper_row("gbest_abc_np100_500", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = pso_solve(target, swarmik_ik_objective_fast, seed + (uint64_t)r, &f[r]);
+        t[r] = pso_solve(target, 0, seed + (uint64_t)r, &f[r]);
     paper_row("pso_300x500", t, f, reps);
     for (r = 0; r < reps; r++)
-        t[r] = pso_solve(target, swarmik_ik_objective, seed + (uint64_t)r, &f[r]);
+        t[r] = pso_solve(target, 1, seed + (uint64_t)r, &f[r]);
     paper_row("pso_300x500_libm", t, f, reps);
     printf("abc_incremental_same_results,%s\n", same ? "yes" : "NO");
 }
@@ -270,17 +266,16 @@ static void sample_targets(swarmik_real (*tg)[3], int n, uint64_t seed)
     }
 }
 
-/* The 100-point study with objective fn for both solvers; *ta, *tp: seconds per solver. */
-static void study_once(swarmik_real (*tg)[3], swarmik_objective_fn fn, uint64_t seed, double *ta,
-                       double *tp)
+/* The 100-point study for both solvers (libm: the reference sin/cos); *ta, *tp: seconds per solver. */
+static void study_once(swarmik_real (*tg)[3], int libm, uint64_t seed, double *ta, double *tp)
 {
     double f;
     int i;
     *ta = *tp = 0;
     for (i = 0; i < 100; i++) {
         uint64_t s = swarmik_seed_derive(seed, (uint64_t)i);
-        *ta += abc_solve_with(tg[i], SWARMIK_ABC_STANDARD, 1, fn, s, &f);
-        *tp += pso_solve(tg[i], fn, s, &f);
+        *ta += abc_solve_with(tg[i], SWARMIK_ABC_STANDARD, 1, libm, s, &f);
+        *tp += pso_solve(tg[i], libm, s, &f);
     }
 }
 
@@ -291,9 +286,9 @@ static void bench_study(int reps, uint64_t seed)
     int r;
     sample_targets(tg, 100, seed + 1000);
     for (r = 0; r < reps; r++) {
-        study_once(tg, swarmik_ik_objective_fast, seed, &ta[r], &tp[r]);
+        study_once(tg, 0, seed, &ta[r], &tp[r]);
         t[r] = ta[r] + tp[r];
-        study_once(tg, swarmik_ik_objective, seed, &tf[r], &dummy);
+        study_once(tg, 1, seed, &tf[r], &dummy);
         tf[r] += dummy;
     }
     printf("\n== study: the 100-point study, ABC (NP=100 x 500) and PSO (300 x 500), one thread\n");
@@ -330,51 +325,43 @@ static void count(double err, const swarmik_real q[], int *ok6, int *ok9, int *i
     *ok9 += in && err <= 1e-9;
 }
 
-/* The paper's ABC, then swarmik_refine on its best (the CLI's --refine). */
+/* The paper's ABC with the final refinement (the CLI's --refine). */
 static void bench_abc_refine(swarmik_real (*tg)[3], int n, uint64_t seed, double *us)
 {
-    swarmik_refine_config rc;
-    swarmik_refine_result rr;
-    swarmik_real q[SWARMIK_MAX_JOINTS];
-    int i, j, ok6 = 0, ok9 = 0, inlim = 0;
+    swarmik_solver_config cfg;
+    int i, ok6 = 0, ok9 = 0, inlim = 0;
     double f;
-    swarmik_refine_config_default(&rc);
+    swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_ABC);
+    cfg.refine = 1;
     for (i = 0; i < n; i++) {
-        double t = now_s();
-        (void)abc_solve(tg[i], SWARMIK_ABC_STANDARD, 1, swarmik_seed_derive(seed, (uint64_t)i), &f);
-        for (j = 0; j < robot.n; j++)
-            q[j] = abc.result.x[j];
-        swarmik_refine(&robot, tg[i], q, &rc, &rr);
-        us[i] = (now_s() - t) * 1e6;
-        count((double)rr.error, q, &ok6, &ok9, &inlim);
+        us[i] = solve_with(&cfg, tg[i], 0, swarmik_seed_derive(seed, (uint64_t)i), NULL, &f) * 1e6;
+        count(f, swarmik_solver_result(&solver)->x, &ok6, &ok9, &inlim);
     }
     ik_row("abc_paper+refine", n, ok6, ok9, inlim, us);
 }
 
-static swarmik_hybrid hyb;
-
 static void bench_hybrid(const char *mode, long cycles, swarmik_real (*tg)[3], int n, int reps,
                          uint64_t seed, double *us, double *scratch)
 {
-    swarmik_hybrid_config hc;
+    swarmik_solver_config cfg;
     swarmik_hooks hooks = {clock_hook, NULL, NULL, NULL};
+    const swarmik_result *res;
     int i, r, ok6 = 0, ok9 = 0, inlim = 0;
     long attempts = 0, worst = 0;
-    swarmik_hybrid_config_default(&hc);
+    double f;
+    swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
     if (cycles >= 0)
-        hc.swarm.max_cycles = cycles;
+        cfg.u.hybrid.swarm.max_cycles = cycles;
     for (i = 0; i < n; i++) {
-        for (r = 0; r < reps; r++) {
-            double t = now_s();
-            swarmik_hybrid_solve(&hyb, &hc, &robot, tg[i], swarmik_seed_derive(seed, (uint64_t)i),
-                                 &hooks);
-            scratch[r] = (now_s() - t) * 1e6;
-        }
+        for (r = 0; r < reps; r++)
+            scratch[r] = 1e6 * solve_with(&cfg, tg[i], 0, swarmik_seed_derive(seed, (uint64_t)i),
+                                          &hooks, &f);
         us[i] = median(scratch, reps);
-        count((double)hyb.result.f, hyb.result.x, &ok6, &ok9, &inlim);
-        attempts += hyb.result.iterations;
-        if (hyb.result.iterations > worst)
-            worst = hyb.result.iterations;
+        res = swarmik_solver_result(&solver);
+        count((double)res->f, res->x, &ok6, &ok9, &inlim);
+        attempts += res->iterations;
+        if (res->iterations > worst)
+            worst = res->iterations;
     }
     ik_row(mode, n, ok6, ok9, inlim, us);
     printf("%s_attempts_mean,%.2f\n%s_attempts_max,%ld\n", mode, (double)attempts / n, mode, worst);
@@ -408,12 +395,11 @@ static void bench_ik(int n, int reps, uint64_t seed, const char *out)
 /* One unit of work, nothing printed but its result: callgrind counts it (make bench-callgrind). */
 static int solve_one(const char *what)
 {
-    swarmik_real target[3], p[3], q[SWARMIK_MAX_JOINTS];
-    swarmik_hybrid_config hc;
-    swarmik_refine_config rc;
+    swarmik_real target[3], p[3];
+    swarmik_solver_config cfg;
     swarmik_rng rng;
     double f = 0;
-    int i, j;
+    int i;
     paper_target(target);
     swarmik_rng_seed(&rng, 7, 1);
     for (i = 0; i < FK_VECTORS; i++) /* in every mode, so the baseline run counts it too */
@@ -429,25 +415,22 @@ static int solve_one(const char *what)
     } else if (strcmp(what, "abc") == 0) {
         abc_solve(target, SWARMIK_ABC_STANDARD, 1, 1, &f);
     } else if (strcmp(what, "abc-libm") == 0) {
-        abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, swarmik_ik_objective, 1, &f);
+        abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, 1, 1, &f);
     } else if (strcmp(what, "abc-full") == 0) {
         abc_solve(target, SWARMIK_ABC_STANDARD, 0, 1, &f);
     } else if (strcmp(what, "gabc") == 0) {
         abc_solve(target, SWARMIK_ABC_GBEST, 1, 1, &f);
     } else if (strcmp(what, "pso") == 0) {
-        pso_solve(target, swarmik_ik_objective_fast, 1, &f);
+        pso_solve(target, 0, 1, &f);
     } else if (strcmp(what, "pso-libm") == 0) {
-        pso_solve(target, swarmik_ik_objective, 1, &f);
+        pso_solve(target, 1, 1, &f);
     } else if (strcmp(what, "hybrid") == 0) {
-        swarmik_hybrid_config_default(&hc);
-        swarmik_hybrid_solve(&hyb, &hc, &robot, target, 1, NULL);
-        f = (double)hyb.result.f;
+        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
+        solve_with(&cfg, target, 0, 1, NULL, &f);
     } else if (strcmp(what, "refine") == 0) {
-        abc_solve(target, SWARMIK_ABC_STANDARD, 1, 1, &f);
-        for (j = 0; j < robot.n; j++)
-            q[j] = abc.result.x[j];
-        swarmik_refine_config_default(&rc);
-        swarmik_refine(&robot, target, q, &rc, NULL);
+        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_ABC);
+        cfg.refine = 1;
+        solve_with(&cfg, target, 0, 1, NULL, &f);
     } else if (strcmp(what, "none") != 0) { /* none: the baseline of bench-callgrind */
         fprintf(stderr, "bench: --solve '%s': expected fk, fk-fast, abc, abc-libm, abc-full, gabc, "
                         "pso, pso-libm, hybrid or refine\n", what);

@@ -127,8 +127,8 @@ static int parse_args(int argc, char **argv, options *o)
 /* One run: solver s (0 ABC, 1 PSO) on function f; the final best value. */
 static double run_one(const options *o, int f, int s, long run)
 {
-    static swarmik_abc abc;
-    static swarmik_pso pso;
+    static swarmik_solver solver;
+    swarmik_solver_config cfg;
     swarmik_real lo[SWARMIK_MAX_DIM], hi[SWARMIK_MAX_DIM];
     swarmik_problem prob;
     swarmik_real b = swarmik_testfn_bound(BENCH[f].fn);
@@ -139,33 +139,24 @@ static double run_one(const options *o, int f, int s, long run)
         lo[j] = -b;
         hi[j] = b;
     }
-    prob.objective = BENCH[f].fn;
-    prob.ctx = NULL;
-    prob.dim = o->dim;
-    prob.lo = lo;
-    prob.hi = hi;
+    swarmik_problem_init(&prob, BENCH[f].fn, NULL, o->dim, lo, hi);
+    /* Karaboga & Akay's setting: 50 bees or particles, an evaluation budget. */
     if (s == 0) {
-        swarmik_abc_config cfg;
-        swarmik_abc_config_default(&cfg);
-        cfg.colony = 50;
-        cfg.limit = 0; /* (NP/2) * D = SN * D */
-        cfg.max_cycles = SWARMIK_MAX_ITERATIONS;
-        cfg.max_evaluations = o->evals;
-        if (swarmik_abc_init(&abc, &cfg, &prob, seed, NULL) != SWARMIK_OK ||
-            swarmik_abc_run(&abc) != SWARMIK_DONE)
-            return -1.0;
-        return (double)abc.result.f;
+        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_ABC);
+        cfg.u.abc.colony = 50;
+        cfg.u.abc.limit = 0; /* (NP/2) * D = SN * D */
+        cfg.u.abc.max_cycles = SWARMIK_MAX_ITERATIONS;
+        cfg.u.abc.max_evaluations = o->evals;
     } else {
-        swarmik_pso_config cfg;
-        swarmik_pso_config_default(&cfg);
-        cfg.particles = 50;
-        cfg.max_iterations = SWARMIK_MAX_ITERATIONS;
-        cfg.max_evaluations = o->evals;
-        if (swarmik_pso_init(&pso, &cfg, &prob, seed, NULL) != SWARMIK_OK ||
-            swarmik_pso_run(&pso) != SWARMIK_DONE)
-            return -1.0;
-        return (double)pso.result.f;
+        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_PSO);
+        cfg.u.pso.particles = 50;
+        cfg.u.pso.max_iterations = SWARMIK_MAX_ITERATIONS;
+        cfg.u.pso.max_evaluations = o->evals;
     }
+    if (swarmik_solver_init(&solver, &cfg, &prob, seed, NULL) != SWARMIK_OK ||
+        swarmik_solver_run(&solver) != SWARMIK_DONE)
+        return -1.0;
+    return (double)swarmik_solver_result(&solver)->f;
 }
 
 /* The tasks of one worker: every jobs-th (solver, function, run) from k, as text lines. */

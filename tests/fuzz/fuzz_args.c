@@ -35,7 +35,7 @@ static void check_solve(int argc, char **argv)
     static cli_solve_args a;
     static swarmik_robot robot;
     static swarmik_ik ik;
-    static cli_solver_ctx ctx;
+    static swarmik_solver ctx;
     swarmik_problem problem;
     swarmik_real target[3] = {SWARMIK_R(0.4), SWARMIK_R(0.2), SWARMIK_R(0.6)};
     swarmik_status st;
@@ -45,17 +45,15 @@ static void check_solve(int argc, char **argv)
         check_err(err, sizeof err);
         return;
     }
-    fuzz_check(a.solver != NULL);
-    fuzz_check(a.params.pop <= SWARMIK_MAX_POP && a.params.iters <= SWARMIK_MAX_ITERATIONS);
+    /* A parsed command line is a config the library accepts. */
+    fuzz_check(swarmik_solver_config_check(&a.config, NULL) == SWARMIK_OK);
     swarmik_robot_paper(&robot);
     fuzz_check(swarmik_ik_init(&ik, &robot, target, &problem) == SWARMIK_OK);
-    fuzz_check(a.solver->init(&ctx, &a.config, &problem, a.seed, NULL) == SWARMIK_OK);
-    /* The hybrid's one step is its whole solve (up to --iters attempts): too long here. */
-    if (strcmp(a.solver->name, "hybrid") == 0)
-        return;
-    st = a.solver->step(&ctx);
+    fuzz_check(swarmik_solver_init(&ctx, &a.config, &problem, a.seed, NULL) == SWARMIK_OK);
+    /* One step: one cycle, iteration or hybrid attempt (the whole solve is too long here). */
+    st = swarmik_solver_step(&ctx);
     fuzz_check(st == SWARMIK_OK || st == SWARMIK_DONE);
-    fuzz_check(swarmik_robot_within_limits(&robot, a.solver->result(&ctx)->x));
+    fuzz_check(swarmik_robot_within_limits(&robot, swarmik_solver_result(&ctx)->x));
 }
 
 static void check_fk(int argc, char **argv)

@@ -3,7 +3,7 @@
  *
  * Any bytes: cli_robot_read must return without a crash.  When it accepts
  * the file, the robot must be usable: forward kinematics at three poses
- * stays inside the reach bound cli_robot_reach promises (when the numbers
+ * stays inside the reach bound swarmik_robot_reach promises (when the numbers
  * are finite), and a tiny ABC solve keeps its answer within the limits.
  */
 #define _POSIX_C_SOURCE 200809L
@@ -23,10 +23,12 @@ static void check_pose(const swarmik_robot *robot, const swarmik_real q[])
 {
     static swarmik_real origin[SWARMIK_MAX_JOINTS + 1][3];
     swarmik_real p[3];
+    swarmik_real cr[3], rr;
     double c[3], r, dx, dy, dz, dist;
     swarmik_fk_position(robot, q, p);
     swarmik_fk_frames(robot, q, origin);
-    cli_robot_reach(robot, c, &r);
+    swarmik_robot_reach(robot, cr, &rr);
+    c[0] = (double)cr[0], c[1] = (double)cr[1], c[2] = (double)cr[2], r = (double)rr;
     dx = (double)p[0] - c[0];
     dy = (double)p[1] - c[1];
     dz = (double)p[2] - c[2];

@@ -76,7 +76,7 @@ static void run_abc(bytes *b, const swarmik_robot *robot, const swarmik_problem 
     c.gbest_c = take_real(b);
     c.tol = take_real(b);
     st = swarmik_abc_init(&abc, &c, problem, take_u8(b), NULL);
-    if (swarmik_abc_config_check(&c) != SWARMIK_OK) {
+    if (swarmik_abc_config_check(&c, NULL) != SWARMIK_OK) {
         fuzz_check(st < 0 && swarmik_abc_step(&abc) == SWARMIK_EINVAL);
         return;
     }
@@ -104,7 +104,7 @@ static void run_pso(bytes *b, const swarmik_robot *robot, const swarmik_problem 
     c.vmax_frac = take_real(b);
     c.tol = take_real(b);
     st = swarmik_pso_init(&pso, &c, problem, take_u8(b), NULL);
-    if (swarmik_pso_config_check(&c) != SWARMIK_OK) {
+    if (swarmik_pso_config_check(&c, NULL) != SWARMIK_OK) {
         fuzz_check(st < 0 && swarmik_pso_step(&pso) == SWARMIK_EINVAL);
         return;
     }
@@ -116,6 +116,8 @@ static void run_pso(bytes *b, const swarmik_robot *robot, const swarmik_problem 
 static void run_refine(bytes *b, const swarmik_robot *robot, const swarmik_real target[3])
 {
     static swarmik_hybrid h;
+    static swarmik_ik hik;
+    static swarmik_problem hp;
     swarmik_refine_config rc;
     swarmik_refine_result rr;
     swarmik_hybrid_config hc;
@@ -138,7 +140,11 @@ static void run_refine(bytes *b, const swarmik_robot *robot, const swarmik_real 
     swarmik_hybrid_config_default(&hc);
     hc.max_attempts = (long)(take_u8(b) % 4);
     hc.max_evaluations = (long)(take_u8(b) % 3) * 500;
-    st = swarmik_hybrid_solve(&h, &hc, robot, target, take_u8(b), NULL);
+    st = swarmik_ik_init(&hik, robot, target, &hp);
+    if (st == SWARMIK_OK)
+        st = swarmik_hybrid_init(&h, &hc, &hp, take_u8(b), NULL);
+    if (st == SWARMIK_OK)
+        st = swarmik_hybrid_run(&h);
     if (st == SWARMIK_DONE) {
         fuzz_check(h.result.iterations >= 1 && h.result.iterations <= hc.max_attempts);
         fuzz_check(swarmik_robot_within_limits(robot, h.result.x));

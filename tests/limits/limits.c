@@ -55,27 +55,34 @@ static void pso_limits(const swarmik_problem *p)
     EXPECT((double)SWARMIK_MAX_POP * (double)(SWARMIK_MAX_ITERATIONS + 1) < 2147483647.0);
 }
 
-static void hybrid_limits(const swarmik_robot *robot, const swarmik_real target[3])
+/* init then run: the init's error, or the run's status. */
+static swarmik_status hybrid_solve(const swarmik_hybrid_config *c, const swarmik_problem *p)
+{
+    swarmik_status st = swarmik_hybrid_init(&hybrid, c, p, 1, NULL);
+    return st != SWARMIK_OK ? st : swarmik_hybrid_run(&hybrid);
+}
+
+static void hybrid_limits(const swarmik_problem *p)
 {
     swarmik_hybrid_config c;
     swarmik_hybrid_config_default(&c);
     c.max_attempts = SWARMIK_MAX_ITERATIONS + 1;
-    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_ETOOBIG);
+    EXPECT(hybrid_solve(&c, p) == SWARMIK_ETOOBIG);
     /* Each attempt within the limits, but all of them together past 2^31 evaluations. */
     c.max_attempts = 10000;
     c.swarm.colony = SWARMIK_MAX_POP;
     c.swarm.max_cycles = 10000;
-    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_ETOOBIG);
+    EXPECT(hybrid_solve(&c, p) == SWARMIK_ETOOBIG);
     /* An evaluation budget bounds the count: then it is accepted, and stops after
      * the attempt that spends it (tol 0 is never met). */
     c.max_evaluations = 20000;
     c.swarm.max_cycles = 100;
     c.tol = 0;
-    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_DONE);
+    EXPECT(hybrid_solve(&c, p) == SWARMIK_DONE);
     EXPECT(hybrid.result.stop == SWARMIK_STOP_EVALUATIONS);
     EXPECT(hybrid.result.evaluations <= 20000 + (SWARMIK_MAX_POP + 1) * 101L + 62);
     c.refine.max_iterations = -1;
-    EXPECT(swarmik_hybrid_solve(&hybrid, &c, robot, target, 1, NULL) == SWARMIK_EINVAL);
+    EXPECT(hybrid_solve(&c, p) == SWARMIK_EINVAL);
 }
 
 int main(void)
@@ -89,7 +96,7 @@ int main(void)
     EXPECT(swarmik_ik_init(&ik, &robot, target, &p) == SWARMIK_OK);
     abc_limits(&p);
     pso_limits(&p);
-    hybrid_limits(&robot, target);
+    hybrid_limits(&p);
     printf("limits (%s): %s\n", SWARMIK_REAL_NAME, failures == 0 ? "all refused or accepted as expected" : "FAILED");
     return failures == 0 ? 0 : 1;
 }

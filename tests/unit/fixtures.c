@@ -26,11 +26,7 @@ void sphere_problem(swarmik_problem *p, swarmik_real lo[], swarmik_real hi[], in
         lo[j] = -bound;
         hi[j] = bound;
     }
-    p->objective = swarmik_sphere;
-    p->ctx = NULL;
-    p->dim = dim;
-    p->lo = lo;
-    p->hi = hi;
+    swarmik_problem_init(p, swarmik_sphere, NULL, dim, lo, hi);
 }
 
 double fake_clock(void *ctx)
@@ -49,4 +45,19 @@ int trace_check(void *ctx, const swarmik_result *sofar)
     log->last_iteration = sofar->iterations;
     log->last_f = (double)sofar->f;
     return log->stop_after > 0 && sofar->iterations >= log->stop_after;
+}
+
+swarmik_status hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *c, const swarmik_robot *r,
+                            const swarmik_real target[3], uint64_t seed)
+{
+    /* The problem outlives the solve: h keeps it by pointer until the next call. */
+    static swarmik_ik ik;
+    static swarmik_problem p;
+    swarmik_status st = swarmik_ik_init(&ik, r, target, &p);
+    if (st != SWARMIK_OK)
+        return st;
+    st = swarmik_hybrid_init(h, c, &p, seed, NULL);
+    if (st != SWARMIK_OK)
+        return st;
+    return swarmik_hybrid_run(h);
 }

@@ -32,6 +32,9 @@ Suite *model_suite(void);
 /* fixtures.c: shared by the solver suites. */
 void paper_target(swarmik_real target[3]);            /* FK of 45,0,45,0,45,0,0 deg */
 int inside_box(const swarmik_problem *p, const swarmik_real x[]);
+/* IK of target by the hybrid in one call: ik_init, hybrid_init, hybrid_run. */
+swarmik_status hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *c, const swarmik_robot *r,
+                            const swarmik_real target[3], uint64_t seed);
 void sphere_problem(swarmik_problem *p, swarmik_real lo[], swarmik_real hi[], int dim,
                     swarmik_real bound);
 double fake_clock(void *ctx);  /* ctx: double*, advances 1 ms per read */

@@ -16,7 +16,7 @@ START_TEST(defaults_are_the_papers)
     ck_assert(c.tol == 0);
     ck_assert_int_eq(c.selection, SWARMIK_ABC_SELECT_KARABOGA);
     ck_assert_int_eq(c.variant, SWARMIK_ABC_STANDARD);
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_OK);
 }
 END_TEST
 
@@ -32,21 +32,21 @@ START_TEST(rejects_bad_config)
     ck_assert_int_eq(swarmik_abc_step(&abc), SWARMIK_EINVAL); /* not initialised */
     ck_assert_int_eq(swarmik_abc_run(&abc), SWARMIK_EINVAL);
     c.colony = 2;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_EINVAL);
     c.colony = SWARMIK_MAX_POP + 2;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_ETOOBIG);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_ETOOBIG);
     c.colony = 10;
     c.max_cycles = SWARMIK_MAX_ITERATIONS + 1;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_ETOOBIG);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_ETOOBIG);
     c.max_cycles = 10;
     c.tol = (swarmik_real)NAN;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_EINVAL);
     c.tol = -1;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_EINVAL);
     c.tol = 0;
     c.selection = (swarmik_abc_selection)5;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
-    ck_assert_int_eq(swarmik_abc_config_check(NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(NULL, NULL), SWARMIK_EINVAL);
     swarmik_abc_config_default(&c);
     p.dim = SWARMIK_MAX_DIM + 1;
     ck_assert_int_eq(swarmik_abc_init(&abc, &c, &p, 1, NULL), SWARMIK_ETOOBIG);
@@ -60,7 +60,7 @@ START_TEST(never_leaves_limits)
 {
     swarmik_abc_config c;
     swarmik_real lo[5] = {-1, 0, 2, -3, SWARMIK_R(0.5)}, hi[5] = {1, 0, 3, -2, SWARMIK_R(0.6)};
-    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi};
+    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL};
     int mode;
     for (mode = 0; mode < 4; mode++) {
         long cyc;
@@ -255,7 +255,7 @@ START_TEST(all_sources_infinitely_bad)
 {
     swarmik_abc_config c;
     swarmik_real lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-    swarmik_problem p = {nowhere_objective, NULL, 3, lo, hi};
+    swarmik_problem p = {nowhere_objective, NULL, 3, lo, hi, NULL, NULL};
     int sel;
     for (sel = 0; sel < 2; sel++) {
         swarmik_abc_config_default(&c);

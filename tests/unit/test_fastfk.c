@@ -2,6 +2,9 @@
 #include <math.h>
 #include <string.h>
 #include "suites.h"
+/* The private fast sin/cos and the cached chain of the library (white-box tests). */
+#include "../../src/lib/fasttrig.h"
+#include "../../src/lib/chain.h"
 
 static void random_q(swarmik_rng *rng, const swarmik_robot *r, swarmik_real q[])
 {
@@ -150,7 +153,8 @@ START_TEST(one_joint_move_is_bit_exact)
 }
 END_TEST
 
-/* A long random walk of accepted and rejected one-joint moves keeps the cache exact. */
+/* A long random walk of accepted and rejected one-joint moves keeps the cache
+ * exact, for the fast objective (_i = 0) and for libm's (_i = 1). */
 START_TEST(incremental_cache_stays_exact)
 {
     swarmik_robot r;
@@ -163,7 +167,12 @@ START_TEST(incremental_cache_stays_exact)
     int i, j;
     swarmik_robot_paper(&r);
     ck_assert_int_eq(swarmik_ik_init(&ik, &r, target, &p), SWARMIK_OK);
-    inc = swarmik_problem_incremental(&p);
+    ck_assert(p.objective == swarmik_ik_objective_fast);
+    if (_i == 1) {
+        swarmik_ik_use_libm(&p);
+        ck_assert(p.objective == swarmik_ik_objective);
+    }
+    inc = p.incremental;
     ck_assert_ptr_nonnull(inc);
     swarmik_rng_seed(&rng, 8, 9);
     random_q(&rng, &r, q);
@@ -202,7 +211,7 @@ START_TEST(abc_incremental_same_bits)
     swarmik_abc_config c;
     int v;
     ik_problem(&r, &ik, &p);
-    ck_assert_ptr_nonnull(swarmik_problem_incremental(&p));
+    ck_assert_ptr_nonnull(p.incremental);
     for (v = 0; v < 2; v++) {
         swarmik_abc_config_default(&c);
         c.variant = v ? SWARMIK_ABC_GBEST : SWARMIK_ABC_STANDARD;
@@ -232,8 +241,9 @@ START_TEST(fast_objective_and_caller_objectives)
     swarmik_abc_config c;
     swarmik_real lo[3], hi[3], q[7];
     ik_problem(&r, &ik, &p);
-    p.objective = swarmik_ik_objective_fast;
-    ck_assert_ptr_nonnull(swarmik_problem_incremental(&p));
+    ck_assert(p.objective == swarmik_ik_objective_fast);
+    ck_assert_ptr_nonnull(p.incremental);
+    ck_assert(p.refine != NULL);
     swarmik_abc_config_default(&c);
     c.max_cycles = 300;
     ck_assert_int_eq(swarmik_abc_init(&a1, &c, &p, 5, NULL), SWARMIK_OK);
@@ -243,11 +253,12 @@ START_TEST(fast_objective_and_caller_objectives)
     ck_near(a1.result.f, swarmik_ik_objective(&ik, q, 7), 8 * TOL_POS);
     ck_assert(a1.result.f < 0.05);
     sphere_problem(&sp, lo, hi, 3, 10);
-    ck_assert_ptr_null(swarmik_problem_incremental(&sp));
+    ck_assert_ptr_null(sp.incremental);
+    ck_assert(sp.refine == NULL);
     ck_assert_int_eq(swarmik_abc_init(&a1, &c, &sp, 5, NULL), SWARMIK_OK);
     ck_assert_ptr_null(a1.inc);
     c.incremental = 2;
-    ck_assert_int_eq(swarmik_abc_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_abc_config_check(&c, NULL), SWARMIK_EINVAL);
 }
 END_TEST
 
@@ -261,7 +272,7 @@ Suite *fastfk_suite(void)
     tcase_add_test(tc, fast_fk_matches_reference);
     tcase_add_test(tc, general_twist_by_hand);
     tcase_add_test(tc, one_joint_move_is_bit_exact);
-    tcase_add_test(tc, incremental_cache_stays_exact);
+    tcase_add_loop_test(tc, incremental_cache_stays_exact, 0, 2);
     tcase_add_test(tc, abc_incremental_same_bits);
     tcase_add_test(tc, fast_objective_and_caller_objectives);
     suite_add_tcase(s, tc);

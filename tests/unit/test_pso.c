@@ -16,13 +16,13 @@ START_TEST(defaults)
     ck_near(c.chi, 0.7298, 1e-6);
     ck_near(c.c1, 1.49618, 1e-6);
     ck_near(c.c2, 1.49618, 1e-6);
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_OK);
     swarmik_pso_config_inertia(&c);
     ck_assert_int_eq(c.variant, SWARMIK_PSO_INERTIA);
     ck_near(c.c1, 2, 0);
     ck_near(c.w_start, 0.9, 1e-6);
     ck_near(c.w_end, 0.4, 1e-6);
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_OK);
 }
 END_TEST
 
@@ -38,20 +38,20 @@ START_TEST(rejects_bad_config)
     ck_assert_int_eq(swarmik_pso_step(&pso), SWARMIK_EINVAL);
     ck_assert_int_eq(swarmik_pso_run(&pso), SWARMIK_EINVAL);
     c.particles = SWARMIK_MAX_POP + 1;
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_ETOOBIG);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_ETOOBIG);
     c.particles = 10;
     c.vmax_frac = 0;
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_EINVAL);
     c.vmax_frac = SWARMIK_R(0.5);
     c.c1 = (swarmik_real)NAN;
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_EINVAL);
     c.c1 = 1;
     c.max_iterations = -1;
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_EINVAL);
     c.max_iterations = 10;
     c.variant = (swarmik_pso_variant)9;
-    ck_assert_int_eq(swarmik_pso_config_check(&c), SWARMIK_EINVAL);
-    ck_assert_int_eq(swarmik_pso_config_check(NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_pso_config_check(&c, NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_pso_config_check(NULL, NULL), SWARMIK_EINVAL);
     swarmik_pso_config_default(&c);
     lo[0] = 2;
     ck_assert_int_eq(swarmik_pso_init(&pso, &c, &p, 1, NULL), SWARMIK_EBOUNDS);
@@ -63,7 +63,7 @@ START_TEST(never_leaves_limits)
 {
     swarmik_pso_config c;
     swarmik_real lo[5] = {-1, 0, 2, -3, SWARMIK_R(0.5)}, hi[5] = {1, 0, 3, -2, SWARMIK_R(0.6)};
-    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi};
+    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL};
     int variant;
     for (variant = 0; variant < 2; variant++) {
         long it;

@@ -153,7 +153,7 @@ START_TEST(hybrid_solves_every_reachable_target)
     for (i = 0; i < 200; i++) {
         random_q(&rng, &r, q);
         swarmik_fk_position(&r, q, t);
-        ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, t, (uint64_t)i, NULL), SWARMIK_DONE);
+        ck_assert_int_eq(hybrid_solve(&h1, &c, &r, t, (uint64_t)i), SWARMIK_DONE);
         ck_assert_int_eq(h1.result.stop, SWARMIK_STOP_TOLERANCE);
         ck_assert(swarmik_robot_within_limits(&r, h1.result.x));
         ck_assert_msg((double)h1.result.f <= EXACT_TOL, "target %d: %g", i, (double)h1.result.f);
@@ -187,7 +187,7 @@ START_TEST(hybrid_on_random_arms)
             swarmik_real q[6], p[3];
             random_q(&rng, &r, q);
             swarmik_fk_position(&r, q, p);
-            ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, p, (uint64_t)i, NULL), SWARMIK_DONE);
+            ck_assert_int_eq(hybrid_solve(&h1, &c, &r, p, (uint64_t)i), SWARMIK_DONE);
             ck_assert(swarmik_robot_within_limits(&r, h1.result.x));
             ck_assert_msg((double)h1.result.f <= EXACT_TOL, "arm %d target %d: %g", arm, i,
                           (double)h1.result.f);
@@ -205,18 +205,18 @@ START_TEST(hybrid_deterministic_and_bounded)
     swarmik_robot_paper(&r);
     swarmik_hybrid_config_default(&c);
     c.max_attempts = 4;
-    ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, t, 7, NULL), SWARMIK_DONE);
+    ck_assert_int_eq(hybrid_solve(&h1, &c, &r, t, 7), SWARMIK_DONE);
     ck_assert_int_eq(h1.result.stop, SWARMIK_STOP_ITERATIONS);
     ck_assert_int_eq(h1.result.iterations, 4);
     ck_assert(swarmik_robot_within_limits(&r, h1.result.x));
     ck_assert(h1.result.f > 1);
     paper_target(t);
-    ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, t, 7, NULL), SWARMIK_DONE);
-    ck_assert_int_eq(swarmik_hybrid_solve(&h2, &c, &r, t, 7, NULL), SWARMIK_DONE);
+    ck_assert_int_eq(hybrid_solve(&h1, &c, &r, t, 7), SWARMIK_DONE);
+    ck_assert_int_eq(hybrid_solve(&h2, &c, &r, t, 7), SWARMIK_DONE);
     ck_assert(h1.result.f == h2.result.f);
     ck_assert(memcmp(h1.result.x, h2.result.x, sizeof h1.result.x) == 0);
     c.max_attempts = 0;
-    ck_assert_int_eq(swarmik_hybrid_solve(&h1, &c, &r, t, 7, NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(hybrid_solve(&h1, &c, &r, t, 7), SWARMIK_EINVAL);
 }
 END_TEST
 

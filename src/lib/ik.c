@@ -1,9 +1,11 @@
-/* fastik.c - incremental and fast-trig forms of the position IK objective. */
+/* ik.c - position IK as a problem: objective, incremental form, refinement, verdict. */
 #include <stddef.h>
-#include "swarmik/fastik.h"
+#include "swarmik/ik.h"
 #include "swarmik/kinematics.h"
+#include "swarmik/refine.h"
 #include "rmath.h"
 #include "chain.h"
+#include "fasttrig.h"
 
 /*
  * The IK cache of a point q of n joints:
@@ -102,18 +104,81 @@ static void ik_accept(void *ctx, int dim, int j, const swarmik_real scratch[], s
 static const swarmik_incremental ik_incremental = {ik_full, ik_move, ik_accept};
 static const swarmik_incremental ik_incremental_fast = {ik_full_fast, ik_move_fast, ik_accept};
 
-const swarmik_incremental *swarmik_problem_incremental(const swarmik_problem *problem)
+swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim)
 {
-    if (problem == NULL || problem->ctx == NULL)
-        return NULL;
-    /* The cached chain is the paper's (no base, tool, P_i, prismatic or modified joints). */
-    if ((problem->objective == swarmik_ik_objective ||
-         problem->objective == swarmik_ik_objective_fast) &&
-        ((const swarmik_ik *)problem->ctx)->robot->general)
-        return NULL;
-    if (problem->objective == swarmik_ik_objective)
-        return &ik_incremental;
-    if (problem->objective == swarmik_ik_objective_fast)
-        return &ik_incremental_fast;
-    return NULL;
+    const swarmik_ik *ik = (const swarmik_ik *)ctx;
+    swarmik_real p[3];
+    (void)dim;
+    swarmik_fk_position(ik->robot, q, p);
+    return swarmik_distance(p, ik->target);
+}
+
+/* The refine hook: bounded Levenberg-Marquardt (refine.c). */
+static swarmik_status ik_refine(void *ctx, swarmik_real q[], int dim, const swarmik_refine_config *cfg,
+                                swarmik_refine_result *out)
+{
+    const swarmik_ik *ik = (const swarmik_ik *)ctx;
+    (void)dim;
+    return swarmik_refine(ik->robot, ik->target, q, cfg, out);
+}
+
+swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
+                               const swarmik_real target[3], swarmik_problem *problem)
+{
+    int i;
+    if (ik == NULL || robot == NULL || target == NULL || problem == NULL || robot->n < 1)
+        return SWARMIK_EINVAL;
+    if (robot->n > SWARMIK_MAX_JOINTS)
+        return SWARMIK_ETOOBIG;
+    for (i = 0; i < 3; i++) {
+        if (!r_finite(target[i]))
+            return SWARMIK_ENOTFINITE;
+        ik->target[i] = target[i];
+    }
+    ik->robot = robot;
+    for (i = 0; i < robot->n; i++) {
+        ik->lo[i] = robot->joint[i].qmin;
+        ik->hi[i] = robot->joint[i].qmax;
+    }
+    /* The fast sin/cos path: within 2 ulp of libm (fasttrig.h), and what
+     * brings ABC and PSO within their time targets. */
+    swarmik_problem_init(problem, swarmik_ik_objective_fast, ik, robot->n, ik->lo, ik->hi);
+    /* The cached chain is the paper's (no base, tool, fixed transforms, prismatic or
+     * modified joints): other robots are evaluated whole. */
+    problem->incremental = robot->general ? NULL : &ik_incremental_fast;
+    problem->refine = ik_refine;
+    return SWARMIK_OK;
+}
+
+void swarmik_ik_use_libm(swarmik_problem *problem)
+{
+    if (problem == NULL)
+        return;
+    problem->objective = swarmik_ik_objective;
+    if (problem->incremental != NULL)
+        problem->incremental = &ik_incremental;
+}
+
+swarmik_ik_verdict swarmik_ik_judge(const swarmik_ik *ik, swarmik_real error, swarmik_real tol)
+{
+    swarmik_real center[3], radius, dx, dy, dz;
+    swarmik_robot_reach(ik->robot, center, &radius);
+    dx = ik->target[0] - center[0];
+    dy = ik->target[1] - center[1];
+    dz = ik->target[2] - center[2];
+    if (dx * dx + dy * dy + dz * dz > radius * radius)
+        return SWARMIK_IK_UNREACHABLE;
+    if (tol > 0 && error > tol)
+        return SWARMIK_IK_NOT_CONVERGED;
+    return SWARMIK_IK_OK;
+}
+
+const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict)
+{
+    switch (verdict) {
+    case SWARMIK_IK_OK: return "ok";
+    case SWARMIK_IK_NOT_CONVERGED: return "not_converged";
+    case SWARMIK_IK_UNREACHABLE: return "unreachable";
+    }
+    return "unknown";
 }

@@ -1,0 +1,75 @@
+/*
+ * swarmik/hybrid.h - a small swarm, then local refinement, with restarts.
+ *
+ * Each attempt runs a small ABC swarm from a fresh derived seed to find a
+ * basin, then the problem's refine hook (for IK: bounded Levenberg-Marquardt,
+ * refine.h) finishes it; attempts repeat until the best value is at most
+ * tol within the bounds, or the budget is spent.  The problem must have a
+ * refine hook (swarmik_ik_init sets one).
+ *
+ * Usage as for ABC and PSO: swarmik_hybrid_config_default, adjust,
+ * swarmik_hybrid_init, then swarmik_hybrid_step until SWARMIK_DONE (one
+ * attempt per call: at most (colony/2 + colony/2 + 1) * (swarm.max_cycles + 1)
+ * objective calls plus refine.max_iterations + 2 FK passes) or
+ * swarmik_hybrid_run; the answer is swarmik_hybrid_result().
+ */
+#ifndef SWARMIK_HYBRID_H
+#define SWARMIK_HYBRID_H
+
+#include "swarmik/abc.h"
+
+typedef struct swarmik_hybrid_config {
+    swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
+    swarmik_refine_config refine; /* default as swarmik_refine_config_default */
+    swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
+    long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
+    long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
+} swarmik_hybrid_config;
+
+void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg);
+
+/*
+ * Check a configuration: SWARMIK_OK, SWARMIK_EINVAL or SWARMIK_ETOOBIG; with
+ * fault non-NULL, the offending field (e.g. "swarm.colony") and its rule.
+ */
+swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
+                                           swarmik_config_fault *fault);
+
+/*
+ * State of the combined solver, caller-owned (it holds one swarmik_abc;
+ * sizeof tells).  Its result: x the best point, f its value, iterations =
+ * attempts made, best_iteration = the attempt that found x, evaluations =
+ * objective calls plus refinement evaluations, stop = SWARMIK_STOP_TOLERANCE
+ * on success, else ITERATIONS, EVALUATIONS or CALLER (the trace hook).
+ */
+typedef struct swarmik_hybrid {
+    swarmik_hybrid_config cfg;
+    swarmik_problem problem;
+    swarmik_hooks hooks;
+    uint64_t seed;
+    double t0;
+    swarmik_abc abc;
+    swarmik_result result;
+} swarmik_hybrid;
+
+/*
+ * Start a solve; no attempt is made yet.  The problem is copied (its bounds
+ * and context kept by pointer).  Deterministic in seed.  hooks may be NULL;
+ * the trace hook is called after every attempt.  SWARMIK_EINVAL for a
+ * problem without a refine hook, or the errors of the config and problem
+ * checks.
+ */
+swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
+                                   const swarmik_problem *problem, uint64_t seed,
+                                   const swarmik_hooks *hooks);
+
+/* One attempt.  SWARMIK_OK: more to do; SWARMIK_DONE: finished (see result.stop). */
+swarmik_status swarmik_hybrid_step(swarmik_hybrid *h);
+
+/* Attempts until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
+swarmik_status swarmik_hybrid_run(swarmik_hybrid *h);
+
+/* The answer so far. */
+const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h);
+
+#endif /* SWARMIK_HYBRID_H */

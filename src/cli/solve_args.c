@@ -1,0 +1,435 @@
+/*
+ * solve_args.c - `swarmik solve`'s command line: one table of options.
+ *
+ * To add a solve option: one line in solve_options[] (its name, which
+ * solvers it tunes, the library config fields it sets) and, for a tuning
+ * option, its handler (tune_*), which parses the value into the library's
+ * swarmik_solver_config; then its line in cli_help_solve and swarmik.1.
+ * Tuning options are applied after the whole command line is read (the
+ * solver may come last), in table order (so --pso-variant resets the PSO
+ * constants before --c1 and the others override them); the library's
+ * config check then has the last word, and its verdict names the field,
+ * which the table turns back into the option.
+ */
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "commands.h"
+#include "opts.h"
+
+enum {
+    OPT_SOLVER = 1, OPT_POP, OPT_ITERS, OPT_LIMIT, OPT_SELECTION, OPT_VARIANT, OPT_C1, OPT_C2,
+    OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_TRACE,
+    OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION
+};
+
+/* Which solvers an option tunes: one bit per swarmik_solver_kind. */
+#define K_ABC (1u << SWARMIK_SOLVER_ABC)
+#define K_PSO (1u << SWARMIK_SOLVER_PSO)
+#define K_GABC (1u << SWARMIK_SOLVER_GABC)
+#define K_HYBRID (1u << SWARMIK_SOLVER_HYBRID)
+#define K_SWARMS (K_ABC | K_GABC)
+#define K_ALL (K_ABC | K_PSO | K_GABC | K_HYBRID)
+
+typedef int (*tune_fn)(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+                       size_t errlen);
+
+typedef struct solve_option {
+    cli_option opt;     /* name, short name, takes a value, id */
+    unsigned solvers;   /* K_* of the solvers it tunes; 0: not a tuning option */
+    tune_fn tune;       /* the handler of a tuning option */
+    const char *fields; /* the config fields it sets, ' '-separated (the check's verdict) */
+} solve_option;
+
+static int tune_pop(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_iters(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_limit(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_selection(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_variant(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_c1(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_c2(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_chi(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_wstart(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_wend(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_tol(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+
+static const solve_option solve_options[] = {
+    {{"solver", 'a', 1, OPT_SOLVER}, 0, NULL, NULL},
+    {{"pop", 'p', 1, OPT_POP}, K_ALL, tune_pop, "colony particles swarm.colony"},
+    {{"iters", 'i', 1, OPT_ITERS}, K_ALL, tune_iters, "max_cycles max_iterations max_attempts"},
+    {{"limit", 0, 1, OPT_LIMIT}, K_SWARMS, tune_limit, "limit"},
+    {{"selection", 0, 1, OPT_SELECTION}, K_SWARMS, tune_selection, "selection"},
+    {{"pso-variant", 0, 1, OPT_VARIANT}, K_PSO, tune_variant, "variant"},
+    {{"c1", 0, 1, OPT_C1}, K_PSO, tune_c1, "c1"},
+    {{"c2", 0, 1, OPT_C2}, K_PSO, tune_c2, "c2"},
+    {{"chi", 0, 1, OPT_CHI}, K_PSO, tune_chi, "chi"},
+    {{"w-start", 0, 1, OPT_WSTART}, K_PSO, tune_wstart, "w_start"},
+    {{"w-end", 0, 1, OPT_WEND}, K_PSO, tune_wend, "w_end"},
+    {{"vmax", 0, 1, OPT_VMAX}, K_PSO, tune_vmax, "vmax_frac"},
+    {{"tol", 't', 1, OPT_TOL}, K_ALL, tune_tol, "tol"},
+    {{"refine", 0, 0, OPT_REFINE}, K_ALL, tune_refine, "refine refine_cfg"},
+    {{"seed", 's', 1, OPT_SEED}, 0, NULL, NULL},
+    {{"robot", 'r', 1, OPT_ROBOT}, 0, NULL, NULL},
+    {{"trace", 'T', 1, OPT_TRACE}, 0, NULL, NULL},
+    {{"no-times", 0, 0, OPT_NO_TIMES}, 0, NULL, NULL},
+    {{"strict", 0, 0, OPT_STRICT}, 0, NULL, NULL},
+    {{"progress", 0, 0, OPT_PROGRESS}, 0, NULL, NULL},
+    {{"quiet", 'q', 0, OPT_QUIET}, 0, NULL, NULL},
+    {{"help", 'h', 0, OPT_HELP}, 0, NULL, NULL},
+    {{"version", 'V', 0, OPT_VERSION}, 0, NULL, NULL},
+};
+#define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
+
+void cli_help_solve(FILE *out)
+{
+    int k;
+    fprintf(out,
+            "usage: swarmik solve [options] [FILE]\n"
+            "\n"
+            "Inverse kinematics for each target row of FILE (or stdin).  Input: CSV with\n"
+            "columns x,y,z in metres and an optional id (other columns are ignored).\n"
+            "Without an id column a row's id is its data row number (1 = first row after\n"
+            "the header; bad rows count).\n"
+            "Output: id,solver,x,y,z,q1..qN,error_m,iterations,best_iteration,evaluations,\n"
+            "        solution_time_s,compute_time_s,status\n"
+            "  x,y,z is the target, q the answer in degrees, error_m the distance from it in\n"
+            "  metres (the paper's Eq. 13), best_iteration the iteration that found it.\n"
+            "\n"
+            "  -a, --solver NAME    the algorithm (default abc):\n");
+    for (k = 0; k < SWARMIK_SOLVER_KINDS; k++)
+        fprintf(out, "                         %-5s %s\n", swarmik_solver_name((swarmik_solver_kind)k),
+                swarmik_solver_summary((swarmik_solver_kind)k));
+    fprintf(out,
+            "  -p, --pop N          ABC colony size NP (even; NP/2 food sources) or PSO\n"
+            "                       particles; default 100 (abc, gabc), 300 (pso); at most %d\n"
+            "  -i, --iters N        iterations (ABC cycles), default 500; at most %ld\n"
+            "      --limit N        ABC abandonment limit, default (NP/2) * joints\n"
+            "      --selection S    ABC onlookers: karaboga (0.9 fit/max + 0.1, default) or\n"
+            "                       roulette (the paper's Eq. 10, fit/sum fit)\n"
+            "      --pso-variant V  constriction (default: chi 0.7298, c1 = c2 = 1.49618) or\n"
+            "                       inertia (w 0.9 -> 0.4, c1 = c2 = 2)\n"
+            "      --c1 C, --c2 C   PSO acceleration constants\n"
+            "      --chi X          PSO constriction factor\n"
+            "      --w-start W, --w-end W   PSO inertia weight, first and last iteration\n"
+            "      --vmax F         PSO velocity clamp, share of each joint's range (0.5)\n"
+            "  -t, --tol T          stop a row once its error is <= T metres; default 0 runs\n"
+            "                       the whole budget, as the paper did (the hybrid: 1e-9 m)\n"
+            "      --refine         polish each answer with bounded Levenberg-Marquardt\n"
+            "                       (within the joint limits; solver column NAME+refine)\n"
+            "  -s, --seed S         run seed, 0..2^64-1 (default 1)\n"
+            "  -r, --robot FILE     DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
+            "                       for every iteration (0 = initial population) to FILE\n"
+            "      --no-times       leave out solution_time_s and compute_time_s (and the\n"
+            "                       trace's elapsed_s), so that runs compare byte for byte\n"
+            "      --strict         stop at the first bad row\n"
+            "      --progress       show progress on stderr even when it is not a terminal\n"
+            "  -q, --quiet          no progress\n"
+            "  -h, --help           this help\n"
+            "  -V, --version        the version\n"
+            "\n"
+            "status: ok             the answer (within the solver's tolerance, if it has one)\n"
+            "        not_converged  the error is above the solver's tolerance: --tol T, or\n"
+            "                       the hybrid's own (1e-9 m; 1e-5 m in float) without it\n"
+            "        unreachable    the target is farther from the first joint's axis point\n"
+            "                       (0,0,d1) than |a1| + sum sqrt(a^2+d^2) of the other\n"
+            "                       joints: no pose reaches it; solved best-effort anyway\n"
+            "\n"
+            "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
+            "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS);
+}
+
+/* ---- the handlers of the tuning options ---- */
+
+/* A count option: a whole number, at most 2e9 here (the library has the real limits). */
+static int parse_count(const char *word, const char *arg, long min, long *out, char *err, size_t errlen)
+{
+    if (cli_parse_long(arg, min, 2000000000L, out) != CLI_NUM_OK) {
+        snprintf(err, errlen, "%.30s '%.40s': expected an integer >= %ld", word, arg, min);
+        return -1;
+    }
+    return 0;
+}
+
+/* A real option: finite, >= 0. */
+static int parse_nonneg(const char *word, const char *arg, swarmik_real *out, char *err, size_t errlen)
+{
+    double v;
+    if (cli_parse_real(arg, &v) != CLI_NUM_OK || v < 0) {
+        snprintf(err, errlen, "%.30s '%.40s': expected a finite number >= 0", word, arg);
+        return -1;
+    }
+    *out = (swarmik_real)v;
+    return 0;
+}
+
+/* An int field of the library's config from a long, saturated (the check then refuses it). */
+static int saturate(long v)
+{
+    return v > SWARMIK_MAX_POP ? SWARMIK_MAX_POP + 1 : (int)v;
+}
+
+static int tune_pop(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    long v;
+    if (parse_count(word, arg, 1, &v, err, errlen) != 0)
+        return -1;
+    if (cfg->kind == SWARMIK_SOLVER_PSO)
+        cfg->u.pso.particles = saturate(v);
+    else if (cfg->kind == SWARMIK_SOLVER_HYBRID)
+        cfg->u.hybrid.swarm.colony = saturate(v);
+    else
+        cfg->u.abc.colony = saturate(v);
+    return 0;
+}
+
+static int tune_iters(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    long v;
+    if (parse_count(word, arg, 0, &v, err, errlen) != 0)
+        return -1;
+    if (cfg->kind == SWARMIK_SOLVER_PSO)
+        cfg->u.pso.max_iterations = v;
+    else if (cfg->kind == SWARMIK_SOLVER_HYBRID)
+        cfg->u.hybrid.max_attempts = v;
+    else
+        cfg->u.abc.max_cycles = v;
+    return 0;
+}
+
+static int tune_limit(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_count(word, arg, 0, &cfg->u.abc.limit, err, errlen);
+}
+
+static int tune_selection(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+                          size_t errlen)
+{
+    if (strcmp(arg, "karaboga") == 0)
+        cfg->u.abc.selection = SWARMIK_ABC_SELECT_KARABOGA;
+    else if (strcmp(arg, "roulette") == 0)
+        cfg->u.abc.selection = SWARMIK_ABC_SELECT_ROULETTE;
+    else {
+        snprintf(err, errlen, "%.30s '%.40s': expected karaboga or roulette", word, arg);
+        return -1;
+    }
+    return 0;
+}
+
+static int tune_variant(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+                        size_t errlen)
+{
+    if (strcmp(arg, "constriction") == 0)
+        swarmik_pso_config_default(&cfg->u.pso);
+    else if (strcmp(arg, "inertia") == 0)
+        swarmik_pso_config_inertia(&cfg->u.pso);
+    else {
+        snprintf(err, errlen, "%.30s '%.40s': expected constriction or inertia", word, arg);
+        return -1;
+    }
+    return 0;
+}
+
+static int tune_c1(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.c1, err, errlen);
+}
+
+static int tune_c2(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.c2, err, errlen);
+}
+
+static int tune_chi(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.chi, err, errlen);
+}
+
+static int tune_wstart(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+                       size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.w_start, err, errlen);
+}
+
+static int tune_wend(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.w_end, err, errlen);
+}
+
+static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_nonneg(word, arg, &cfg->u.pso.vmax_frac, err, errlen);
+}
+
+/* --tol: where the solver stops early, and what `ok` means; the hybrid keeps its own for 0. */
+static int tune_tol(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+{
+    swarmik_real tol;
+    if (parse_nonneg(word, arg, &tol, err, errlen) != 0)
+        return -1;
+    if (cfg->kind == SWARMIK_SOLVER_PSO)
+        cfg->u.pso.tol = tol;
+    else if (cfg->kind == SWARMIK_SOLVER_HYBRID) {
+        if (tol > 0)
+            cfg->u.hybrid.tol = tol;
+    } else
+        cfg->u.abc.tol = tol;
+    return 0;
+}
+
+static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+                       size_t errlen)
+{
+    (void)word, (void)arg, (void)err, (void)errlen;
+    cfg->refine = 1;
+    return 0;
+}
+
+/* ---- the parse ---- */
+
+static const solve_option *option_with_id(int id)
+{
+    int k;
+    for (k = 0; k < N_OPTIONS; k++)
+        if (solve_options[k].opt.id == id)
+            return &solve_options[k];
+    return NULL;
+}
+
+/* The tuning option that sets a config field, or NULL. */
+static const solve_option *option_of_field(const char *field)
+{
+    size_t len = field != NULL ? strlen(field) : 0;
+    int k;
+    for (k = 0; k < N_OPTIONS && len > 0; k++) {
+        const char *f = solve_options[k].fields;
+        while (f != NULL && *f != '\0') {
+            size_t n = strcspn(f, " ");
+            if (n == len && strncmp(f, field, n) == 0)
+                return &solve_options[k];
+            f += n + (f[n] == ' ');
+        }
+    }
+    return NULL;
+}
+
+/* "--solver 'x': expected one of abc, pso, ..." from the library's table. */
+static void unknown_solver(const char *name, char *err, size_t errlen)
+{
+    size_t pos;
+    int k;
+    snprintf(err, errlen, "--solver '%.40s': expected one of", name);
+    for (k = 0; k < SWARMIK_SOLVER_KINDS; k++) {
+        pos = strlen(err);
+        if (pos + 1 < errlen)
+            snprintf(err + pos, errlen - pos, "%s %s", k == 0 ? "" : ",",
+                     swarmik_solver_name((swarmik_solver_kind)k));
+    }
+}
+
+/* The library's verdict on the finished config, in the words of the command line. */
+static int check_config(const cli_solve_args *a, const char *const value[], char *err, size_t errlen)
+{
+    swarmik_config_fault fault = {NULL, NULL};
+    const solve_option *o;
+    if (swarmik_solver_config_check(&a->config, &fault) == SWARMIK_OK)
+        return 0;
+    o = option_of_field(fault.field);
+    if (o != NULL && value[o - solve_options] != NULL)
+        snprintf(err, errlen, "--%s %.40s: %s must be %s", o->opt.name, value[o - solve_options],
+                 fault.field, fault.rule);
+    else
+        snprintf(err, errlen, "the %s settings are not valid: %s must be %s",
+                 swarmik_solver_name(a->config.kind), fault.field != NULL ? fault.field : "config",
+                 fault.rule);
+    return -1;
+}
+
+/* Every tuning option given, in table order: refused if it does not tune this solver. */
+static int apply_tuning(cli_solve_args *a, const char *const value[], char *err, size_t errlen)
+{
+    const char *name = swarmik_solver_name(a->config.kind);
+    int k;
+    for (k = 0; k < N_OPTIONS; k++) {
+        const solve_option *o = &solve_options[k];
+        char word[40];
+        if (value[k] == NULL || o->tune == NULL)
+            continue;
+        if (!(o->solvers & (1u << a->config.kind))) {
+            snprintf(err, errlen, "--%s does not apply to --solver %s", o->opt.name, name);
+            return -1;
+        }
+        snprintf(word, sizeof word, "--%s", o->opt.name);
+        if (o->tune(&a->config, word, value[k], err, errlen) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+/* The non-tuning options: 0, 1 to stop with rc in *rc, or -1 for a usage error. */
+static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
+{
+    switch (id) {
+    case OPT_SOLVER:
+        if (swarmik_solver_find(s->arg, &a->config.kind) != SWARMIK_OK) {
+            unknown_solver(s->arg, err, errlen);
+            return -1;
+        }
+        return 0;
+    case OPT_SEED: return cli_parse_seed(s->arg, &a->seed, err, errlen) != 0 ? -1 : 0;
+    case OPT_ROBOT: a->robot = s->arg; return 0;
+    case OPT_TRACE: a->trace = s->arg; return 0;
+    case OPT_NO_TIMES: a->no_times = 1; return 0;
+    case OPT_STRICT: a->strict = 1; return 0;
+    case OPT_PROGRESS: a->progress = 1; return 0;
+    case OPT_QUIET: a->progress = -1; return 0;
+    case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
+    case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
+    case CLI_OPT_OPERAND:
+        if (a->input != NULL) {
+            snprintf(err, errlen, "solve reads one FILE (got '%.40s' and '%.40s')", a->input, s->arg);
+            return -1;
+        }
+        a->input = s->arg;
+        return 0;
+    default:
+        snprintf(err, errlen, "%s", s->err);
+        return -1;
+    }
+}
+
+int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
+{
+    cli_option opts[N_OPTIONS + 1];
+    const char *value[N_OPTIONS];
+    cli_opts s;
+    int id, k, rc = CLI_PARSE_OK;
+    memset(a, 0, sizeof *a);
+    a->seed = 1;
+    a->config.kind = SWARMIK_SOLVER_ABC;
+    for (k = 0; k < N_OPTIONS; k++) {
+        opts[k] = solve_options[k].opt;
+        value[k] = NULL;
+    }
+    memset(&opts[N_OPTIONS], 0, sizeof opts[N_OPTIONS]);
+    cli_opts_init(&s, argc, argv);
+    while ((id = cli_opts_next(&s, opts)) != CLI_OPT_END) {
+        const solve_option *o = option_with_id(id);
+        if (o != NULL && o->tune != NULL) {
+            value[o - solve_options] = o->opt.has_arg ? s.arg : ""; /* the last one counts */
+            continue;
+        }
+        k = take_option(a, &s, id, &rc, err, errlen);
+        if (k < 0)
+            return CLI_PARSE_USAGE;
+        if (k > 0)
+            return rc;
+    }
+    swarmik_solver_config_default(&a->config, a->config.kind);
+    if (apply_tuning(a, value, err, errlen) != 0 || check_config(a, value, err, errlen) != 0)
+        return CLI_PARSE_USAGE;
+    return CLI_PARSE_OK;
+}
