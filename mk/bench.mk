@@ -45,7 +45,6 @@ bench: $(BENCH)
 
 # The command line's hybrid solver and --refine (in make test, both precisions).
 .PHONY: refine-cli-test
-check-one: refine-cli-test
 refine-cli-test: $(CLI)
 	@sh tests/cli/refine.sh $(CLI) $(REAL)
 

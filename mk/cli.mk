@@ -8,8 +8,6 @@ MANDIR ?= $(PREFIX)/share/man
 
 .PHONY: cli-test install-man uninstall-man
 
-check-one: cli-test
-
 cli-test: $(CLI)
 	@sh tests/cli/run.sh $(CLI) $(REAL)
 
@@ -25,6 +23,5 @@ uninstall-man:
 # golden-test (in make test, both precisions): answers bit-identical to the
 # files in tests/golden/ (made before the solver interface moved, issue 10).
 .PHONY: golden-test
-check-one: golden-test
 golden-test: $(CLI)
 	@sh tests/golden/run.sh $(CLI) $(REAL)

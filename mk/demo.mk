@@ -38,7 +38,5 @@ plots:
 	@sh scripts/deps.sh plots
 	@RESULTS=$(RESULTS) sh scripts/plots.sh
 
-check-one: demo-test
-
 demo-test: $(CLI) $(VALIDATE)
 	@SWARMIK=$(CLI) VALIDATE=$(VALIDATE) REAL=$(REAL) WORK=$(BUILD)/demo-test sh tests/demo/test_demo.sh

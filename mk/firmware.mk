@@ -54,7 +54,9 @@ FW_DIR := examples/firmware
 FW_SRC := $(FW_DIR)/startup.c $(FW_DIR)/semihost.c $(FW_DIR)/main.c
 FW_OBJ := $(FW_SRC:$(FW_DIR)/%.c=$(FW_BUILD)/obj/fw/%.o)
 FW_IMAGE := $(FW_BUILD)/swarmik-fw.elf
-FW_ALL_CFLAGS = -Iinclude -DSWARMIK_REAL_FLOAT $(FW_LIMITS) $(SWARMIK_WARN) \
+# The example compiles against its library's generated build_config.h (the
+# -D flags must agree with it, or config.h stops the compile).
+FW_ALL_CFLAGS = -I$(FW_BUILD)/include -Iinclude -DSWARMIK_REAL_FLOAT $(FW_LIMITS) $(SWARMIK_WARN) \
                 $(FW_CPU) $(FW_CODEGEN) $(FW_OPT)
 # Our objects, the library, libm (sinf, cosf), newlib-nano's libc only for
 # mem* should the compiler emit them (see firmware-check), and libgcc.
@@ -82,7 +84,7 @@ $(FW_LIB): fw-force
 	    AR=$(FW_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib
 
 DEPFILES += $(FW_OBJ:.o=.d)
-$(FW_BUILD)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_BUILD)/obj/fw/%.d
+$(FW_BUILD)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_BUILD)/obj/fw/%.d | $(FW_LIB)
 	@mkdir -p $(@D)
 	$(FW_CC) -MMD -MP $(FW_ALL_CFLAGS) -c $< -o $@
 
@@ -148,8 +150,8 @@ size: $(FW_LIB) $(FW_IMAGE)
 	@join $(FW_BUILD)/sizes-1.txt $(FW_BUILD)/sizes-2.txt | join - $(FW_BUILD)/sizes-3.txt | \
 	    awk '{ printf "  %-18s %9d %9d %9d\n", $$1, $$2, $$3, $$4 }'
 
-# make test: whatever the installed tools allow; the rest says why it was skipped.
-test: firmware-test
+# In make test (mk/test.mk): whatever the installed tools allow; the rest
+# says why it was skipped.
 # The compiler alone is not enough: libm comes with libnewlib-arm-none-eabi.
 FW_HAVE = command -v $(FW_CC) >/dev/null 2>&1 && \
           test -f "$$($(FW_CC) $(FW_CPU) -print-file-name=libm.a)"

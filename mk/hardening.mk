@@ -129,7 +129,7 @@ $(BUILD)/fuzz/libcli.a: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
 	$(AR) $(ARFLAGS) $@ $^
 
 DEPFILES += $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz/%.d) $(BUILD)/obj/fuzz/replay.d
-$(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d
+$(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
 	$(COMPILE) -Isrc/cli -c $< -o $@
 
@@ -137,7 +137,6 @@ $(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_P
 	@mkdir -p $(@D)
 	$(LINK) -o $@ $^ $(LINK_LIBS)
 
-check-one: fuzz-replay
 fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@for t in $(FUZZ_NAMES); do \
 	    $(BUILD)/fuzz/replay/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t || exit 1; \
@@ -210,7 +209,6 @@ memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 # --- determinism ------------------------------------------------------------
 # In make test (both precisions) and so also under the sanitizers.
 .PHONY: determinism-test
-check-one: determinism-test
 determinism-test: $(CLI)
 	@sh tests/determinism/run.sh $(CLI) $(REAL)
 
@@ -218,9 +216,8 @@ determinism-test: $(CLI)
 # tests/limits/limits.c: settings past the compile-time limits, or whose work
 # would overflow a 32-bit long, are refused at init (in make test).
 .PHONY: limits-test
-check-one: limits-test
 DEPFILES += $(BUILD)/obj/limits/limits.d
-$(BUILD)/obj/limits/%.o: tests/limits/%.c $(BUILD)/obj/limits/%.d
+$(BUILD)/obj/limits/%.o: tests/limits/%.c $(BUILD)/obj/limits/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
 	$(COMPILE) -c $< -o $@
 $(BUILD)/limits: $(BUILD)/obj/limits/limits.o $(LIB)

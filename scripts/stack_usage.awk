@@ -31,6 +31,10 @@ FNR == 1 {
     if (!(b in isbuild)) { isbuild[b] = 1; builds[++nbuild] = b }
 }
 
+# Link names carry the build's configuration tag (swarmik/abi.h): drop it,
+# so that a node is named as in the headers.
+/^(node|edge):/ { gsub(/__[df]_j[0-9]+_d[0-9]+_p[0-9]+_i[01]/, "") }
+
 /^node:/ {
     t = field($0, "title"); lab = field($0, "label")
     if (match(lab, /[0-9]+ bytes/)) {

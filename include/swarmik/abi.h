@@ -1,0 +1,90 @@
+/*
+ * swarmik/abi.h - link names that carry the build's configuration.
+ *
+ * The size of every state struct depends on the precision and the limits
+ * (config.h), so a program compiled against headers of one configuration
+ * and linked with a library of another would corrupt memory, silently.
+ * Instead, every function swarmik exports is renamed here to a name that
+ * ends in the configuration, e.g. with REAL=double and the default limits
+ *     swarmik_fk_position -> swarmik_fk_position__d_j16_d32_p320_i1
+ * (d or f: double or float; j, d, p: SWARMIK_MAX_JOINTS, _DIM, _POP;
+ * i: SWARMIK_ABC_INCREMENTAL), and such a mismatch fails to link, naming
+ * the function.  Code keeps using the plain names.
+ *
+ * Adding a function to the library: add its line below (alphabetical).
+ * `make test` (abi-test, tests/abi/nm.sh) fails on any exported swarmik_
+ * symbol without the tag, and names the lines that are missing.
+ */
+#ifndef SWARMIK_ABI_H
+#define SWARMIK_ABI_H
+
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_ABI_PASTE(n, j, d, p, i) n##__f_j##j##_d##d##_p##p##_i##i
+#else
+#define SWARMIK_ABI_PASTE(n, j, d, p, i) n##__d_j##j##_d##d##_p##p##_i##i
+#endif
+/* One more level, so that the limits are expanded to their values first. */
+#define SWARMIK_ABI_EXPAND(n, j, d, p, i) SWARMIK_ABI_PASTE(n, j, d, p, i)
+#define SWARMIK_ABI(name) SWARMIK_ABI_EXPAND(name, SWARMIK_MAX_JOINTS, SWARMIK_MAX_DIM, \
+                                             SWARMIK_MAX_POP, SWARMIK_ABC_INCREMENTAL)
+
+/* The public functions (include/swarmik/). */
+#define swarmik_abc_config_check SWARMIK_ABI(swarmik_abc_config_check)
+#define swarmik_abc_config_default SWARMIK_ABI(swarmik_abc_config_default)
+#define swarmik_abc_init SWARMIK_ABI(swarmik_abc_init)
+#define swarmik_abc_run SWARMIK_ABI(swarmik_abc_run)
+#define swarmik_abc_step SWARMIK_ABI(swarmik_abc_step)
+#define swarmik_ackley SWARMIK_ABI(swarmik_ackley)
+#define swarmik_deg2rad SWARMIK_ABI(swarmik_deg2rad)
+#define swarmik_distance SWARMIK_ABI(swarmik_distance)
+#define swarmik_fk_chain SWARMIK_ABI(swarmik_fk_chain)
+#define swarmik_fk_frames SWARMIK_ABI(swarmik_fk_frames)
+#define swarmik_fk_pose SWARMIK_ABI(swarmik_fk_pose)
+#define swarmik_fk_position SWARMIK_ABI(swarmik_fk_position)
+#define swarmik_fk_position_cs SWARMIK_ABI(swarmik_fk_position_cs)
+#define swarmik_fk_position_fast SWARMIK_ABI(swarmik_fk_position_fast)
+#define swarmik_fk_trig SWARMIK_ABI(swarmik_fk_trig)
+#define swarmik_fk_trig_fast SWARMIK_ABI(swarmik_fk_trig_fast)
+#define swarmik_griewank SWARMIK_ABI(swarmik_griewank)
+#define swarmik_hybrid_config_default SWARMIK_ABI(swarmik_hybrid_config_default)
+#define swarmik_hybrid_solve SWARMIK_ABI(swarmik_hybrid_solve)
+#define swarmik_ik_init SWARMIK_ABI(swarmik_ik_init)
+#define swarmik_ik_objective SWARMIK_ABI(swarmik_ik_objective)
+#define swarmik_ik_objective_fast SWARMIK_ABI(swarmik_ik_objective_fast)
+#define swarmik_paper_table SWARMIK_ABI(swarmik_paper_table)
+#define swarmik_problem_check SWARMIK_ABI(swarmik_problem_check)
+#define swarmik_problem_eval SWARMIK_ABI(swarmik_problem_eval)
+#define swarmik_problem_incremental SWARMIK_ABI(swarmik_problem_incremental)
+#define swarmik_pso_config_check SWARMIK_ABI(swarmik_pso_config_check)
+#define swarmik_pso_config_default SWARMIK_ABI(swarmik_pso_config_default)
+#define swarmik_pso_config_inertia SWARMIK_ABI(swarmik_pso_config_inertia)
+#define swarmik_pso_init SWARMIK_ABI(swarmik_pso_init)
+#define swarmik_pso_run SWARMIK_ABI(swarmik_pso_run)
+#define swarmik_pso_step SWARMIK_ABI(swarmik_pso_step)
+#define swarmik_rad2deg SWARMIK_ABI(swarmik_rad2deg)
+#define swarmik_rastrigin SWARMIK_ABI(swarmik_rastrigin)
+#define swarmik_refine SWARMIK_ABI(swarmik_refine)
+#define swarmik_refine_config_default SWARMIK_ABI(swarmik_refine_config_default)
+#define swarmik_rng_below SWARMIK_ABI(swarmik_rng_below)
+#define swarmik_rng_range SWARMIK_ABI(swarmik_rng_range)
+#define swarmik_rng_seed SWARMIK_ABI(swarmik_rng_seed)
+#define swarmik_rng_u32 SWARMIK_ABI(swarmik_rng_u32)
+#define swarmik_rng_unit SWARMIK_ABI(swarmik_rng_unit)
+#define swarmik_robot_init SWARMIK_ABI(swarmik_robot_init)
+#define swarmik_robot_paper SWARMIK_ABI(swarmik_robot_paper)
+#define swarmik_robot_within_limits SWARMIK_ABI(swarmik_robot_within_limits)
+#define swarmik_rosenbrock SWARMIK_ABI(swarmik_rosenbrock)
+#define swarmik_seed_derive SWARMIK_ABI(swarmik_seed_derive)
+#define swarmik_sincos_fast SWARMIK_ABI(swarmik_sincos_fast)
+#define swarmik_sphere SWARMIK_ABI(swarmik_sphere)
+#define swarmik_status_name SWARMIK_ABI(swarmik_status_name)
+#define swarmik_testfn_bound SWARMIK_ABI(swarmik_testfn_bound)
+
+/* The library's internal functions (private headers in src/lib): external
+ * symbols too, so tagged by the same rule. */
+#define swarmik_solver_after_init SWARMIK_ABI(swarmik_solver_after_init)
+#define swarmik_solver_after_iteration SWARMIK_ABI(swarmik_solver_after_iteration)
+#define swarmik_solver_begin SWARMIK_ABI(swarmik_solver_begin)
+#define swarmik_solver_offer SWARMIK_ABI(swarmik_solver_offer)
+
+#endif /* SWARMIK_ABI_H */

@@ -1,0 +1,59 @@
+# mk/test.mk - make test: every suite is registered here, and only here.
+#
+#   make test        deps-test, then every per-precision suite (check-one) in
+#                    REAL=double and REAL=float, then the suites that run once
+#   make check       the same
+#   make check-one   the per-precision suites of one REAL (make sanitize runs
+#                    them under ASan+UBSan); make -j check-one runs them at once
+#
+# A suite prints one summary line; anything it cannot run (a missing tool)
+# prints "skipped" and why.  No suite measures time (make bench does).  Each
+# suite's rule sits with its area (mk/cli.mk, ...); new suites: one line here.
+
+.PHONY: test check check-one deps-test unit-test abi-test install-test
+
+test: deps-test
+	$(MAKE) --no-print-directory REAL=double check-one
+	$(MAKE) --no-print-directory REAL=float check-one
+	$(MAKE) --no-print-directory install-test
+check: test
+
+deps-test:
+	@sh scripts/deps.sh test
+
+# --- once per make test --------------------------------------------------------
+test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
+#     install-test         # below: run by the recipe above, after both precisions
+
+# --- per precision (check-one) -------------------------------------------------
+check-one: unit-test         # below: the Check unit suites (tests/unit)
+check-one: abi-test          # below: every exported symbol carries the ABI tag
+check-one: cli-test          # mk/cli.mk: tests/cli/run.sh drives the binary
+check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
+check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
+check-one: demo-test         # mk/demo.mk: a small make demo run
+check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
+check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)
+check-one: fuzz-replay       # mk/hardening.mk: fuzz seeds and past crashes
+
+unit-test: $(UNIT) $(CLI)
+	$(UNIT)
+
+# Every function the library exports ends in this build's configuration tag
+# (include/swarmik/abi.h); the tag is what SWARMIK_ABI appends here.
+abi-test: $(LIB)
+	@tag=$$(printf '#include "swarmik/config.h"\nSWARMIK_ABI(x)\n' | \
+	    $(CC) $(SWARMIK_CPPFLAGS) $(CPPFLAGS) -E -P -x c - | tail -1); \
+	sh tests/abi/nm.sh '$(NM)' $(LIB) $(REAL) "$${tag#x}"
+
+# make install of each precision into its own DESTDIR under $(O)/install-test,
+# then programs built against them (tests/install/run.sh).
+INSTALL_TEST_O = $(abspath $(O))/install-test
+INSTALL_TEST_PREFIX = /opt/swarmik
+install-test:
+	@rm -rf $(INSTALL_TEST_O)
+	@for r in float double; do \
+	    $(MAKE) -s --no-print-directory REAL=$$r PREFIX=$(INSTALL_TEST_PREFIX) \
+	        DESTDIR=$(INSTALL_TEST_O)/$$r install >/dev/null || exit 1; \
+	done
+	@sh tests/install/run.sh $(INSTALL_TEST_O) $(INSTALL_TEST_PREFIX) '$(CC)'
