@@ -283,7 +283,9 @@ static int tune_tol(swarmik_solver_config *cfg, const char *word, const char *ar
 static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
                        size_t errlen)
 {
-    (void)word, (void)arg, (void)err, (void)errlen;
+    (void)word, (void)arg;
+    if (errlen > 0)
+        err[0] = '\0'; /* a flag: nothing can be wrong with it */
     cfg->refine = 1;
     return 0;
 }
@@ -414,7 +416,10 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         opts[k] = solve_options[k].opt;
         value[k] = NULL;
     }
-    memset(&opts[N_OPTIONS], 0, sizeof opts[N_OPTIONS]);
+    opts[N_OPTIONS].name = NULL; /* the end of the table */
+    opts[N_OPTIONS].short_name = 0;
+    opts[N_OPTIONS].has_arg = 0;
+    opts[N_OPTIONS].id = 0;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, opts)) != CLI_OPT_END) {
         const solve_option *o = option_with_id(id);

@@ -320,7 +320,7 @@ END_TEST
 
 START_TEST(twist_snaps_only_exact_multiples)
 {
-    swarmik_real c, s, rpy[3] = {0, 0, 0}, xyz[3] = {1, 2, 3}, T[12];
+    swarmik_real c, s, angles[3] = {0, 0, 0}, xyz[3] = {1, 2, 3}, T[12];
     int k;
     /* the case: 90.00005 degrees is not 90 */
     swarmik_cos_sin(swarmik_deg2rad(SWARMIK_R(90.00005)), &c, &s);
@@ -361,8 +361,8 @@ START_TEST(twist_snaps_only_exact_multiples)
         ck_assert(fabs((double)p[2]) > 8e-7);
 #endif
     }
-    rpy[2] = (swarmik_real)(PI / 2);
-    swarmik_transform_rpy(T, xyz, rpy);
+    angles[2] = (swarmik_real)(PI / 2);
+    swarmik_transform_rpy(T, xyz, angles);
     ck_assert(T[0] == 0 && T[1] == -1 && T[4] == 1 && T[5] == 0 && T[3] == 1 && T[11] == 3);
 }
 END_TEST
