@@ -152,12 +152,3 @@ int cli_csv_split(char *line, char *fields[], int max)
             return n;
     }
 }
-
-int cli_csv_find(char *const fields[], int n, const char *name)
-{
-    int i;
-    for (i = 0; i < n; i++)
-        if (strcmp(fields[i], name) == 0)
-            return i;
-    return -1;
-}

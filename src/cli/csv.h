@@ -55,7 +55,4 @@ int cli_line_is_skippable(const char *line);
  */
 int cli_csv_split(char *line, char *fields[], int max);
 
-/* Index of name among n fields, or -1. */
-int cli_csv_find(char *const fields[], int n, const char *name);
-
 #endif
