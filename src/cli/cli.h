@@ -70,7 +70,8 @@ int cli_parse_seed(const char *arg, uint64_t *seed, char *err, size_t errlen);
 /*
  * Numbers in the output: the fewest significant digits (15..17 in double,
  * 6..9 in float) that read back to exactly the value written, so answers
- * keep their precision through a CSV.  Appends to buf at *pos (bounded by
+ * keep their precision through a CSV (the text of "%.Ng", made by
+ * shortest.c without printf or strtod).  Appends to buf at *pos (bounded by
  * cap); returns 0, or -1 when buf is full.
  */
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v);

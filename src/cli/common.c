@@ -9,6 +9,7 @@
 #include <string.h>
 #include <time.h>
 #include "cli.h"
+#include "shortest.h"
 
 void cli_report(FILE *msg, const char *file, long line, const char *fmt, ...)
 {
@@ -151,32 +152,27 @@ static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
 
 /* The build's own precision: a value read back must be the value written. */
 #ifdef SWARMIK_REAL_FLOAT
-#define SHORTEST_DIGITS 6
-#define ROUNDTRIP_DIGITS 9
-#define SAME_VALUE(a, b) ((float)(a) == (float)(b))
+#define READBACK CLI_READBACK_FLOAT
 #else
-#define SHORTEST_DIGITS 15
-#define ROUNDTRIP_DIGITS 17
-#define SAME_VALUE(a, b) ((a) == (b))
+#define READBACK CLI_READBACK_DOUBLE
 #endif
 
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
 {
-    char tmp[40];
-    int digits;
+    char tmp[CLI_REAL_TEXT_MAX];
+    size_t n;
     if (*pos >= cap)
         return -1;
-    /* -0 prints as 0: the sign of a zero means nothing in a position. */
-    if (v == 0.0)
-        v = 0.0;
-    /* The fewest digits that read back to the same value, so a 1e-9 m answer
-     * survives the CSV and short values stay short. */
-    for (digits = SHORTEST_DIGITS; digits < ROUNDTRIP_DIGITS; digits++) {
-        snprintf(tmp, sizeof tmp, "%.*g", digits, v);
-        if (!isfinite(v) || SAME_VALUE(strtod(tmp, NULL), v))
-            break;
+    /* The fewest digits that read back to the same value (shortest.c), so a
+     * 1e-9 m answer survives the CSV and short values stay short. */
+    n = cli_real_text(tmp, v, READBACK);
+    if (n >= cap - *pos) {
+        buf[*pos] = '\0';
+        return -1;
     }
-    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%.*g", digits, v));
+    memcpy(buf + *pos, tmp, n + 1);
+    *pos += n;
+    return 0;
 }
 
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)

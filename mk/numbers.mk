@@ -1,0 +1,25 @@
+# mk/numbers.mk - the CLI's number text (src/cli/shortest.c) against printf/strtod.
+#
+#   numbers-test        (in make test, both precisions) tests/numbers/numbers.c:
+#                       the 128-bit table, the exact scaling, edge cases and
+#                       NUMBERS_COUNT x 8 random values, byte for byte against the
+#                       former printf/strtod code, every text read back
+#   make numbers-long   the same with NUMBERS_LONG_COUNT values (a few minutes)
+#   scripts/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
+
+NUMBERS := $(BUILD)/check_numbers
+NUMBERS_COUNT ?= 150000
+NUMBERS_LONG_COUNT ?= 20000000
+
+.PHONY: numbers-test numbers-long
+check-one: numbers-test
+
+$(NUMBERS): tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c -lm
+
+numbers-test: $(NUMBERS)
+	$(NUMBERS) $(NUMBERS_COUNT)
+
+numbers-long: $(NUMBERS)
+	$(NUMBERS) $(NUMBERS_LONG_COUNT)

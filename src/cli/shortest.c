@@ -1,0 +1,494 @@
+/*
+ * shortest.c - reals as text: the bytes of "%.Ng" for the first N that
+ * reads back, from exact integer arithmetic (see shortest.h).
+ *
+ * A finite v > 0 is c * 2^q exactly.  With eb = floor(log2 v) and
+ * E = floor(log10 2^eb) - 17, F = floor(v * 10^-E) lies in [10^17, 2*10^18):
+ * 18 or 19 digits, so the N-digit rounding of v (N <= 17) is F divided by
+ * 10^(digits-N), rounded half-even with the knowledge of whether v * 10^-E
+ * was an integer.  The reals that read back to v form an interval whose ends
+ * are dyadic (half-way to the neighbours; for the float build also half a
+ * double step beyond or short of the float half-way points, because the CLI
+ * reads back through a double); their floors at the same scale decide
+ * whether a candidate reads back.
+ *
+ * The scaling multiplies by T = ceil(10^-E * 2^s), 128 bits, so the product
+ * P = b * T exceeds the exact b * 10^-E * 2^s by less than b: when the bits
+ * of P below the result are >= b, the floor is certain and the product was
+ * not an integer.  Otherwise the product is within b / 2^R of an integer
+ * (R >= 64): an integer product is recognised by divisibility, anything
+ * else is settled by comparing multi-word integers (never seen in practice:
+ * it needs a value within 2^-60 of an 18-digit decimal without being one).
+ */
+#include "shortest.h"
+
+#include <math.h>
+#include <string.h>
+
+struct pow10_entry {
+    uint64_t hi, lo;
+    int s;
+};
+#include "pow10_table.h"
+
+int cli_pow10_min(void) { return POW10_MIN; }
+int cli_pow10_max(void) { return POW10_MAX; }
+
+void cli_pow10_entry(int E, uint64_t *hi, uint64_t *lo, int *s)
+{
+    const struct pow10_entry *t = &pow10_table[E - POW10_MIN];
+    *hi = t->hi;
+    *lo = t->lo;
+    *s = t->s;
+}
+
+static const uint64_t pow10_u64[20] = {
+    UINT64_C(1), UINT64_C(10), UINT64_C(100), UINT64_C(1000), UINT64_C(10000),
+    UINT64_C(100000), UINT64_C(1000000), UINT64_C(10000000), UINT64_C(100000000),
+    UINT64_C(1000000000), UINT64_C(10000000000), UINT64_C(100000000000),
+    UINT64_C(1000000000000), UINT64_C(10000000000000), UINT64_C(100000000000000),
+    UINT64_C(1000000000000000), UINT64_C(10000000000000000),
+    UINT64_C(100000000000000000), UINT64_C(1000000000000000000),
+    UINT64_C(10000000000000000000)
+};
+
+/* floor(eb * log10 2) for |eb| <= 1650 (scripts/gen_pow10.py checks it). */
+static int floor_log10_pow2(int eb)
+{
+    if (eb >= 0)
+        return (int)(((long)eb * 78913L) >> 18);
+    return -(int)((((long)-eb * 78913L) >> 18) + 1);
+}
+
+static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+{
+    const uint64_t m = UINT64_C(0xffffffff);
+    uint64_t a0 = a & m, a1 = a >> 32, b0 = b & m, b1 = b >> 32;
+    uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+    uint64_t mid = (p00 >> 32) + (p01 & m) + (p10 & m);
+    *lo = (mid << 32) | (p00 & m);
+    *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+
+/* p[0..2] (p[2] most significant) >> r as 64 bits; -1 when it does not fit. */
+static int shr192(const uint64_t p[3], int r, uint64_t *out)
+{
+    int w = r / 64, sh = r % 64, i;
+    uint64_t lo, hi;
+    for (i = w + 2; i < 3; i++)
+        if (p[i] != 0)
+            return -1;
+    if (w + 1 < 3 && (sh != 0 ? p[w + 1] >> sh : p[w + 1]) != 0)
+        return -1;
+    lo = p[w];
+    hi = w + 1 < 3 ? p[w + 1] : 0;
+    *out = sh != 0 ? (lo >> sh) | (hi << (64 - sh)) : lo;
+    return 0;
+}
+
+/* (p mod 2^r) < b, for 64 <= r < 192. */
+static int low_below(const uint64_t p[3], int r, uint64_t b)
+{
+    int w = r / 64, sh = r % 64, i;
+    if (sh != 0 && (p[w] & ((UINT64_C(1) << sh) - 1)) != 0)
+        return 0;
+    for (i = w - 1; i >= 1; i--)
+        if (p[i] != 0)
+            return 0;
+    return p[0] < b;
+}
+
+/* Bits in c > 0 (binary search: at most six steps). */
+static int bit_length(uint64_t c)
+{
+    int n = 0, step;
+    for (step = 32; step > 0; step /= 2)
+        if ((c >> (n + step - 1)) > 1) /* c >= 2^(n+step) */
+            n += step;
+    return n + 1;
+}
+
+static int trailing_zeros(uint64_t b)
+{
+    int n = 0;
+    while (n < 63 && ((b >> n) & 1) == 0)
+        n++;
+    return n;
+}
+
+/* Whether b * 2^e * 10^-E is an integer (b > 0). */
+static int is_integer(uint64_t b, int e, int E)
+{
+    if (E <= 0)
+        return trailing_zeros(b) + e - E >= 0;
+    /* 5^28 > 2^64: no b is a multiple of a higher power of five. */
+    if (E > 27 || b % (pow10_u64[E] >> E) != 0)
+        return 0;
+    return trailing_zeros(b) + e - E >= 0;
+}
+
+/* ---- multi-word integers, only to settle products next to an integer ---- */
+
+#define BIG_WORDS 48 /* 1536 bits: b * 10^341 and F * 2^1140 fit */
+
+typedef struct {
+    uint32_t w[BIG_WORDS];
+    int n; /* words in use */
+} big;
+
+static void big_set(big *x, uint64_t v)
+{
+    x->w[0] = (uint32_t)v;
+    x->w[1] = (uint32_t)(v >> 32);
+    x->n = 2;
+}
+
+static void big_mul_small(big *x, uint32_t m)
+{
+    uint64_t carry = 0;
+    int i;
+    for (i = 0; i < x->n; i++) {
+        uint64_t t = (uint64_t)x->w[i] * m + carry;
+        x->w[i] = (uint32_t)t;
+        carry = t >> 32;
+    }
+    if (carry != 0 && x->n < BIG_WORDS)
+        x->w[x->n++] = (uint32_t)carry;
+}
+
+static void big_shl(big *x, int bits)
+{
+    int words = bits / 32, sh = bits % 32, i;
+    int n = x->n + words + 1;
+    if (n > BIG_WORDS)
+        n = BIG_WORDS;
+    for (i = n - 1; i >= 0; i--) {
+        int j = i - words;
+        uint32_t hi = (j >= 0 && j < x->n) ? x->w[j] : 0;
+        uint32_t lo = (j - 1 >= 0 && j - 1 < x->n) ? x->w[j - 1] : 0;
+        x->w[i] = sh != 0 ? (uint32_t)((hi << sh) | (lo >> (32 - sh))) : hi;
+    }
+    x->n = n;
+}
+
+static void big_mul_pow5(big *x, int k)
+{
+    while (k >= 13) {
+        big_mul_small(x, 1220703125u); /* 5^13 */
+        k -= 13;
+    }
+    if (k > 0)
+        big_mul_small(x, (uint32_t)(pow10_u64[k] >> k));
+}
+
+static int big_cmp(const big *x, const big *y)
+{
+    int n = x->n > y->n ? x->n : y->n, i;
+    for (i = n - 1; i >= 0; i--) {
+        uint32_t a = i < x->n ? x->w[i] : 0, c = i < y->n ? y->w[i] : 0;
+        if (a != c)
+            return a < c ? -1 : 1;
+    }
+    return 0;
+}
+
+/* The sign of b * 2^e * 10^-E - f, exactly. */
+static int cmp_exact(uint64_t b, int e, int E, uint64_t f)
+{
+    big x, y;
+    big_set(&x, b);
+    big_set(&y, f);
+    if (e > 0)
+        big_shl(&x, e);
+    else
+        big_shl(&y, -e);
+    if (E > 0) {
+        big_mul_pow5(&y, E);
+        big_shl(&y, E);
+    } else {
+        big_mul_pow5(&x, -E);
+        big_shl(&x, -E);
+    }
+    return big_cmp(&x, &y);
+}
+
+/* P = b * T(E) and the shift R with floor = P >> R. */
+static int scaled_product(uint64_t b, int e, int E, uint64_t p[3])
+{
+    const struct pow10_entry *t = &pow10_table[E - POW10_MIN];
+    uint64_t h1, l1, h2, l2;
+    mul64(b, t->lo, &h1, &l1);
+    mul64(b, t->hi, &h2, &l2);
+    p[0] = l1;
+    p[1] = h1 + l2;
+    p[2] = h2 + (p[1] < l2);
+    return t->s - e;
+}
+
+/* A shift outside [64, 192): the floor is 0 (tiny) or does not fit (huge). */
+static uint64_t out_of_range(int r, uint64_t b, int *exact)
+{
+    *exact = b == 0;
+    return r >= 192 ? 0 : UINT64_MAX;
+}
+
+uint64_t cli_scaled_floor(uint64_t b, int e, int E, int *exact)
+{
+    uint64_t p[3], f;
+    int r = scaled_product(b, e, E, p);
+    if (r < 64 || r >= 192 || b == 0)
+        return out_of_range(r, b, exact);
+    if (shr192(p, r, &f) != 0) {
+        *exact = 0;
+        return UINT64_MAX;
+    }
+    *exact = 0;
+    if (!low_below(p, r, b))
+        return f;
+    if (is_integer(b, e, E)) {
+        *exact = 1;
+        return f;
+    }
+    return cmp_exact(b, e, E, f) >= 0 ? f : f - 1;
+}
+
+uint64_t cli_scaled_floor_slow(uint64_t b, int e, int E, int *exact)
+{
+    uint64_t p[3], f;
+    int r = scaled_product(b, e, E, p), c;
+    if (r < 64 || r >= 192 || b == 0)
+        return out_of_range(r, b, exact);
+    if (shr192(p, r, &f) != 0) {
+        *exact = 0;
+        return UINT64_MAX;
+    }
+    /* The estimate is the floor or one above it. */
+    c = cmp_exact(b, e, E, f);
+    if (c < 0 && f > 0) {
+        f--;
+        c = cmp_exact(b, e, E, f);
+    }
+    *exact = c == 0;
+    return f;
+}
+
+/* ---- the interval of reals that read back to the value ---- */
+
+/* One end: b * 2^e, inside or not; absent ends bound nothing. */
+typedef struct {
+    uint64_t b;
+    int e;
+    int inclusive;
+    int present;
+} bound;
+
+/* x = c * 2^q, c < 2^53; *narrow_below when the step below x is half the step above. */
+static void decompose(double x, uint64_t *c, int *q, int *narrow_below)
+{
+    uint64_t bits;
+    unsigned be;
+    memcpy(&bits, &x, sizeof bits);
+    be = (unsigned)(bits >> 52) & 0x7ffu;
+    *c = bits & ((UINT64_C(1) << 52) - 1);
+    *narrow_below = *c == 0 && be > 1;
+    if (be == 0) {
+        *q = -1074;
+    } else {
+        *c |= UINT64_C(1) << 52;
+        *q = (int)be - 1075;
+    }
+}
+
+/* Half-way from double x > 0 to its neighbour below (up = 0) or above. */
+static void halfway(double x, int up, bound *out)
+{
+    uint64_t c;
+    int q, narrow;
+    decompose(x, &c, &q, &narrow);
+    out->e = q - 2;
+    out->b = up ? 4 * c + 2 : (narrow ? 4 * c - 1 : 4 * c - 2);
+    out->present = 1;
+}
+
+/* strtod reads back v > 0: the round-to-nearest-even interval of v. */
+static void double_interval(double v, bound *lo, bound *hi)
+{
+    uint64_t c;
+    int q, narrow;
+    decompose(v, &c, &q, &narrow);
+    halfway(v, 0, lo);
+    halfway(v, 1, hi);
+    lo->inclusive = hi->inclusive = (c & 1) == 0;
+}
+
+/*
+ * (float)strtod reads back f = (float)v, v > 0: the doubles that round to f
+ * lie between the float half-way points m- and m+ (both doubles, with an even
+ * last bit), the ends included when f is even; a decimal reaches those
+ * doubles when it lies within half a double step of them.
+ */
+static void float_interval(double v, bound *lo, bound *hi)
+{
+    float f = (float)v, below, above;
+    uint32_t bits, nb;
+    int odd;
+    lo->present = hi->present = 0;
+    if (f == 0.0f)
+        return; /* every positive decimal of v's digits reads back to 0 */
+    memcpy(&bits, &f, sizeof bits);
+    odd = !isinf(f) && (bits & 1u) != 0;
+    nb = bits - 1;
+    memcpy(&below, &nb, sizeof below);
+    /* Past FLT_MAX the half-way point to the next power of two reads as inf. */
+    halfway(isinf(f) ? (double)below + ldexp(1.0, 103) : ((double)below + (double)f) / 2, odd, lo);
+    lo->inclusive = !odd;
+    if (isinf(f))
+        return;
+    nb = bits + 1;
+    memcpy(&above, &nb, sizeof above);
+    halfway(isinf(above) ? (double)f + ldexp(1.0, 103) : ((double)f + (double)above) / 2, !odd, hi);
+    hi->inclusive = !odd;
+}
+
+/* ---- candidates and text ---- */
+
+typedef struct {
+    uint64_t f; /* floor at the scale 10^-E */
+    int exact;
+    int present;
+} scaled_bound;
+
+static int reads_back(uint64_t cand, const scaled_bound *lo, const bound *blo,
+                      const scaled_bound *hi, const bound *bhi)
+{
+    if (blo->present) {
+        int above = cand > lo->f || (blo->inclusive && cand == lo->f && lo->exact);
+        if (!above)
+            return 0;
+    }
+    if (bhi->present) {
+        int below = bhi->inclusive ? cand <= hi->f : (cand < hi->f || (cand == hi->f && !hi->exact));
+        if (!below)
+            return 0;
+    }
+    return 1;
+}
+
+static int digit_count(uint64_t x)
+{
+    int n = 1;
+    while (n < 20 && x >= pow10_u64[n])
+        n++;
+    return n;
+}
+
+static size_t put_exponent(char *p, int x)
+{
+    size_t n = 0;
+    p[n++] = 'e';
+    p[n++] = x < 0 ? '-' : '+';
+    if (x < 0)
+        x = -x;
+    if (x >= 100)
+        p[n++] = (char)('0' + x / 100);
+    p[n++] = (char)('0' + x / 10 % 10);
+    p[n++] = (char)('0' + x % 10);
+    return n;
+}
+
+/* The text of "%.Pg" for the decimal q (exactly prec digits) * 10^(x - prec + 1). */
+static size_t put_g(char *out, uint64_t q, int prec, int x)
+{
+    char dig[20];
+    int k = prec, i;
+    size_t n = 0;
+    for (i = prec - 1; i >= 0; i--) {
+        dig[i] = (char)('0' + q % 10);
+        q /= 10;
+    }
+    while (k > 1 && dig[k - 1] == '0')
+        k--; /* %g drops trailing zeros */
+    if (x < -4 || x >= prec) {
+        out[n++] = dig[0];
+        if (k > 1) {
+            out[n++] = '.';
+            memcpy(out + n, dig + 1, (size_t)(k - 1));
+            n += (size_t)(k - 1);
+        }
+        return n + put_exponent(out + n, x);
+    }
+    if (x < 0) {
+        out[n++] = '0';
+        out[n++] = '.';
+        for (i = 0; i < -x - 1; i++)
+            out[n++] = '0';
+        memcpy(out + n, dig, (size_t)k);
+        return n + (size_t)k;
+    }
+    for (i = 0; i <= x; i++)
+        out[n++] = i < k ? dig[i] : '0';
+    if (k > x + 1) {
+        out[n++] = '.';
+        memcpy(out + n, dig + x + 1, (size_t)(k - x - 1));
+        n += (size_t)(k - x - 1);
+    }
+    return n;
+}
+
+static size_t put_special(char *out, double v)
+{
+    const char *s = isnan(v) ? (signbit(v) ? "-nan" : "nan") : (v < 0 ? "-inf" : "inf");
+    size_t n = strlen(s);
+    memcpy(out, s, n + 1);
+    return n;
+}
+
+size_t cli_real_text(char *out, double v, cli_readback mode)
+{
+    int nmin = mode == CLI_READBACK_FLOAT ? 6 : 15, nmax = mode == CLI_READBACK_FLOAT ? 9 : 17;
+    uint64_t c, f;
+    int q, narrow, E, d, n, exact;
+    size_t len = 0;
+    bound blo, bhi;
+    scaled_bound slo, shi;
+    if (!isfinite(v))
+        return put_special(out, v);
+    if (v == 0.0) {
+        memcpy(out, "0", 2);
+        return 1;
+    }
+    if (v < 0) {
+        out[len++] = '-';
+        v = -v;
+    }
+    decompose(v, &c, &q, &narrow);
+    E = floor_log10_pow2(bit_length(c) - 1 + q) - 17;
+    f = cli_scaled_floor(c, q, E, &exact);
+    if (mode == CLI_READBACK_FLOAT)
+        float_interval(v, &blo, &bhi);
+    else
+        double_interval(v, &blo, &bhi);
+    slo.present = blo.present;
+    shi.present = bhi.present;
+    if (blo.present)
+        slo.f = cli_scaled_floor(blo.b, blo.e, E, &slo.exact);
+    if (bhi.present)
+        shi.f = cli_scaled_floor(bhi.b, bhi.e, E, &shi.exact);
+    d = digit_count(f);
+    for (n = nmin; n <= nmax; n++) {
+        uint64_t pw = pow10_u64[d - n], qd = f / pw, r = f % pw, half = pw / 2;
+        int x = E + d - 1;
+        if (r > half || (r == half && (!exact || (qd & 1) != 0)))
+            qd++;
+        if (n == nmax || reads_back(qd * pw, &slo, &blo, &shi, &bhi)) {
+            if (qd == pow10_u64[n]) {
+                qd /= 10;
+                x++;
+            }
+            len += put_g(out + len, qd, n, x);
+            break;
+        }
+    }
+    out[len] = '\0';
+    return len;
+}
