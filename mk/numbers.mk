@@ -16,7 +16,7 @@ check-one: numbers-test
 
 $(NUMBERS): tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c -lm
+	$(CC) $(ALL_CFLAGS) -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
 
 numbers-test: $(NUMBERS)
 	$(NUMBERS) $(NUMBERS_COUNT)
