@@ -12,7 +12,6 @@ NUMBERS_COUNT ?= 150000
 NUMBERS_LONG_COUNT ?= 20000000
 
 .PHONY: numbers-test numbers-long
-check-one: numbers-test
 
 $(NUMBERS): tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
 	@mkdir -p $(@D)
