@@ -31,7 +31,12 @@ FW_CODEGEN := -ffunction-sections -fdata-sections -fno-tree-loop-distribute-patt
 # PSO's 300 particles (ABC's colony of 100 fits too).  They change sizeof.
 FW_LIMITS ?= -DSWARMIK_MAX_JOINTS=7 -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=300
 FW_OPT ?= -O2 -g
-FW_TIMEOUT ?= 120
+# A hung image (a fault handler's endless loop) must not hang make test, yet a
+# busy machine must not fail a good one: the guard is QEMU's CPU time, which
+# load does not stretch (the run takes about 1 CPU second), with a wall-clock
+# backstop far beyond any load for an image that hangs idle.
+FW_CPU_SECONDS ?= 120
+FW_TIMEOUT ?= 900
 
 RV_CROSS ?= riscv64-unknown-elf-
 RV_ARCH ?= -march=rv32imafc -mabi=ilp32f
@@ -97,7 +102,7 @@ firmware-run: $(FW_IMAGE)
 	@command -v qemu-system-arm >/dev/null 2>&1 || \
 	    { echo "firmware-run: qemu-system-arm not installed (sh scripts/deps.sh firmware)" >&2; exit 1; }
 	@echo "firmware-run: $(FW_QEMU) -kernel $(FW_IMAGE)"
-	@timeout $(FW_TIMEOUT) $(FW_QEMU) -kernel $(FW_IMAGE) 2>&1
+	@(ulimit -t $(FW_CPU_SECONDS) && exec timeout $(FW_TIMEOUT) $(FW_QEMU) -kernel $(FW_IMAGE)) 2>&1
 
 # Heap-free proof (scripts/heapfree.sh says exactly what it checks): the
 # library's external symbols must all come from libm or libgcc, and the whole

@@ -126,6 +126,15 @@ typedef double swarmik_real;
 #if SWARMIK_MAX_DIM < SWARMIK_MAX_JOINTS
 #error "SWARMIK_MAX_DIM must be at least SWARMIK_MAX_JOINTS"
 #endif
+/* Every count of the largest accepted solve fits a 32-bit long (the counters'
+ * type, also on 32-bit targets): ABC evaluates NP at init and at most NP + 1
+ * per cycle, PSO NP at init and per iteration.  (The hybrid, whose attempts
+ * multiply, checks its settings at init.)  The preprocessor computes in
+ * intmax_t, so the product itself cannot overflow here. */
+#if (SWARMIK_MAX_POP + 1) * (SWARMIK_MAX_ITERATIONS + 1) > 2147483647 || \
+    SWARMIK_MAX_EVALUATIONS > 2147483647
+#error "swarmik limits: a solve's evaluation count could overflow a 32-bit long (SWARMIK_MAX_POP x SWARMIK_MAX_ITERATIONS, SWARMIK_MAX_EVALUATIONS)"
+#endif
 
 /* Link names that carry this configuration (after the limits: it reads them). */
 #include "swarmik/abi.h"

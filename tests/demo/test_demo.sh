@@ -92,7 +92,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     done
     if [ "$n" -eq 7 ]; then ok; else fail "want 7 PNG files, found $n"; fi
 else
-    echo "demo-test: gnuplot not installed: the plots themselves were not drawn"
+    echo "demo-test: plot checks skipped: gnuplot is not installed (sh scripts/deps.sh plots; CI installs gnuplot-nox)"
 fi
 
 # --- 5. the validation tool ---------------------------------------------------------
@@ -103,6 +103,8 @@ if [ -n "$VALIDATE" ]; then
     then ok; else fail "validate: 1 and 2 jobs disagree, or not 5 ABC rows: $(cat "$WORK/val1")"; fi
     if awk '$1 == "ABC" && $2 == "Sphere" { found = 1; bad = !($3 + 0 < 1e-4) } END { exit !(found && !bad) }' "$WORK/val1"
     then ok; else fail "validate: ABC Sphere mean not below 1e-4: $(grep Sphere "$WORK/val1")"; fi
+else
+    echo "demo-test: validate checks skipped: no VALIDATE binary given"
 fi
 
 echo "demo-test ($REAL): $checks checks, $fails failures"

@@ -38,14 +38,18 @@ ITERS="--iters 25"
 "$S" sample -n 30 --seed 11 > "$T/targets.csv" || bad "sample failed"
 head -1 "$T/targets.csv" > "$T/header"
 
-# The solvers this build offers (a later one missing is skipped, not failed).
+# Every solver the library offers is checked: one that fails its probe (a
+# short solve) fails the suite, it is not left out.
 solvers=""
 for a in abc pso gabc hybrid; do
-    if head -3 "$T/targets.csv" | "$S" solve --solver "$a" -q --no-times >/dev/null 2>&1; then
+    probe="--solver $a -q --no-times"
+    [ "$a" = hybrid ] || probe="$probe $ITERS"
+    if head -3 "$T/targets.csv" | "$S" solve $probe >/dev/null 2>"$T/err"; then
         solvers="$solvers $a"
+    else
+        bad "solver $a failed its probe (solve of 2 targets): $(head -1 "$T/err")"
     fi
 done
-[ -n "$solvers" ] || bad "no solver accepted"
 
 for a in $solvers; do
     opts="--solver $a --seed 7 -q --no-times"
@@ -71,6 +75,8 @@ for a in $solvers; do
             > "$T/$a.par" 2>/dev/null
         { head -1 "$T/$a.par"; sed 1d "$T/$a.par" | grep -v '^id,'; } > "$T/$a.parjoined"
         same "$a parallel --pipe -N 7" "$T/$a.1" "$T/$a.parjoined"
+    elif [ "$a" = abc ]; then
+        echo "determinism: GNU parallel --pipe shard checks skipped: parallel is not installed"
     fi
 
     # order: reversed, shuffled, thinned, behind bad rows: the same row per id

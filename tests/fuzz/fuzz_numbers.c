@@ -35,6 +35,42 @@ static void check_put(double v, long lv, uint64_t uv, size_t cap)
         fuzz_check(strchr(buf, ',') != NULL);
 }
 
+/*
+ * The real parser's verdict r (and value v when r is OK) agrees with what the
+ * text is, seen through strtod directly: only blank text is empty; a syntax
+ * verdict means strtod cannot read the whole text; an accepted text is one
+ * strtod reads whole, to v bit for bit; and a text strtod reads whole to a
+ * finite value the build can hold is accepted.  The phrase the messages
+ * quote names the verdict: "is a number" for OK alone, never the fallback
+ * for a value outside the enum.
+ */
+static void check_real_verdict(const char *text, cli_num r, double v)
+{
+    const char *phrase = cli_num_phrase(r), *end_ok;
+    char *end;
+    double w;
+    int whole;
+    size_t blanks = strspn(text, " \t");
+    fuzz_check(phrase != NULL && strncmp(phrase, "is ", 3) == 0 && strcmp(phrase, "is bad") != 0);
+    fuzz_check((r == CLI_NUM_OK) == (strcmp(phrase, "is a number") == 0));
+    fuzz_check((r == CLI_NUM_EMPTY) == (text[blanks] == '\0'));
+    if (r == CLI_NUM_EMPTY)
+        return;
+    w = strtod(text, &end);
+    end_ok = end + strspn(end, " \t");
+    whole = end != text && *end_ok == '\0';
+    if (r == CLI_NUM_SYNTAX)
+        fuzz_check(!whole);
+    if (r == CLI_NUM_OK)
+        fuzz_check(whole && memcmp(&w, &v, sizeof w) == 0);
+#ifdef SWARMIK_REAL_FLOAT
+    if (whole && isfinite(w) && fabs(w) <= (double)FLT_MAX)
+#else
+    if (whole && isfinite(w))
+#endif
+        fuzz_check(r == CLI_NUM_OK);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char text[TEXT_MAX + 1];
@@ -51,10 +87,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 #ifdef SWARMIK_REAL_FLOAT
         fuzz_check(fabs(v) <= (double)FLT_MAX);
 #endif
-    } else {
-        v = 0;
     }
-    fuzz_check(cli_num_phrase(r) != NULL);
+    check_real_verdict(text, r, v);
+    if (r != CLI_NUM_OK)
+        v = 0;
     r = cli_parse_long(text, -1000, SWARMIK_MAX_ITERATIONS, &lv);
     if (r == CLI_NUM_OK)
         fuzz_check(lv >= -1000 && lv <= SWARMIK_MAX_ITERATIONS);

@@ -76,5 +76,15 @@ for d in -DSWARMIK_REAL_FLOAT -DSWARMIK_MAX_POP=320; do
     else bad "float install refused the agreeing $d: $(head -3 "$T/d.err")"; fi
 done
 
+# The source tree's headers refuse limits whose counts could overflow a
+# 32-bit long (config.h), and accept the largest that fit.
+inc=$(cd "$(dirname "$0")/../../include" && pwd)
+if $CC -std=c99 -fsyntax-only -I"$inc" -DSWARMIK_MAX_POP=2200 "$SRC" 2>"$T/big.err"; then
+    bad "-DSWARMIK_MAX_POP=2200 (x 1000000 iterations) compiled"
+elif grep -q "#error.*overflow a 32-bit long" "$T/big.err"; then ok
+else bad "-DSWARMIK_MAX_POP=2200: failed without the overflow #error: $(head -2 "$T/big.err")"; fi
+$CC -std=c99 -fsyntax-only -I"$inc" -DSWARMIK_MAX_POP=2100 "$SRC" 2>"$T/big.err" && ok ||
+    bad "-DSWARMIK_MAX_POP=2100 (2101 x 1000001 < 2^31) refused: $(head -2 "$T/big.err")"
+
 echo "install-test: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

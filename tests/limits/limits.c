@@ -36,8 +36,8 @@ static void abc_limits(const swarmik_problem *p)
     EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
     c.max_evaluations = 0;
     EXPECT(swarmik_abc_init(&abc, &c, p, 1, NULL) == SWARMIK_OK);
-    /* The worst ABC solve still counts in a 32-bit long: (NP + 1) per cycle. */
-    EXPECT((double)(SWARMIK_MAX_POP + 1) * (double)(SWARMIK_MAX_ITERATIONS + 1) < 2147483647.0);
+    /* That the worst accepted solve still counts in a 32-bit long is a property
+     * of the limits alone: config.h refuses to compile any that break it. */
 }
 
 static void pso_limits(const swarmik_problem *p)
@@ -52,7 +52,6 @@ static void pso_limits(const swarmik_problem *p)
     EXPECT(swarmik_pso_init(&pso, &c, p, 1, NULL) == SWARMIK_ETOOBIG);
     c.max_iterations = SWARMIK_MAX_ITERATIONS;
     EXPECT(swarmik_pso_init(&pso, &c, p, 1, NULL) == SWARMIK_OK);
-    EXPECT((double)SWARMIK_MAX_POP * (double)(SWARMIK_MAX_ITERATIONS + 1) < 2147483647.0);
 }
 
 /* init then run: the init's error, or the run's status. */

@@ -276,7 +276,6 @@ Suite *abc_suite(void)
 {
     Suite *s = suite_create("abc");
     TCase *tc = tcase_create("abc");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, defaults_are_the_papers);
     tcase_add_test(tc, rejects_bad_config);
     tcase_add_test(tc, never_leaves_limits);

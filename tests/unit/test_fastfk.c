@@ -266,7 +266,6 @@ Suite *fastfk_suite(void)
 {
     Suite *s = suite_create("fastfk");
     TCase *tc = tcase_create("fastfk");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, sincos_fast_ulp_bound);
     tcase_add_test(tc, sincos_fast_outside_range_is_libm);
     tcase_add_test(tc, fast_fk_matches_reference);

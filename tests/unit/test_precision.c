@@ -272,8 +272,6 @@ Suite *precision_suite(void)
 {
     Suite *s = suite_create("precision");
     TCase *tc = tcase_create("float vs double");
-    /* 100 ABC and 100 PSO solves at the paper's settings: seconds, not Check's 4 s default. */
-    tcase_set_timeout(tc, 120);
     tcase_add_test(tc, fk_rounding);
     tcase_add_test(tc, paper_target_floor);
     tcase_add_test(tc, hundred_points_floor);

@@ -209,7 +209,6 @@ Suite *pso_suite(void)
 {
     Suite *s = suite_create("pso");
     TCase *tc = tcase_create("pso");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, defaults);
     tcase_add_test(tc, rejects_bad_config);
     tcase_add_test(tc, never_leaves_limits);

@@ -224,7 +224,6 @@ Suite *refine_suite(void)
 {
     Suite *s = suite_create("refine");
     TCase *tc = tcase_create("refine");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, converges_from_near_start);
     tcase_add_test(tc, never_leaves_limits);
     tcase_add_test(tc, target_needing_a_limit);
