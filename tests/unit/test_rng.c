@@ -85,8 +85,8 @@ Suite *rng_suite(void)
 {
     Suite *s = suite_create("rng");
     TCase *tc = tcase_create("pcg32");
-    /* 3e5 ck_asserts each write to Check's pipe: seconds of wall time on a loaded machine. */
-    tcase_set_timeout(tc, 60);
+    /* 3e5 ck_asserts each write to Check's pipe: seconds of wall time on a
+     * loaded machine, hence no Check timeout at all (test_main.c). */
     tcase_add_test(tc, reference_stream);
     tcase_add_test(tc, reference_bounded);
     tcase_add_test(tc, unit_interval_and_ranges);

@@ -264,7 +264,6 @@ Suite *solver_suite(void)
 {
     Suite *s = suite_create("solver");
     TCase *tc = tcase_create("solver");
-    tcase_set_timeout(tc, 60);
     tcase_add_loop_test(tc, interface_same_bits_as_direct, 0, SWARMIK_SOLVER_KINDS);
     tcase_add_test(tc, hybrid_one_attempt_per_step);
     tcase_add_test(tc, config_check_names_the_field);
