@@ -6,7 +6,7 @@
 #   make bench BENCH_REPS=9     more repetitions (every figure is a median over them)
 #
 # The KDL peer (src/tools/kdl_peer.cpp) needs liborocos-kdl-dev and g++
-# (scripts/deps.sh bench); without them it is skipped with a message.
+# (mk/deps.sh bench); without them it is skipped with a message.
 
 BENCH := $(BUILD)/bench
 KDL_PEER := $(BUILD)/kdl_peer
@@ -31,7 +31,7 @@ bench: $(BENCH)
 	@echo "make bench: $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
 	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
 	    --targets-out $(BUILD)/bench-targets.csv | tee $(BUILD)/bench.out
-	@if sh scripts/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
+	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory $(KDL_PEER) >/dev/null && \
 	    echo && echo "== peer: Orocos KDL ChainIkSolverPos_LMA, position-only weights, random restarts, same targets" && \
 	    echo "mode,targets,ok_1e-6,ok_1e-9,within_limits,median_us,mean_us,p99_us" && \
@@ -40,7 +40,7 @@ bench: $(BENCH)
 	        END { if (h > 0 && k > 0) printf "\nhybrid vs KDL: median %.2f us vs %.2f us (%.1fx faster), hybrid ok at 1e-9: %s\n", h, k, k / h, ok }' \
 	        $(BUILD)/bench.out $(BUILD)/bench-kdl.out; \
 	else \
-	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh scripts/deps.sh bench)"; \
+	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh mk/deps.sh bench)"; \
 	fi
 
 # The command line's hybrid solver and --refine (in make test, both precisions).

@@ -23,11 +23,11 @@ $(VALIDATE): $(BUILD)/obj/tools/validate.o $(LIB)
 validate: $(VALIDATE)
 	$(VALIDATE) $(VALIDATE_ARGS)
 
-# The figures need gnuplot: install it when missing (scripts/deps.sh), and
+# The figures need gnuplot: install it when missing (mk/deps.sh), and
 # when that cannot be done say so and still succeed with CSV and report.
 demo: $(CLI)
 	@$(DEMO_ENV) SWARMIK=$(CLI) RESULTS=$(RESULTS) sh scripts/demo.sh
-	@if sh scripts/deps.sh plots; then \
+	@if sh mk/deps.sh plots; then \
 	    RESULTS=$(RESULTS) sh scripts/plots.sh; \
 	else \
 	    echo "demo: plots skipped (no gnuplot); CSV files and REPORT.md are in $(RESULTS)/."; \
@@ -35,7 +35,7 @@ demo: $(CLI)
 	fi
 
 plots:
-	@sh scripts/deps.sh plots
+	@sh mk/deps.sh plots
 	@RESULTS=$(RESULTS) sh scripts/plots.sh
 
 demo-test: $(CLI) $(VALIDATE)

@@ -56,6 +56,8 @@ FW_BUILD := $(FW_O)/$(patsubst %-,%,$(FW_CROSS))-float
 FW_LIB := $(FW_BUILD)/libswarmik.a
 FW_CC := $(FW_CROSS)gcc
 FW_DIR := examples/firmware
+# The build checks' own sources (heap-free link, sizes), apart from the example.
+FW_CHECKS := tests/firmware
 FW_SRC := $(FW_DIR)/startup.c $(FW_DIR)/semihost.c $(FW_DIR)/main.c
 FW_OBJ := $(FW_SRC:$(FW_DIR)/%.c=$(FW_BUILD)/obj/fw/%.o)
 FW_IMAGE := $(FW_BUILD)/swarmik-fw.elf
@@ -84,7 +86,7 @@ firmware-lib: $(FW_LIB)
 # dependency tracking decides what to rebuild, so always ask it.
 $(FW_LIB): fw-force
 	@command -v $(FW_CC) >/dev/null 2>&1 || \
-	    { echo "firmware: $(FW_CC) not installed (sh scripts/deps.sh firmware)" >&2; exit 1; }
+	    { echo "firmware: $(FW_CC) not installed (sh mk/deps.sh firmware)" >&2; exit 1; }
 	@$(MAKE) --no-print-directory O=$(FW_O) CROSS_COMPILE=$(FW_CROSS) CC=$(FW_CC) \
 	    AR=$(FW_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib
 
@@ -100,21 +102,21 @@ $(FW_IMAGE): $(FW_OBJ) $(FW_LIB) $(FW_DIR)/mps2-an386.ld
 # QEMU writes the semihosting console to its stderr: folded into stdout here.
 firmware-run: $(FW_IMAGE)
 	@command -v qemu-system-arm >/dev/null 2>&1 || \
-	    { echo "firmware-run: qemu-system-arm not installed (sh scripts/deps.sh firmware)" >&2; exit 1; }
+	    { echo "firmware-run: qemu-system-arm not installed (sh mk/deps.sh firmware)" >&2; exit 1; }
 	@echo "firmware-run: $(FW_QEMU) -kernel $(FW_IMAGE)"
 	@(ulimit -t $(FW_CPU_SECONDS) && exec timeout $(FW_TIMEOUT) $(FW_QEMU) -kernel $(FW_IMAGE)) 2>&1
 
-# Heap-free proof (scripts/heapfree.sh says exactly what it checks): the
+# Heap-free proof (mk/heapfree.sh says exactly what it checks): the
 # library's external symbols must all come from libm or libgcc, and the whole
 # library links with -nostdlib against those two alone.  The only symbols
 # allowed to stay undefined are FW_ALLOW: memcpy, memmove, memset and memcmp,
 # which GCC may emit for struct copies and initialisers and documents as
-# required of every freestanding environment.  heapfree.c gives the entry
+# required of every freestanding environment.  tests/firmware/heapfree.c gives the entry
 # point and __errno, which newlib's libm itself calls (expf's range errors).
 FW_ALLOW := memcpy memmove memset memcmp
 firmware-check: $(FW_LIB)
-	@$(FW_CC) $(FW_CPU) $(FW_OPT) $(SWARMIK_WARN) -c $(FW_DIR)/heapfree.c -o $(FW_BUILD)/heapfree.o
-	@sh scripts/heapfree.sh $(FW_CC) '$(FW_CPU)' $(FW_LIB) $(FW_BUILD)/heapfree \
+	@$(FW_CC) $(FW_CPU) $(FW_OPT) $(SWARMIK_WARN) -c $(FW_CHECKS)/heapfree.c -o $(FW_BUILD)/heapfree.o
+	@sh mk/heapfree.sh $(FW_CC) '$(FW_CPU)' $(FW_LIB) $(FW_BUILD)/heapfree \
 	    '-lm -lgcc' '$(FW_ALLOW)' $(FW_BUILD)/heapfree.o
 
 # RISC-V: no C library or libm for it here, so the C99 math functions stay
@@ -123,24 +125,24 @@ RV_MATH := cosf expf fabsf powf sinf sqrtf
 firmware-riscv:
 	@$(MAKE) --no-print-directory O=$(RV_O) CROSS_COMPILE=$(RV_CROSS) CC=$(RV_CROSS)gcc \
 	    AR=$(RV_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib
-	@$(RV_CROSS)gcc $(RV_ARCH) $(FW_OPT) $(SWARMIK_WARN) -c $(FW_DIR)/heapfree.c -o $(RV_BUILD)/heapfree.o
-	@sh scripts/heapfree.sh $(RV_CROSS)gcc '$(RV_ARCH)' $(RV_LIB) $(RV_BUILD)/heapfree \
+	@$(RV_CROSS)gcc $(RV_ARCH) $(FW_OPT) $(SWARMIK_WARN) -c $(FW_CHECKS)/heapfree.c -o $(RV_BUILD)/heapfree.o
+	@sh mk/heapfree.sh $(RV_CROSS)gcc '$(RV_ARCH)' $(RV_LIB) $(RV_BUILD)/heapfree \
 	    '-lgcc' '$(FW_ALLOW) $(RV_MATH)' $(RV_BUILD)/heapfree.o
 
 # Sizes: the library's sections; the example image's, by origin (its map);
-# sizeof of each state, read from the symbol sizes of sizes.c compiled for
+# sizeof of each state, read from the symbol sizes of tests/firmware/sizes.c compiled for
 # the target, at three sets of limits: the library's defaults, FW_LIMITS,
 # and FW_LIMITS_ABC (ABC alone at the paper's NP = 100).
 FW_LIMITS_ABC ?= -DSWARMIK_MAX_JOINTS=7 -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=100
 size: $(FW_LIB) $(FW_IMAGE)
-	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) -c $(FW_DIR)/sizes.c -o $(FW_BUILD)/sizes-1.o
-	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) $(FW_LIMITS) -c $(FW_DIR)/sizes.c -o $(FW_BUILD)/sizes-2.o
-	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) $(FW_LIMITS_ABC) -c $(FW_DIR)/sizes.c -o $(FW_BUILD)/sizes-3.o
+	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) -c $(FW_CHECKS)/sizes.c -o $(FW_BUILD)/sizes-1.o
+	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) $(FW_LIMITS) -c $(FW_CHECKS)/sizes.c -o $(FW_BUILD)/sizes-2.o
+	@$(FW_CC) -Iinclude -DSWARMIK_REAL_FLOAT $(FW_CPU) $(FW_LIMITS_ABC) -c $(FW_CHECKS)/sizes.c -o $(FW_BUILD)/sizes-3.o
 	@echo "swarmik sizes: $(FW_CROSS)gcc $(FW_CPU) $(FW_OPT), float"
 	@echo "library $(FW_LIB), every module (text includes constants):"
 	@$(FW_CROSS)size -t $(FW_LIB) | awk '{ sub(/ \(ex .*/, ""); printf "  %7s %7s %7s  %s\n", $$1, $$2, $$3, $$6 }'
 	@echo "example image $(FW_IMAGE), --gc-sections, by origin (stack not included):"
-	@awk -f scripts/mapsize.awk $(FW_BUILD)/swarmik-fw.map
+	@awk -f mk/mapsize.awk $(FW_BUILD)/swarmik-fw.map
 	@echo "state sizes in bytes (sizeof), float, by limits:"
 	@echo "  A: library defaults ($$(printf '#include "swarmik/config.h"\n' | $(FW_CC) -Iinclude -E -dM - | \
 	    awk '$$2 ~ /^SWARMIK_MAX_(JOINTS|DIM|POP)$$/ { printf "%s%s=%s", sep, $$2, $$3; sep = " " }'))"
@@ -165,8 +167,8 @@ firmware-test:
 	    $(MAKE) -s --no-print-directory firmware-check || exit 1; \
 	    if command -v qemu-system-arm >/dev/null 2>&1; then \
 	        $(MAKE) -s --no-print-directory firmware-run || exit 1; \
-	    else echo "firmware-run: skipped, qemu-system-arm not installed (sh scripts/deps.sh firmware)"; fi; \
-	else echo "firmware: skipped, $(FW_CC) or its newlib not installed (sh scripts/deps.sh firmware)"; fi
+	    else echo "firmware-run: skipped, qemu-system-arm not installed (sh mk/deps.sh firmware)"; fi; \
+	else echo "firmware: skipped, $(FW_CC) or its newlib not installed (sh mk/deps.sh firmware)"; fi
 	@if command -v $(RV_CROSS)gcc >/dev/null 2>&1; then \
 	    $(MAKE) -s --no-print-directory firmware-riscv || exit 1; \
 	else echo "firmware-riscv: skipped, $(RV_CROSS)gcc not installed"; fi

@@ -28,7 +28,7 @@ SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86:log_path=
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG)
 
 sanitize: deps-test
-	@sh scripts/deps.sh fuzz
+	@sh mk/deps.sh fuzz
 	@rm -rf $(SANITIZE_O)/reports && mkdir -p $(SANITIZE_O)/reports
 	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=double CC=$(SANITIZE_CC) \
 	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
@@ -51,11 +51,11 @@ analyze: loops cppcheck clang-tidy
 
 # Every library loop with its condition; fails on while/do/goto or a for without one.
 loops:
-	@mkdir -p $(O); awk -f scripts/loop_bounds.awk src/lib/*.c > $(O)/loops.txt || { cat $(O)/loops.txt; exit 1; }
+	@mkdir -p $(O); awk -f mk/loop_bounds.awk src/lib/*.c > $(O)/loops.txt || { cat $(O)/loops.txt; exit 1; }
 	@tail -1 $(O)/loops.txt; echo "loops: the list is in $(O)/loops.txt"
 
 cppcheck:
-	@sh scripts/deps.sh analyze
+	@sh mk/deps.sh analyze
 	@for r in DOUBLE FLOAT; do \
 	    echo "cppcheck (SWARMIK_REAL_$$r)"; \
 	    cppcheck $(CPPCHECK_FLAGS) $(ANALYZE_INC) -DSWARMIK_REAL_$$r \
@@ -67,7 +67,7 @@ cppcheck:
 # between translation units).  It prints "N warnings generated" for the
 # suppressed system-header noise; drop those lines, keep its exit status.
 clang-tidy:
-	@sh scripts/deps.sh analyze
+	@sh mk/deps.sh analyze
 	@for r in DOUBLE FLOAT; do \
 	    echo "clang-tidy (SWARMIK_REAL_$$r)"; \
 	    for f in $(ANALYZE_SRC); do \
@@ -79,7 +79,7 @@ clang-tidy:
 	done
 
 # --- stack use ------------------------------------------------------------
-# Own frame and worst chain below each public function (scripts/stack_usage.awk
+# Own frame and worst chain below each public function (mk/stack_usage.awk
 # says what it counts).  -O2 as the default build; the Cortex-M4F column
 # appears when arm-none-eabi-gcc is installed.
 STACK_O ?= $(O)/stack
@@ -98,7 +98,7 @@ stack:
 	else echo "stack: arm-none-eabi-gcc not installed, Cortex-M4F column skipped"; fi
 	@grep -ho 'swarmik_[a-z0-9_]*(' include/swarmik/*.h | tr -d '(' | sort -u \
 	    > $(STACK_O)/public.txt
-	@awk -v root=$(STACK_O) -f scripts/stack_usage.awk $(STACK_O)/public.txt \
+	@awk -v root=$(STACK_O) -f mk/stack_usage.awk $(STACK_O)/public.txt \
 	    $$(find $(STACK_O) -name '*.ci' | sort)
 
 # --- fuzzing ----------------------------------------------------------------
@@ -149,7 +149,7 @@ $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 
 fuzz:
-	@sh scripts/deps.sh fuzz
+	@sh mk/deps.sh fuzz
 	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=double CC=clang \
 	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
 	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=float CC=clang \
@@ -185,7 +185,7 @@ VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
 .PHONY: memcheck memcheck-one
 
 memcheck:
-	@sh scripts/deps.sh memcheck
+	@sh mk/deps.sh memcheck
 	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=double CFLAGS='-O1 -g' memcheck-one
 	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=float CFLAGS='-O1 -g' memcheck-one
 	@echo "memcheck: CLI tests and fuzz replays clean under valgrind, double and float"

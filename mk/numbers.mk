@@ -5,7 +5,7 @@
 #                       NUMBERS_COUNT x 8 random values, byte for byte against the
 #                       former printf/strtod code, every text read back
 #   make numbers-long   the same with NUMBERS_LONG_COUNT values (a few minutes)
-#   scripts/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
+#   mk/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
 
 NUMBERS := $(BUILD)/check_numbers
 NUMBERS_COUNT ?= 150000

@@ -19,7 +19,7 @@ test: deps-test
 check: test
 
 deps-test:
-	@sh scripts/deps.sh test
+	@sh mk/deps.sh test
 
 # --- once per make test --------------------------------------------------------
 test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V

@@ -6,7 +6,7 @@ set -eu
 OUT=${RESULTS:-results}
 if ! command -v gnuplot >/dev/null 2>&1; then
     echo "plots: gnuplot is not installed: plots skipped." >&2
-    echo "plots: to draw them: sudo apt-get install -y gnuplot-nox (or sh scripts/deps.sh plots), then make plots" >&2
+    echo "plots: to draw them: sudo apt-get install -y gnuplot-nox (or sh mk/deps.sh plots), then make plots" >&2
     exit 3
 fi
 for f in single_abc.csv trace_abc.csv conv_abc.csv conv_pso.csv arm.csv manual.csv \

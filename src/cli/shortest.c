@@ -52,7 +52,7 @@ static const uint64_t pow10_u64[20] = {
     UINT64_C(10000000000000000000)
 };
 
-/* floor(eb * log10 2) for |eb| <= 1650 (scripts/gen_pow10.py checks it). */
+/* floor(eb * log10 2) for |eb| <= 1650 (mk/gen_pow10.py checks it). */
 static int floor_log10_pow2(int eb)
 {
     if (eb >= 0)

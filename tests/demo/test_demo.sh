@@ -7,7 +7,7 @@
 #    their own angles (checked with swarmik fk) and, in double, what
 #    `swarmik sample -n 100 --seed 2019` prints (so anyone can regenerate it).
 # 2. scripts/demo.sh on 2 runs of the single target and 6 of the points, then
-#    scripts/check_columns.sh: every CSV has the columns the gnuplot scripts read.
+#    tests/demo/check_columns.sh: every CSV has the columns the gnuplot scripts read.
 # 3. REPORT.md's ABC median error is the median of single_abc.csv's error_m,
 #    recomputed here another way (sort, then the middle rows).
 # 4. With gnuplot installed, scripts/plots.sh draws 7 PNG files without a warning.
@@ -63,7 +63,7 @@ head -n 7 "$TARGETS" > "$WORK/targets6.csv"
 if SWARMIK=$SWARMIK RESULTS=$WORK/results SEEDS=2 POINT_SEEDS=2 TARGETS=$WORK/targets6.csv \
         sh scripts/demo.sh > "$WORK/demo.out" 2> "$WORK/demo.err"; then ok; else
     fail "scripts/demo.sh failed: $(cat "$WORK/demo.err")"; fi
-if sh scripts/check_columns.sh "$WORK/results" > "$WORK/columns.out"; then ok; else
+if sh tests/demo/check_columns.sh "$WORK/results" > "$WORK/columns.out"; then ok; else
     fail "columns: $(cat "$WORK/columns.out")"; fi
 for f in single_abc single_pso points_abc points_pso; do
     want=$([ "${f#points}" != "$f" ] && echo 13 || echo 3)   # rows + header
@@ -92,7 +92,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     done
     if [ "$n" -eq 7 ]; then ok; else fail "want 7 PNG files, found $n"; fi
 else
-    echo "demo-test: plot checks skipped: gnuplot is not installed (sh scripts/deps.sh plots; CI installs gnuplot-nox)"
+    echo "demo-test: plot checks skipped: gnuplot is not installed (sh mk/deps.sh plots; CI installs gnuplot-nox)"
 fi
 
 # --- 5. the validation tool ---------------------------------------------------------

@@ -1,6 +1,6 @@
-# scripts/mapsize.awk - bytes per origin in a GNU ld map file (make size).
+# mk/mapsize.awk - bytes per origin in a GNU ld map file (make size).
 #
-#   awk -f scripts/mapsize.awk image.map
+#   awk -f mk/mapsize.awk image.map
 #
 # Sums the input sections after "Linker script and memory map" by the file
 # they came from (libswarmik.a, libm.a, libgcc.a, libc_nano.a, the rest)

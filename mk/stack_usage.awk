@@ -14,7 +14,7 @@
 #   a caller's own objective or hook adds its own depth instead.
 # A dynamic (alloca/VLA) frame or a recursive call makes the exit status 1.
 # The column heading is the first folder below -v root=DIR (the build's O=).
-# Usage: awk -v root=build/stack -f scripts/stack_usage.awk public.txt build/stack/*/obj/lib/*.ci
+# Usage: awk -v root=build/stack -f mk/stack_usage.awk public.txt build/stack/*/obj/lib/*.ci
 
 function field(line, key,    i, rest) {
     i = index(line, key ": \"")

@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/deps.sh GROUP - install the Debian packages a make target needs.
+# mk/deps.sh GROUP - install the Debian packages a make target needs.
 #
 #   test      check pkg-config       (make test; required)
 #   plots     gnuplot-nox            (make demo/plots; optional)

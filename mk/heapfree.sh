@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/heapfree.sh - prove a cross-built libswarmik.a needs no C library.
+# mk/heapfree.sh - prove a cross-built libswarmik.a needs no C library.
 #
 #   heapfree.sh CC "FLAGS" LIB OUTDIR "LIBS" "ALLOW" [OBJ...]
 #

@@ -6,7 +6,7 @@
 # holds an ordering comparison (i < n, iterations < max, ...), and there is
 # no do-while or goto (whose bound would hide at the bottom or in a jump).
 # Comments and string literals are ignored.  Exit status 1 on a violation.
-# Usage: awk -f scripts/loop_bounds.awk src/lib/*.c
+# Usage: awk -f mk/loop_bounds.awk src/lib/*.c
 
 function strip(s,    out, i, c, n) {
     out = ""

@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/check_columns.sh RESULTS - check that the CSV files in RESULTS have
+# tests/demo/check_columns.sh RESULTS - check that the CSV files in RESULTS have
 # every column the gnuplot scripts read.  Each scripts/fig*.gp declares its
 # inputs in "# reads: FILE COLUMN..." lines; this checks
 #  1. that every column the script names (column("x"), strcol("x"), "x" in a
