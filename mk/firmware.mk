@@ -121,7 +121,7 @@ firmware-check: $(FW_LIB)
 
 # RISC-V: no C library or libm for it here, so the C99 math functions stay
 # undefined too; everything else must come from libgcc.
-RV_MATH := cosf expf fabsf powf sinf sqrtf
+RV_MATH := atan2f cosf expf fabsf powf sinf sqrtf
 firmware-riscv:
 	@$(MAKE) --no-print-directory O=$(RV_O) CROSS_COMPILE=$(RV_CROSS) CC=$(RV_CROSS)gcc \
 	    AR=$(RV_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib

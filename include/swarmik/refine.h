@@ -17,6 +17,7 @@
 
 #include "swarmik/problem.h"
 #include "swarmik/robot.h"
+#include "swarmik/ik.h"
 
 /*
  * Refine q[robot->n] (radians; clamped into the limits first) towards
@@ -27,5 +28,19 @@
 swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real target[3],
                               swarmik_real q[], const swarmik_refine_config *cfg,
                               swarmik_refine_result *out);
+
+/*
+ * The same for a pose (6-D) or tool-axis (5-D) target of ik (ik.h): LM on
+ * the residual (p* - p, w r), r the rotation vector from the tool's
+ * orientation to the target's (for an axis target: the rotation turning the
+ * tool's z axis onto the axis, with the Jacobian's rotation rows projected
+ * off the z axis, so the free rotation about it costs nothing), w = ik's
+ * rot_weight.  The same damping, active set and limits as swarmik_refine.
+ * out->error is the objective |p* - p| + w angle by the reference FK; the
+ * stop rule is out->error <= cfg->tol.  A position target of ik is passed
+ * to swarmik_refine.
+ */
+swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
+                                   const swarmik_refine_config *cfg, swarmik_refine_result *out);
 
 #endif /* SWARMIK_REFINE_H */

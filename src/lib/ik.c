@@ -6,6 +6,7 @@
 #include "rmath.h"
 #include "chain.h"
 #include "fasttrig.h"
+#include "rotation.h"
 
 /*
  * The IK cache of a point q of n joints:
@@ -140,6 +141,12 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
         ik->lo[i] = robot->joint[i].qmin;
         ik->hi[i] = robot->joint[i].qmax;
     }
+    ik->mode = SWARMIK_IK_POSITION;
+    for (i = 0; i < 9; i++)
+        ik->rot[i] = (i % 4 == 0) ? SWARMIK_R(1) : SWARMIK_R(0);
+    ik->axis[0] = ik->axis[1] = 0;
+    ik->axis[2] = 1;
+    ik->rot_weight = 0;
     /* The fast sin/cos path: within 2 ulp of libm (fasttrig.h), and what
      * brings ABC and PSO within their time targets. */
     swarmik_problem_init(problem, swarmik_ik_objective_fast, ik, robot->n, ik->lo, ik->hi);
@@ -168,7 +175,7 @@ swarmik_ik_verdict swarmik_ik_judge(const swarmik_ik *ik, swarmik_real error, sw
     dz = ik->target[2] - center[2];
     if (dx * dx + dy * dy + dz * dz > radius * radius)
         return SWARMIK_IK_UNREACHABLE;
-    if (tol > 0 && error > tol)
+    if (tol > 0 && !(error <= tol))
         return SWARMIK_IK_NOT_CONVERGED;
     return SWARMIK_IK_OK;
 }
@@ -181,4 +188,131 @@ const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict)
     case SWARMIK_IK_UNREACHABLE: return "unreachable";
     }
     return "unknown";
+}
+
+/* The tool's transform by the reference FK (robot.h's 12 reals). */
+static void tool_transform(const swarmik_robot *robot, const swarmik_real q[], swarmik_real T[12])
+{
+    swarmik_real pose[16];
+    int i;
+    swarmik_fk_pose(robot, q, pose);
+    for (i = 0; i < 12; i++)
+        T[i] = pose[i];
+}
+
+static void pose_errors(const swarmik_ik *ik, const swarmik_real q[], swarmik_real *position,
+                        swarmik_real *rotation)
+{
+    swarmik_real T[12], p[3];
+    tool_transform(ik->robot, q, T);
+    p[0] = T[3], p[1] = T[7], p[2] = T[11];
+    *position = swarmik_distance(p, ik->target);
+    *rotation = ik->mode == SWARMIK_IK_POSE ? swarmik_rotation_error(ik->rot, T, NULL)
+                                            : swarmik_axis_error(ik->axis, T, NULL);
+}
+
+/* f = |p - p*| + w angle: the swarm solvers' objective for pose and axis targets. */
+static swarmik_real pose_objective(void *ctx, const swarmik_real q[], int dim)
+{
+    const swarmik_ik *ik = (const swarmik_ik *)ctx;
+    swarmik_real pe, re;
+    (void)dim;
+    pose_errors(ik, q, &pe, &re);
+    return pe + ik->rot_weight * re;
+}
+
+static swarmik_status pose_refine(void *ctx, swarmik_real q[], int dim, const swarmik_refine_config *cfg,
+                                  swarmik_refine_result *out)
+{
+    (void)dim;
+    return swarmik_refine_pose((const swarmik_ik *)ctx, q, cfg, out);
+}
+
+/* The position part of either init, then the pose objective and its hooks. */
+static swarmik_status init_oriented(swarmik_ik *ik, const swarmik_robot *robot, const swarmik_real position[3],
+                                    const swarmik_real v[], int len, swarmik_real rot_weight,
+                                    swarmik_problem *problem)
+{
+    swarmik_real norm = 0;
+    int i;
+    swarmik_status st = swarmik_ik_init(ik, robot, position, problem);
+    if (st != SWARMIK_OK)
+        return st;
+    if (v == NULL || !r_finite(rot_weight) || !(rot_weight > 0))
+        return SWARMIK_EINVAL;
+    for (i = 0; i < len; i++) {
+        if (!r_finite(v[i]))
+            return SWARMIK_ENOTFINITE;
+        norm += v[i] * v[i];
+    }
+    norm = r_sqrt(norm);
+    if (!(norm > 0) || !r_finite(norm))
+        return SWARMIK_EINVAL;
+    ik->rot_weight = rot_weight;
+    if (len == 4) {
+        swarmik_real quat[4];
+        for (i = 0; i < 4; i++)
+            quat[i] = v[i] / norm;
+        ik->mode = SWARMIK_IK_POSE;
+        swarmik_quat_rotation(quat, ik->rot);
+    } else {
+        for (i = 0; i < 3; i++)
+            ik->axis[i] = v[i] / norm;
+        ik->mode = SWARMIK_IK_AXIS;
+    }
+    problem->objective = pose_objective;
+    problem->incremental = NULL;
+    problem->refine = pose_refine;
+    return SWARMIK_OK;
+}
+
+swarmik_status swarmik_ik_init_pose(swarmik_ik *ik, const swarmik_robot *robot,
+                                    const swarmik_real position[3], const swarmik_real quat[4],
+                                    swarmik_real rot_weight, swarmik_problem *problem)
+{
+    return init_oriented(ik, robot, position, quat, 4, rot_weight, problem);
+}
+
+swarmik_status swarmik_ik_init_axis(swarmik_ik *ik, const swarmik_robot *robot,
+                                    const swarmik_real position[3], const swarmik_real axis[3],
+                                    swarmik_real rot_weight, swarmik_problem *problem)
+{
+    return init_oriented(ik, robot, position, axis, 3, rot_weight, problem);
+}
+
+void swarmik_ik_errors(const swarmik_ik *ik, const swarmik_real q[], swarmik_real *position,
+                       swarmik_real *rotation)
+{
+    if (ik->mode == SWARMIK_IK_POSITION) {
+        *position = swarmik_ik_objective((void *)(uintptr_t)ik, q, ik->robot->n);
+        *rotation = 0;
+        return;
+    }
+    pose_errors(ik, q, position, rotation);
+}
+
+swarmik_real swarmik_ik_objective_tol(const swarmik_ik *ik, swarmik_real tol, swarmik_real tol_rot)
+{
+    swarmik_real r;
+    if (ik->mode == SWARMIK_IK_POSITION)
+        return tol;
+    r = ik->rot_weight * tol_rot;
+    return tol_rot > 0 && (tol <= 0 || r < tol) ? r : tol;
+}
+
+swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[], swarmik_real f,
+                                     swarmik_real tol, swarmik_real tol_rot,
+                                     swarmik_real *position, swarmik_real *rotation)
+{
+    swarmik_ik_verdict v;
+    if (ik->mode == SWARMIK_IK_POSITION) {
+        *position = f;
+        *rotation = 0;
+        return swarmik_ik_judge(ik, f, tol);
+    }
+    pose_errors(ik, q, position, rotation);
+    v = swarmik_ik_judge(ik, *position, tol);
+    if (v == SWARMIK_IK_OK && tol_rot > 0 && !(*rotation <= tol_rot))
+        v = SWARMIK_IK_NOT_CONVERGED;
+    return v;
 }

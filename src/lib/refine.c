@@ -4,6 +4,7 @@
 #include "swarmik/kinematics.h"
 #include "solver_internal.h"
 #include "rmath.h"
+#include "rotation.h"
 
 #define LAMBDA_UP SWARMIK_R(4)
 #define LAMBDA_DOWN SWARMIK_R(0.25)
@@ -262,3 +263,212 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     return SWARMIK_OK;
 }
 
+
+/* ---- pose and axis targets: the 6-row form ---- */
+
+/* One FK pass for a pose target: the end transform, every axis and point, the residual. */
+typedef struct pose_state {
+    swarmik_real T[12];
+    swarmik_real z[SWARMIK_MAX_JOINTS][3];
+    swarmik_real o[SWARMIK_MAX_JOINTS][3];
+    swarmik_real e[6];   /* p* - p, then w times the rotation vector */
+    swarmik_real cost;   /* |e|: what LM lowers */
+    swarmik_real f;      /* |p* - p| + w angle: the objective */
+} pose_state;
+
+static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], pose_state *ps)
+{
+    swarmik_real w[3], angle, pe = 0, c = 0;
+    int r;
+    swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
+    for (r = 0; r < 3; r++)
+        ps->e[r] = ik->target[r] - ps->T[4 * r + 3];
+    angle = ik->mode == SWARMIK_IK_POSE ? swarmik_rotation_error(ik->rot, ps->T, w)
+                                        : swarmik_axis_error(ik->axis, ps->T, w);
+    for (r = 0; r < 3; r++) {
+        ps->e[3 + r] = ik->rot_weight * w[r];
+        pe += ps->e[r] * ps->e[r];
+    }
+    for (r = 0; r < 6; r++)
+        c += ps->e[r] * ps->e[r];
+    ps->cost = r_sqrt(c);
+    ps->f = r_sqrt(pe) + ik->rot_weight * angle;
+}
+
+/* Column i of the 6-row Jacobian (rotation rows weighted, and projected off z for an axis target). */
+static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_real J[][6])
+{
+    const swarmik_robot *robot = ik->robot;
+    swarmik_real zt[3] = {ps->T[2], ps->T[6], ps->T[10]};
+    int i, r;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_real *z = ps->z[i];
+        swarmik_real wz[3];
+        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
+            for (r = 0; r < 3; r++) {
+                J[i][r] = z[r];
+                J[i][3 + r] = 0;
+            }
+            continue;
+        }
+        {
+            swarmik_real dx = ps->T[3] - ps->o[i][0], dy = ps->T[7] - ps->o[i][1];
+            swarmik_real dz = ps->T[11] - ps->o[i][2];
+            J[i][0] = z[1] * dz - z[2] * dy;
+            J[i][1] = z[2] * dx - z[0] * dz;
+            J[i][2] = z[0] * dy - z[1] * dx;
+        }
+        for (r = 0; r < 3; r++)
+            wz[r] = z[r];
+        if (ik->mode == SWARMIK_IK_AXIS) {
+            swarmik_real d = z[0] * zt[0] + z[1] * zt[1] + z[2] * zt[2];
+            for (r = 0; r < 3; r++)
+                wz[r] -= d * zt[r];
+        }
+        for (r = 0; r < 3; r++)
+            J[i][3 + r] = ik->rot_weight * wz[r];
+    }
+}
+
+/* Solve the m x m SPD system A y = b by Cholesky, in place in L; 0 when not positive definite. */
+static int solve_spd(int m, swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
+{
+    swarmik_real L[6][6], t[6];
+    int i, j, k;
+    for (i = 0; i < m; i++)
+        for (j = 0; j <= i; j++) {
+            swarmik_real sum = A[i][j];
+            for (k = 0; k < j; k++)
+                sum -= L[i][k] * L[j][k];
+            if (i == j) {
+                if (!(sum > 0))
+                    return 0;
+                L[i][i] = r_sqrt(sum);
+            } else {
+                L[i][j] = sum / L[j][j];
+            }
+        }
+    for (i = 0; i < m; i++) {
+        swarmik_real sum = b[i];
+        for (k = 0; k < i; k++)
+            sum -= L[i][k] * t[k];
+        t[i] = sum / L[i][i];
+    }
+    for (i = m - 1; i >= 0; i--) {
+        swarmik_real sum = t[i];
+        for (k = i + 1; k < m; k++)
+            sum -= L[k][i] * y[k];
+        y[i] = sum / L[i][i];
+    }
+    return 1;
+}
+
+static int pose_damped_step(int n, swarmik_real J[][6], const unsigned char freej[],
+                            const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
+{
+    swarmik_real A[6][6], y[6], trace = 0;
+    int i, r, c;
+    for (r = 0; r < 6; r++)
+        for (c = 0; c < 6; c++)
+            A[r][c] = 0;
+    for (i = 0; i < n; i++) {
+        if (!freej[i])
+            continue;
+        for (r = 0; r < 6; r++)
+            for (c = 0; c <= r; c++)
+                A[r][c] += J[i][r] * J[i][c];
+    }
+    for (r = 0; r < 6; r++)
+        trace += A[r][r];
+    if (!(trace > 0))
+        return 0;
+    for (r = 0; r < 6; r++) {
+        A[r][r] += lambda * trace / SWARMIK_R(6);
+        for (c = r + 1; c < 6; c++)
+            A[r][c] = A[c][r];
+    }
+    if (!solve_spd(6, A, e, y))
+        return 0;
+    for (i = 0; i < n; i++) {
+        swarmik_real v = 0;
+        for (r = 0; r < 6 && freej[i]; r++)
+            v += J[i][r] * y[r];
+        dq[i] = v;
+    }
+    return 1;
+}
+
+/* As bounded_step, for the 6-row form. */
+static int pose_bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][6],
+                             const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
+{
+    unsigned char freej[SWARMIK_MAX_JOINTS];
+    int i, round, n = robot->n;
+    for (i = 0; i < n; i++)
+        freej[i] = 1;
+    for (round = 0; round <= n; round++) {
+        int changed = 0;
+        if (!pose_damped_step(n, J, freej, e, lambda, dq))
+            return 0;
+        for (i = 0; i < n; i++) {
+            const swarmik_dh *j = &robot->joint[i];
+            if (freej[i] && !(robot->kind[i] & SWARMIK_JOINT_UNLIMITED) &&
+                ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
+                freej[i] = 0;
+                changed = 1;
+            }
+        }
+        if (!changed)
+            return 1;
+    }
+    return 1;
+}
+
+swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
+                                   const swarmik_refine_config *cfg, swarmik_refine_result *out)
+{
+    pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
+    swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
+    swarmik_refine_result res;
+    swarmik_real lambda;
+    swarmik_status st;
+    int i, n;
+    if (ik == NULL)
+        return SWARMIK_EINVAL;
+    if (ik->mode == SWARMIK_IK_POSITION)
+        return swarmik_refine(ik->robot, ik->target, q, cfg, out);
+    st = check_refine(ik->robot, ik->target, q, cfg);
+    if (st != SWARMIK_OK)
+        return st;
+    n = ik->robot->n;
+    for (i = 0; i < n; i++)
+        q[i] = keep_in_range(ik->robot, i, q[i]);
+    pose_pass(ik, q, &cur);
+    res.evaluations = 1;
+    res.iterations = 0;
+    lambda = cfg->lambda0;
+    pose_jacobian(ik, &cur, J);
+    while (cur.f > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
+        res.iterations++;
+        if (!pose_bounded_step(ik->robot, q, J, cur.e, lambda, dq))
+            break;
+        for (i = 0; i < n; i++)
+            qt[i] = keep_in_range(ik->robot, i, q[i] + dq[i]);
+        pose_pass(ik, qt, &trial);
+        res.evaluations++;
+        if (trial.cost < cur.cost) {
+            for (i = 0; i < n; i++)
+                q[i] = qt[i];
+            cur = trial;
+            pose_jacobian(ik, &cur, J);
+            lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
+        } else {
+            lambda *= LAMBDA_UP;
+        }
+    }
+    res.error = cur.f;
+    res.converged = res.error <= cfg->tol;
+    if (out != NULL)
+        *out = res;
+    return SWARMIK_OK;
+}

@@ -11,6 +11,7 @@
 #define r_sqrt sqrtf
 #define r_fabs fabsf
 #define r_exp expf
+#define r_atan2 atan2f
 #define r_pow powf
 #define R_HUGE HUGE_VALF
 #else
@@ -19,6 +20,7 @@
 #define r_sqrt sqrt
 #define r_fabs fabs
 #define r_exp exp
+#define r_atan2 atan2
 #define r_pow pow
 #define R_HUGE HUGE_VAL
 #endif
