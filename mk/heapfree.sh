@@ -56,8 +56,8 @@ fi
 $cc $flags -nostdlib -Wl,--warn-unresolved-symbols -Wl,--no-warn-rwx-segments \
     -o "$out/heapfree.elf" "$@" -Wl,--whole-archive "$lib" -Wl,--no-whole-archive $libs \
     > "$out/link.txt" 2>&1 || { cat "$out/link.txt" >&2; exit 1; }
-left=$(sed -n "s/.*undefined reference to \`\([^']*\)'.*/\1/p" "$out/link.txt" | sort -u)
-other=$(grep -v 'undefined reference to\|in function' "$out/link.txt")
+left=$(sed -n "s/.*undefined references\{0,1\} to \`\([^']*\)'.*/\1/p" "$out/link.txt" | sort -u)
+other=$(grep -v 'undefined references\{0,1\} to\|in function' "$out/link.txt")
 if [ -n "$other" ]; then
     echo "heapfree: FAIL: the link said more than expected:" >&2
     echo "$other" >&2

@@ -9,6 +9,7 @@
 
 float sinf(float x);
 float cosf(float x);
+float atan2f(float y, float x);
 float sqrtf(float x);
 float fabsf(float x);
 float expf(float x);
