@@ -33,6 +33,13 @@ PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
 DESTDIR ?=
 INSTALL ?= install
 
+# URDF=1 (default): the CLI reads URDFs with expat (libexpat1-dev);
+# URDF=0 builds it without (a URDF given then gets a clear message).
+URDF ?= 1
+ifeq ($(filter $(URDF),0 1),)
+$(error URDF must be 1 or 0, not '$(URDF)')
+endif
+
 # O is the output root; each precision and target gets its own folder in it.
 O ?= build
 ifeq ($(CROSS_COMPILE),)
@@ -40,6 +47,7 @@ BUILD := $(O)$(if $(filter float,$(REAL)),/float)
 else
 BUILD := $(O)/$(patsubst %-,%,$(CROSS_COMPILE))-$(REAL)
 endif
+BUILD := $(BUILD)$(if $(filter 0,$(URDF)),/nourdf)
 
 SWARMIK_REALDEF := $(if $(filter float,$(REAL)),-DSWARMIK_REAL_FLOAT,-DSWARMIK_REAL_DOUBLE)
 SWARMIK_WARN := -std=c99 -Wall -Wextra -Wpedantic -Werror -Wshadow -Wdouble-promotion \
@@ -56,6 +64,9 @@ COMPILE = $(CC) -MMD -MP $(ALL_CFLAGS)
 # LINK objects... $(LINK_LIBS): the library's own needs, then the user's LDLIBS.
 LINK = $(CC) $(SWARMIK_CFLAGS) $(CFLAGS) $(LDFLAGS)
 LINK_LIBS = $(SWARMIK_LDLIBS) $(LDLIBS)
+# The CLI's own: expat for URDFs (only the CLI: the library needs nothing).
+CLI_CPPFLAGS := -DSWARMIK_URDF=$(URDF) $(if $(filter 1,$(URDF)),$(shell pkg-config --cflags expat 2>/dev/null))
+CLI_LIBS := $(if $(filter 1,$(URDF)),$(or $(shell pkg-config --libs expat 2>/dev/null),-lexpat))
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
@@ -104,10 +115,10 @@ $(LIB): $(LIB_OBJ)
 
 $(BUILD)/obj/cli/%.o: src/cli/%.c $(BUILD)/obj/cli/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -c $< -o $@
+	$(COMPILE) $(CLI_CPPFLAGS) -c $< -o $@
 
 $(CLI): $(CLI_OBJ) $(LIB)
-	$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(LINK_LIBS)
+	$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)
 
 $(BUILD)/obj/unit/%.o: tests/unit/%.c $(BUILD)/obj/unit/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)

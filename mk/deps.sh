@@ -1,7 +1,7 @@
 #!/bin/sh
 # mk/deps.sh GROUP - install the Debian packages a make target needs.
 #
-#   test      check pkg-config       (make test; required)
+#   test      check pkg-config libexpat1-dev (make test; required)
 #   plots     gnuplot-nox            (make demo/plots; optional)
 #   firmware  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 #                                    (make firmware, firmware-run; optional)
@@ -16,7 +16,7 @@ set -u
 group=${1:-test}
 
 case $group in
-test)     pkgs="check pkg-config";        probe='pkg-config --exists check' ;;
+test)     pkgs="check pkg-config libexpat1-dev"; probe='pkg-config --exists check && pkg-config --exists expat' ;;
 plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
 firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
           probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;

@@ -135,7 +135,7 @@ $(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d $(BUILD_CONFIG)
 
 $(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@for t in $(FUZZ_NAMES); do \
@@ -144,7 +144,7 @@ fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 
 $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(LINK) -fsanitize=fuzzer -o $@ $^ $(LINK_LIBS)
+	$(LINK) -fsanitize=fuzzer -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 

@@ -130,16 +130,27 @@ void swarmik_transform_rpy(swarmik_real T[12], const swarmik_real xyz[3], const 
 /* C <- A B for transforms (C may be A or B). */
 void swarmik_transform_mul(swarmik_real C[12], const swarmik_real A[12], const swarmik_real B[12]);
 
+/*
+ * The unit quaternion (x, y, z, w; Hamilton convention, w >= 0) of T's
+ * rotation part, by Shepperd's method (the largest of the four pivots, so
+ * accurate to rounding for every rotation).
+ */
+void swarmik_transform_quat(const swarmik_real T[12], swarmik_real quat[4]);
+
 /* 1 when every q[i] lies within [qmin, qmax] of joint i, else 0. */
 int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q[]);
 
 /*
  * A sound bound on the reach: every end-effector position lies within
- * *radius of center, on the first joint's axis at height d1:
- * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2)
- * (rotations keep lengths; joint limits are ignored, so this is an outer
- * bound, widened by (n + 1) ulps so that rounding never shrinks it).  A
- * target beyond it is unreachable (ik.h: swarmik_ik_judge).
+ * *radius of center.  For the paper's kind of chain (general == 0) center
+ * is on the first joint's axis at height d1 and
+ * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2);
+ * otherwise center is the base origin and radius the sum of the lengths of
+ * every translation along the chain: each P_i's, each joint's (a, d; a
+ * prismatic joint at its longest) and the tool's (rotations keep lengths;
+ * joint limits are otherwise ignored, so this is an outer bound, widened by
+ * a few ulps per term so that rounding never shrinks it).  A target beyond
+ * it is unreachable (ik.h: swarmik_ik_judge).
  */
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
 

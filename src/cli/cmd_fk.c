@@ -17,10 +17,13 @@
 
 #define CLI_LIMIT_SLACK_DEG 1e-6
 
-enum { OPT_FRAMES = 1, OPT_NO_LIMITS, OPT_ROBOT, OPT_HELP };
+enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP };
 
 static const cli_option fk_options[] = {
     {"frames", 'f', 0, OPT_FRAMES},
+    {"pose", 'P', 0, OPT_POSE},
+    {"base", 0, 1, OPT_BASE},
+    {"tip", 0, 1, OPT_TIP},
     {"no-limits", 0, 0, OPT_NO_LIMITS},
     {"robot", 'r', 1, OPT_ROBOT},
     {"help", 'h', 0, OPT_HELP},
@@ -33,16 +36,22 @@ void cli_help_fk(FILE *out)
             "usage: swarmik fk [options] Q1 ... QN     angles from the command line\n"
             "       swarmik fk [options] [FILE]        angles from CSV (stdin without FILE or for -)\n"
             "\n"
-            "Forward kinematics: joint angles in degrees to the end-effector position in\n"
-            "metres.  CSV input needs columns q1..qN (any order, other columns ignored) and\n"
-            "may have an id column, which is kept.\n"
+            "Forward kinematics: joint values to the end-effector position in metres.\n"
+            "Revolute joints in degrees, prismatic joints in metres.  CSV input needs\n"
+            "columns q1..qN (any order, other columns ignored) and may have an id column,\n"
+            "which is kept.\n"
             "Output: x,y,z from arguments; id,x,y,z (or x,y,z without id) from CSV.\n"
             "\n"
+            "  -P, --pose       the whole pose: x,y,z,qx,qy,qz,qw (a unit quaternion,\n"
+            "                   Hamilton convention, qw >= 0; the order of ROS and TUM)\n"
             "  -f, --frames     every frame origin instead: frame,x,y,z from arguments,\n"
             "                   id,frame,x,y,z from CSV (frame 0 is the base, N the end\n"
-            "                   effector; without an id column the id is the data row's number)\n"
-            "      --no-limits  accept angles outside the joint limits\n"
-            "  -r, --robot FILE DH table CSV (default: the paper's 7-DOF arm)\n"
+            "                   effector; without an id column the id is the data row's\n"
+            "                   number); with --pose every frame's pose\n"
+            "      --no-limits  accept values outside the joint limits\n"
+            "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
+            "      --base LINK  URDF: the chain's first link (default: the root)\n"
+            "      --tip LINK   URDF: its last link (default: the only leaf)\n"
             "  -h, --help       this help\n"
             "\n"
             "An angle outside its joint's limits, a missing q column or one beyond the\n"
@@ -59,6 +68,9 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
     while ((id = cli_opts_next(&s, fk_options)) != CLI_OPT_END) {
         switch (id) {
         case OPT_FRAMES: a->frames = 1; break;
+        case OPT_POSE: a->pose = 1; break;
+        case OPT_BASE: a->base = s.arg; break;
+        case OPT_TIP: a->tip = s.arg; break;
         case OPT_NO_LIMITS: a->no_limits = 1; break;
         case OPT_ROBOT: a->robot = s.arg; break;
         case OPT_HELP: return CLI_PARSE_HELP;
@@ -78,35 +90,68 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
     return CLI_PARSE_OK;
 }
 
-/* Degrees -> radians with the limit check; 0, or -1 with err filled. */
-static int joint_value(const swarmik_robot *robot, int j, double deg, int no_limits,
+/* A joint value (degrees, or metres for a prismatic joint) with the limit check; 0, or -1 with err filled. */
+static int joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
                        swarmik_real *q, char *err, size_t errlen)
 {
-    double lo = (double)swarmik_rad2deg(robot->joint[j].qmin);
-    double hi = (double)swarmik_rad2deg(robot->joint[j].qmax);
-    if (!no_limits && (deg < lo - CLI_LIMIT_SLACK_DEG || deg > hi + CLI_LIMIT_SLACK_DEG)) {
-        snprintf(err, errlen, "q%d = %.9g is outside the joint's limits [%.9g, %.9g] degrees",
-                 j + 1, deg, lo, hi);
+    int prismatic = cli_joint_is_prismatic(robot, j);
+    double lo = cli_joint_to_user(robot, j, robot->joint[j].qmin);
+    double hi = cli_joint_to_user(robot, j, robot->joint[j].qmax);
+    /* metres: the slack scaled as degrees' 1e-6 is to a degree's radians */
+    double slack = prismatic ? CLI_LIMIT_SLACK_DEG * 1e-3 : CLI_LIMIT_SLACK_DEG;
+    if (!no_limits && !(robot->kind[j] & SWARMIK_JOINT_UNLIMITED) &&
+        (v < lo - slack || v > hi + slack)) {
+        snprintf(err, errlen, "q%d = %.9g is outside the joint's limits [%.9g, %.9g] %s",
+                 j + 1, v, lo, hi, prismatic ? "metres" : "degrees");
         return -1;
     }
-    *q = swarmik_deg2rad((swarmik_real)deg);
+    *q = cli_joint_from_user(robot, j, v);
     return 0;
+}
+
+/* Append one pose: x,y,z and, with quat, qx,qy,qz,qw. */
+static int put_pose(char *row, size_t cap, size_t *pos, const swarmik_real T[12], int quat)
+{
+    swarmik_real qv[4];
+    int bad = 0, k;
+    for (k = 0; k < 3; k++) {
+        bad |= cli_put_real(row, cap, pos, (double)T[4 * k + 3]);
+        bad |= cli_put_str(row, cap, pos, k < 2 || quat ? "," : "\n");
+    }
+    if (!quat)
+        return bad;
+    swarmik_transform_quat(T, qv);
+    for (k = 0; k < 4; k++) {
+        bad |= cli_put_real(row, cap, pos, (double)qv[k]);
+        bad |= cli_put_str(row, cap, pos, k < 3 ? "," : "\n");
+    }
+    return bad;
 }
 
 /* One output row (the end effector, or every frame), built whole before it is written. */
 static int write_position(const swarmik_robot *robot, const swarmik_real q[], int frames,
-                          const char *id)
+                          int pose, const char *id)
 {
     char row[8192];
-    swarmik_real origin[SWARMIK_MAX_JOINTS + 1][3], p[3];
+    swarmik_real F[SWARMIK_MAX_JOINTS + 1][12], P[16], p[3];
     size_t pos = 0;
     int bad = 0, f, k, nf = frames ? robot->n + 1 : 1;
     if (frames)
-        swarmik_fk_frames(robot, q, origin);
+        swarmik_fk_frame_poses(robot, q, F);
+    else if (pose)
+        swarmik_fk_pose(robot, q, P);
     else
         swarmik_fk_position(robot, q, p);
+    if (!frames) {
+        for (k = 0; k < 12; k++)
+            F[0][k] = pose ? P[k] : 0;
+        if (!pose) { /* the position path: its own bits, as before */
+            F[0][3] = p[0];
+            F[0][7] = p[1];
+            F[0][11] = p[2];
+        }
+    }
     for (f = 0; f < nf; f++) {
-        const swarmik_real *pt = frames ? origin[f] : p;
         if (id != NULL) {
             bad |= cli_put_str(row, sizeof row, &pos, id);
             bad |= cli_put_str(row, sizeof row, &pos, ",");
@@ -115,10 +160,7 @@ static int write_position(const swarmik_robot *robot, const swarmik_real q[], in
             bad |= cli_put_long(row, sizeof row, &pos, f);
             bad |= cli_put_str(row, sizeof row, &pos, ",");
         }
-        for (k = 0; k < 3; k++) {
-            bad |= cli_put_real(row, sizeof row, &pos, (double)pt[k]);
-            bad |= cli_put_str(row, sizeof row, &pos, k < 2 ? "," : "\n");
-        }
+        bad |= put_pose(row, sizeof row, &pos, F[f], pose);
     }
     if (bad)
         return -1;
@@ -126,9 +168,9 @@ static int write_position(const swarmik_robot *robot, const swarmik_real q[], in
     return 0;
 }
 
-static void write_header(int with_id, int frames)
+static void write_header(int with_id, int frames, int pose)
 {
-    printf("%s%sx,y,z\n", with_id ? "id," : "", frames ? "frame," : "");
+    printf("%s%sx,y,z%s\n", with_id ? "id," : "", frames ? "frame," : "", pose ? ",qx,qy,qz,qw" : "");
 }
 
 /* fk Q1 ... QN */
@@ -149,8 +191,8 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, F
             return CLI_EXIT_DATAERR;
         }
     }
-    write_header(0, a->frames);
-    if (write_position(robot, q, a->frames, NULL) != 0)
+    write_header(0, a->frames, a->pose);
+    if (write_position(robot, q, a->frames, a->pose, NULL) != 0)
         return CLI_EXIT_DATAERR;
     return cli_finish_output(msg);
 }
@@ -231,7 +273,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
             return -1;
         }
     }
-    if (write_position(robot, q, a->frames, id) != 0) {
+    if (write_position(robot, q, a->frames, a->pose, id) != 0) {
         cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "output row too long");
         return -1;
     }
@@ -247,7 +289,7 @@ static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *
     s->id_col = cli_table_column(&s->t, "id");
     if (s->id_col == -2)
         return CLI_EXIT_DATAERR;
-    write_header(s->id_col >= 0 || a->frames, a->frames);
+    write_header(s->id_col >= 0 || a->frames, a->frames, a->pose);
     while ((r = cli_table_next(&s->t)) != 0) {
         if (r > 0 && fk_row(s, robot, a) == 0)
             continue;
@@ -308,7 +350,7 @@ int cli_cmd_fk(int argc, char **argv, FILE *msg)
             cli_help_fk(msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(msg, a.robot, &robot);
+    rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
     if (rc != 0)
         return rc;
     /* N angles, unless N is 1 and the one operand reads as a file name. */

@@ -16,12 +16,14 @@
 /* A fixed stream for sampling, apart from the solvers' streams. */
 #define SAMPLE_STREAM 0x5a3b1e0f00d5eedULL
 
-enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_HELP };
+enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP };
 
 static const cli_option sample_options[] = {
     {"count", 'n', 1, OPT_N},
     {"seed", 's', 1, OPT_SEED},
     {"robot", 'r', 1, OPT_ROBOT},
+    {"base", 0, 1, OPT_BASE},
+    {"tip", 0, 1, OPT_TIP},
     {"help", 'h', 0, OPT_HELP},
     {NULL, 0, 0, 0}
 };
@@ -29,16 +31,19 @@ static const cli_option sample_options[] = {
 void cli_help_sample(FILE *out)
 {
     fprintf(out,
-            "usage: swarmik sample [-n N] [--seed S] [--robot FILE]\n"
+            "usage: swarmik sample [-n N] [--seed S] [--robot FILE [--base LINK] [--tip LINK]]\n"
             "\n"
             "Write N targets the arm can reach: joint vectors drawn uniformly within the\n"
-            "joint limits, and their end-effector positions.\n"
-            "Output: id,x,y,z,q1,...,qN  (ids 1..N, metres, degrees)\n"
+            "joint limits (-180..180 degrees for a continuous joint), and their\n"
+            "end-effector positions.\n"
+            "Output: id,x,y,z,q1,...,qN  (ids 1..N, metres; q in degrees, metres for a\n"
+            "prismatic joint)\n"
             "\n"
             "  -n, --count N    number of targets (default 100)\n"
             "  -s, --seed S     run seed, 0..2^64-1 (default 1); row i uses\n"
             "                   swarmik_seed_derive(S, i)\n"
-            "  -r, --robot FILE DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
+            "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "  -h, --help       this help\n");
 }
 
@@ -49,6 +54,7 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
     a->n = 100;
     a->seed = 1;
     a->robot = NULL;
+    a->base = a->tip = NULL;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, sample_options)) != CLI_OPT_END) {
         switch (id) {
@@ -65,6 +71,12 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
         case OPT_ROBOT:
             a->robot = s.arg;
             break;
+        case OPT_BASE:
+            a->base = s.arg;
+            break;
+        case OPT_TIP:
+            a->tip = s.arg;
+            break;
         case OPT_HELP:
             return CLI_PARSE_HELP;
         case CLI_OPT_OPERAND:
@@ -78,7 +90,7 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
     return CLI_PARSE_OK;
 }
 
-/* An angle as printed, and read back: what the output row really says. */
+/* A joint value as printed, and read back: what the output row really says. */
 static double as_printed(double degrees, char *text, size_t cap)
 {
     size_t pos = 0;
@@ -96,8 +108,8 @@ static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id)
     swarmik_rng_seed(&rng, swarmik_seed_derive(seed, id), SAMPLE_STREAM);
     for (j = 0; j < robot->n; j++) {
         swarmik_real r = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
-        double deg = as_printed((double)swarmik_rad2deg(r), text[j], sizeof text[j]);
-        q[j] = swarmik_deg2rad((swarmik_real)deg);
+        double v = as_printed(cli_joint_to_user(robot, j, r), text[j], sizeof text[j]);
+        q[j] = cli_joint_from_user(robot, j, v);
     }
     swarmik_fk_position(robot, q, p);
     bad |= cli_put_u64(row, sizeof row, &pos, id);
@@ -133,7 +145,7 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg)
             cli_help_sample(msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(msg, a.robot, &robot);
+    rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
     if (rc != 0)
         return rc;
     fputs("id,x,y,z", stdout);

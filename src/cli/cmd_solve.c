@@ -33,12 +33,14 @@ typedef struct solve_run {
     swarmik_solver solver;    /* the current row's solve */
 } solve_run;
 
-static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarmik_real *x, int n)
+/* Joint values: degrees, metres for a prismatic joint. */
+static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarmik_robot *robot,
+                       const swarmik_real *x)
 {
     int j;
-    for (j = 0; j < n; j++) {
+    for (j = 0; j < robot->n; j++) {
         *bad |= cli_put_str(buf, cap, pos, ",");
-        *bad |= cli_put_real(buf, cap, pos, (double)swarmik_rad2deg(x[j]));
+        *bad |= cli_put_real(buf, cap, pos, cli_joint_to_user(robot, j, x[j]));
     }
 }
 
@@ -56,7 +58,7 @@ static int trace_row(void *ctx, const swarmik_result *r)
     bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
     bad |= cli_put_real(row, sizeof row, &pos, (double)r->f);
-    put_angles(row, sizeof row, &pos, &bad, r->x, run->robot->n);
+    put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
     if (!run->a->no_times) {
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
@@ -119,7 +121,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, (double)target[k]);
     }
-    put_angles(row, sizeof row, &pos, &bad, r->x, run->robot->n);
+    put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
     bad |= cli_put_real(row, sizeof row, &pos, (double)r->f);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
@@ -267,7 +269,7 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
             fputs("usage: swarmik solve [options] [FILE]   (swarmik solve --help for more)\n", msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load(msg, a.robot, &robot);
+    rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
     if (rc != 0)
         return rc;
     /* Hundreds of KiB (the solver's state): once per command, zeroed, freed below. */

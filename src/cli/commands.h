@@ -32,6 +32,7 @@ typedef struct cli_sample_args {
     long n;
     uint64_t seed;
     const char *robot;
+    const char *base, *tip; /* --base, --tip (URDF) */
 } cli_sample_args;
 
 int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen);
@@ -40,8 +41,10 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
 
 typedef struct cli_fk_args {
     int frames;
+    int pose;            /* --pose: x,y,z,qx,qy,qz,qw */
     int no_limits;
     const char *robot;
+    const char *base, *tip; /* --base, --tip (URDF) */
     int noperands;
     char *operands[CLI_FK_MAX_OPERANDS]; /* angles, or one FILE */
 } cli_fk_args;
@@ -52,6 +55,7 @@ typedef struct cli_solve_args {
     swarmik_solver_config config;  /* the solver and its settings, checked by the library */
     uint64_t seed;
     const char *robot;
+    const char *base, *tip; /* --base, --tip (URDF) */
     const char *trace;
     const char *input;   /* NULL: stdin */
     int no_times;

@@ -1,16 +1,17 @@
-/* robotfile.c - read a DH table from CSV (see robotfile.h). */
+/* robotfile.c - read a robot from a robot file or a URDF (see robotfile.h). */
 #include <math.h>
 #include <string.h>
 #include "cli.h"
 #include "csv.h"
 #include "robotfile.h"
+#include "urdf.h"
 
 #define ROBOT_COLUMNS 6
 
 static const char *const column_name[ROBOT_COLUMNS] = {"a", "alpha", "d", "theta", "min", "max"};
 
 /* The library's conversion of its Table 1 (robot.c's DEG), to the bit. */
-static swarmik_real table_deg2rad(double degrees)
+swarmik_real cli_table_deg2rad(double degrees)
 {
     return (swarmik_real)degrees * SWARMIK_R(3.14159265358979323846) / SWARMIK_R(180);
 }
@@ -20,8 +21,11 @@ typedef struct robot_reader {
     int order[ROBOT_COLUMNS]; /* order[k]: field holding column k */
     int header_seen;
     int bad;
-    int n;                    /* rows read, may exceed the table */
-    swarmik_dh table[SWARMIK_MAX_JOINTS];
+    int n;                    /* joint rows read, may exceed the table */
+    int modified;             /* dh,modified in force */
+    int pending;              /* frame rows since the last joint */
+    swarmik_real frame[12];   /* their product */
+    swarmik_robot_def def;
 } robot_reader;
 
 static void default_order(robot_reader *rr)
@@ -63,20 +67,32 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
     return 0;
 }
 
-/* One joint row into rr->table[rr->n] (when there is room). */
-static int read_joint(robot_reader *rr, char *fields[], int nf)
+/* The kinds of joint row. */
+enum { ROW_REVOLUTE, ROW_PRISMATIC, ROW_CONTINUOUS };
+static const char *const row_kind_name[] = {"revolute", "prismatic", "continuous"};
+
+/* Parse the six (or, continuous, four) numbers of a joint row into v. */
+static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, double v[])
 {
     const char *name = rr->in.name;
     FILE *msg = rr->in.msg;
     long line = rr->in.line;
-    double v[ROBOT_COLUMNS];
-    int k;
-    if (nf != ROBOT_COLUMNS) {
-        cli_report(msg, name, line, "%s fields in a robot row: %d, expected %d (a,alpha,d,theta,min,max)",
-                   nf < ROBOT_COLUMNS ? "too few" : "too many", nf, ROBOT_COLUMNS);
+    int k, nk = ROBOT_COLUMNS;
+    if (kind == ROW_CONTINUOUS && nf == 4 && rr->order[4] == 4 && rr->order[5] == 5) {
+        nk = 4; /* continuous,a,alpha,d,theta: no limits to give */
+    } else if (kind == ROW_CONTINUOUS && nf == ROBOT_COLUMNS) {
+        if (fields[rr->order[4]][0] != '\0' || fields[rr->order[5]][0] != '\0') {
+            cli_report(msg, name, line, "a continuous joint has no limits: leave min and max empty");
+            return -1;
+        }
+        nk = 4;
+    } else if (nf != ROBOT_COLUMNS) {
+        cli_report(msg, name, line, "%s fields in a %s robot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
+                   nf < ROBOT_COLUMNS ? "too few" : "too many", row_kind_name[kind], nf, ROBOT_COLUMNS,
+                   kind == ROW_CONTINUOUS ? " with min and max empty, or 4" : "");
         return -1;
     }
-    for (k = 0; k < ROBOT_COLUMNS; k++) {
+    for (k = 0; k < nk; k++) {
         const char *f = fields[rr->order[k]];
         cli_num r = cli_parse_real(f, &v[k]);
         if (r != CLI_NUM_OK) {
@@ -84,7 +100,36 @@ static int read_joint(robot_reader *rr, char *fields[], int nf)
             return -1;
         }
     }
-    if (v[4] > v[5]) {
+    return 0;
+}
+
+/* The pending frame rows become joint n's P (or the base before joint 1). */
+static void take_frames(robot_reader *rr, swarmik_joint_def *j)
+{
+    if (!rr->pending)
+        return;
+    if (rr->n == 0) {
+        rr->def.has_base = 1;
+        memcpy(rr->def.base, rr->frame, sizeof rr->frame);
+    } else {
+        j->kind |= SWARMIK_JOINT_PRE;
+        memcpy(j->pre, rr->frame, sizeof rr->frame);
+    }
+    rr->pending = 0;
+}
+
+/* One joint row into rr->def.joint[rr->n] (when there is room). */
+static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
+{
+    const char *name = rr->in.name;
+    FILE *msg = rr->in.msg;
+    long line = rr->in.line;
+    double v[ROBOT_COLUMNS] = {0, 0, 0, 0, 0, 0};
+    swarmik_joint_def *j;
+    swarmik_dh *row;
+    if (joint_numbers(rr, fields, nf, kind, v) != 0)
+        return -1;
+    if (kind != ROW_CONTINUOUS && v[4] > v[5]) {
         cli_report(msg, name, line, "joint %d: min %.9g is above max %.9g", rr->n + 1, v[4], v[5]);
         return -1;
     }
@@ -93,18 +138,122 @@ static int read_joint(robot_reader *rr, char *fields[], int nf)
                    SWARMIK_MAX_JOINTS);
         return -1;
     }
-    rr->table[rr->n].a = (swarmik_real)v[0];
-    rr->table[rr->n].alpha = table_deg2rad(v[1]);
-    rr->table[rr->n].d = (swarmik_real)v[2];
-    rr->table[rr->n].theta_offset = table_deg2rad(v[3]);
-    rr->table[rr->n].qmin = table_deg2rad(v[4]);
-    rr->table[rr->n].qmax = table_deg2rad(v[5]);
-    if (!isfinite((double)(rr->table[rr->n].qmax - rr->table[rr->n].qmin))) {
+    j = &rr->def.joint[rr->n];
+    memset(j, 0, sizeof *j);
+    row = &j->dh;
+    row->a = (swarmik_real)v[0];
+    row->alpha = cli_table_deg2rad(v[1]);
+    row->d = (swarmik_real)v[2];
+    row->theta_offset = cli_table_deg2rad(v[3]);
+    if (kind == ROW_PRISMATIC) {
+        j->kind = SWARMIK_JOINT_PRISMATIC;
+        row->qmin = (swarmik_real)v[4];
+        row->qmax = (swarmik_real)v[5];
+    } else {
+        j->kind = kind == ROW_CONTINUOUS ? SWARMIK_JOINT_UNLIMITED : 0u;
+        row->qmin = cli_table_deg2rad(v[4]);
+        row->qmax = cli_table_deg2rad(v[5]);
+    }
+    if (rr->modified)
+        j->kind |= SWARMIK_JOINT_MODIFIED;
+    if (!isfinite((double)(row->qmax - row->qmin))) {
         cli_report(msg, name, line, "joint %d: the range from min %.9g to max %.9g is too large",
                    rr->n + 1, v[4], v[5]);
         return -1;
     }
+    take_frames(rr, j);
     return 0;
+}
+
+/*
+ * frame,x,y,z,roll,pitch,yaw (metres, degrees: Trans Rz(yaw) Ry(pitch)
+ * Rx(roll), URDF's origin) or frame,x,y,z,qx,qy,qz,qw (a quaternion, any
+ * length but 0, normalised here).
+ */
+static int read_frame(robot_reader *rr, char *fields[], int nf)
+{
+    const char *name = rr->in.name;
+    FILE *msg = rr->in.msg;
+    long line = rr->in.line;
+    double v[7];
+    swarmik_real T[12];
+    int k;
+    if (nf != 6 && nf != 7) {
+        cli_report(msg, name, line,
+                   "a frame row has 6 numbers (x,y,z,roll,pitch,yaw) or 7 (x,y,z,qx,qy,qz,qw), not %d", nf);
+        return -1;
+    }
+    for (k = 0; k < nf; k++) {
+        cli_num r = cli_parse_real(fields[k], &v[k]);
+        if (r != CLI_NUM_OK) {
+            cli_report(msg, name, line, "frame value %d: '%s' %s", k + 1, fields[k], cli_num_phrase(r));
+            return -1;
+        }
+    }
+    if (cli_frame_from_values(v, nf, T) != 0) {
+        cli_report(msg, name, line, "frame quaternion has length 0 (or too large)");
+        return -1;
+    }
+    if (rr->pending)
+        swarmik_transform_mul(rr->frame, rr->frame, T);
+    else
+        memcpy(rr->frame, T, sizeof T);
+    rr->pending = 1;
+    return 0;
+}
+
+int cli_frame_from_values(const double v[], int nv, swarmik_real T[12])
+{
+    swarmik_real xyz[3];
+    int k;
+    for (k = 0; k < 3; k++)
+        xyz[k] = (swarmik_real)v[k];
+    if (nv == 6) {
+        swarmik_real rpy[3];
+        for (k = 0; k < 3; k++)
+            rpy[k] = cli_table_deg2rad(v[3 + k]);
+        swarmik_transform_rpy(T, xyz, rpy);
+        return 0;
+    }
+    {
+        double x = v[3], y = v[4], z = v[5], w = v[6];
+        double len = sqrt(x * x + y * y + z * z + w * w);
+        if (!(len > 0) || !isfinite(len))
+            return -1;
+        x /= len;
+        y /= len;
+        z /= len;
+        w /= len;
+        T[0] = (swarmik_real)(1 - 2 * (y * y + z * z));
+        T[1] = (swarmik_real)(2 * (x * y - z * w));
+        T[2] = (swarmik_real)(2 * (x * z + y * w));
+        T[4] = (swarmik_real)(2 * (x * y + z * w));
+        T[5] = (swarmik_real)(1 - 2 * (x * x + z * z));
+        T[6] = (swarmik_real)(2 * (y * z - x * w));
+        T[8] = (swarmik_real)(2 * (x * z - y * w));
+        T[9] = (swarmik_real)(2 * (y * z + x * w));
+        T[10] = (swarmik_real)(1 - 2 * (x * x + y * y));
+        T[3] = xyz[0];
+        T[7] = xyz[1];
+        T[11] = xyz[2];
+    }
+    return 0;
+}
+
+/* dh,standard or dh,modified: the convention of the joint rows after it. */
+static int read_convention(robot_reader *rr, char *fields[], int nf)
+{
+    if (nf == 1 && strcmp(fields[0], "standard") == 0) {
+        rr->modified = 0;
+        return 0;
+    }
+    if (nf == 1 && strcmp(fields[0], "modified") == 0) {
+        rr->modified = 1;
+        return 0;
+    }
+    cli_report(rr->in.msg, rr->in.name, rr->in.line,
+               "a dh row is 'dh,standard' or 'dh,modified'");
+    return -1;
 }
 
 /* The first field is not a number: the line is a header. */
@@ -114,17 +263,63 @@ static int looks_like_header(char *fields[], int nf)
     return nf > 0 && cli_parse_real(fields[0], &v) == CLI_NUM_SYNTAX;
 }
 
+/* Cut a '#' comment off the end of a row (outside quotes). */
+static void cut_comment(char *s)
+{
+    int quoted = 0;
+    for (; *s != '\0'; s++) {
+        if (*s == '"')
+            quoted = !quoted;
+        else if (*s == '#' && !quoted) {
+            *s = '\0';
+            return;
+        }
+    }
+}
+
+/* A keyword row: 0 done (or bad, then rr->bad is set), -1 not a keyword row. */
+static int read_keyword_row(robot_reader *rr, char *fields[], int nf)
+{
+    static const char *const words[] = {"revolute", "prismatic", "continuous", "frame", "dh"};
+    int w, rc;
+    for (w = 0; w < 5; w++)
+        if (strcmp(fields[0], words[w]) == 0)
+            break;
+    if (w == 5)
+        return -1;
+    rr->header_seen = 1; /* a header, if any, comes first */
+    if (w == 3)
+        rc = read_frame(rr, fields + 1, nf - 1);
+    else if (w == 4)
+        rc = read_convention(rr, fields + 1, nf - 1);
+    else {
+        rc = read_joint(rr, fields + 1, nf - 1, w);
+        if (rc == 0 || rr->n >= SWARMIK_MAX_JOINTS)
+            rr->n++;
+    }
+    if (rc != 0)
+        rr->bad = 1;
+    return 0;
+}
+
 static void read_line(robot_reader *rr)
 {
     char *fields[CLI_MAX_FIELDS];
-    int nf = cli_csv_split(rr->in.buf, fields, CLI_MAX_FIELDS);
+    int nf;
+    cut_comment(rr->in.buf);
+    if (cli_line_is_skippable(rr->in.buf))
+        return;
+    nf = cli_csv_split(rr->in.buf, fields, CLI_MAX_FIELDS);
     if (nf < 0) {
         cli_report(rr->in.msg, rr->in.name, rr->in.line, "unterminated quoted field");
         rr->bad = 1;
         return;
     }
-    /* nf may exceed CLI_MAX_FIELDS: only rows of exactly six fields are read further. */
-    if (!rr->header_seen && looks_like_header(fields, nf)) {
+    if (nf > CLI_MAX_FIELDS)
+        nf = CLI_MAX_FIELDS + 1; /* too many for any row: only the count is looked at */
+    if (nf <= CLI_MAX_FIELDS && read_keyword_row(rr, fields, nf) == 0)
+        return;
+    if (!rr->header_seen && looks_like_header(fields, nf <= CLI_MAX_FIELDS ? nf : 0)) {
         rr->header_seen = 1;
         if (read_header(rr, fields, nf) != 0) {
             rr->bad = 1;
@@ -133,7 +328,7 @@ static void read_line(robot_reader *rr)
         return;
     }
     rr->header_seen = 1;
-    if (read_joint(rr, fields, nf) != 0) {
+    if (read_joint(rr, fields, nf, ROW_REVOLUTE) != 0) {
         rr->bad = 1;
         if (rr->n < SWARMIK_MAX_JOINTS)
             return;
@@ -141,13 +336,14 @@ static void read_line(robot_reader *rr)
     rr->n++;
 }
 
-int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
+static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik_robot *robot)
 {
-    robot_reader rr; /* 4 KiB of line buffer: fine on the CLI's stack, and reentrant */
+    robot_reader rr; /* 4 KiB of line buffer, 3 KiB of def: fine on the CLI's stack, and reentrant */
     cli_line st;
     swarmik_status ss;
     memset(&rr, 0, sizeof rr);
     cli_reader_init(&rr.in, fp, name, msg);
+    rr.in.line = line0;
     default_order(&rr);
     robot->n = 0;
     while ((st = cli_reader_next_data(&rr.in)) != CLI_LINE_EOF) {
@@ -164,7 +360,12 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
     }
     if (rr.bad)
         return CLI_EXIT_DATAERR;
-    ss = swarmik_robot_init(robot, rr.n, rr.table);
+    if (rr.pending) { /* frames after the last joint: the tool */
+        rr.def.has_tool = 1;
+        memcpy(rr.def.tool, rr.frame, sizeof rr.frame);
+    }
+    rr.def.n = rr.n;
+    ss = swarmik_robot_build(robot, &rr.def);
     if (ss != SWARMIK_OK) {
         cli_report(msg, name, 0, "robot rejected: %s", swarmik_status_name(ss));
         return CLI_EXIT_DATAERR;
@@ -172,19 +373,79 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
     return 0;
 }
 
-int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot)
+/*
+ * A URDF starts with '<' after blanks and maybe a UTF-8 byte order mark; a
+ * robot file cannot.  What was read to tell is kept in prefix (*len bytes),
+ * so either reader sees the file whole.
+ */
+static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len)
 {
+    int c;
+    *len = 0;
+    while (*len < cap) {
+        c = getc(fp);
+        if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == 0xEF || c == 0xBB || c == 0xBF) {
+            prefix[(*len)++] = (char)c;
+            continue;
+        }
+        if (c != EOF)
+            ungetc(c, fp);
+        return c == '<';
+    }
+    return 0;
+}
+
+int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
+                         swarmik_robot *robot)
+{
+    char prefix[256];
     const char *name;
+    size_t len, k;
+    long lines = 0;
     FILE *fp;
     int rc;
     if (path == NULL) {
+        if (base != NULL || tip != NULL) {
+            cli_error(msg, "--base and --tip name links of a URDF given with --robot");
+            return CLI_EXIT_USAGE;
+        }
         swarmik_robot_paper(robot);
         return 0;
     }
     fp = cli_open_input(msg, path, &name);
     if (fp == NULL)
         return CLI_EXIT_NOINPUT;
-    rc = cli_robot_read(fp, name, msg, robot);
+    if (looks_like_xml(fp, prefix, sizeof prefix, &len)) {
+        rc = cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot);
+    } else if (base != NULL || tip != NULL) {
+        cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");
+        robot->n = 0;
+        rc = CLI_EXIT_USAGE;
+    } else {
+        for (k = 0; k < len; k++) /* the blank lines skipped still count */
+            lines += prefix[k] == '\n';
+        rc = robot_read(fp, name, msg, lines, robot);
+    }
     cli_close_input(fp);
     return rc;
+}
+
+int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot)
+{
+    return cli_robot_load_chain(msg, path, NULL, NULL, robot);
+}
+
+int cli_joint_is_prismatic(const swarmik_robot *robot, int j)
+{
+    return (robot->kind[j] & SWARMIK_JOINT_PRISMATIC) != 0;
+}
+
+double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q)
+{
+    return cli_joint_is_prismatic(robot, j) ? (double)q : (double)swarmik_rad2deg(q);
+}
+
+swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v)
+{
+    return cli_joint_is_prismatic(robot, j) ? (swarmik_real)v : swarmik_deg2rad((swarmik_real)v);
 }

@@ -1,13 +1,36 @@
 /*
- * robotfile.h - robot files: a DH table as CSV, one row per joint.
+ * robotfile.h - robots for --robot: a robot file (CSV rows) or a URDF.
  *
- *   # comments and blank lines are allowed anywhere
+ * A robot file, one row per line:
+ *
+ *   # comments, blank lines, and a '#' comment after a row are allowed
  *   a,alpha,d,theta,min,max        <- optional header, columns in any order
- *   0,-90,0.5,0,-180,180           <- a and d in metres, the rest in degrees
+ *   0,-90,0.5,0,-180,180           <- a standard-DH revolute joint: a and d in
+ *                                     metres, alpha, theta (offset), min, max in degrees
+ *   revolute,0,-90,0.5,0,-180,180  <- the same, said
+ *   prismatic,0,0,0.1,0,0,0.3      <- prismatic: the joint value (m) adds to d;
+ *                                     min and max in metres
+ *   continuous,0,90,0.3,0          <- revolute without limits (-180..180 for
+ *                                     sampling and solving); or six fields
+ *                                     with min and max empty
+ *   dh,modified                    <- joint rows below are Craig's modified DH,
+ *                                     Rx(alpha) Tx(a) Rz(theta) Tz(d); dh,standard
+ *                                     goes back to Eq. 1, Rz(theta) Tz(d) Tx(a) Rx(alpha)
+ *   frame,x,y,z,roll,pitch,yaw     <- a fixed transform at this point of the chain,
+ *                                     Trans(x,y,z) Rz(yaw) Ry(pitch) Rx(roll) (URDF's
+ *                                     origin; metres, degrees); or
+ *   frame,x,y,z,qx,qy,qz,qw        <- the same with a unit quaternion (normalised)
  *
- * Without a header the six columns are in the order above.  Angles are
- * converted exactly as the library converts its built-in table, so
- * data/paper_arm.csv gives bit for bit the built-in arm.
+ * Frame rows before the first joint are the base transform, between two
+ * joints a fixed transform before the next one, after the last joint the
+ * tool transform; several in a row multiply in order.  Without a header the
+ * six joint columns are in the order above.  Angles are converted exactly
+ * as the library converts its built-in table, so data/paper_arm.csv gives
+ * bit for bit the built-in arm, and a twist or rpy angle that is exactly a
+ * multiple of 90 has exact cosines (swarmik_cos_sin).
+ *
+ * A file whose first non-blank byte is '<' is a URDF (urdf.h), with
+ * --base LINK and --tip LINK choosing the chain.
  */
 #ifndef SWARMIK_CLI_ROBOTFILE_H
 #define SWARMIK_CLI_ROBOTFILE_H
@@ -16,13 +39,35 @@
 #include "swarmik.h"
 
 /*
- * Read a robot from fp (name is for messages, which go to msg; NULL: none).
+ * Read a robot file from fp (name is for messages, which go to msg; NULL: none).
  * Returns 0, or CLI_EXIT_DATAERR after one message per bad line (robot->n
  * is then 0).
  */
 int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot);
 
-/* --robot PATH, or the paper's arm for NULL; returns 0 or an exit code (messages to msg). */
+/*
+ * --robot PATH (a robot file or a URDF, told apart by content) with --base
+ * and --tip (NULL: the defaults; only for a URDF), or the paper's arm for
+ * PATH NULL; returns 0 or an exit code (messages to msg).
+ */
+int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
+                         swarmik_robot *robot);
+
+/* cli_robot_load_chain without --base and --tip. */
 int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);
+
+/* Degrees as a robot file converts them (the library's Table 1 expression). */
+swarmik_real cli_table_deg2rad(double degrees);
+
+/*
+ * A frame row's values: 6 (x,y,z m, roll,pitch,yaw degrees) or 7 (x,y,z,
+ * qx,qy,qz,qw) into a transform; -1 for a quaternion of length 0.
+ */
+int cli_frame_from_values(const double v[], int nv, swarmik_real T[12]);
+
+/* Joint values at the interface: degrees for revolute joints, metres for prismatic. */
+int cli_joint_is_prismatic(const swarmik_robot *robot, int j);
+double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q);
+swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v);
 
 #endif

@@ -19,7 +19,7 @@
 
 enum {
     OPT_SOLVER = 1, OPT_POP, OPT_ITERS, OPT_LIMIT, OPT_SELECTION, OPT_VARIANT, OPT_C1, OPT_C2,
-    OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_TRACE,
+    OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION
 };
 
@@ -72,6 +72,8 @@ static const solve_option solve_options[] = {
     {{"refine", 0, 0, OPT_REFINE}, K_ALL, tune_refine, "refine refine_cfg"},
     {{"seed", 's', 1, OPT_SEED}, 0, NULL, NULL},
     {{"robot", 'r', 1, OPT_ROBOT}, 0, NULL, NULL},
+    {{"base", 0, 1, OPT_BASE}, 0, NULL, NULL},
+    {{"tip", 0, 1, OPT_TIP}, 0, NULL, NULL},
     {{"trace", 'T', 1, OPT_TRACE}, 0, NULL, NULL},
     {{"no-times", 0, 0, OPT_NO_TIMES}, 0, NULL, NULL},
     {{"strict", 0, 0, OPT_STRICT}, 0, NULL, NULL},
@@ -119,7 +121,9 @@ void cli_help_solve(FILE *out)
             "      --refine         polish each answer with bounded Levenberg-Marquardt\n"
             "                       (within the joint limits; solver column NAME+refine)\n"
             "  -s, --seed S         run seed, 0..2^64-1 (default 1)\n"
-            "  -r, --robot FILE     DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -r, --robot FILE     robot file or URDF (default: the paper's 7-DOF arm);\n"
+            "                       q of a prismatic joint in metres\n"
+            "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
             "                       for every iteration (0 = initial population; the\n"
             "                       hybrid: one row per attempt) to FILE\n"
@@ -384,6 +388,8 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
         return 0;
     case OPT_SEED: return cli_parse_seed(s->arg, &a->seed, err, errlen) != 0 ? -1 : 0;
     case OPT_ROBOT: a->robot = s->arg; return 0;
+    case OPT_BASE: a->base = s->arg; return 0;
+    case OPT_TIP: a->tip = s->arg; return 0;
     case OPT_TRACE: a->trace = s->arg; return 0;
     case OPT_NO_TIMES: a->no_times = 1; return 0;
     case OPT_STRICT: a->strict = 1; return 0;

@@ -96,6 +96,47 @@ void swarmik_transform_rpy(swarmik_real T[12], const swarmik_real xyz[3], const 
     T[8] = -sp;      T[9] = cp * sr;                 T[10] = cp * cr;                T[11] = xyz[2];
 }
 
+void swarmik_transform_quat(const swarmik_real T[12], swarmik_real quat[4])
+{
+    swarmik_real m00 = T[0], m11 = T[5], m22 = T[10], tr = m00 + m11 + m22, s, x, y, z, w, len;
+    if (tr >= m00 && tr >= m11 && tr >= m22) {
+        s = r_sqrt(SWARMIK_R(1) + tr) * SWARMIK_R(2); /* 4w */
+        w = SWARMIK_R(0.25) * s;
+        x = (T[9] - T[6]) / s;
+        y = (T[2] - T[8]) / s;
+        z = (T[4] - T[1]) / s;
+    } else if (m00 >= m11 && m00 >= m22) {
+        s = r_sqrt(SWARMIK_R(1) + m00 - m11 - m22) * SWARMIK_R(2); /* 4x */
+        w = (T[9] - T[6]) / s;
+        x = SWARMIK_R(0.25) * s;
+        y = (T[1] + T[4]) / s;
+        z = (T[2] + T[8]) / s;
+    } else if (m11 >= m22) {
+        s = r_sqrt(SWARMIK_R(1) + m11 - m00 - m22) * SWARMIK_R(2); /* 4y */
+        w = (T[2] - T[8]) / s;
+        x = (T[1] + T[4]) / s;
+        y = SWARMIK_R(0.25) * s;
+        z = (T[6] + T[9]) / s;
+    } else {
+        s = r_sqrt(SWARMIK_R(1) + m22 - m00 - m11) * SWARMIK_R(2); /* 4z */
+        w = (T[4] - T[1]) / s;
+        x = (T[2] + T[8]) / s;
+        y = (T[6] + T[9]) / s;
+        z = SWARMIK_R(0.25) * s;
+    }
+    if (w < 0) { /* q and -q are the same rotation: the one with w >= 0 */
+        x = -x;
+        y = -y;
+        z = -z;
+        w = -w;
+    }
+    len = r_sqrt(x * x + y * y + z * z + w * w);
+    quat[0] = x / len;
+    quat[1] = y / len;
+    quat[2] = z / len;
+    quat[3] = w / len;
+}
+
 /* SWARMIK_OK, or why T is not a rigid transform. */
 static swarmik_status check_transform(const swarmik_real T[12])
 {
@@ -258,10 +299,41 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
     return 1;
 }
 
+static swarmik_real norm3(swarmik_real x, swarmik_real y, swarmik_real z)
+{
+    return r_sqrt(x * x + y * y + z * z);
+}
+
+/* The general bound of swarmik_robot_reach: each rigid step moves the point by at most its translation. */
+static void general_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
+{
+    swarmik_real r = norm3(robot->tool[3], robot->tool[7], robot->tool[11]);
+    int i;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        swarmik_real d = r_fabs(j->d);
+        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
+            swarmik_real lo = r_fabs(j->d + j->qmin), hi = r_fabs(j->d + j->qmax);
+            d = lo > hi ? lo : hi;
+        }
+        r += r_sqrt(j->a * j->a + d * d);
+        r += norm3(robot->pre[i][3], robot->pre[i][7], robot->pre[i][11]);
+    }
+    center[0] = robot->base[3];
+    center[1] = robot->base[7];
+    center[2] = robot->base[11];
+    /* 2n + 1 terms, each within a few ulps, plus the rotations' rounding (orthonormal to ~ulps) */
+    *radius = r * (SWARMIK_R(1) + SWARMIK_R(8 * robot->n + 8) * SWARMIK_REAL_EPSILON);
+}
+
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
 {
     swarmik_real r = r_fabs(robot->joint[0].a);
     int i;
+    if (robot->general) {
+        general_reach(robot, center, radius);
+        return;
+    }
     for (i = 1; i < robot->n; i++) {
         swarmik_real a = robot->joint[i].a, d = robot->joint[i].d;
         r += r_sqrt(a * a + d * d);

@@ -1,0 +1,761 @@
+/* urdf.c - a URDF's kinematic chain as a swarmik robot (see urdf.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "urdf.h"
+
+#if !defined(SWARMIK_URDF) || SWARMIK_URDF
+
+#include <expat.h>
+
+#define URDF_MAX_ITEMS 100000 /* links or joints in one file */
+#define URDF_HUGE 1e6         /* beyond this, a number in an origin, axis or limit is refused */
+
+enum { J_FIXED, J_REVOLUTE, J_CONTINUOUS, J_PRISMATIC, J_FLOATING, J_PLANAR, J_UNKNOWN };
+static const char *const type_name[] = {"fixed", "revolute", "continuous", "prismatic",
+                                        "floating", "planar"};
+
+typedef struct u_link {
+    char *name;
+    long line;
+    int parent;    /* index of the joint whose child this is, or -1 */
+    int nchildren; /* joints whose parent this is */
+} u_link;
+
+typedef struct u_joint {
+    char *name, *parent, *child;
+    long line, limit_line, axis_line;
+    int type, mimic, has_limit, has_parent, has_child;
+    double xyz[3], rpy[3], axis[3], lower, upper;
+    int parent_link, child_link;
+} u_joint;
+
+typedef struct u_doc {
+    XML_Parser parser;
+    const char *name;
+    FILE *msg;
+    int depth, robot_seen, bad, oom;
+    long robot_line;
+    int in_joint; /* index of the <joint> being read, or -1 */
+    u_link *links;
+    u_joint *joints;
+    int nlinks, njoints, caplinks, capjoints;
+} u_doc;
+
+static char *dup_str(const char *s)
+{
+    size_t n = strlen(s) + 1;
+    char *d = malloc(n);
+    if (d != NULL)
+        memcpy(d, s, n);
+    return d;
+}
+
+static long cur_line(const u_doc *doc)
+{
+    return (long)XML_GetCurrentLineNumber(doc->parser);
+}
+
+/* Report at the current line and stop the parser: the first error is the one. */
+static void fail_here(u_doc *doc, const char *what, const char *detail)
+{
+    if (!doc->bad)
+        cli_report(doc->msg, doc->name, cur_line(doc), "%s%s", what, detail);
+    doc->bad = 1;
+    XML_StopParser(doc->parser, XML_FALSE);
+}
+
+static const char *attr(const char **atts, const char *key)
+{
+    int i;
+    for (i = 0; atts[i] != NULL; i += 2)
+        if (strcmp(atts[i], key) == 0)
+            return atts[i + 1];
+    return NULL;
+}
+
+/* n numbers separated by blanks, each finite and within URDF_HUGE; 0 or -1 after a message. */
+static int parse_numbers(u_doc *doc, const char *element, const char *key, const char *text,
+                         double v[], int n)
+{
+    char msg[160];
+    const char *s = text;
+    int k;
+    for (k = 0; k < n; k++) {
+        char *end;
+        while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+            s++;
+        if (*s == '\0')
+            break;
+        v[k] = strtod(s, &end);
+        if (end == s)
+            break;
+        if (!isfinite(v[k]) || fabs(v[k]) > URDF_HUGE) {
+            snprintf(msg, sizeof msg, "<%s %s=\"%.60s\">: %s", element, key, text,
+                     isfinite(v[k]) ? "a number beyond 1e6" : "not a finite number");
+            fail_here(doc, msg, "");
+            return -1;
+        }
+        s = end;
+        if (k + 1 < n && *s != ' ' && *s != '\t' && *s != '\n' && *s != '\r') {
+            k++;
+            break;
+        }
+    }
+    while (*s == ' ' || *s == '\t' || *s == '\n' || *s == '\r')
+        s++;
+    if (k != n || *s != '\0') {
+        snprintf(msg, sizeof msg, "<%s %s=\"%.60s\">: expected %d number%s", element, key, text, n,
+                 n > 1 ? "s separated by blanks" : "");
+        fail_here(doc, msg, "");
+        return -1;
+    }
+    return 0;
+}
+
+static int grow(u_doc *doc, void **arr, int *cap, int count, size_t size)
+{
+    void *p;
+    int ncap;
+    if (count < *cap)
+        return 0;
+    if (count >= URDF_MAX_ITEMS) {
+        fail_here(doc, "more than 100000 links or joints", "");
+        return -1;
+    }
+    ncap = *cap == 0 ? 16 : 2 * *cap;
+    p = realloc(*arr, (size_t)ncap * size);
+    if (p == NULL) {
+        doc->oom = 1;
+        fail_here(doc, "out of memory", "");
+        return -1;
+    }
+    *arr = p;
+    *cap = ncap;
+    return 0;
+}
+
+static void start_link(u_doc *doc, const char **atts)
+{
+    const char *name = attr(atts, "name");
+    u_link *l;
+    if (name == NULL) {
+        fail_here(doc, "<link> without a name", "");
+        return;
+    }
+    if (grow(doc, (void **)&doc->links, &doc->caplinks, doc->nlinks, sizeof *doc->links) != 0)
+        return;
+    l = &doc->links[doc->nlinks];
+    l->name = dup_str(name);
+    if (l->name == NULL) {
+        doc->oom = 1;
+        fail_here(doc, "out of memory", "");
+        return;
+    }
+    l->line = cur_line(doc);
+    l->parent = -1;
+    l->nchildren = 0;
+    doc->nlinks++;
+}
+
+static int joint_type(const char *t)
+{
+    int k;
+    for (k = 0; k < J_UNKNOWN; k++)
+        if (strcmp(t, type_name[k]) == 0)
+            return k;
+    return J_UNKNOWN;
+}
+
+static void start_joint(u_doc *doc, const char **atts)
+{
+    const char *name = attr(atts, "name"), *type = attr(atts, "type");
+    u_joint *j;
+    if (name == NULL || type == NULL) {
+        fail_here(doc, "<joint> needs a name and a type", "");
+        return;
+    }
+    if (joint_type(type) == J_UNKNOWN) {
+        fail_here(doc, "unknown joint type ", type);
+        return;
+    }
+    if (grow(doc, (void **)&doc->joints, &doc->capjoints, doc->njoints, sizeof *doc->joints) != 0)
+        return;
+    j = &doc->joints[doc->njoints];
+    memset(j, 0, sizeof *j);
+    j->name = dup_str(name);
+    if (j->name == NULL) {
+        doc->oom = 1;
+        fail_here(doc, "out of memory", "");
+        return;
+    }
+    j->line = cur_line(doc);
+    j->type = joint_type(type);
+    j->axis[0] = 1; /* URDF's default axis */
+    j->parent_link = j->child_link = -1;
+    doc->in_joint = doc->njoints++;
+}
+
+/* parent / child: <parent link="NAME"/> */
+static void joint_link(u_doc *doc, const char *el, const char **atts, char **slot, int *has)
+{
+    const char *link = attr(atts, "link");
+    if (link == NULL) {
+        fail_here(doc, el, ": the link attribute is missing");
+        return;
+    }
+    if (*has) {
+        fail_here(doc, el, ": given twice in one joint");
+        return;
+    }
+    *slot = dup_str(link);
+    if (*slot == NULL) {
+        doc->oom = 1;
+        fail_here(doc, "out of memory", "");
+        return;
+    }
+    *has = 1;
+}
+
+static void joint_child_element(u_doc *doc, const char *el, const char **atts)
+{
+    u_joint *j = &doc->joints[doc->in_joint];
+    const char *v;
+    if (strcmp(el, "parent") == 0) {
+        joint_link(doc, "<parent>", atts, &j->parent, &j->has_parent);
+    } else if (strcmp(el, "child") == 0) {
+        joint_link(doc, "<child>", atts, &j->child, &j->has_child);
+    } else if (strcmp(el, "origin") == 0) {
+        if ((v = attr(atts, "xyz")) != NULL && parse_numbers(doc, "origin", "xyz", v, j->xyz, 3) != 0)
+            return;
+        if ((v = attr(atts, "rpy")) != NULL)
+            (void)parse_numbers(doc, "origin", "rpy", v, j->rpy, 3);
+    } else if (strcmp(el, "axis") == 0) {
+        j->axis_line = cur_line(doc);
+        if ((v = attr(atts, "xyz")) != NULL)
+            (void)parse_numbers(doc, "axis", "xyz", v, j->axis, 3);
+    } else if (strcmp(el, "limit") == 0) {
+        j->has_limit = 1;
+        j->limit_line = cur_line(doc);
+        if ((v = attr(atts, "lower")) != NULL && parse_numbers(doc, "limit", "lower", v, &j->lower, 1) != 0)
+            return;
+        if ((v = attr(atts, "upper")) != NULL)
+            (void)parse_numbers(doc, "limit", "upper", v, &j->upper, 1);
+    } else if (strcmp(el, "mimic") == 0) {
+        j->mimic = 1;
+    }
+}
+
+static void XMLCALL on_start(void *ud, const XML_Char *el, const XML_Char **atts)
+{
+    u_doc *doc = (u_doc *)ud;
+    doc->depth++;
+    if (doc->bad)
+        return;
+    if (doc->depth == 1) {
+        if (strcmp(el, "robot") != 0)
+            fail_here(doc, "the root element is not <robot>: not a URDF", "");
+        doc->robot_seen = 1;
+        doc->robot_line = cur_line(doc);
+    } else if (doc->depth == 2 && strcmp(el, "link") == 0) {
+        start_link(doc, atts);
+    } else if (doc->depth == 2 && strcmp(el, "joint") == 0) {
+        start_joint(doc, atts);
+    } else if (doc->depth == 3 && doc->in_joint >= 0) {
+        joint_child_element(doc, el, atts);
+    }
+}
+
+static void XMLCALL on_end(void *ud, const XML_Char *el)
+{
+    u_doc *doc = (u_doc *)ud;
+    (void)el;
+    if (doc->depth == 2)
+        doc->in_joint = -1;
+    doc->depth--;
+}
+
+/* Parse the whole stream; 0, or -1 after a message. */
+static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
+{
+    char buf[8192];
+    int final = 0;
+    if (len > 0 && XML_Parse(doc->parser, prefix, (int)len, 0) == XML_STATUS_ERROR)
+        final = -1;
+    while (final == 0) {
+        size_t n = fread(buf, 1, sizeof buf, fp);
+        if (ferror(fp)) {
+            cli_report(doc->msg, doc->name, 0, "read error");
+            return -1;
+        }
+        final = feof(fp) ? 1 : 0;
+        if (XML_Parse(doc->parser, buf, (int)n, final) == XML_STATUS_ERROR)
+            final = -1;
+    }
+    if (doc->bad)
+        return -1;
+    if (final < 0) {
+        cli_report(doc->msg, doc->name, cur_line(doc), "not well-formed XML: %s",
+                   XML_ErrorString(XML_GetErrorCode(doc->parser)));
+        return -1;
+    }
+    if (!doc->robot_seen) {
+        cli_report(doc->msg, doc->name, 0, "no <robot> element");
+        return -1;
+    }
+    return 0;
+}
+
+/* --- the tree ------------------------------------------------------------ */
+
+/* A link's name and index, sorted by name to find links fast. */
+typedef struct u_name {
+    const char *name;
+    int index;
+} u_name;
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(((const u_name *)a)->name, ((const u_name *)b)->name);
+}
+
+/* Index of the link called name via the sorted index, or -1. */
+static int find_link(const u_doc *doc, const u_name sorted[], const char *name)
+{
+    int lo = 0, hi = doc->nlinks - 1;
+    while (lo <= hi) {
+        int mid = lo + (hi - lo) / 2, c = strcmp(sorted[mid].name, name);
+        if (c == 0)
+            return sorted[mid].index;
+        if (c < 0)
+            lo = mid + 1;
+        else
+            hi = mid - 1;
+    }
+    return -1;
+}
+
+static int resolve_joint(u_doc *doc, const u_name sorted[], u_joint *j)
+{
+    if (!j->has_parent || !j->has_child) {
+        cli_report(doc->msg, doc->name, j->line, "joint '%s' needs a <parent> and a <child>", j->name);
+        return -1;
+    }
+    j->parent_link = find_link(doc, sorted, j->parent);
+    j->child_link = find_link(doc, sorted, j->child);
+    if (j->parent_link < 0 || j->child_link < 0) {
+        cli_report(doc->msg, doc->name, j->line, "joint '%s' names link '%s', which is not in the file",
+                   j->name, j->parent_link < 0 ? j->parent : j->child);
+        return -1;
+    }
+    if (doc->links[j->child_link].parent >= 0) {
+        cli_report(doc->msg, doc->name, j->line, "link '%s' has a second parent (joints '%s' and '%s')",
+                   j->child, doc->joints[doc->links[j->child_link].parent].name, j->name);
+        return -1;
+    }
+    doc->links[j->child_link].parent = (int)(j - doc->joints);
+    doc->links[j->parent_link].nchildren++;
+    return 0;
+}
+
+/* Links and joints tied together: names unique, one parent each, no loop. */
+static int build_tree(u_doc *doc)
+{
+    u_name *sorted;
+    int i, rc = 0;
+    unsigned char *state;
+    sorted = malloc(((size_t)doc->nlinks + 1) * sizeof *sorted);
+    state = calloc((size_t)doc->nlinks + 1, 1);
+    if (sorted == NULL || state == NULL) {
+        free(sorted);
+        free(state);
+        cli_report(doc->msg, doc->name, 0, "out of memory");
+        doc->oom = 1;
+        return -1;
+    }
+    for (i = 0; i < doc->nlinks; i++) {
+        sorted[i].name = doc->links[i].name;
+        sorted[i].index = i;
+    }
+    qsort(sorted, (size_t)doc->nlinks, sizeof *sorted, by_name);
+    for (i = 1; i < doc->nlinks && rc == 0; i++)
+        if (strcmp(sorted[i].name, sorted[i - 1].name) == 0) {
+            const u_link *l = &doc->links[sorted[i].index > sorted[i - 1].index ? sorted[i].index
+                                                                                 : sorted[i - 1].index];
+            cli_report(doc->msg, doc->name, l->line, "a second link named '%s'", l->name);
+            rc = -1;
+        }
+    for (i = 0; i < doc->njoints && rc == 0; i++)
+        rc = resolve_joint(doc, sorted, &doc->joints[i]);
+    /* A loop: walking up from a link comes back to a link of the same walk
+     * (state 1) before a root or an already checked link (state 2). */
+    for (i = 0; i < doc->nlinks && rc == 0; i++) {
+        int l = i, steps;
+        for (steps = 0; steps <= doc->nlinks && state[l] == 0; steps++) {
+            state[l] = 1;
+            if (doc->links[l].parent < 0)
+                break;
+            l = doc->joints[doc->links[l].parent].parent_link;
+        }
+        if (state[l] == 1 && doc->links[l].parent >= 0 && steps > 0) {
+            const u_joint *j = &doc->joints[doc->links[l].parent];
+            cli_report(doc->msg, doc->name, j->line, "the joints form a loop through link '%s'",
+                       doc->links[l].name);
+            rc = -1;
+        }
+        for (l = i, steps = 0; steps <= doc->nlinks && state[l] == 1; steps++) {
+            state[l] = 2;
+            if (doc->links[l].parent < 0)
+                break;
+            l = doc->joints[doc->links[l].parent].parent_link;
+        }
+    }
+    free(sorted);
+    free(state);
+    return rc;
+}
+
+static int link_named(const u_doc *doc, const char *name)
+{
+    int i;
+    for (i = 0; i < doc->nlinks; i++)
+        if (strcmp(doc->links[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* 1 when link l lies below (or is) link base. */
+static int below(const u_doc *doc, int l, int base)
+{
+    int steps;
+    for (steps = 0; steps <= doc->nlinks; steps++) {
+        if (l == base)
+            return 1;
+        if (doc->links[l].parent < 0)
+            return 0;
+        l = doc->joints[doc->links[l].parent].parent_link;
+    }
+    return 0;
+}
+
+/* The base link: --base, or the only root. */
+static int choose_base(const u_doc *doc, const char *base)
+{
+    int i, root = -1, nroots = 0;
+    if (base != NULL) {
+        int l = link_named(doc, base);
+        if (l < 0)
+            cli_report(doc->msg, doc->name, doc->robot_line, "--base: no link named '%s'", base);
+        return l;
+    }
+    for (i = 0; i < doc->nlinks; i++)
+        if (doc->links[i].parent < 0) {
+            nroots++;
+            if (root < 0)
+                root = i;
+        }
+    if (nroots == 1)
+        return root;
+    if (nroots == 0)
+        cli_report(doc->msg, doc->name, doc->robot_line, "no links");
+    else
+        cli_report(doc->msg, doc->name, doc->robot_line,
+                   "%d links have no parent ('%s' and more): give --base", nroots, doc->links[root].name);
+    return -1;
+}
+
+/* The tip link: --tip (below the base), or the only leaf below the base. */
+static int choose_tip(const u_doc *doc, int base, const char *tip)
+{
+    char list[512];
+    size_t pos = 0;
+    int i, leaf = -1, nleaves = 0;
+    if (tip != NULL) {
+        int l = link_named(doc, tip);
+        if (l < 0) {
+            cli_report(doc->msg, doc->name, doc->robot_line, "--tip: no link named '%s'", tip);
+            return -1;
+        }
+        if (!below(doc, l, base)) {
+            cli_report(doc->msg, doc->name, doc->links[l].line, "tip link '%s' is not below base link '%s'",
+                       tip, doc->links[base].name);
+            return -1;
+        }
+        return l;
+    }
+    list[0] = '\0';
+    for (i = 0; i < doc->nlinks; i++)
+        if (doc->links[i].nchildren == 0 && i != base && below(doc, i, base)) {
+            nleaves++;
+            leaf = i;
+            if (pos < sizeof list - 80) {
+                int w = snprintf(list + pos, sizeof list - pos, "%s'%.60s'", pos ? ", " : "",
+                                 doc->links[i].name);
+                pos += w > 0 ? (size_t)w : 0;
+            } else if (pos < sizeof list - 5) {
+                pos += (size_t)snprintf(list + pos, sizeof list - pos, ", ...");
+            }
+        }
+    if (nleaves == 1)
+        return leaf;
+    if (nleaves == 0)
+        cli_report(doc->msg, doc->name, doc->links[base].line, "no link below base link '%s'",
+                   doc->links[base].name);
+    else
+        cli_report(doc->msg, doc->name, doc->robot_line, "%d leaf links below '%s': give --tip (%s)",
+                   nleaves, doc->links[base].name, list);
+    return -1;
+}
+
+/* --- the model ------------------------------------------------------------ */
+
+static void transform_identity(swarmik_real T[12])
+{
+    int r;
+    for (r = 0; r < 12; r++)
+        T[r] = (r % 5 == 0) ? SWARMIK_R(1) : SWARMIK_R(0);
+}
+
+/*
+ * A rotation R whose z column is the unit vector u (Duff et al. 2017,
+ * "Building an orthonormal basis, revisited"): exact, with 0/+-1 entries,
+ * for the coordinate axes; R = I for +z.
+ */
+static void axis_frame(const double u[3], swarmik_real R[12])
+{
+    double sign = u[2] < 0 ? -1.0 : 1.0, a = -1.0 / (sign + u[2]), b = u[0] * u[1] * a;
+    double x[3], y[3];
+    int r;
+    x[0] = 1.0 + sign * u[0] * u[0] * a;
+    x[1] = sign * b;
+    x[2] = -sign * u[0];
+    y[0] = b;
+    y[1] = sign + u[1] * u[1] * a;
+    y[2] = -u[1];
+    for (r = 0; r < 3; r++) {
+        R[4 * r] = (swarmik_real)x[r];
+        R[4 * r + 1] = (swarmik_real)y[r];
+        R[4 * r + 2] = (swarmik_real)u[r];
+        R[4 * r + 3] = 0;
+    }
+}
+
+static void transform_transpose_rot(swarmik_real D[12], const swarmik_real R[12])
+{
+    int r, c;
+    for (r = 0; r < 3; r++) {
+        for (c = 0; c < 3; c++)
+            D[4 * r + c] = R[4 * c + r];
+        D[4 * r + 3] = 0;
+    }
+}
+
+/* A moving joint of the chain, checked: 0, or -1 after a message. */
+static int check_moving(const u_doc *doc, const u_joint *j, double u[3])
+{
+    double len = sqrt(j->axis[0] * j->axis[0] + j->axis[1] * j->axis[1] + j->axis[2] * j->axis[2]);
+    int k;
+    if (j->mimic) {
+        cli_report(doc->msg, doc->name, j->line, "joint '%s' mimics another joint: not supported in a chain",
+                   j->name);
+        return -1;
+    }
+    if (j->type == J_FLOATING || j->type == J_PLANAR) {
+        cli_report(doc->msg, doc->name, j->line,
+                   "joint '%s' is %s: a chain takes revolute, continuous, prismatic and fixed joints",
+                   j->name, type_name[j->type]);
+        return -1;
+    }
+    if ((j->type == J_REVOLUTE || j->type == J_PRISMATIC) && !j->has_limit) {
+        cli_report(doc->msg, doc->name, j->line, "%s joint '%s' has no <limit lower upper>",
+                   type_name[j->type], j->name);
+        return -1;
+    }
+    if (j->type != J_CONTINUOUS && j->lower > j->upper) {
+        cli_report(doc->msg, doc->name, j->limit_line, "joint '%s': limit lower %.17g is above upper %.17g",
+                   j->name, j->lower, j->upper);
+        return -1;
+    }
+    if (!(len > 1e-12)) {
+        cli_report(doc->msg, doc->name, j->axis_line > 0 ? j->axis_line : j->line,
+                   "joint '%s': the axis has length 0", j->name);
+        return -1;
+    }
+    for (k = 0; k < 3; k++)
+        u[k] = j->axis[k] / len;
+    return 0;
+}
+
+/* The chain's joints from base to tip into path[]; their number, or -1 after a message. */
+static int chain_path(const u_doc *doc, int base, int tip, int path[])
+{
+    int l = tip, n = 0, k, moving = 0;
+    while (l != base && n < doc->njoints) {
+        int j = doc->links[l].parent;
+        path[n++] = j;
+        l = doc->joints[j].parent_link;
+    }
+    for (k = 0; k < n / 2; k++) {
+        int t = path[k];
+        path[k] = path[n - 1 - k];
+        path[n - 1 - k] = t;
+    }
+    for (k = 0; k < n; k++) {
+        const u_joint *j = &doc->joints[path[k]];
+        if (j->type != J_FIXED || j->mimic)
+            moving++;
+        if (moving > SWARMIK_MAX_JOINTS && j->type != J_FIXED) {
+            cli_report(doc->msg, doc->name, j->line,
+                       "joint '%s' is moving joint %d: more than SWARMIK_MAX_JOINTS (%d) of this build",
+                       j->name, moving, SWARMIK_MAX_JOINTS);
+            return -1;
+        }
+    }
+    if (moving == 0) {
+        cli_report(doc->msg, doc->name, doc->links[tip].line,
+                   "no moving joint between base link '%s' and tip link '%s'", doc->links[base].name,
+                   doc->links[tip].name);
+        return -1;
+    }
+    return n;
+}
+
+/* The exact conversion of urdf.h into def. */
+static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def *def)
+{
+    swarmik_real acc[12], O[12], R[12], xyz[3], rpy[3];
+    int k, m = 0, c;
+    transform_identity(acc);
+    memset(def, 0, sizeof *def);
+    for (k = 0; k < n; k++) {
+        const u_joint *j = &doc->joints[path[k]];
+        swarmik_joint_def *jd;
+        double u[3];
+        for (c = 0; c < 3; c++) {
+            xyz[c] = (swarmik_real)j->xyz[c];
+            rpy[c] = (swarmik_real)j->rpy[c];
+        }
+        swarmik_transform_rpy(O, xyz, rpy);
+        swarmik_transform_mul(acc, acc, O);
+        if (j->type == J_FIXED && !j->mimic)
+            continue;
+        if (check_moving(doc, j, u) != 0)
+            return -1;
+        axis_frame(u, R);
+        swarmik_transform_mul(acc, acc, R);
+        jd = &def->joint[m];
+        if (m == 0) {
+            def->has_base = 1;
+            memcpy(def->base, acc, sizeof acc);
+        } else {
+            jd->kind |= SWARMIK_JOINT_PRE;
+            memcpy(jd->pre, acc, sizeof acc);
+        }
+        if (j->type == J_PRISMATIC)
+            jd->kind |= SWARMIK_JOINT_PRISMATIC;
+        if (j->type == J_CONTINUOUS)
+            jd->kind |= SWARMIK_JOINT_UNLIMITED;
+        jd->dh.qmin = (swarmik_real)j->lower;
+        jd->dh.qmax = (swarmik_real)j->upper;
+        transform_transpose_rot(acc, R);
+        m++;
+    }
+    def->n = m;
+    def->has_tool = 1;
+    memcpy(def->tool, acc, sizeof acc);
+    return 0;
+}
+
+static void free_doc(u_doc *doc)
+{
+    int i;
+    for (i = 0; i < doc->nlinks; i++)
+        free(doc->links[i].name);
+    for (i = 0; i < doc->njoints; i++) {
+        free(doc->joints[i].name);
+        free(doc->joints[i].parent);
+        free(doc->joints[i].child);
+    }
+    free(doc->links);
+    free(doc->joints);
+    if (doc->parser != NULL)
+        XML_ParserFree(doc->parser);
+}
+
+static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_robot *robot)
+{
+    swarmik_robot_def *def;
+    int *path, b, t, n, rc = -1;
+    swarmik_status st;
+    if (build_tree(doc) != 0)
+        return -1;
+    b = choose_base(doc, base);
+    t = b < 0 ? -1 : choose_tip(doc, b, tip);
+    if (t < 0)
+        return -1;
+    path = malloc(((size_t)doc->njoints + 1) * sizeof *path);
+    def = malloc(sizeof *def);
+    if (path == NULL || def == NULL) {
+        free(path);
+        free(def);
+        doc->oom = 1;
+        cli_report(doc->msg, doc->name, 0, "out of memory");
+        return -1;
+    }
+    n = chain_path(doc, b, t, path);
+    if (n > 0 && convert(doc, path, n, def) == 0) {
+        st = swarmik_robot_build(robot, def);
+        if (st == SWARMIK_OK)
+            rc = 0;
+        else
+            cli_report(doc->msg, doc->name, doc->robot_line, "robot rejected: %s", swarmik_status_name(st));
+    }
+    free(path);
+    free(def);
+    return rc;
+}
+
+int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
+                  const char *base, const char *tip, swarmik_robot *robot)
+{
+    u_doc doc;
+    int rc;
+    memset(&doc, 0, sizeof doc);
+    doc.name = name;
+    doc.msg = msg;
+    doc.in_joint = -1;
+    robot->n = 0;
+    doc.parser = XML_ParserCreate(NULL);
+    if (doc.parser == NULL) {
+        cli_report(msg, name, 0, "out of memory");
+        return CLI_EXIT_OSERR;
+    }
+    XML_SetUserData(doc.parser, &doc);
+    XML_SetElementHandler(doc.parser, on_start, on_end);
+    rc = parse_stream(&doc, fp, prefix, len);
+    if (rc == 0)
+        rc = read_chain(&doc, base, tip, robot);
+    if (rc != 0)
+        robot->n = 0;
+    rc = rc == 0 ? 0 : (doc.oom ? CLI_EXIT_OSERR : CLI_EXIT_DATAERR);
+    free_doc(&doc);
+    return rc;
+}
+
+#else /* URDF=0: built without expat */
+
+int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
+                  const char *base, const char *tip, swarmik_robot *robot)
+{
+    (void)fp;
+    (void)prefix;
+    (void)len;
+    (void)base;
+    (void)tip;
+    robot->n = 0;
+    cli_report(msg, name, 0, "this is a URDF, and this swarmik was built without URDF support (make URDF=0)");
+    return CLI_EXIT_DATAERR;
+}
+
+#endif

@@ -1,0 +1,46 @@
+/*
+ * urdf.h - a URDF's kinematic chain as a swarmik robot (expat, CLI only).
+ *
+ * The chain from --base LINK (default: the root link) to --tip LINK
+ * (default: the only leaf below the base; with several, an error lists
+ * them) becomes, exactly, the library's general model (robot.h):
+ *
+ *   URDF:   T = O_1 Rot(u_1, q_1) O_2 Rot(u_2, q_2) ... O_n Rot(u_n, q_n) O_tip
+ *           (O_k: joint k's <origin xyz rpy> times every fixed joint's before
+ *           it; u_k its unit <axis>; a prismatic joint translates along u_k)
+ *   model:  T = B A_1 P_2 A_2 ... P_n A_n E, every A_k = Rz(q_k) (or Tz(q_k))
+ *           with all DH parameters 0, and
+ *           B = O_1 R_1,  P_k = R_{k-1}^T O_k R_k,  E = R_n^T O_tip
+ *
+ * where R_k is a rotation whose z column is u_k (Rot(u, q) = R Rz(q) R^T for
+ * any such R; R is the identity for +z and has 0/+-1 entries for the other
+ * coordinate axes).  So the frame after joint k is the child link's frame
+ * turned by R_k: the URDF link frames themselves when the axes are +z.
+ * continuous joints are unlimited (SWARMIK_JOINT_UNLIMITED); revolute and
+ * prismatic ones take <limit lower upper> (radians, metres).
+ *
+ * Refused, each with FILE:LINE: not XML or truncated, no <robot>, a joint
+ * naming a link that is not there, a link with two parents, a loop, no such
+ * --base or --tip, a tip not below the base, floating, planar or mimic
+ * joints in the chain, a revolute or prismatic joint without <limit>, lower
+ * above upper, NaN, infinite or huge (beyond 1e6) numbers, an axis of length
+ * 0, more moving joints than SWARMIK_MAX_JOINTS.  Side branches off the
+ * chain, <visual>, <collision>, <inertial>, <gazebo>, <transmission> and
+ * xacro leftovers are ignored.
+ */
+#ifndef SWARMIK_CLI_URDF_H
+#define SWARMIK_CLI_URDF_H
+
+#include <stdio.h>
+#include "swarmik.h"
+
+/*
+ * Read a URDF from fp, whose first len bytes (blanks) were already read into
+ * prefix.  base and tip may be NULL (the defaults).  Returns 0, or
+ * CLI_EXIT_DATAERR after a message (robot->n is then 0), or CLI_EXIT_OSERR.
+ * Built with URDF=0 (no expat): always CLI_EXIT_DATAERR with a message.
+ */
+int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
+                  const char *base, const char *tip, swarmik_robot *robot);
+
+#endif
