@@ -10,6 +10,7 @@ MANDIR ?= $(PREFIX)/share/man
 
 cli-test: $(CLI)
 	@sh tests/cli/run.sh $(CLI) $(REAL)
+	@sh tests/cli/urdf.sh $(CLI) $(REAL)
 
 install: install-man
 install-man:

@@ -7,6 +7,8 @@
 #                                    (make firmware, firmware-run; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
+#   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
+#                                    (the KDL check of URDF chains in make test; optional)
 #   analyze   cppcheck clang-tidy    (make analyze; optional)
 #   memcheck  valgrind               (make memcheck; optional)
 #
@@ -22,9 +24,11 @@ firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
           probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
 fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
 bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
+kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
+          probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
 memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench, analyze, memcheck)" >&2; exit 2 ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
 esac
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0

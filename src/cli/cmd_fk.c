@@ -7,6 +7,7 @@
  * rounded to 9 digits on the way (as `sample` prints them).
  */
 #include <ctype.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
@@ -97,8 +98,13 @@ static int joint_value(const swarmik_robot *robot, int j, double v, int no_limit
     int prismatic = cli_joint_is_prismatic(robot, j);
     double lo = cli_joint_to_user(robot, j, robot->joint[j].qmin);
     double hi = cli_joint_to_user(robot, j, robot->joint[j].qmax);
-    /* metres: the slack scaled as degrees' 1e-6 is to a degree's radians */
+    /* metres: the slack scaled as degrees' 1e-6 is to a degree's radians; and a
+     * few units in the last place of the build's precision, so that a float
+     * answer printed at its limit (9 digits) still reads as within it */
     double slack = prismatic ? CLI_LIMIT_SLACK_DEG * 1e-3 : CLI_LIMIT_SLACK_DEG;
+    double ulps = 4.0 * (double)SWARMIK_REAL_EPSILON * fmax(fabs(lo), fabs(hi));
+    if (slack < ulps)
+        slack = ulps;
     if (!no_limits && !(robot->kind[j] & SWARMIK_JOINT_UNLIMITED) &&
         (v < lo - slack || v > hi + slack)) {
         snprintf(err, errlen, "q%d = %.9g is outside the joint's limits [%.9g, %.9g] %s",

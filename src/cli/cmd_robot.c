@@ -1,20 +1,29 @@
 /*
  * cmd_robot.c - `swarmik robot`: print the robot in use as a robot file.
  *
- * The output reads back with --robot.  --exact prints the library's own
- * values (radians, C99 hex floats) so two robots can be compared to the bit.
+ * The output reads back with --robot and gives the same poses: lengths and
+ * angles are printed with the digits that read back to the model's values
+ * (9 when they do, as before, else up to 17), fixed transforms as frame rows.
+ * --exact prints the library's own values (radians, C99 hex floats) so two
+ * robots can be compared to the bit; --format c prints a C initializer of
+ * the library's swarmik_robot_def, for firmware (swarmik_robot_build).
  */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "cli.h"
 #include "commands.h"
 #include "opts.h"
 #include "robotfile.h"
 
-enum { OPT_ROBOT = 1, OPT_EXACT, OPT_HELP };
+enum { OPT_ROBOT = 1, OPT_BASE, OPT_TIP, OPT_EXACT, OPT_FORMAT, OPT_HELP };
 
 static const cli_option robot_options[] = {
     {"robot", 'r', 1, OPT_ROBOT},
+    {"base", 0, 1, OPT_BASE},
+    {"tip", 0, 1, OPT_TIP},
     {"exact", 0, 0, OPT_EXACT},
+    {"format", 0, 1, OPT_FORMAT},
     {"help", 'h', 0, OPT_HELP},
     {NULL, 0, 0, 0}
 };
@@ -22,71 +31,251 @@ static const cli_option robot_options[] = {
 void cli_help_robot(FILE *out)
 {
     fprintf(out,
-            "usage: swarmik robot [--robot FILE] [--exact]\n"
+            "usage: swarmik robot [--robot FILE [--base LINK] [--tip LINK]] [--exact | --format c]\n"
             "\n"
-            "Print the DH table in use as a robot file: a,alpha,d,theta,min,max (metres and\n"
-            "degrees), one row per joint, and its reach bound as a comment.\n"
+            "Print the robot in use as a robot file (README \"Robot files\"): frame rows for\n"
+            "the base, tool and fixed transforms, dh,modified where Craig's convention is\n"
+            "used, and one row per joint, a,alpha,d,theta,min,max (metres and degrees;\n"
+            "min and max in metres for a prismatic joint), with its reach bound as a\n"
+            "comment.  It reads back with --robot and gives the same poses.\n"
             "\n"
-            "  -r, --robot FILE DH table CSV (default: the paper's 7-DOF arm)\n"
+            "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
+            "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "      --exact      the values as the library holds them: radians, hex floats\n"
+            "      --format c   a C initializer of swarmik_robot_def (swarmik_robot_build)\n"
             "  -h, --help       this help\n");
 }
 
-static void print_value(double v, int exact, const char *sep)
+/* Shortest of %.9g, %.15g..%.17g whose value read back by conv equals v. */
+static void put_exact(char *buf, size_t cap, double v, int degrees, swarmik_real want)
 {
-    if (exact)
-        printf("%a%s", v, sep);
-    else
-        printf("%.9g%s", v == 0.0 ? 0.0 : v, sep);
+    static const int digits[] = {9, 15, 16, 17};
+    int k;
+    if (v == 0.0)
+        v = 0.0;
+    for (k = 0; k < 4; k++) {
+        double back;
+        snprintf(buf, cap, "%.*g", digits[k], v);
+        back = strtod(buf, NULL);
+        if ((degrees ? cli_table_deg2rad(back) : (swarmik_real)back) == want)
+            return;
+    }
+}
+
+static void print_len(swarmik_real v, const char *sep)
+{
+    char t[40];
+    put_exact(t, sizeof t, (double)v, 0, v);
+    printf("%s%s", t, sep);
+}
+
+static void print_deg(swarmik_real rad, const char *sep)
+{
+    char t[40];
+    put_exact(t, sizeof t, (double)swarmik_rad2deg(rad), 1, rad);
+    printf("%s%s", t, sep);
+}
+
+/*
+ * A frame row: rpy in degrees when pitch is away from +-90 degrees (there
+ * the angles are ill-conditioned), else the quaternion form.
+ */
+static void print_frame(const swarmik_real T[12], const char *why)
+{
+    double r00 = (double)T[0], r10 = (double)T[4], r20 = (double)T[8];
+    double cp = sqrt(r00 * r00 + r10 * r10);
+    int k;
+    printf("frame,");
+    for (k = 0; k < 3; k++)
+        print_len(T[4 * k + 3], ",");
+    if (cp > 1e-3) {
+        double rpy[3];
+        rpy[0] = atan2((double)T[9], (double)T[10]);
+        rpy[1] = atan2(-r20, cp);
+        rpy[2] = atan2(r10, r00);
+        for (k = 0; k < 3; k++)
+            print_deg((swarmik_real)rpy[k], k < 2 ? "," : "");
+    } else {
+        swarmik_real q[4];
+        swarmik_transform_quat(T, q);
+        for (k = 0; k < 4; k++)
+            print_len(q[k], k < 3 ? "," : "");
+    }
+    printf("  # %s\n", why);
+}
+
+static void print_joint(const swarmik_robot *robot, int i)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    unsigned kind = robot->kind[i];
+    if (kind & SWARMIK_JOINT_PRISMATIC)
+        printf("prismatic,");
+    else if (kind & SWARMIK_JOINT_UNLIMITED)
+        printf("continuous,");
+    print_len(j->a, ",");
+    print_deg(j->alpha, ",");
+    print_len(j->d, ",");
+    if (kind & SWARMIK_JOINT_UNLIMITED) {
+        print_deg(j->theta_offset, "\n");
+        return;
+    }
+    print_deg(j->theta_offset, ",");
+    if (kind & SWARMIK_JOINT_PRISMATIC) {
+        print_len(j->qmin, ",");
+        print_len(j->qmax, "\n");
+    } else {
+        print_deg(j->qmin, ",");
+        print_deg(j->qmax, "\n");
+    }
+}
+
+static void print_file(const swarmik_robot *robot)
+{
+    int i, modified = 0;
+    printf("# a_m,alpha_deg,d_m,theta_deg,min_deg,max_deg\n");
+    printf("a,alpha,d,theta,min,max\n");
+    if (robot->has_base)
+        print_frame(robot->base, "base");
+    for (i = 0; i < robot->n; i++) {
+        int m = (robot->kind[i] & SWARMIK_JOINT_MODIFIED) != 0;
+        if (robot->kind[i] & SWARMIK_JOINT_PRE)
+            print_frame(robot->pre[i], "fixed, before the next joint");
+        if (m != modified)
+            printf("dh,%s\n", m ? "modified" : "standard");
+        modified = m;
+        print_joint(robot, i);
+    }
+    if (robot->has_tool)
+        print_frame(robot->tool, "tool");
+}
+
+static void print_hex(const swarmik_real *v, int n, const char *sep)
+{
+    int k;
+    for (k = 0; k < n; k++)
+        printf("%a%s", (double)v[k], k + 1 < n ? "," : sep);
+}
+
+static void print_exact(const swarmik_robot *robot)
+{
+    int i;
+    printf("# exact: radians as C99 hex floats\n");
+    if (robot->has_base) {
+        printf("# base,");
+        print_hex(robot->base, 12, "\n");
+    }
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        if (robot->kind[i] & SWARMIK_JOINT_PRE) {
+            printf("# pre,");
+            print_hex(robot->pre[i], 12, "\n");
+        }
+        if (robot->kind[i] != 0)
+            printf("# kind %u\n", robot->kind[i]);
+        printf("%a,%a,%a,%a,%a,%a\n", (double)j->a, (double)j->alpha, (double)j->d,
+               (double)j->theta_offset, (double)j->qmin, (double)j->qmax);
+    }
+    if (robot->has_tool) {
+        printf("# tool,");
+        print_hex(robot->tool, 12, "\n");
+    }
+}
+
+static void print_c_reals(const swarmik_real *v, int n)
+{
+    int k;
+    printf("{");
+    for (k = 0; k < n; k++)
+        printf("SWARMIK_R(%.17g)%s", (double)v[k] == 0.0 ? 0.0 : (double)v[k], k + 1 < n ? ", " : "");
+    printf("}");
+}
+
+/* The robot as `static const swarmik_robot_def swarmik_robot_file = {...};`. */
+static void print_c(const swarmik_robot *robot, const char *source)
+{
+    int i;
+    printf("/* swarmik robot --format c: %s.  Build with swarmik_robot_build(). */\n",
+           source != NULL ? source : "the paper's arm");
+    printf("#include \"swarmik.h\"\n\n");
+    printf("#if SWARMIK_MAX_JOINTS < %d\n#error \"this robot has %d joints\"\n#endif\n\n", robot->n,
+           robot->n);
+    printf("static const swarmik_robot_def swarmik_robot_file = {\n");
+    printf("    .n = %d,\n    .has_base = %d,\n    .has_tool = %d,\n", robot->n, robot->has_base,
+           robot->has_tool);
+    printf("    .base = ");
+    print_c_reals(robot->base, 12);
+    printf(",\n    .tool = ");
+    print_c_reals(robot->tool, 12);
+    printf(",\n    .joint = {\n");
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        swarmik_real dh[6];
+        dh[0] = j->a;
+        dh[1] = j->alpha;
+        dh[2] = j->d;
+        dh[3] = j->theta_offset;
+        dh[4] = j->qmin;
+        dh[5] = j->qmax;
+        printf("        {.dh = ");
+        print_c_reals(dh, 6);
+        printf(",\n         .kind = %uu", robot->kind[i]);
+        if (robot->kind[i] & SWARMIK_JOINT_PRE) {
+            printf(",\n         .pre = ");
+            print_c_reals(robot->pre[i], 12);
+        }
+        printf("},\n");
+    }
+    printf("    },\n};\n");
 }
 
 int cli_cmd_robot(int argc, char **argv, FILE *msg)
 {
     swarmik_robot robot;
     cli_opts s;
-    const char *path = NULL;
+    const char *path = NULL, *base = NULL, *tip = NULL, *format = NULL;
     swarmik_real center[3], radius;
-    int id, exact = 0, i, rc;
+    int id, exact = 0, rc;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, robot_options)) != CLI_OPT_END) {
         if (id == OPT_ROBOT) {
             path = s.arg;
+        } else if (id == OPT_BASE) {
+            base = s.arg;
+        } else if (id == OPT_TIP) {
+            tip = s.arg;
         } else if (id == OPT_EXACT) {
             exact = 1;
+        } else if (id == OPT_FORMAT && (strcmp(s.arg, "c") == 0 || strcmp(s.arg, "robot") == 0)) {
+            format = s.arg;
         } else if (id == OPT_HELP) {
             cli_help_robot(stdout);
             return CLI_EXIT_OK;
         } else {
-            cli_error(msg, "robot: %s", id == CLI_OPT_OPERAND ? "takes no operands" : s.err);
+            cli_error(msg, "robot: %s", id == CLI_OPT_OPERAND ? "takes no operands" :
+                      id == OPT_FORMAT ? "--format: 'c' or 'robot'" : s.err);
             if (msg != NULL)
                 cli_help_robot(msg);
             return CLI_EXIT_USAGE;
         }
     }
-    rc = cli_robot_load(msg, path, &robot);
+    rc = cli_robot_load_chain(msg, path, base, tip, &robot);
     if (rc != 0)
         return rc;
-    swarmik_robot_reach(&robot, center, &radius);
-    printf("# %d joints; reach: within %.9g m of (0,0,%.9g)\n", robot.n, (double)radius, (double)center[2]);
-    printf("%s\n", exact ? "# exact: radians as C99 hex floats" : "# a_m,alpha_deg,d_m,theta_deg,min_deg,max_deg");
-    if (!exact)
-        printf("a,alpha,d,theta,min,max\n");
-    for (i = 0; i < robot.n; i++) {
-        const swarmik_dh *j = &robot.joint[i];
-        print_value((double)j->a, exact, ",");
-        if (!exact) {
-            print_value((double)swarmik_rad2deg(j->alpha), 0, ",");
-            print_value((double)j->d, 0, ",");
-            print_value((double)swarmik_rad2deg(j->theta_offset), 0, ",");
-            print_value((double)swarmik_rad2deg(j->qmin), 0, ",");
-            print_value((double)swarmik_rad2deg(j->qmax), 0, "\n");
-            continue;
-        }
-        print_value((double)j->alpha, 1, ",");
-        print_value((double)j->d, 1, ",");
-        print_value((double)j->theta_offset, 1, ",");
-        print_value((double)j->qmin, 1, ",");
-        print_value((double)j->qmax, 1, "\n");
+    if (format != NULL && strcmp(format, "c") == 0) {
+        print_c(&robot, path);
+        return cli_finish_output(msg);
     }
+    swarmik_robot_reach(&robot, center, &radius);
+    if (robot.general)
+        printf("# %d joints; reach: within %.9g m of (%.9g,%.9g,%.9g)\n", robot.n, (double)radius,
+               center[0] == 0 ? 0.0 : (double)center[0], center[1] == 0 ? 0.0 : (double)center[1],
+               center[2] == 0 ? 0.0 : (double)center[2]);
+    else
+        printf("# %d joints; reach: within %.9g m of (0,0,%.9g)\n", robot.n, (double)radius,
+               (double)center[2]);
+    if (exact)
+        print_exact(&robot);
+    else
+        print_file(&robot);
     return cli_finish_output(msg);
 }

@@ -287,7 +287,8 @@ static int read_keyword_row(robot_reader *rr, char *fields[], int nf)
             break;
     if (w == 5)
         return -1;
-    rr->header_seen = 1; /* a header, if any, comes first */
+    if (w < 3)
+        rr->header_seen = 1; /* a header, if any, comes before the first joint */
     if (w == 3)
         rc = read_frame(rr, fields + 1, nf - 1);
     else if (w == 4)
@@ -395,13 +396,28 @@ static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len)
     return 0;
 }
 
+int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
+                       swarmik_robot *robot)
+{
+    char prefix[256];
+    size_t len, k;
+    long lines = 0;
+    if (looks_like_xml(fp, prefix, sizeof prefix, &len))
+        return cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot);
+    robot->n = 0;
+    if (base != NULL || tip != NULL) {
+        cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");
+        return CLI_EXIT_USAGE;
+    }
+    for (k = 0; k < len; k++) /* the blank lines skipped still count */
+        lines += prefix[k] == '\n';
+    return robot_read(fp, name, msg, lines, robot);
+}
+
 int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
                          swarmik_robot *robot)
 {
-    char prefix[256];
     const char *name;
-    size_t len, k;
-    long lines = 0;
     FILE *fp;
     int rc;
     if (path == NULL) {
@@ -415,17 +431,7 @@ int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const ch
     fp = cli_open_input(msg, path, &name);
     if (fp == NULL)
         return CLI_EXIT_NOINPUT;
-    if (looks_like_xml(fp, prefix, sizeof prefix, &len)) {
-        rc = cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot);
-    } else if (base != NULL || tip != NULL) {
-        cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");
-        robot->n = 0;
-        rc = CLI_EXIT_USAGE;
-    } else {
-        for (k = 0; k < len; k++) /* the blank lines skipped still count */
-            lines += prefix[k] == '\n';
-        rc = robot_read(fp, name, msg, lines, robot);
-    }
+    rc = cli_robot_read_any(fp, name, msg, base, tip, robot);
     cli_close_input(fp);
     return rc;
 }

@@ -53,6 +53,10 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot);
 int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
                          swarmik_robot *robot);
 
+/* The same on an open stream fp (name for messages): what the loader does after opening. */
+int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
+                       swarmik_robot *robot);
+
 /* cli_robot_load_chain without --base and --tip. */
 int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);
 

@@ -1,0 +1,6 @@
+<robot name="r">
+<link name="a"/>
+<link name="b"/>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+<axis xyz="0 0 0"/><limit lower="0" upper="1"/></joint>
+</robot>

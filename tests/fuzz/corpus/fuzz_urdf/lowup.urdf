@@ -1,0 +1,6 @@
+<robot name="r">
+<link name="a"/>
+<link name="b"/>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/>
+<limit lower="1" upper="0"/></joint>
+</robot>
