@@ -119,6 +119,7 @@
 #define swarmik_status_name SWARMIK_ABI(swarmik_status_name)
 #define swarmik_testfn_bound SWARMIK_ABI(swarmik_testfn_bound)
 #define swarmik_transform_mul SWARMIK_ABI(swarmik_transform_mul)
+#define swarmik_transform_quat SWARMIK_ABI(swarmik_transform_quat)
 #define swarmik_transform_rpy SWARMIK_ABI(swarmik_transform_rpy)
 
 #endif /* SWARMIK_ABI_H */

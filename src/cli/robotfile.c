@@ -87,8 +87,9 @@ static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, dou
         }
         nk = 4;
     } else if (nf != ROBOT_COLUMNS) {
-        cli_report(msg, name, line, "%s fields in a %s robot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
-                   nf < ROBOT_COLUMNS ? "too few" : "too many", row_kind_name[kind], nf, ROBOT_COLUMNS,
+        cli_report(msg, name, line, "%s fields in a %s%srobot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
+                   nf < ROBOT_COLUMNS ? "too few" : "too many", kind == ROW_REVOLUTE ? "" : row_kind_name[kind],
+                   kind == ROW_REVOLUTE ? "" : " ", nf, ROBOT_COLUMNS,
                    kind == ROW_CONTINUOUS ? " with min and max empty, or 4" : "");
         return -1;
     }
@@ -372,6 +373,11 @@ static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik
         return CLI_EXIT_DATAERR;
     }
     return 0;
+}
+
+int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
+{
+    return robot_read(fp, name, msg, 0, robot);
 }
 
 /*

@@ -68,6 +68,13 @@ void swarmik_cos_sin(swarmik_real angle, swarmik_real *c, swarmik_real *s)
     *s = r_sin(angle);
 }
 
+/* How far from orthonormal a given rotation may be (robot.h). */
+#ifdef SWARMIK_REAL_FLOAT
+#define ROT_TOL SWARMIK_R(1e-5)
+#else
+#define ROT_TOL SWARMIK_R(1e-9)
+#endif
+
 static const swarmik_real identity[12] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
 
 void swarmik_transform_mul(swarmik_real C[12], const swarmik_real A[12], const swarmik_real B[12])
@@ -140,11 +147,7 @@ void swarmik_transform_quat(const swarmik_real T[12], swarmik_real quat[4])
 /* SWARMIK_OK, or why T is not a rigid transform. */
 static swarmik_status check_transform(const swarmik_real T[12])
 {
-#ifdef SWARMIK_REAL_FLOAT
-    const swarmik_real tol = SWARMIK_R(1e-5);
-#else
-    const swarmik_real tol = SWARMIK_R(1e-9);
-#endif
+    const swarmik_real tol = ROT_TOL;
     int r, c;
     for (r = 0; r < 12; r++)
         if (!r_finite(T[r]))
@@ -322,8 +325,10 @@ static void general_reach(const swarmik_robot *robot, swarmik_real center[3], sw
     center[0] = robot->base[3];
     center[1] = robot->base[7];
     center[2] = robot->base[11];
-    /* 2n + 1 terms, each within a few ulps, plus the rotations' rounding (orthonormal to ~ulps) */
-    *radius = r * (SWARMIK_R(1) + SWARMIK_R(8 * robot->n + 8) * SWARMIK_REAL_EPSILON);
+    /* 2n + 1 terms, each within a few ulps; and each of the n + 2 rotations may
+     * stretch a length by up to ROT_TOL (what swarmik_robot_build accepts) */
+    *radius = r * (SWARMIK_R(1) + SWARMIK_R(8 * robot->n + 8) * SWARMIK_REAL_EPSILON +
+                   SWARMIK_R(robot->n + 2) * ROT_TOL);
 }
 
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
