@@ -7,7 +7,7 @@
 #               `swarmik robot` and for the preset robot files; 1e-12 m and
 #               1e-12 rad.  Double precision only (a float build prints that it
 #               is skipped).  Needs g++, liborocos-kdl-dev, libkdl-parser-dev and
-#               liburdfdom-dev (scripts/deps.sh kdl); skipped with a message without.
+#               liburdfdom-dev (mk/deps.sh kdl); skipped with a message without.
 #   make kdl-table   the README's table of worst differences (scripts/kdl_table.sh)
 
 KDL_CHECK := $(BUILD)/kdl_check
@@ -26,10 +26,10 @@ $(KDL_CHECK): src/tools/kdl_check.cpp
 kdl-test: $(CLI)
 	@if [ "$(REAL)" != double ] || [ "$(URDF)" != 1 ]; then \
 	    echo "kdl-test ($(REAL)): skipped: the 1e-12 check is for the double build with URDF=1"; \
-	elif sh scripts/deps.sh kdl >/dev/null 2>&1; then \
+	elif sh mk/deps.sh kdl >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory -s $(KDL_CHECK) && sh tests/kdl/run.sh $(CLI) $(KDL_CHECK) $(BUILD)/kdl-check.txt; \
 	else \
-	    echo "kdl-test: skipped: Orocos KDL, kdl_parser, urdfdom or g++ is not installed (sh scripts/deps.sh kdl)"; \
+	    echo "kdl-test: skipped: Orocos KDL, kdl_parser, urdfdom or g++ is not installed (sh mk/deps.sh kdl)"; \
 	fi
 
 kdl-table:
