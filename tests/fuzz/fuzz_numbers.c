@@ -39,7 +39,7 @@ static void check_put(double v, long lv, uint64_t uv, size_t cap)
  * The real parser's verdict r (and value v when r is OK) agrees with what the
  * text is, seen through strtod directly: only blank text is empty; a syntax
  * verdict means strtod cannot read the whole text; an accepted text is one
- * strtod reads whole, to v bit for bit; and a text strtod reads whole to a
+ * strtod reads whole, to v (the same value and sign); and a text strtod reads whole to a
  * finite value the build can hold is accepted.  The phrase the messages
  * quote names the verdict: "is a number" for OK alone, never the fallback
  * for a value outside the enum.
@@ -62,7 +62,7 @@ static void check_real_verdict(const char *text, cli_num r, double v)
     if (r == CLI_NUM_SYNTAX)
         fuzz_check(!whole);
     if (r == CLI_NUM_OK)
-        fuzz_check(whole && memcmp(&w, &v, sizeof w) == 0);
+        fuzz_check(whole && w == v && !signbit(w) == !signbit(v));
 #ifdef SWARMIK_REAL_FLOAT
     if (whole && isfinite(w) && fabs(w) <= (double)FLT_MAX)
 #else
