@@ -1,8 +1,11 @@
 # mk/bench.mk - make bench: speed and precision on this machine, beside Orocos KDL.
 #
-#   make bench                  everything in one run (about 15 s): FK ns, paper-setting
-#                               solves, the 100-point study, refined/hybrid on 1000 targets,
-#                               then the KDL peer on the same targets when KDL is installed
+#   make bench                  everything in one run (about 25 s): FK ns, paper-setting
+#                               solves and the baseline (../shared/baseline/baseline.c, when
+#                               there) beside them, the 100-point study, refined/hybrid on
+#                               1000 targets, rows/s through the CLI beside the library alone
+#                               (mk/bench_cli.sh), then the KDL peer on the same targets
+#                               when KDL is installed
 #   make bench BENCH_REPS=9     more repetitions (every figure is a median over them)
 #
 # The KDL peer (src/tools/kdl_peer.cpp) needs liborocos-kdl-dev and g++
@@ -27,10 +30,24 @@ $(KDL_PEER): src/tools/kdl_peer.cpp
 	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_peer.cpp $$(pkg-config --libs orocos-kdl)
 
-bench: $(BENCH)
+# The yardstick of issue 15's speed ratios: a plain C port of the paper outside the
+# project (../shared/baseline/baseline.c, built with the line of its first comment).
+BASELINE_SRC ?= ../shared/baseline/baseline.c
+BASELINE := $(BUILD)/baseline
+BASELINE_CC ?= gcc
+$(BASELINE): $(BASELINE_SRC)
+	@mkdir -p $(@D)
+	$(BASELINE_CC) -O2 -std=c99 -D_DEFAULT_SOURCE $(BASELINE_SRC) -o $@ -lm
+
+bench: $(BENCH) $(CLI)
 	@echo "make bench: $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
+	@if [ -f $(BASELINE_SRC) ]; then $(MAKE) --no-print-directory $(BASELINE) >/dev/null; fi
 	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
-	    --targets-out $(BUILD)/bench-targets.csv | tee $(BUILD)/bench.out
+	    --targets-out $(BUILD)/bench-targets.csv \
+	    $$([ -f $(BASELINE_SRC) ] && echo --baseline $(BASELINE)) | tee $(BUILD)/bench.out
+	@[ -f $(BASELINE_SRC) ] || { echo; echo "== baseline: skipped: $(BASELINE_SRC) is not here"; }
+	@echo; echo "== cli: rows per second through $(CLI) (files in and out, median of 3), beside the library alone"
+	@sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out | tee $(BUILD)/bench-cli.out
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory $(KDL_PEER) >/dev/null && \
 	    echo && echo "== peer: Orocos KDL ChainIkSolverPos_LMA, position-only weights, random restarts, same targets" && \

@@ -10,6 +10,7 @@
 NUMBERS := $(BUILD)/check_numbers
 NUMBERS_COUNT ?= 150000
 NUMBERS_LONG_COUNT ?= 20000000
+NUMBERS_PORTABLE_COUNT ?= 20000
 
 .PHONY: numbers-test numbers-long
 
@@ -17,8 +18,14 @@ $(NUMBERS): tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cl
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
 
-numbers-test: $(NUMBERS)
+# the same tests on the 32-bit-product path of compilers without a 128-bit type
+$(NUMBERS)-portable: tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
+
+numbers-test: $(NUMBERS) $(NUMBERS)-portable
 	$(NUMBERS) $(NUMBERS_COUNT)
+	$(NUMBERS)-portable $(NUMBERS_PORTABLE_COUNT)
 
 numbers-long: $(NUMBERS)
 	$(NUMBERS) $(NUMBERS_LONG_COUNT)

@@ -139,17 +139,6 @@ int cli_parse_seed(const char *arg, uint64_t *seed, char *err, size_t errlen)
     return -1;
 }
 
-/* Append what snprintf made of one value; -1 when it did not fit. */
-static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
-{
-    if (n < 0 || (size_t)n >= cap - *pos) {
-        buf[*pos] = '\0';
-        return -1;
-    }
-    *pos += (size_t)n;
-    return 0;
-}
-
 /* The build's own precision: a value read back must be the value written. */
 #ifdef SWARMIK_REAL_FLOAT
 #define READBACK CLI_READBACK_FLOAT
@@ -157,43 +146,64 @@ static int put_fmt(char *buf, size_t cap, size_t *pos, int n)
 #define READBACK CLI_READBACK_DOUBLE
 #endif
 
-int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
+/* Append n bytes of s and a NUL; -1 (buf as it was, NUL at *pos) when they do not fit. */
+static int put_bytes(char *buf, size_t cap, size_t *pos, const char *s, size_t n)
 {
-    char tmp[CLI_REAL_TEXT_MAX];
-    size_t n;
     if (*pos >= cap)
         return -1;
-    /* The fewest digits that read back to the same value (shortest.c), so a
-     * 1e-9 m answer survives the CSV and short values stay short. */
-    n = cli_real_text(tmp, v, READBACK);
     if (n >= cap - *pos) {
         buf[*pos] = '\0';
         return -1;
     }
-    memcpy(buf + *pos, tmp, n + 1);
+    memcpy(buf + *pos, s, n);
     *pos += n;
+    buf[*pos] = '\0';
     return 0;
+}
+
+int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
+{
+    char tmp[CLI_REAL_TEXT_MAX];
+    /* The fewest digits that read back to the same value (shortest.c), so a
+     * 1e-9 m answer survives the CSV and short values stay short. */
+    size_t n = cli_real_text(tmp, v, READBACK);
+    return put_bytes(buf, cap, pos, tmp, n);
 }
 
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)
 {
-    if (*pos >= cap)
-        return -1;
-    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%s", s));
+    return put_bytes(buf, cap, pos, s, strlen(s));
+}
+
+/* Decimal digits of v, no printf (these run for every field of every row). */
+static size_t u64_text(char out[24], uint64_t v)
+{
+    char rev[24];
+    size_t n = 0, k;
+    do {
+        rev[n++] = (char)('0' + v % 10);
+        v /= 10;
+    } while (v != 0);
+    for (k = 0; k < n; k++)
+        out[k] = rev[n - 1 - k];
+    return n;
 }
 
 int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v)
 {
-    if (*pos >= cap)
-        return -1;
-    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%llu", (unsigned long long)v));
+    char tmp[24];
+    return put_bytes(buf, cap, pos, tmp, u64_text(tmp, v));
 }
 
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v)
 {
-    if (*pos >= cap)
-        return -1;
-    return put_fmt(buf, cap, pos, snprintf(buf + *pos, cap - *pos, "%ld", v));
+    char tmp[24];
+    /* The magnitude as unsigned: -LONG_MIN does not fit a long. */
+    unsigned long m = v < 0 ? (unsigned long)(-(v + 1)) + 1u : (unsigned long)v;
+    size_t n = 0;
+    if (v < 0)
+        tmp[n++] = '-';
+    return put_bytes(buf, cap, pos, tmp, n + u64_text(tmp + n, (uint64_t)m));
 }
 
 FILE *cli_open_input(FILE *msg, const char *path, const char **name)

@@ -60,6 +60,17 @@ static int floor_log10_pow2(int eb)
     return -(int)((((long)-eb * 78913L) >> 18) + 1);
 }
 
+/* 64 x 64 -> 128 bits: the compiler's 128-bit type where it has one (one
+ * instruction on x86-64), else four 32-bit products (tests/numbers builds both). */
+#if defined(__SIZEOF_INT128__) && !defined(SHORTEST_PORTABLE)
+__extension__ typedef unsigned __int128 u128;
+static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+{
+    u128 p = (u128)a * b;
+    *hi = (uint64_t)(p >> 64);
+    *lo = (uint64_t)p;
+}
+#else
 static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 {
     const uint64_t m = UINT64_C(0xffffffff);
@@ -69,6 +80,7 @@ static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
     *lo = (mid << 32) | (p00 & m);
     *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
 }
+#endif
 
 /* p[0..2] (p[2] most significant) >> r as 64 bits; -1 when it does not fit. */
 static int shr192(const uint64_t p[3], int r, uint64_t *out)
@@ -374,9 +386,10 @@ static int reads_back(uint64_t cand, const scaled_bound *lo, const bound *blo,
     return 1;
 }
 
+/* Digits of x >= 1 (f is 18 or 19 digits long: start there). */
 static int digit_count(uint64_t x)
 {
-    int n = 1;
+    int n = x >= pow10_u64[17] ? 18 : 1;
     while (n < 20 && x >= pow10_u64[n])
         n++;
     return n;

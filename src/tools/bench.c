@@ -1,7 +1,7 @@
 /*
  * bench.c - swarmik speed and precision on this machine (make bench).
  *
- *   bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]
+ *   bench [--reps N] [--targets N] [--seed S] [--targets-out FILE] [--baseline PROGRAM]
  *   bench --solve WHAT   one solve only, for instruction counts under callgrind
  *                        (make bench-callgrind): fk (1000 reference FKs), fk-fast (1000),
  *                        abc, abc-libm, abc-full (no incremental path), gabc,
@@ -11,10 +11,14 @@
  * Prints, one section after another:
  *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
  *           incremental one-joint move; median of 5N samples of 100000 calls
+ *   rates   rows/s of the library work behind one row of the CLI's sample
+ *           and fk (mk/bench_cli.sh sets the CLI's own rows/s beside them)
  *   paper   ms per solve at the paper's settings: ABC NP=100 x 500 cycles
  *           (default objective with fast sin/cos: standard, without the
  *           incremental path, gbest-guided; and the libm reference), PSO
  *           300 x 500 (default and libm); median of 5N solves
+ *   baseline with --baseline PROGRAM (../shared/baseline/baseline.c built), right
+ *           after the paper runs: its ABC and PSO mean ms beside ours, the speedup
  *   study   seconds for the 100-point study, ABC and PSO at paper settings
  *   ik      the refined and combined modes on --targets sampled reachable
  *           targets (uniform joints within limits, FK): success at 1e-6 and
@@ -213,17 +217,60 @@ static double pso_solve(const swarmik_real target[3], int libm, uint64_t seed, d
     return solve_with(&cfg, target, libm, seed, NULL, f);
 }
 
-static void paper_row(const char *name, double t[], double f[], int reps)
+static double mean_of(const double *v, int n)
 {
-    double m = median(t, reps);
-    printf("%s,%.3f,%.3f,%.3g\n", name, 1e3 * m, 1e3 * minimum(t, reps), median(f, reps));
+    double s = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        s += v[i];
+    return n > 0 ? s / n : 0.0;
 }
+
+/* Prints the row; returns the mean in ms (the baseline reports means). */
+static double paper_row(const char *name, double t[], double f[], int reps)
+{
+    double mean = mean_of(t, reps), m = median(t, reps);
+    printf("%s,%.3f,%.3f,%.3g\n", name, 1e3 * m, 1e3 * minimum(t, reps), median(f, reps));
+    return 1e3 * mean;
+}
+
+/*
+ * ../shared/baseline/baseline.c (a plain C port of the paper: naive 4x4 FK,
+ * ABC and PSO at the paper's settings), run right after our own paper runs
+ * so that both see the same machine: its means beside ours.
+ */
+static void bench_baseline(const char *program, int runs, double abc_ms, double pso_ms)
+{
+    char cmd[1024], line[512];
+    double babc = 0, bpso = 0;
+    FILE *fp;
+    snprintf(cmd, sizeof cmd, "'%s' %d 100 500", program, runs);
+    fp = popen(cmd, "r");
+    if (fp == NULL) {
+        printf("\n== baseline: skipped: cannot run %s\n", program);
+        return;
+    }
+    while (fgets(line, sizeof line, fp) != NULL)
+        (void)sscanf(line, "abc mean time %lf ms, pso %lf ms", &babc, &bpso);
+    if (pclose(fp) != 0 || babc <= 0 || bpso <= 0) {
+        printf("\n== baseline: skipped: %s gave no 'abc mean time' line\n", program);
+        return;
+    }
+    printf("\n== baseline: the plain C port (../shared/baseline/baseline.c, naive 4x4 FK), %d runs\n", runs);
+    printf("== right after the paper runs above; speedup = baseline mean / swarmik mean (targets: >= 6x)\n");
+    printf("solver,baseline_mean_ms,swarmik_mean_ms,speedup\n");
+    printf("abc_np100_500,%.3f,%.3f,%.2f\n", babc, abc_ms, babc / abc_ms);
+    printf("pso_300x500,%.3f,%.3f,%.2f\n", bpso, pso_ms, bpso / pso_ms);
+}
+
+static const char *baseline_program; /* --baseline PROGRAM, or NULL */
 
 static void bench_paper(int reps, uint64_t seed)
 {
     double t[MAX_SAMPLES], f[MAX_SAMPLES], fi[MAX_SAMPLES] = {0}, fs[MAX_SAMPLES];
     swarmik_real target[3];
     int r, same = 1;
+    double abc_ms, pso_ms;
     paper_target(target);
     printf("\n== paper: one solve at the paper's settings, manual target 45,0,45,0,45,0,0 deg\n");
     printf("== (%d seeds; targets: ABC <= 2.5 ms, PSO <= 10 ms; min = least disturbed by other load)\n", reps);
@@ -231,7 +278,7 @@ static void bench_paper(int reps, uint64_t seed)
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 1, seed + (uint64_t)r, &fi[r]);
     memcpy(fs, fi, (size_t)reps * sizeof fs[0]);
-    paper_row("abc_np100_500", t, fs, reps); /* median() sorts: keep fi in seed order */
+    abc_ms = paper_row("abc_np100_500", t, fs, reps); /* median() sorts: keep fi in seed order */
     for (r = 0; r < reps; r++) {
         t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 0, seed + (uint64_t)r, &f[r]);
         if (f[r] != fi[r])
@@ -246,11 +293,13 @@ static void bench_paper(int reps, uint64_t seed)
     paper_row("gbest_abc_np100_500", t, f, reps);
     for (r = 0; r < reps; r++)
         t[r] = pso_solve(target, 0, seed + (uint64_t)r, &f[r]);
-    paper_row("pso_300x500", t, f, reps);
+    pso_ms = paper_row("pso_300x500", t, f, reps);
     for (r = 0; r < reps; r++)
         t[r] = pso_solve(target, 1, seed + (uint64_t)r, &f[r]);
     paper_row("pso_300x500_libm", t, f, reps);
     printf("abc_incremental_same_results,%s\n", same ? "yes" : "NO");
+    if (baseline_program != NULL)
+        bench_baseline(baseline_program, 10, abc_ms, pso_ms);
 }
 
 /* Uniform joints within limits, FK: reachable targets, seeded. */
@@ -392,6 +441,45 @@ static void bench_ik(int n, int reps, uint64_t seed, const char *out)
     bench_abc_refine(tg, n, seed, us);
 }
 
+/*
+ * The library work behind one row of the CLI's `sample` (a derived seed,
+ * one uniform draw per joint, the FK) and `fk` (the FK), without the CLI:
+ * the rate the pipeline would reach if reading and writing cost nothing.
+ * mk/bench_cli.sh divides the CLI's own rows/s by these.
+ */
+#define RATE_ROWS 100000L
+static void bench_rates(int reps)
+{
+    double ts[MAX_SAMPLES], tf[MAX_SAMPLES], acc = 0;
+    swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
+    int r, j;
+    long i;
+    for (r = 0; r < reps; r++) {
+        double t = now_s();
+        for (i = 0; i < RATE_ROWS; i++) {
+            swarmik_rng rng;
+            swarmik_rng_seed(&rng, swarmik_seed_derive(1, (uint64_t)i), 54);
+            for (j = 0; j < robot.n; j++)
+                q[j] = swarmik_rng_range(&rng, robot.joint[j].qmin, robot.joint[j].qmax);
+            swarmik_fk_position(&robot, q, p);
+            acc += (double)p[0];
+        }
+        ts[r] = now_s() - t;
+        t = now_s();
+        for (i = 0; i < RATE_ROWS; i++) {
+            swarmik_fk_position(&robot, fkq[i & (FK_VECTORS - 1)], p);
+            acc += (double)p[0];
+        }
+        tf[r] = now_s() - t;
+    }
+    sink = acc;
+    printf("\n== rates: the library work of one CLI row, without the CLI (%ld rows, median of %d)\n",
+           RATE_ROWS, reps);
+    printf("job,library_rows_per_s\n");
+    printf("sample,%.0f\n", (double)RATE_ROWS / median(ts, reps));
+    printf("fk,%.0f\n", (double)RATE_ROWS / median(tf, reps));
+}
+
 /* One unit of work, nothing printed but its result: callgrind counts it (make bench-callgrind). */
 static int solve_one(const char *what)
 {
@@ -467,8 +555,11 @@ int main(int argc, char **argv)
             out = argv[++i];
         else if (strcmp(argv[i], "--solve") == 0 && i + 1 < argc)
             solve = argv[++i];
+        else if (strcmp(argv[i], "--baseline") == 0 && i + 1 < argc)
+            baseline_program = argv[++i];
         else {
             fprintf(stderr, "usage: bench [--reps N] [--targets N] [--seed S] [--targets-out FILE]\n"
+                            "             [--baseline PROGRAM]\n"
                             "       bench --solve WHAT\n");
             return 2;
         }
@@ -478,6 +569,7 @@ int main(int argc, char **argv)
         return solve_one(solve);
     printf("swarmik bench: %s precision, the paper's 7-DOF arm, one thread\n", SWARMIK_REAL_NAME);
     bench_fk(5 * reps);
+    bench_rates(reps);
     bench_paper(5 * reps, seed);
     bench_study(reps < 3 ? reps : 3, seed);
     bench_ik(targets, reps, seed, out);
