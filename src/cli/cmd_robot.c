@@ -52,7 +52,7 @@ static void put_exact(char *buf, size_t cap, double v, int degrees, swarmik_real
     static const int digits[] = {9, 15, 16, 17};
     int k;
     if (v == 0.0)
-        v = 0.0;
+        v = fabs(v); /* -0 prints as 0 */
     for (k = 0; k < 4; k++) {
         double back;
         snprintf(buf, cap, "%.*g", digits[k], v);
