@@ -5,6 +5,9 @@
 #                         firmware limits below; under build/firmware/
 #   make firmware-run     the image under qemu-system-arm -M mps2-an386 with
 #                         semihosting; its exit status is the test's
+#   make firmware-run ROBOT=FILE [BASE=LINK TIP=LINK]
+#                         the same example for a robot file or a URDF chain
+#                         (swarmik robot --format c): the hybrid solves a target
 #   make firmware-check   heap-free link: the Cortex-M4F library linked with
 #                         -nostdlib against libm and libgcc only
 #   make firmware-riscv   the same sources for rv32imafc (riscv64-unknown-elf-)
@@ -59,8 +62,13 @@ FW_DIR := examples/firmware
 # The build checks' own sources (heap-free link, sizes), apart from the example.
 FW_CHECKS := tests/firmware
 FW_SRC := $(FW_DIR)/startup.c $(FW_DIR)/semihost.c $(FW_DIR)/main.c
-FW_OBJ := $(FW_SRC:$(FW_DIR)/%.c=$(FW_BUILD)/obj/fw/%.o)
-FW_IMAGE := $(FW_BUILD)/swarmik-fw.elf
+# make firmware-run ROBOT=FILE [BASE=LINK TIP=LINK]: the example for that robot
+# (a robot file or a URDF), from `swarmik robot --format c` (the host CLI),
+# in its own folder.
+ROBOT ?=
+FW_APP := $(FW_BUILD)$(if $(ROBOT),/robot)
+FW_OBJ := $(FW_SRC:$(FW_DIR)/%.c=$(FW_APP)/obj/fw/%.o)
+FW_IMAGE := $(FW_APP)/swarmik-fw.elf
 # The example compiles against its library's generated build_config.h (the
 # -D flags must agree with it, or config.h stops the compile).
 FW_ALL_CFLAGS = -I$(FW_BUILD)/include -Iinclude -DSWARMIK_REAL_FLOAT $(FW_LIMITS) $(SWARMIK_WARN) \
@@ -68,7 +76,7 @@ FW_ALL_CFLAGS = -I$(FW_BUILD)/include -Iinclude -DSWARMIK_REAL_FLOAT $(FW_LIMITS
 # Our objects, the library, libm (sinf, cosf), newlib-nano's libc only for
 # mem* should the compiler emit them (see firmware-check), and libgcc.
 FW_LDFLAGS = $(FW_CPU) -nostdlib -T $(FW_DIR)/mps2-an386.ld -Wl,--gc-sections \
-             -Wl,-Map=$(FW_BUILD)/swarmik-fw.map
+             -Wl,-Map=$(FW_APP)/swarmik-fw.map
 FW_QEMU := qemu-system-arm -M mps2-an386 -icount shift=0 -display none -monitor none -serial null \
            -semihosting-config enable=on,target=native
 
@@ -90,8 +98,18 @@ $(FW_LIB): fw-force
 	@$(MAKE) --no-print-directory O=$(FW_O) CROSS_COMPILE=$(FW_CROSS) CC=$(FW_CC) \
 	    AR=$(FW_CROSS)ar REAL=float CFLAGS='$(FW_OPT)' CPPFLAGS='$(FW_LIMITS)' lib
 
+ifneq ($(ROBOT),)
+FW_ALL_CFLAGS += -DSWARMIK_FW_ROBOT -I$(FW_APP)
+$(FW_APP)/obj/fw/main.o: $(FW_APP)/robot_def.h
+# Written every time, replaced only when it changed (then main.o is rebuilt).
+$(FW_APP)/robot_def.h: fw-force $(CLI)
+	@mkdir -p $(@D)
+	$(CLI) robot --robot $(ROBOT) $(if $(BASE),--base $(BASE)) $(if $(TIP),--tip $(TIP)) --format c > $@.tmp
+	@cmp -s $@.tmp $@ 2>/dev/null && rm -f $@.tmp || mv $@.tmp $@
+endif
+
 DEPFILES += $(FW_OBJ:.o=.d)
-$(FW_BUILD)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_BUILD)/obj/fw/%.d | $(FW_LIB)
+$(FW_APP)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_APP)/obj/fw/%.d | $(FW_LIB)
 	@mkdir -p $(@D)
 	$(FW_CC) -MMD -MP $(FW_ALL_CFLAGS) -c $< -o $@
 
@@ -142,7 +160,7 @@ size: $(FW_LIB) $(FW_IMAGE)
 	@echo "library $(FW_LIB), every module (text includes constants):"
 	@$(FW_CROSS)size -t $(FW_LIB) | awk '{ sub(/ \(ex .*/, ""); printf "  %7s %7s %7s  %s\n", $$1, $$2, $$3, $$6 }'
 	@echo "example image $(FW_IMAGE), --gc-sections, by origin (stack not included):"
-	@awk -f mk/mapsize.awk $(FW_BUILD)/swarmik-fw.map
+	@awk -f mk/mapsize.awk $(FW_APP)/swarmik-fw.map
 	@echo "state sizes in bytes (sizeof), float, by limits:"
 	@echo "  A: library defaults ($$(printf '#include "swarmik/config.h"\n' | $(FW_CC) -Iinclude -E -dM - | \
 	    awk '$$2 ~ /^SWARMIK_MAX_(JOINTS|DIM|POP)$$/ { printf "%s%s=%s", sep, $$2, $$3; sep = " " }'))"
@@ -167,6 +185,8 @@ firmware-test:
 	    $(MAKE) -s --no-print-directory firmware-check || exit 1; \
 	    if command -v qemu-system-arm >/dev/null 2>&1; then \
 	        $(MAKE) -s --no-print-directory firmware-run || exit 1; \
+	        $(MAKE) -s --no-print-directory firmware-run ROBOT=data/robots/panda.csv | \
+	            sed -n 's/^swarmik-fw: /swarmik-fw (ROBOT=data\/robots\/panda.csv): /p' | grep PASS || exit 1; \
 	    else echo "firmware-run: skipped, qemu-system-arm not installed (sh mk/deps.sh firmware)"; fi; \
 	else echo "firmware: skipped, $(FW_CC) or its newlib not installed (sh mk/deps.sh firmware)"; fi
 	@if command -v $(RV_CROSS)gcc >/dev/null 2>&1; then \

@@ -19,6 +19,13 @@
  *   PSO <= 1e-6 m: PSO reaches the float floor, the rounding of the float
  *     FK itself (below 5e-7 m, see tests/unit/test_precision.c).
  * A wrong solver lands decimetres away, so either bound catches it.
+ *
+ * Built with -DSWARMIK_FW_ROBOT (make firmware-run ROBOT=FILE [BASE=LINK
+ * TIP=LINK]: a robot file or a URDF), the robot is instead the
+ * swarmik_robot_def that `swarmik robot --format c` wrote into robot_def.h,
+ * built with swarmik_robot_build; the target is the FK of the joint vector
+ * at 37 % of every joint's range, and the hybrid solves it (errors by the
+ * library's float FK: there is no second FK of an arbitrary chain here).
  */
 #include <math.h>
 #include <stddef.h>
@@ -41,6 +48,10 @@
 #define HYBRID_BOUND_M 2e-5
 #endif
 #define SEED 1u
+
+#ifdef SWARMIK_FW_ROBOT
+#include "robot_def.h" /* swarmik robot --format c: static const swarmik_robot_def swarmik_robot_file */
+#endif
 
 /* Everything the solvers need, in .bss: sizes fixed by SWARMIK_MAX_* at build time. */
 static swarmik_robot robot;
@@ -137,6 +148,7 @@ static void put_vector(const char *name, const swarmik_real v[], int n, int degr
 }
 
 /* The paper's Table 1 in double: a, alpha (deg), d; the reference FK's own copy. */
+#ifndef SWARMIK_FW_ROBOT
 static const double paper_dh[SWARMIK_PAPER_JOINTS][3] = {
     {0.0, -90, 0.5}, {0.2, 90, 0.0}, {0.25, -90, 0.0}, {0.3, 90, 0.0},
     {0.2, -90, 0.0}, {0.2, 0, 0.0}, {0.1, 0, 0.05},
@@ -180,6 +192,16 @@ static double error_double(const swarmik_real q[], const swarmik_real target_q[]
     return sqrt((pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
                 (pa[2] - pb[2]) * (pa[2] - pb[2]));
 }
+#else
+/* An arbitrary chain: the library's own FK (float) of the answer and of the target's joints. */
+static double error_double(const swarmik_real q[], const swarmik_real target_q[])
+{
+    swarmik_real pa[3], pb[3];
+    swarmik_fk_position(&robot, q, pa);
+    swarmik_fk_position(&robot, target_q, pb);
+    return (double)swarmik_distance(pa, pb);
+}
+#endif
 
 /* Print one solver's answer; 1 when its double-checked error is within bound. */
 static int report(const char *name, const swarmik_result *r, const struct meter *m,
@@ -206,7 +228,11 @@ static int report(const char *name, const swarmik_result *r, const struct meter 
     fw_put_sci(swarmik_distance(p, target), 3);
     fw_puts(" (float FK), ");
     fw_put_sci((float)err, 3);
+#ifdef SWARMIK_FW_ROBOT
+    fw_puts(" (FK of the target's joints)");
+#else
     fw_puts(" (double FK)");
+#endif
     fw_puts(err <= bound ? " <= " : " > ");
     fw_put_sci((float)bound, 1);
     fw_puts(err <= bound ? " ok\n" : " FAIL\n");
@@ -241,6 +267,37 @@ static int solve(swarmik_solver_kind kind, const char *name, const swarmik_real 
     return report(name, swarmik_solver_result(&solver), &m, target, target_q, bound);
 }
 
+#ifdef SWARMIK_FW_ROBOT
+/* The robot of robot_def.h: the hybrid on the FK of the joints at 37 % of their ranges. */
+static int main_robot_file(void)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS], target[3];
+    int i;
+    if (swarmik_robot_build(&robot, &swarmik_robot_file) != SWARMIK_OK) {
+        fw_puts("swarmik-fw: the robot of robot_def.h is refused\n");
+        return 2;
+    }
+    for (i = 0; i < robot.n; i++)
+        q[i] = robot.joint[i].qmin + SWARMIK_R(0.37) * (robot.joint[i].qmax - robot.joint[i].qmin);
+    swarmik_fk_position(&robot, q, target);
+    fw_puts("robot: ");
+    fw_put_long(robot.n);
+    fw_puts(" joints, from robot_def.h\n");
+    put_vector("target (m), FK of the joints at 37 % of their ranges:", target, 3, 0);
+    if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK) {
+        fw_puts("swarmik-fw: cannot set up the IK problem\n");
+        return 2;
+    }
+    if (!solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
+               HYBRID_BOUND_M)) {
+        fw_puts("swarmik-fw: FAIL\n");
+        return 1;
+    }
+    fw_puts("swarmik-fw: PASS\n");
+    return 0;
+}
+#endif
+
 int main(void)
 {
     static const swarmik_real pose_deg[SWARMIK_PAPER_JOINTS] = {45, 0, 45, 0, 45, 0, 0};
@@ -250,6 +307,9 @@ int main(void)
     fw_puts("swarmik " SWARMIK_VERSION " firmware example: Cortex-M4F, " SWARMIK_REAL_NAME "\n");
     meter_start();
     meter_check();
+#ifdef SWARMIK_FW_ROBOT
+    return main_robot_file(); /* the paper's path below stays compiled, and checked */
+#endif
     swarmik_robot_paper(&robot);
     for (i = 0; i < SWARMIK_PAPER_JOINTS; i++)
         q[i] = swarmik_deg2rad(pose_deg[i]);
