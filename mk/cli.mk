@@ -26,3 +26,9 @@ uninstall-man:
 .PHONY: golden-test
 golden-test: $(CLI)
 	@sh tests/golden/run.sh $(CLI) $(REAL)
+
+# pose-cli-test (in make test, both precisions): 6-D and 5-D targets made and checked by
+# tests/cli/pose.awk (FK and quaternions written apart), bad orientations refused.
+.PHONY: pose-cli-test
+pose-cli-test: $(CLI)
+	@sh tests/cli/pose.sh $(CLI) $(REAL)

@@ -7,6 +7,7 @@
  * the rows of one process).  The row id is the `id` column, or else the data
  * row's number (1 for the first row after the header, bad rows counted).
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
@@ -28,6 +29,8 @@ typedef struct solve_run {
     FILE *msg;                /* messages (stderr; NULL: none) */
     cli_table t;
     int xcol[3], id_col;
+    swarmik_ik_mode mode;     /* from the columns: position, pose (qx..qw) or axis (ax..az) */
+    int ocol[4];              /* the orientation's columns */
     FILE *trace;
     uint64_t id;
     swarmik_solver solver;    /* the current row's solve */
@@ -73,9 +76,14 @@ static void write_headers(const solve_run *run)
 {
     int j, n = run->robot->n;
     fputs("id,solver,x,y,z", stdout);
+    if (run->mode == SWARMIK_IK_POSE)
+        fputs(",qx,qy,qz,qw", stdout);
+    else if (run->mode == SWARMIK_IK_AXIS)
+        fputs(",ax,ay,az", stdout);
     for (j = 0; j < n; j++)
         printf(",q%d", j + 1);
-    printf(",error_m,iterations,best_iteration,evaluations%s,status\n",
+    printf(",error_m%s,iterations,best_iteration,evaluations%s,status\n",
+           run->mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
            run->a->no_times ? "" : ",solution_time_s,compute_time_s");
     if (run->trace == NULL)
         return;
@@ -85,24 +93,57 @@ static void write_headers(const solve_run *run)
     fputs(run->a->no_times ? "\n" : ",elapsed_s\n", run->trace);
 }
 
-/* Solve the current row's target and write its output row. */
-static int solve_target(solve_run *run, const swarmik_real target[3])
+/* The row's problem: position, pose or axis by the columns. */
+static swarmik_status make_problem(const solve_run *run, const swarmik_real target[3],
+                                   const swarmik_real orient[4], swarmik_ik *ik, swarmik_problem *problem)
 {
-    const swarmik_solver_config *cfg = &run->a->config;
+    swarmik_real w = (swarmik_real)run->a->rot_weight;
+    if (run->mode == SWARMIK_IK_POSE)
+        return swarmik_ik_init_pose(ik, run->robot, target, orient, w, problem);
+    if (run->mode == SWARMIK_IK_AXIS)
+        return swarmik_ik_init_axis(ik, run->robot, target, orient, w, problem);
+    return swarmik_ik_init(ik, run->robot, target, problem);
+}
+
+/*
+ * The solver's stop tolerance for this row: with --stop-at-tol (and always
+ * for the hybrid, whose budget is one of restarts) the objective value at
+ * which both acceptance tolerances hold; else 0, the whole budget.
+ */
+static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_config *cfg)
+{
+    swarmik_real stop = swarmik_ik_objective_tol(ik, (swarmik_real)run->a->tol,
+                                                 (swarmik_real)run->a->tol_rot);
+    if (cfg->kind == SWARMIK_SOLVER_HYBRID)
+        cfg->u.hybrid.tol = stop;
+    else if (cfg->kind == SWARMIK_SOLVER_PSO)
+        cfg->u.pso.tol = run->a->stop_at_tol ? stop : 0;
+    else
+        cfg->u.abc.tol = run->a->stop_at_tol ? stop : 0;
+}
+
+/* Solve the current row's target and write its output row. */
+static int solve_target(solve_run *run, const swarmik_real target[3], const swarmik_real orient[4])
+{
+    swarmik_solver_config cfg = run->a->config;
     const swarmik_result *r;
     swarmik_hooks hooks;
     swarmik_problem problem;
     swarmik_ik ik;
+    swarmik_ik_verdict verdict;
+    swarmik_real pos_err, rot_err;
     char row[8192];
     size_t pos = 0;
     int bad = 0, k;
-    swarmik_status st = swarmik_ik_init(&ik, run->robot, target, &problem);
+    swarmik_status st = make_problem(run, target, orient, &ik, &problem);
+    if (st == SWARMIK_OK)
+        set_stop(run, &ik, &cfg);
     hooks.clock = run->a->no_times ? NULL : cli_clock;
     hooks.clock_ctx = NULL;
     hooks.trace = run->trace != NULL ? trace_row : NULL;
     hooks.trace_ctx = run;
     if (st == SWARMIK_OK)
-        st = swarmik_solver_init(&run->solver, cfg, &problem,
+        st = swarmik_solver_init(&run->solver, &cfg, &problem,
                                  swarmik_seed_derive(run->a->seed, run->id), &hooks);
     if (st == SWARMIK_OK)
         st = swarmik_solver_run(&run->solver) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
@@ -112,18 +153,28 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
         return -1;
     }
     r = swarmik_solver_result(&run->solver);
+    verdict = swarmik_ik_assess(&ik, r->x, r->f, (swarmik_real)run->a->tol, (swarmik_real)run->a->tol_rot,
+                                &pos_err, &rot_err);
     bad |= cli_put_u64(row, sizeof row, &pos, run->id);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
-    bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(cfg->kind));
-    if (cfg->refine)
+    bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(cfg.kind));
+    if (cfg.refine)
         bad |= cli_put_str(row, sizeof row, &pos, "+refine");
     for (k = 0; k < 3; k++) {
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, (double)target[k]);
     }
+    for (k = 0; k < (run->mode == SWARMIK_IK_POSE ? 4 : run->mode == SWARMIK_IK_AXIS ? 3 : 0); k++) {
+        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_real(row, sizeof row, &pos, (double)orient[k]);
+    }
     put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
-    bad |= cli_put_real(row, sizeof row, &pos, (double)r->f);
+    bad |= cli_put_real(row, sizeof row, &pos, (double)pos_err);
+    if (run->mode != SWARMIK_IK_POSITION) {
+        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_real(row, sizeof row, &pos, (double)rot_err);
+    }
     bad |= cli_put_str(row, sizeof row, &pos, ",");
     bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
     bad |= cli_put_str(row, sizeof row, &pos, ",");
@@ -137,8 +188,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
         bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
     }
     bad |= cli_put_str(row, sizeof row, &pos, ",");
-    bad |= cli_put_str(row, sizeof row, &pos,
-                       swarmik_ik_verdict_name(swarmik_ik_judge(&ik, r->f, swarmik_solver_tolerance(cfg))));
+    bad |= cli_put_str(row, sizeof row, &pos, swarmik_ik_verdict_name(verdict));
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (bad) {
         cli_report(run->msg, run->t.in.name, run->t.in.line, "output row too long");
@@ -150,11 +200,47 @@ static int solve_target(solve_run *run, const swarmik_real target[3])
     return 0;
 }
 
+/* How far from unit length a quaternion or axis may be (the issue's, and ROS's, tolerance). */
+#define CLI_UNIT_TOL 1e-6
+
+/* The row's quaternion or axis, checked for unit length: 0, or -1 after a message. */
+static int parse_orientation(const solve_run *run, swarmik_real orient[4])
+{
+    static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", ""}};
+    int k, n = run->mode == SWARMIK_IK_POSE ? 4 : 3, which = run->mode == SWARMIK_IK_POSE ? 0 : 1;
+    double v[4] = {0, 0, 0, 1}, norm = 0;
+    orient[0] = orient[1] = orient[2] = 0;
+    orient[3] = 1;
+    if (run->mode == SWARMIK_IK_POSITION)
+        return 0;
+    for (k = 0; k < n; k++) {
+        const char *f = run->t.fields[run->ocol[k]];
+        cli_num r = cli_parse_real(f, &v[k]);
+        if (r != CLI_NUM_OK) {
+            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' %s", names[which][k], f,
+                       cli_num_phrase(r));
+            return -1;
+        }
+        norm += v[k] * v[k];
+    }
+    norm = sqrt(norm);
+    if (!(norm > 0) || fabs(norm - 1) > CLI_UNIT_TOL) {
+        cli_report(run->msg, run->t.in.name, run->t.in.line,
+                   "%s has length %.9g, not 1 (within %g): %s", which == 0 ? "the quaternion qx,qy,qz,qw"
+                   : "the axis ax,ay,az", norm, CLI_UNIT_TOL,
+                   norm > 0 ? "normalise it" : "a zero vector has no direction");
+        return -1;
+    }
+    for (k = 0; k < n; k++)
+        orient[k] = (swarmik_real)v[k];
+    return 0;
+}
+
 /* Parse the current row: 0 and solved, or -1 after a message. */
 static int solve_row(solve_run *run)
 {
     static const char *const axis[3] = {"x", "y", "z"};
-    swarmik_real target[3];
+    swarmik_real target[3], orient[4];
     int k;
     run->id = (uint64_t)run->t.ordinal;
     if (run->id_col >= 0 && cli_parse_u64(run->t.fields[run->id_col], &run->id) != CLI_NUM_OK) {
@@ -178,7 +264,48 @@ static int solve_row(solve_run *run)
         }
         target[k] = (swarmik_real)v;
     }
-    return solve_target(run, target);
+    if (parse_orientation(run, orient) != 0)
+        return -1;
+    return solve_target(run, target, orient);
+}
+
+/*
+ * The optional orientation: all of qx,qy,qz,qw (pose) or all of ax,ay,az
+ * (axis) or none of them; 0, or -1 after a message.
+ */
+static int map_orientation(solve_run *run)
+{
+    static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", NULL}};
+    int col[2][4], found[2] = {0, 0}, g, k;
+    for (g = 0; g < 2; g++)
+        for (k = 0; k < 4 && names[g][k] != NULL; k++) {
+            col[g][k] = cli_table_column(&run->t, names[g][k]);
+            if (col[g][k] == -2)
+                return -1;
+            found[g] += col[g][k] >= 0;
+        }
+    run->mode = SWARMIK_IK_POSITION;
+    if (found[0] > 0 && found[1] > 0) {
+        cli_report(run->msg, run->t.in.name, run->t.header_line,
+                   "both an orientation (qx,qy,qz,qw) and a tool axis (ax,ay,az): give one of them");
+        return -1;
+    }
+    for (g = 0; g < 2; g++) {
+        int n = g == 0 ? 4 : 3;
+        if (found[g] == 0)
+            continue;
+        for (k = 0; k < n; k++)
+            if (col[g][k] < 0) {
+                cli_report(run->msg, run->t.in.name, run->t.header_line,
+                           "missing column '%s' (%s needs all of %s)", names[g][k],
+                           g == 0 ? "an orientation" : "a tool axis", g == 0 ? "qx,qy,qz,qw" : "ax,ay,az");
+                return -1;
+            }
+        for (k = 0; k < n; k++)
+            run->ocol[k] = col[g][k];
+        run->mode = g == 0 ? SWARMIK_IK_POSE : SWARMIK_IK_AXIS;
+    }
+    return 0;
 }
 
 static int map_columns(solve_run *run)
@@ -194,7 +321,9 @@ static int map_columns(solve_run *run)
             return -1;
     }
     run->id_col = cli_table_column(&run->t, "id");
-    return run->id_col == -2 ? -1 : 0;
+    if (run->id_col == -2)
+        return -1;
+    return map_orientation(run);
 }
 
 static int solve_stream(solve_run *run, FILE *fp, const char *name)

@@ -61,7 +61,18 @@ typedef struct cli_solve_args {
     int no_times;
     int strict;
     int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
+    double tol;          /* --tol: acceptance, m (default CLI_TOL) */
+    double tol_rot;      /* --tol-rot: acceptance, rad (default CLI_TOL) */
+    double rot_weight;   /* --rot-weight: m per rad in the swarm objective of pose targets */
+    int stop_at_tol;     /* --stop-at-tol: abc, pso, gabc stop once the answer is ok */
 } cli_solve_args;
+
+/* The default acceptance tolerances (m and rad): what float can resolve, else 1e-9. */
+#ifdef SWARMIK_REAL_FLOAT
+#define CLI_TOL 1e-5
+#else
+#define CLI_TOL 1e-9
+#endif
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);
 

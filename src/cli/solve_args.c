@@ -19,7 +19,8 @@
 
 enum {
     OPT_SOLVER = 1, OPT_POP, OPT_ITERS, OPT_LIMIT, OPT_SELECTION, OPT_VARIANT, OPT_C1, OPT_C2,
-    OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
+    OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
+    OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION
 };
 
@@ -52,7 +53,6 @@ static int tune_chi(swarmik_solver_config *cfg, const char *word, const char *ar
 static int tune_wstart(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_wend(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_tol(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
 
 static const solve_option solve_options[] = {
@@ -68,7 +68,10 @@ static const solve_option solve_options[] = {
     {{"w-start", 0, 1, OPT_WSTART}, K_PSO, tune_wstart, "w_start"},
     {{"w-end", 0, 1, OPT_WEND}, K_PSO, tune_wend, "w_end"},
     {{"vmax", 0, 1, OPT_VMAX}, K_PSO, tune_vmax, "vmax_frac"},
-    {{"tol", 't', 1, OPT_TOL}, K_ALL, tune_tol, "tol"},
+    {{"tol", 't', 1, OPT_TOL}, 0, NULL, NULL},
+    {{"tol-rot", 0, 1, OPT_TOL_ROT}, 0, NULL, NULL},
+    {{"rot-weight", 0, 1, OPT_ROT_WEIGHT}, 0, NULL, NULL},
+    {{"stop-at-tol", 0, 0, OPT_STOP_AT_TOL}, 0, NULL, NULL},
     {{"refine", 0, 0, OPT_REFINE}, K_ALL, tune_refine, "refine refine_cfg"},
     {{"seed", 's', 1, OPT_SEED}, 0, NULL, NULL},
     {{"robot", 'r', 1, OPT_ROBOT}, 0, NULL, NULL},
@@ -91,13 +94,19 @@ void cli_help_solve(FILE *out)
             "usage: swarmik solve [options] [FILE]\n"
             "\n"
             "Inverse kinematics for each target row of FILE (or stdin).  Input: CSV with\n"
-            "columns x,y,z in metres and an optional id (other columns are ignored).\n"
+            "columns x,y,z in metres and an optional id (other columns are ignored);\n"
+            "with qx,qy,qz,qw (a unit quaternion, Hamilton, the ROS/TUM order) the tool's\n"
+            "orientation too (6-D), with ax,ay,az the direction of the tool's z axis\n"
+            "(5-D: the rotation about it is free).\n"
             "Without an id column a row's id is its data row number (1 = first row after\n"
             "the header; bad rows count).\n"
             "Output: id,solver,x,y,z,q1..qN,error_m,iterations,best_iteration,evaluations,\n"
             "        solution_time_s,compute_time_s,status\n"
             "  x,y,z is the target, q the answer in degrees, error_m the distance from it in\n"
-            "  metres (the paper's Eq. 13), best_iteration the iteration that found it.\n"
+            "  metres (the paper's Eq. 13), best_iteration the iteration that found it.  A\n"
+            "  pose or axis target's qx,qy,qz,qw or ax,ay,az follow x,y,z, and\n"
+            "  rot_error_rad (the geodesic angle; for an axis the angle between the axes)\n"
+            "  follows error_m.\n"
             "\n"
             "  -a, --solver NAME    the algorithm (default abc):\n");
     for (k = 0; k < SWARMIK_SOLVER_KINDS; k++)
@@ -116,8 +125,14 @@ void cli_help_solve(FILE *out)
             "      --chi X          PSO constriction factor\n"
             "      --w-start W, --w-end W   PSO inertia weight, first and last iteration\n"
             "      --vmax F         PSO velocity clamp, share of each joint's range (0.5)\n"
-            "  -t, --tol T          stop a row once its error is <= T metres; default 0 runs\n"
-            "                       the whole budget, as the paper did (the hybrid: 1e-9 m)\n"
+            "  -t, --tol T          acceptance: a row is ok when its error is <= T metres\n"
+            "                       (default %g; 0: no criterion)\n"
+            "      --tol-rot R      and its rotation error <= R radians (default %g)\n"
+            "      --stop-at-tol    abc, pso, gabc: stop a row once it is ok; without it they\n"
+            "                       run the whole budget, as the paper did (the hybrid always\n"
+            "                       stops: its budget is one of restarts)\n"
+            "      --rot-weight W   metres per radian of rotation error in the swarm solvers'\n"
+            "                       objective for pose and axis targets (default %g)\n"
             "      --refine         polish each answer with bounded Levenberg-Marquardt\n"
             "                       (within the joint limits; solver column NAME+refine)\n"
             "  -s, --seed S         run seed, 0..2^64-1 (default 1)\n"
@@ -135,16 +150,15 @@ void cli_help_solve(FILE *out)
             "  -h, --help           this help\n"
             "  -V, --version        the version\n"
             "\n"
-            "status: ok             the answer (within the solver's tolerance, if it has one)\n"
-            "        not_converged  the error is above the solver's tolerance: --tol T, or\n"
-            "                       the hybrid's own (1e-9 m; 1e-5 m in float) without it\n"
+            "status: ok             the answer meets --tol (and --tol-rot), for every solver\n"
+            "        not_converged  it does not\n"
             "        unreachable    the target is farther from the first joint's axis point\n"
             "                       (0,0,d1) than |a1| + sum sqrt(a^2+d^2) of the other\n"
             "                       joints: no pose reaches it; solved best-effort anyway\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
-            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS);
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, CLI_TOL, CLI_TOL, SWARMIK_IK_ROT_WEIGHT);
 }
 
 /* ---- the handlers of the tuning options ---- */
@@ -269,22 +283,6 @@ static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *a
     return parse_nonneg(word, arg, &cfg->u.pso.vmax_frac, err, errlen);
 }
 
-/* --tol: where the solver stops early, and what `ok` means; the hybrid keeps its own for 0. */
-static int tune_tol(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
-{
-    swarmik_real tol;
-    if (parse_nonneg(word, arg, &tol, err, errlen) != 0)
-        return -1;
-    if (cfg->kind == SWARMIK_SOLVER_PSO)
-        cfg->u.pso.tol = tol;
-    else if (cfg->kind == SWARMIK_SOLVER_HYBRID) {
-        if (tol > 0)
-            cfg->u.hybrid.tol = tol;
-    } else
-        cfg->u.abc.tol = tol;
-    return 0;
-}
-
 static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
                        size_t errlen)
 {
@@ -376,10 +374,25 @@ static int apply_tuning(cli_solve_args *a, const char *const value[], char *err,
     return 0;
 }
 
+/* A tolerance or weight: finite, >= 0 (> 0 when positive is set). */
+static int parse_setting(const cli_opts *s, int positive, double *out, char *err, size_t errlen)
+{
+    if (cli_parse_real(s->arg, out) != CLI_NUM_OK || *out < 0 || (positive && !(*out > 0))) {
+        snprintf(err, errlen, "%.30s '%.40s': expected a finite number %s 0", s->word, s->arg,
+                 positive ? ">" : ">=");
+        return -1;
+    }
+    return 0;
+}
+
 /* The non-tuning options: 0, 1 to stop with rc in *rc, or -1 for a usage error. */
 static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
 {
     switch (id) {
+    case OPT_TOL: return parse_setting(s, 0, &a->tol, err, errlen);
+    case OPT_TOL_ROT: return parse_setting(s, 0, &a->tol_rot, err, errlen);
+    case OPT_ROT_WEIGHT: return parse_setting(s, 1, &a->rot_weight, err, errlen);
+    case OPT_STOP_AT_TOL: a->stop_at_tol = 1; return 0;
     case OPT_SOLVER:
         if (swarmik_solver_find(s->arg, &a->config.kind) != SWARMIK_OK) {
             unknown_solver(s->arg, err, errlen);
@@ -418,6 +431,9 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
     int id, k, rc = CLI_PARSE_OK;
     memset(a, 0, sizeof *a);
     a->seed = 1;
+    a->tol = CLI_TOL;
+    a->tol_rot = CLI_TOL;
+    a->rot_weight = SWARMIK_IK_ROT_WEIGHT;
     a->config.kind = SWARMIK_SOLVER_ABC;
     for (k = 0; k < N_OPTIONS; k++) {
         opts[k] = solve_options[k].opt;

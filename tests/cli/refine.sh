@@ -53,7 +53,8 @@ answers "$T/hybrid3" hybrid
 # status follows each solver's own tolerance.  The hybrid stops at 1e-9 m (1e-5 m in float) even
 # without --tol; one attempt (--iters 1) leaves some of these targets above it (2 of 25 with seed 1
 # in both precisions), and those rows, and only those, must say not_converged after their one attempt.
-# ABC without --tol has no criterion: its rows say ok however far off one cycle leaves them.
+# ABC is judged by the same default tolerance: one cycle leaves every row above it, so all say
+# not_converged (issue 12); --tol 0 asks for no criterion, and then every row says ok.
 if [ "$REAL" = float ]; then HTOL=9.99999974737875e-06; else HTOL=1e-9; fi
 "$S" solve --solver hybrid --iters 1 --no-times "$T/xyz" >"$T/hybrid1" 2>"$T/err"
 check "hybrid --iters 1 exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
@@ -66,10 +67,17 @@ check "hybrid --iters 1 status by its tolerance" "$(awk -F, -v tol="$HTOL" '
     END { print bad ? bad : (n == 25 && ok > 0 && nc > 0 ? "ok" : "n=" n " ok=" ok " not_converged=" nc) }' \
     "$T/hybrid1")"
 "$S" solve --solver abc --iters 1 --pop 4 --no-times "$T/xyz" >"$T/abc1" 2>/dev/null
-check "abc without --tol: always ok" "$(awk -F, '
+check "abc: not_converged above the default --tol" "$(awk -F, -v tol="$HTOL" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    { n++; if ($(c["status"]) != "ok") bad = "row " n " " $(c["status"]); if ($(c["error_m"]) > 1e-3) far++ }
+    { n++; e = $(c["error_m"]) + 0; st = $(c["status"])
+      if ((e > tol + 0 && st != "not_converged") || (e <= tol + 0 && st != "ok")) bad = "row " n " " e " " st
+      if (e > 1e-3) far++ }
     END { print bad ? bad : (n == 25 && far > 0 ? "ok" : "n=" n " far=" far) }' "$T/abc1")"
+"$S" solve --solver abc --iters 1 --pop 4 --tol 0 --no-times "$T/xyz" >"$T/abc0" 2>/dev/null
+check "abc --tol 0: no criterion, always ok" "$(awk -F, '
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { n++; if ($(c["status"]) != "ok") bad = "row " n " " $(c["status"]) }
+    END { print bad ? bad : (n == 25 ? "ok" : "n=" n) }' "$T/abc0")"
 
 "$S" solve --solver abc --iters 30 --refine --no-times "$T/xyz" >"$T/refined" 2>"$T/err"
 check "refine exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"

@@ -202,7 +202,9 @@ HDR="id,solver,x,y,z,q1,q2,q3,q4,q5,q6,q7,error_m,iterations,best_iteration,eval
 head -6 "$T/s5" >"$T/t5"
 run "solve" 0 "$T/t5" "$S" solve --iters 30
 line_is 1 "$HDR,solution_time_s,compute_time_s,status"; out_lines 6; err_empty
-ok_if "19 columns, status ok, times >= 0" "$(awk -F, 'NR > 1 && (NF != 19 || $19 != "ok" || $17 < 0 || $18 < $17 || $14 != 30) { bad++ }
+# status: ok exactly when error_m <= the default --tol (1e-9 m; 1e-5 m in float)
+if [ "$REAL" = float ]; then DTOL=1e-5; else DTOL=1e-9; fi
+ok_if "19 columns, status by the default tolerance, times >= 0" "$(awk -F, -v tol=$DTOL 'NR > 1 && (NF != 19 || ($19 == "ok") != ($13 + 0 <= tol + 0) || ($19 != "ok" && $19 != "not_converged") || $17 < 0 || $18 < $17 || $14 != 30) { bad++ }
     END { print bad ? bad " bad rows" : "ok" }' "$T/out")"
 ok_if "targets copied" "$(cut -d, -f1,3-5 "$T/out" | sed 1d | cmp -s - "$(sed 1d "$T/s5.xyz" | head -5 >"$T/x5"; echo "$T/x5")" && echo ok || echo differ)"
 run "solve --no-times" 0 "$T/t5" "$S" solve --iters 30 --no-times
@@ -265,7 +267,7 @@ run "nan tol" 2 "$T/row3" "$S" solve --tol nan
 err_has "--tol"
 
 # ---- status and tolerance ------------------------------------------------
-run "--tol early stop" 0 "$T/row3" "$S" solve --tol 0.05 --iters 400 --no-times
+run "--tol early stop" 0 "$T/row3" "$S" solve --tol 0.05 --stop-at-tol --iters 400 --no-times
 ok_if "stopped early with status ok" "$(awk -F, 'NR == 2 { print ($14 < 400 && $13 <= 0.05 && $17 == "ok") ? "ok" : $14 " " $13 " " $17 }' "$T/out")"
 run "--tol not reached" 0 "$T/row3" "$S" solve --tol 1e-12 --iters 3 --no-times
 ok_if "not_converged" "$(awk -F, 'NR == 2 { print ($17 == "not_converged" && $14 == 3) ? "ok" : $17 }' "$T/out")"

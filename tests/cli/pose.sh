@@ -1,0 +1,93 @@
+#!/bin/sh
+# tests/cli/pose.sh SWARMIK [REAL] - pose (6-D) and tool-axis (5-D) targets through the binary.
+#
+# Targets are the poses of sampled joint vectors, computed by tests/cli/pose.awk (forward
+# kinematics and quaternions written apart from the C code); every solver's answers are
+# checked there too: position and rotation error, limits, and the status the rows report.
+set -u
+S=${1:?usage: pose.sh SWARMIK [double|float]}
+REAL=${2:-double}
+HERE=$(cd "$(dirname "$0")" && pwd)
+ARM=$HERE/../../data/paper_arm.csv
+T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-pose.XXXXXX")
+trap 'rm -rf "$T"' EXIT INT TERM
+passed=0 failed=0
+check() { if [ "$2" = ok ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $2" >&2; fi; }
+# TOL the acceptance tolerance; REL how closely a number survives the build's precision
+if [ "$REAL" = float ]; then TOL=1e-5 REL=1e-4 ABS=1e-6 ECHO=1.2e-7; else TOL=1e-9 REL=1e-6 ABS=1e-9 ECHO=2.3e-16; fi
+
+"$S" sample -n 25 --seed 5 >"$T/s" || check "sample" "exit $?"
+awk -v robot="$ARM" -v mode=target -f "$HERE/pose.awk" "$T/s" >"$T/pose.csv"
+awk -v robot="$ARM" -v mode=target -v axis=1 -f "$HERE/pose.awk" "$T/s" >"$T/axis.csv"
+sed 1d "$T/pose.csv" >"$T/pose.csv.body"
+
+# judge FILE NAME: every row within TOL of its pose (by pose.awk), within limits, status ok,
+# and the reported errors those pose.awk computes (to 1e-6 relative, plus the tolerance).
+judge() {
+    awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$1" >"$T/judged"
+    check "$2" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
+        if ($2 + 0 > 1.01 * tol || $3 + 0 > 1.01 * tol) bad = "row " $1 " off: " $2 " m " $3 " rad"
+        if ($4 != 1) bad = "row " $1 " outside the limits"
+        if ($7 != "ok") bad = "row " $1 " status " $7
+        if ($5 + 0 > 2 * tol || $6 + 0 > 2 * tol) bad = "row " $1 " reports " $5 " " $6 }
+        END { print bad ? bad : (n == 25 ? "ok" : n " rows") }' "$T/judged")"
+}
+
+"$S" solve --solver hybrid --no-times "$T/pose.csv" >"$T/out" 2>"$T/err"
+check "6-D hybrid exit" "$( [ $? -eq 0 ] && echo ok || head -2 "$T/err")"
+check "6-D header" "$( [ "$(head -1 "$T/out")" = "id,solver,x,y,z,qx,qy,qz,qw,q1,q2,q3,q4,q5,q6,q7,error_m,rot_error_rad,iterations,best_iteration,evaluations,status" ] && echo ok || head -1 "$T/out")"
+check "6-D targets echoed" "$(cut -d, -f1,3-9 "$T/out" | sed 1d | paste -d, - "$T/pose.csv.body" | awk -F, -v echo=$ECHO '
+    { for (i = 1; i <= 8; i++) if ($i != $(i + 8) && ($i - $(i + 8)) ^ 2 > (echo * ($i < 0 ? -$i : $i)) ^ 2) bad = "row " $1 " column " i }
+    END { print bad ? bad : (NR == 25 ? "ok" : NR " rows") }')"
+judge "$T/out" "6-D hybrid reaches every pose (FK written apart)"
+
+"$S" solve --solver hybrid --no-times "$T/axis.csv" >"$T/out" 2>"$T/err"
+check "5-D hybrid exit" "$( [ $? -eq 0 ] && echo ok || head -2 "$T/err")"
+check "5-D header" "$( [ "$(head -1 "$T/out")" = "id,solver,x,y,z,ax,ay,az,q1,q2,q3,q4,q5,q6,q7,error_m,rot_error_rad,iterations,best_iteration,evaluations,status" ] && echo ok || head -1 "$T/out")"
+judge "$T/out" "5-D hybrid reaches every axis target (FK written apart)"
+
+# The swarm solvers (with a short budget, and with the final refinement, a local step that may
+# stay in a wrong basin) are judged honestly: ok exactly when both errors are within tolerance.
+"$S" solve --solver abc --iters 30 --refine --no-times "$T/pose.csv" >"$T/out" 2>"$T/err"
+awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$T/out" >"$T/judged"
+check "6-D abc --refine: status by both tolerances, most rows ok" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
+    want = ($2 + 0 <= 1.01 * tol && $3 + 0 <= 1.01 * tol) ? "ok" : "not_converged"
+    if ($7 != want) bad = "row " $1 ": " $2 " " $3 " says " $7; ok += $7 == "ok" }
+    END { print bad ? bad : (n == 25 && ok >= 15 ? "ok" : n " rows, " ok " ok") }' "$T/judged")"
+"$S" solve --solver pso --pop 30 --iters 20 --no-times "$T/pose.csv" >"$T/out" 2>"$T/err"
+awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$T/out" >"$T/judged"
+check "6-D pso: status by both tolerances" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
+    want = ($2 + 0 <= tol && $3 + 0 <= tol) ? "ok" : "not_converged"
+    if ($7 != want) bad = "row " $1 ": " $2 " " $3 " says " $7 }
+    END { print bad ? bad : (n == 25 ? "ok" : n " rows") }' "$T/judged")"
+check "6-D pso: reported errors are the pose's" "$(awk -F, -v rel=$REL -v abs=$ABS 'NR > 1 {
+    if (($5 - $2) ^ 2 > (rel * $2 + abs) ^ 2 || ($6 - $3) ^ 2 > (rel * $3 + abs) ^ 2) bad = "row " $1 ": " $0 }
+    END { print bad ? bad : "ok" }' "$T/judged")"
+
+# Bad orientations: the row is reported with file and line and skipped, exit 65.
+printf 'id,x,y,z,qx,qy,qz,qw\n1,0.3,0.2,0.9,0,0,0,1\n2,0.3,0.2,0.9,0,0,0.1,1\n3,0.3,0.2,0.9,0,0,0,0\n4,0.3,0.2,0.9,0,0,x,1\n' >"$T/bad.csv"
+"$S" solve --solver hybrid --iters 2 --no-times "$T/bad.csv" >"$T/out" 2>"$T/err"
+rc=$?
+check "bad quaternions: exit 65" "$( [ $rc -eq 65 ] && echo ok || echo "exit $rc")"
+check "bad quaternions: one row out" "$( [ "$(sed 1d "$T/out" | cut -d, -f1)" = 1 ] && echo ok || cat "$T/out")"
+check "off unit length named with file and line" "$(grep -q 'bad.csv:3: the quaternion qx,qy,qz,qw has length 1.00498' "$T/err" && echo ok || cat "$T/err")"
+check "zero quaternion" "$(grep -q 'bad.csv:4: .*zero vector' "$T/err" && echo ok || cat "$T/err")"
+check "not a number" "$(grep -q "bad.csv:5: qz: 'x'" "$T/err" && echo ok || cat "$T/err")"
+printf 'x,y,z,qx,qy,qz\n0.3,0.2,0.9,0,0,0\n' | "$S" solve --iters 2 >/dev/null 2>"$T/err"
+rc=$?
+check "missing qw" "$( [ $rc -eq 65 ] && grep -q "missing column 'qw'" "$T/err" && echo ok || echo "exit $rc $(cat "$T/err")")"
+printf 'x,y,z,qx,qy,qz,qw,ax,ay,az\n0.3,0.2,0.9,0,0,0,1,0,0,1\n' | "$S" solve --iters 2 >/dev/null 2>"$T/err"
+rc=$?
+check "both quaternion and axis" "$( [ $rc -eq 65 ] && grep -q "give one of them" "$T/err" && echo ok || echo "exit $rc $(cat "$T/err")")"
+printf 'x,y,z,ax,ay,az\n0.3,0.2,0.9,0,0,2\n' | "$S" solve --iters 2 >/dev/null 2>"$T/err"
+rc=$?
+check "axis off unit length" "$( [ $rc -eq 65 ] && grep -q "the axis ax,ay,az has length 2" "$T/err" && echo ok || echo "exit $rc $(cat "$T/err")")"
+"$S" solve --rot-weight 0 <"$T/pose.csv" >/dev/null 2>"$T/err"
+rc=$?
+check "--rot-weight 0 refused" "$( [ $rc -eq 2 ] && grep -q -- "--rot-weight" "$T/err" && echo ok || echo "exit $rc")"
+"$S" solve --tol-rot -1 <"$T/pose.csv" >/dev/null 2>"$T/err"
+rc=$?
+check "--tol-rot -1 refused" "$( [ $rc -eq 2 ] && echo ok || echo "exit $rc")"
+
+echo "pose-cli ($REAL): $passed checks, $failed failures"
+[ "$failed" -eq 0 ]
