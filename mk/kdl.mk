@@ -16,7 +16,6 @@ KDL_CXXFLAGS ?= -O2
 KDL_LIBS = -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)
 
 .PHONY: kdl-test kdl-table
-check-one: kdl-test
 
 $(KDL_CHECK): src/tools/kdl_check.cpp
 	@mkdir -p $(@D)

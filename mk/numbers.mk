@@ -14,9 +14,14 @@ NUMBERS_PORTABLE_COUNT ?= 20000
 
 .PHONY: numbers-test numbers-long
 
-$(NUMBERS): tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+DEPFILES += $(BUILD)/obj/numbers/numbers.d
+$(BUILD)/obj/numbers/%.o: tests/numbers/%.c $(BUILD)/obj/numbers/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
+	$(COMPILE) -Isrc/cli -c $< -o $@
+
+# shortest.o is the CLI's own object.
+$(NUMBERS): $(BUILD)/obj/numbers/numbers.o $(BUILD)/obj/cli/shortest.o
+	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 # the same tests on the 32-bit-product path of compilers without a 128-bit type
 $(NUMBERS)-portable: tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h

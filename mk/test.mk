@@ -10,9 +10,9 @@
 # prints "skipped" and why.  No suite measures time (make bench does).  Each
 # suite's rule sits with its area (mk/cli.mk, ...); new suites: one line here.
 
-.PHONY: test check check-one deps-test unit-test abi-test install-test
+.PHONY: test check check-one deps-test registry-test unit-test abi-test install-test
 
-test: deps-test
+test: deps-test registry-test
 	$(MAKE) --no-print-directory REAL=double check-one
 	$(MAKE) --no-print-directory REAL=float check-one
 	$(MAKE) --no-print-directory install-test
@@ -20,6 +20,11 @@ check: test
 
 deps-test:
 	@sh mk/deps.sh test
+
+# Keeps this file the one list: a suite registered elsewhere fails make test.
+registry-test:
+	@if grep -n '^\(check-one\|test\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
+	    echo "registry-test: FAIL: register the suites above in mk/test.mk instead" >&2; exit 1; fi
 
 # --- once per make test --------------------------------------------------------
 test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
@@ -37,6 +42,7 @@ check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
 check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)
 check-one: fuzz-replay       # mk/hardening.mk: fuzz seeds and past crashes
 check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs printf/strtod
+check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
 
 unit-test: $(UNIT) $(CLI)
 	$(UNIT)
