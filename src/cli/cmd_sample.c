@@ -16,7 +16,7 @@
 /* A fixed stream for sampling, apart from the solvers' streams. */
 #define SAMPLE_STREAM 0x5a3b1e0f00d5eedULL
 
-enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP };
+enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_POSE, OPT_AXIS, OPT_HELP };
 
 static const cli_option sample_options[] = {
     {"count", 'n', 1, OPT_N},
@@ -24,6 +24,8 @@ static const cli_option sample_options[] = {
     {"robot", 'r', 1, OPT_ROBOT},
     {"base", 0, 1, OPT_BASE},
     {"tip", 0, 1, OPT_TIP},
+    {"pose", 'P', 0, OPT_POSE},
+    {"axis", 0, 0, OPT_AXIS},
     {"help", 'h', 0, OPT_HELP},
     {NULL, 0, 0, 0}
 };
@@ -37,13 +39,17 @@ void cli_help_sample(FILE *out)
             "joint limits (-180..180 degrees for a continuous joint), and their\n"
             "end-effector positions.\n"
             "Output: id,x,y,z,q1,...,qN  (ids 1..N, metres; q in degrees, metres for a\n"
-            "prismatic joint)\n"
+            "prismatic joint); with --pose id,x,y,z,qx,qy,qz,qw,q1..qN, with --axis\n"
+            "id,x,y,z,ax,ay,az,q1..qN: targets for `swarmik solve` as they are\n"
             "\n"
             "  -n, --count N    number of targets (default 100)\n"
             "  -s, --seed S     run seed, 0..2^64-1 (default 1); row i uses\n"
             "                   swarmik_seed_derive(S, i)\n"
             "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
             "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
+            "  -P, --pose       also the tool's orientation: a unit quaternion qx,qy,qz,qw\n"
+            "                   (Hamilton, the ROS/TUM order, qw >= 0): 6-D targets\n"
+            "      --axis       also the tool's z axis ax,ay,az: 5-D targets\n"
             "  -h, --help       this help\n");
 }
 
@@ -55,6 +61,7 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
     a->seed = 1;
     a->robot = NULL;
     a->base = a->tip = NULL;
+    a->orient = 0;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, sample_options)) != CLI_OPT_END) {
         switch (id) {
@@ -77,6 +84,14 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
         case OPT_TIP:
             a->tip = s.arg;
             break;
+        case OPT_POSE:
+        case OPT_AXIS:
+            if (a->orient != 0 && a->orient != (id == OPT_POSE ? 1 : 2)) {
+                snprintf(err, errlen, "--pose and --axis: give one of them");
+                return CLI_PARSE_USAGE;
+            }
+            a->orient = id == OPT_POSE ? 1 : 2;
+            break;
         case OPT_HELP:
             return CLI_PARSE_HELP;
         case CLI_OPT_OPERAND:
@@ -98,7 +113,25 @@ static double as_printed(double degrees, char *text, size_t cap)
     return strtod(text, NULL);
 }
 
-static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id)
+/* The orientation columns of q's pose: the quaternion (--pose) or the tool's z axis (--axis). */
+static int put_orientation(char *row, size_t cap, size_t *pos, const swarmik_robot *robot,
+                           const swarmik_real q[], int orient)
+{
+    swarmik_real P[16], v[4];
+    int bad = 0, k, n = orient == 1 ? 4 : 3;
+    swarmik_fk_pose(robot, q, P);
+    if (orient == 1)
+        swarmik_transform_quat(P, v);
+    else
+        v[0] = P[2], v[1] = P[6], v[2] = P[10];
+    for (k = 0; k < n; k++) {
+        bad |= cli_put_str(row, cap, pos, ",");
+        bad |= cli_put_real(row, cap, pos, (double)v[k]);
+    }
+    return bad;
+}
+
+static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id, int orient)
 {
     char row[4096], text[SWARMIK_MAX_JOINTS][40];
     swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
@@ -117,6 +150,8 @@ static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id)
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, (double)p[j]);
     }
+    if (orient)
+        bad |= put_orientation(row, sizeof row, &pos, robot, q, orient);
     for (j = 0; j < robot->n; j++) {
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_str(row, sizeof row, &pos, text[j]);
@@ -148,12 +183,12 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg)
     rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
     if (rc != 0)
         return rc;
-    fputs("id,x,y,z", stdout);
+    fputs(a.orient == 1 ? "id,x,y,z,qx,qy,qz,qw" : a.orient == 2 ? "id,x,y,z,ax,ay,az" : "id,x,y,z", stdout);
     for (j = 0; j < robot.n; j++)
         printf(",q%d", j + 1);
     fputc('\n', stdout);
     for (i = 1; i <= a.n; i++) {
-        if (sample_row(&robot, a.seed, (uint64_t)i) != 0) {
+        if (sample_row(&robot, a.seed, (uint64_t)i, a.orient) != 0) {
             cli_error(msg, "sample: row %ld does not fit the output buffer", i);
             return CLI_EXIT_DATAERR;
         }

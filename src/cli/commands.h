@@ -33,6 +33,7 @@ typedef struct cli_sample_args {
     uint64_t seed;
     const char *robot;
     const char *base, *tip; /* --base, --tip (URDF) */
+    int orient;             /* 0; 1 --pose: qx,qy,qz,qw; 2 --axis: ax,ay,az */
 } cli_sample_args;
 
 int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen);

@@ -64,6 +64,22 @@ check "6-D pso: reported errors are the pose's" "$(awk -F, -v rel=$REL -v abs=$A
     if (($5 - $2) ^ 2 > (rel * $2 + abs) ^ 2 || ($6 - $3) ^ 2 > (rel * $3 + abs) ^ 2) bad = "row " $1 ": " $0 }
     END { print bad ? bad : "ok" }' "$T/judged")"
 
+# sample --pose and --axis write what pose.awk computes for the same joints, and round-trip.
+"$S" sample -n 25 --seed 5 --pose >"$T/sp" || check "sample --pose" "exit $?"
+check "sample --pose header" "$( [ "$(head -1 "$T/sp")" = "id,x,y,z,qx,qy,qz,qw,q1,q2,q3,q4,q5,q6,q7" ] && echo ok || head -1 "$T/sp")"
+check "sample --pose: the same joints as sample" "$(cut -d, -f9- "$T/sp" | cmp -s - "$(cut -d, -f5- "$T/s" >"$T/sq"; echo "$T/sq")" && echo ok || echo differ)"
+check "sample --pose: the pose of its joints (FK written apart)" "$(sed 1d "$T/sp" | cut -d, -f1-8 | paste -d, - "$T/pose.csv.body" | awk -F, -v e=$ABS '
+    { s = ($5 * $13 + $6 * $14 + $7 * $15 + $8 * $16 < 0) ? -1 : 1   # q and -q: the same rotation
+      for (i = 2; i <= 8; i++) { w = (i >= 5 ? s : 1) * $(i + 8); if (($i - w) ^ 2 > e * e) bad = "row " $1 " column " i }
+      if ($8 < 0) bad = "row " $1 " qw < 0" }
+    END { print bad ? bad : (NR == 25 ? "ok" : NR " rows") }')"
+"$S" solve --solver hybrid --no-times "$T/sp" >"$T/out" 2>"$T/err"
+judge "$T/out" "sample --pose | solve --solver hybrid"
+"$S" sample -n 25 --seed 5 --axis | "$S" solve --solver hybrid --no-times >"$T/out" 2>"$T/err"
+judge "$T/out" "sample --axis | solve --solver hybrid"
+"$S" sample --pose --axis >/dev/null 2>"$T/err"
+check "sample --pose --axis refused" "$( [ $? -eq 2 ] && grep -q "give one of them" "$T/err" && echo ok || cat "$T/err")"
+
 # Bad orientations: the row is reported with file and line and skipped, exit 65.
 printf 'id,x,y,z,qx,qy,qz,qw\n1,0.3,0.2,0.9,0,0,0,1\n2,0.3,0.2,0.9,0,0,0.1,1\n3,0.3,0.2,0.9,0,0,0,0\n4,0.3,0.2,0.9,0,0,x,1\n' >"$T/bad.csv"
 "$S" solve --solver hybrid --iters 2 --no-times "$T/bad.csv" >"$T/out" 2>"$T/err"
