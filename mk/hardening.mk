@@ -173,10 +173,12 @@ fuzz:
 	done
 
 # --- valgrind ---------------------------------------------------------------
-# The CLI tests (tests/cli/run.sh) drive a wrapper that runs the real binary
-# under memcheck; the fuzz replays run under it too.  Any memcheck error, or
-# a definite or indirect leak, fails.  Both precisions; output under
-# $(O)/memcheck.  The binary is built -O1 -g so reports point at lines.
+# The CLI tests (tests/cli/run.sh) and the fault tests (tests/faults/run.sh,
+# without its signal checks: valgrind's start-up outlasts their timing)
+# drive a wrapper that runs the real binary under memcheck; the fuzz replays
+# run under it too.  Any memcheck error, or a definite or indirect leak,
+# fails.  Both precisions; output under $(O)/memcheck.  The binary is built
+# -O1 -g so reports point at lines.
 MEMCHECK_O ?= $(O)/memcheck
 VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect \
@@ -188,13 +190,14 @@ memcheck:
 	@sh mk/deps.sh memcheck
 	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=double CFLAGS='-O1 -g' memcheck-one
 	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=float CFLAGS='-O1 -g' memcheck-one
-	@echo "memcheck: CLI tests and fuzz replays clean under valgrind, double and float"
+	@echo "memcheck: CLI tests, fault tests and fuzz replays clean under valgrind, double and float"
 
 memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@rm -rf $(BUILD)/vg && mkdir -p $(BUILD)/vg
 	@printf '#!/bin/sh\nexec %s %s "$$@"\n' '$(VALGRIND)' '$(abspath $(CLI))' > $(BUILD)/vg/swarmik
 	@chmod +x $(BUILD)/vg/swarmik
 	@sh tests/cli/run.sh $(BUILD)/vg/swarmik $(REAL)
+	@FAULTS_NO_SIGNALS=1 sh tests/faults/run.sh $(BUILD)/vg/swarmik $(REAL)
 	@for t in $(FUZZ_NAMES); do \
 	    $(VALGRIND) $(BUILD)/fuzz/replay/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
 	        >/dev/null || exit 1; \

@@ -41,6 +41,7 @@ check-one: demo-test         # mk/demo.mk: a small make demo run
 check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
 check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)
 check-one: fuzz-replay       # mk/hardening.mk: fuzz seeds and past crashes
+check-one: faults-test       # mk/faults.mk: closed fds, full disk, signals, input = output, ...
 check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs printf/strtod
 check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
 

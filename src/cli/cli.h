@@ -5,6 +5,7 @@
 #ifndef SWARMIK_CLI_H
 #define SWARMIK_CLI_H
 
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdint.h>
 #include "swarmik.h"
@@ -26,12 +27,19 @@
  * runs a command or a parser decides where its messages go.
  */
 
-/* "swarmik: FILE:LINE: what" (line 0 leaves out the line). */
+/*
+ * "swarmik: FILE:LINE: what" (line 0 leaves out the line), written in one
+ * piece; control bytes (a stray CR, an escape sequence from the input) are
+ * shown as \r, \x1b, ... so they never reach a terminal raw.
+ */
 void cli_report(FILE *msg, const char *file, long line, const char *fmt, ...)
 #ifdef __GNUC__
     __attribute__((format(printf, 4, 5)))
 #endif
     ;
+
+/* cli_report with a va_list. */
+void cli_vreport(FILE *msg, const char *file, long line, const char *fmt, va_list ap);
 
 /* "swarmik: what" */
 void cli_error(FILE *msg, const char *fmt, ...)
@@ -45,8 +53,9 @@ typedef enum cli_num {
     CLI_NUM_OK = 0,
     CLI_NUM_EMPTY,     /* nothing there */
     CLI_NUM_SYNTAX,    /* not a number, or junk after it */
-    CLI_NUM_NOTFINITE, /* nan, inf, or too large for the build's precision */
-    CLI_NUM_RANGE      /* outside the range asked for (integers) */
+    CLI_NUM_NOTFINITE, /* nan, inf, or beyond double */
+    CLI_NUM_RANGE,     /* outside the range asked for (integers) */
+    CLI_NUM_FLOAT      /* finite, but beyond float in the float build */
 } cli_num;
 
 /* A short phrase for a cli_num ("is not a number", ...). */
@@ -80,8 +89,13 @@ int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
 
 
-/* Open FILE for reading ("-" or NULL is stdin); NULL after a message on msg. */
-FILE *cli_open_input(FILE *msg, const char *path, const char **name);
+/*
+ * Open FILE for reading ("-" or NULL is stdin) into *fp: 0, or after a
+ * message on msg CLI_EXIT_NOINPUT (cannot open, a directory, stdin closed)
+ * or CLI_EXIT_USAGE (the file is also standard output or error: reading
+ * what it writes would never end, or read an emptied file).
+ */
+int cli_open_input(FILE *msg, const char *path, const char **name, FILE **fp);
 void cli_close_input(FILE *fp);
 
 /* Seconds on CLOCK_MONOTONIC; the library's clock hook (ctx unused). */

@@ -13,12 +13,13 @@
 #include "cli.h"
 #include "commands.h"
 #include "opts.h"
+#include "output.h"
 #include "robotfile.h"
 #include "table.h"
 
 #define CLI_LIMIT_SLACK_DEG 1e-6
 
-enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP };
+enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP, OPT_VERSION };
 
 static const cli_option fk_options[] = {
     {"frames", 'f', 0, OPT_FRAMES},
@@ -28,6 +29,7 @@ static const cli_option fk_options[] = {
     {"no-limits", 0, 0, OPT_NO_LIMITS},
     {"robot", 'r', 1, OPT_ROBOT},
     {"help", 'h', 0, OPT_HELP},
+    {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
 };
 
@@ -54,6 +56,7 @@ void cli_help_fk(FILE *out)
             "      --base LINK  URDF: the chain's first link (default: the root)\n"
             "      --tip LINK   URDF: its last link (default: the only leaf)\n"
             "  -h, --help       this help\n"
+            "  -V, --version    the version\n"
             "\n"
             "An angle outside its joint's limits, a missing q column or one beyond the\n"
             "robot's joints (q0, q8 on a 7-joint arm) is bad input: the row is reported on\n"
@@ -75,6 +78,7 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
         case OPT_NO_LIMITS: a->no_limits = 1; break;
         case OPT_ROBOT: a->robot = s.arg; break;
         case OPT_HELP: return CLI_PARSE_HELP;
+        case OPT_VERSION: return CLI_PARSE_VERSION;
         case CLI_OPT_OPERAND:
             if (a->noperands == CLI_FK_MAX_OPERANDS) {
                 snprintf(err, errlen, "too many operands (this build has at most %d joints)",
@@ -135,8 +139,8 @@ static int put_pose(char *row, size_t cap, size_t *pos, const swarmik_real T[12]
 }
 
 /* One output row (the end effector, or every frame), built whole before it is written. */
-static int write_position(const swarmik_robot *robot, const swarmik_real q[], int frames,
-                          int pose, const char *id)
+static int write_position(cli_out *out, const swarmik_robot *robot, const swarmik_real q[],
+                          int frames, int pose, const char *id)
 {
     char row[8192];
     swarmik_real F[SWARMIK_MAX_JOINTS + 1][12], P[16], p[3];
@@ -170,19 +174,21 @@ static int write_position(const swarmik_robot *robot, const swarmik_real q[], in
     }
     if (bad)
         return -1;
-    fputs(row, stdout);
+    (void)cli_out_write(out, row, pos);
     return 0;
 }
 
-static void write_header(int with_id, int frames, int pose)
+static void write_header(cli_out *out, int with_id, int frames, int pose)
 {
-    printf("%s%sx,y,z%s\n", with_id ? "id," : "", frames ? "frame," : "", pose ? ",qx,qy,qz,qw" : "");
+    (void)cli_out_printf(out, "%s%sx,y,z%s\n", with_id ? "id," : "", frames ? "frame," : "",
+                         pose ? ",qx,qy,qz,qw" : "");
 }
 
 /* fk Q1 ... QN */
 static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, FILE *msg)
 {
     swarmik_real q[SWARMIK_MAX_JOINTS];
+    cli_out out;
     char err[200];
     int j;
     for (j = 0; j < robot->n; j++) {
@@ -197,10 +203,10 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, F
             return CLI_EXIT_DATAERR;
         }
     }
-    write_header(0, a->frames, a->pose);
-    if (write_position(robot, q, a->frames, a->pose, NULL) != 0)
-        return CLI_EXIT_DATAERR;
-    return cli_finish_output(msg);
+    cli_out_stdout(&out);
+    write_header(&out, 0, a->frames, a->pose);
+    j = write_position(&out, robot, q, a->frames, a->pose, NULL);
+    return cli_out_close(&out, msg) != 0 ? CLI_EXIT_IOERR : (j != 0 ? CLI_EXIT_DATAERR : CLI_EXIT_OK);
 }
 
 /* Columns named like joint angles: q followed by digits only. */
@@ -233,9 +239,11 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
     for (j = 0; j < robot->n; j++) {
         snprintf(name, sizeof name, "q%d", j + 1);
         col[j] = cli_table_column(t, name);
-        if (col[j] == -1)
+        if (col[j] == -1) {
             cli_report(t->in.msg, t->in.name, t->header_line,
                        "missing column '%s' (the robot has %d joints)", name, robot->n);
+            cli_table_hint(t, name);
+        }
         if (col[j] < 0)
             return -1;
     }
@@ -244,6 +252,7 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
 
 typedef struct fk_stream {
     cli_table t;
+    cli_out out;
     int col[SWARMIK_MAX_JOINTS];
     int id_col;
 } fk_stream;
@@ -257,7 +266,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
     uint64_t idv = (uint64_t)s->t.ordinal;
     int j;
     if (s->id_col >= 0 && cli_parse_u64(s->t.fields[s->id_col], &idv) != CLI_NUM_OK) {
-        cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "id '%s' is not a non-negative integer",
+        cli_reader_report(&s->t.in, s->t.in.line, "id '%s' is not a non-negative integer",
                    s->t.fields[s->id_col]);
         return -1;
     }
@@ -270,43 +279,39 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
         double v;
         cli_num r = cli_parse_real(f, &v);
         if (r != CLI_NUM_OK) {
-            cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "q%d: '%s' %s", j + 1, f,
+            cli_reader_report(&s->t.in, s->t.in.line, "q%d: '%s' %s", j + 1, f,
                        cli_num_phrase(r));
             return -1;
         }
         if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
-            cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "%s", err);
+            cli_reader_report(&s->t.in, s->t.in.line, "%s", err);
             return -1;
         }
     }
-    if (write_position(robot, q, a->frames, a->pose, id) != 0) {
-        cli_report(s->t.in.msg, s->t.in.name, s->t.in.line, "output row too long");
+    if (write_position(&s->out, robot, q, a->frames, a->pose, id) != 0) {
+        cli_reader_report(&s->t.in, s->t.in.line, "output row too long");
         return -1;
     }
     return 0;
 }
 
 /* Rows of the table in s, already begun; returns the exit status. */
-static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a, FILE *msg)
+static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a)
 {
-    int bad = 0, r, rc;
+    int bad = 0, r;
     if (map_joint_columns(&s->t, robot, s->col) != 0)
         return CLI_EXIT_DATAERR;
     s->id_col = cli_table_column(&s->t, "id");
     if (s->id_col == -2)
         return CLI_EXIT_DATAERR;
-    write_header(s->id_col >= 0 || a->frames, a->frames, a->pose);
-    while ((r = cli_table_next(&s->t)) != 0) {
-        if (r > 0 && fk_row(s, robot, a) == 0)
-            continue;
+    write_header(&s->out, s->id_col >= 0 || a->frames, a->frames, a->pose);
+    /* Stop at the first failed write: nobody receives the rows after it. */
+    while (!cli_out_failed(&s->out) && (r = cli_table_next(&s->t)) != 0)
+        if (r < 0 || fk_row(s, robot, a) != 0)
+            bad = 1;
+    if (!cli_out_failed(&s->out) && cli_table_end(&s->t) != 0)
         bad = 1;
-        if (ferror(stdout))
-            break;
-    }
-    if (cli_table_end(&s->t) != 0)
-        bad = 1;
-    rc = cli_finish_output(msg);
-    return rc != 0 ? rc : (bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK);
+    return bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK;
 }
 
 static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path, FILE *msg)
@@ -321,14 +326,17 @@ static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, cons
         cli_error(msg, "fk: out of memory");
         return CLI_EXIT_OSERR;
     }
-    fp = cli_open_input(msg, path, &name);
-    if (fp == NULL) {
+    rc = cli_open_input(msg, path, &name, &fp);
+    if (rc != 0) {
         free(s);
-        return CLI_EXIT_NOINPUT;
+        return rc;
     }
+    cli_out_stdout(&s->out);
     rc = cli_table_begin(&s->t, fp, name, msg);
     if (rc == 0)
-        rc = fk_rows(s, robot, a, msg);
+        rc = fk_rows(s, robot, a);
+    if (cli_out_close(&s->out, msg) != 0)
+        rc = CLI_EXIT_IOERR;
     cli_close_input(fp);
     free(s);
     return rc;
@@ -348,7 +356,11 @@ int cli_cmd_fk(int argc, char **argv, FILE *msg)
     int rc = cli_fk_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
         cli_help_fk(stdout);
-        return CLI_EXIT_OK;
+        return cli_finish_output(msg);
+    }
+    if (rc == CLI_PARSE_VERSION) {
+        cli_print_version(stdout);
+        return cli_finish_output(msg);
     }
     if (rc != CLI_PARSE_OK) {
         cli_error(msg, "fk: %s", err);

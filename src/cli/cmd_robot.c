@@ -16,7 +16,7 @@
 #include "opts.h"
 #include "robotfile.h"
 
-enum { OPT_ROBOT = 1, OPT_BASE, OPT_TIP, OPT_EXACT, OPT_FORMAT, OPT_HELP };
+enum { OPT_ROBOT = 1, OPT_BASE, OPT_TIP, OPT_EXACT, OPT_FORMAT, OPT_HELP, OPT_VERSION };
 
 static const cli_option robot_options[] = {
     {"robot", 'r', 1, OPT_ROBOT},
@@ -25,6 +25,7 @@ static const cli_option robot_options[] = {
     {"exact", 0, 0, OPT_EXACT},
     {"format", 0, 1, OPT_FORMAT},
     {"help", 'h', 0, OPT_HELP},
+    {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
 };
 
@@ -43,7 +44,8 @@ void cli_help_robot(FILE *out)
             "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "      --exact      the values as the library holds them: radians, hex floats\n"
             "      --format c   a C initializer of swarmik_robot_def (swarmik_robot_build)\n"
-            "  -h, --help       this help\n");
+            "  -h, --help       this help\n"
+            "  -V, --version    the version\n");
 }
 
 /* Shortest of %.9g, %.15g..%.17g whose value read back by conv equals v. */
@@ -249,7 +251,10 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
             format = s.arg;
         } else if (id == OPT_HELP) {
             cli_help_robot(stdout);
-            return CLI_EXIT_OK;
+            return cli_finish_output(msg);
+        } else if (id == OPT_VERSION) {
+            cli_print_version(stdout);
+            return cli_finish_output(msg);
         } else {
             cli_error(msg, "robot: %s", id == CLI_OPT_OPERAND ? "takes no operands" :
                       id == OPT_FORMAT ? "--format: 'c' or 'robot'" : s.err);

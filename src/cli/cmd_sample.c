@@ -11,12 +11,13 @@
 #include "cli.h"
 #include "commands.h"
 #include "opts.h"
+#include "output.h"
 #include "robotfile.h"
 
 /* A fixed stream for sampling, apart from the solvers' streams. */
 #define SAMPLE_STREAM 0x5a3b1e0f00d5eedULL
 
-enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_POSE, OPT_AXIS, OPT_HELP };
+enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_POSE, OPT_AXIS, OPT_HELP, OPT_VERSION };
 
 static const cli_option sample_options[] = {
     {"count", 'n', 1, OPT_N},
@@ -27,6 +28,7 @@ static const cli_option sample_options[] = {
     {"pose", 'P', 0, OPT_POSE},
     {"axis", 0, 0, OPT_AXIS},
     {"help", 'h', 0, OPT_HELP},
+    {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
 };
 
@@ -50,7 +52,8 @@ void cli_help_sample(FILE *out)
             "  -P, --pose       also the tool's orientation: a unit quaternion qx,qy,qz,qw\n"
             "                   (Hamilton, the ROS/TUM order, qw >= 0): 6-D targets\n"
             "      --axis       also the tool's z axis ax,ay,az: 5-D targets\n"
-            "  -h, --help       this help\n");
+            "  -h, --help       this help\n"
+            "  -V, --version    the version\n");
 }
 
 int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen)
@@ -94,6 +97,8 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
             break;
         case OPT_HELP:
             return CLI_PARSE_HELP;
+        case OPT_VERSION:
+            return CLI_PARSE_VERSION;
         case CLI_OPT_OPERAND:
             snprintf(err, errlen, "sample takes no operands (got '%.40s')", s.arg);
             return CLI_PARSE_USAGE;
@@ -131,7 +136,7 @@ static int put_orientation(char *row, size_t cap, size_t *pos, const swarmik_rob
     return bad;
 }
 
-static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id, int orient)
+static int sample_row(cli_out *out, const swarmik_robot *robot, uint64_t seed, uint64_t id, int orient)
 {
     char row[4096], text[SWARMIK_MAX_JOINTS][40];
     swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
@@ -159,7 +164,7 @@ static int sample_row(const swarmik_robot *robot, uint64_t seed, uint64_t id, in
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (bad)
         return -1;
-    fputs(row, stdout);
+    (void)cli_out_write(out, row, pos);
     return 0;
 }
 
@@ -167,12 +172,17 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg)
 {
     cli_sample_args a;
     swarmik_robot robot;
+    cli_out out;
     char err[200];
     long i;
     int j, rc = cli_sample_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
         cli_help_sample(stdout);
-        return CLI_EXIT_OK;
+        return cli_finish_output(msg);
+    }
+    if (rc == CLI_PARSE_VERSION) {
+        cli_print_version(stdout);
+        return cli_finish_output(msg);
     }
     if (rc != CLI_PARSE_OK) {
         cli_error(msg, "sample: %s", err);
@@ -183,17 +193,19 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg)
     rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
     if (rc != 0)
         return rc;
-    fputs(a.orient == 1 ? "id,x,y,z,qx,qy,qz,qw" : a.orient == 2 ? "id,x,y,z,ax,ay,az" : "id,x,y,z", stdout);
+    cli_out_stdout(&out);
+    (void)cli_out_puts(&out, a.orient == 1 ? "id,x,y,z,qx,qy,qz,qw"
+                             : a.orient == 2 ? "id,x,y,z,ax,ay,az" : "id,x,y,z");
     for (j = 0; j < robot.n; j++)
-        printf(",q%d", j + 1);
-    fputc('\n', stdout);
-    for (i = 1; i <= a.n; i++) {
-        if (sample_row(&robot, a.seed, (uint64_t)i, a.orient) != 0) {
+        (void)cli_out_printf(&out, ",q%d", j + 1);
+    (void)cli_out_puts(&out, "\n");
+    rc = CLI_EXIT_OK;
+    /* Stop at the first failed write. */
+    for (i = 1; i <= a.n && !cli_out_failed(&out); i++)
+        if (sample_row(&out, &robot, a.seed, (uint64_t)i, a.orient) != 0) {
             cli_error(msg, "sample: row %ld does not fit the output buffer", i);
-            return CLI_EXIT_DATAERR;
-        }
-        if (ferror(stdout))
+            rc = CLI_EXIT_DATAERR;
             break;
-    }
-    return cli_finish_output(msg);
+        }
+    return cli_out_close(&out, msg) != 0 ? CLI_EXIT_IOERR : rc;
 }

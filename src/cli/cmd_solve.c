@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "opts.h"
+#include "output.h"
 #include "progress.h"
 #include "robotfile.h"
 #include "table.h"
@@ -31,7 +32,9 @@ typedef struct solve_run {
     int xcol[3], id_col;
     swarmik_ik_mode mode;     /* from the columns: position, pose (qx..qw) or axis (ax..az) */
     int ocol[4];              /* the orientation's columns */
-    FILE *trace;
+    cli_out out;              /* the result rows */
+    cli_out trace;            /* --trace FILE, when tracing */
+    int tracing;
     uint64_t id;
     swarmik_solver solver;    /* the current row's solve */
 } solve_run;
@@ -68,29 +71,29 @@ static int trace_row(void *ctx, const swarmik_result *r)
     }
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (!bad)
-        fputs(row, run->trace);
+        (void)cli_out_write(&run->trace, row, pos);
     return 0;
 }
 
-static void write_headers(const solve_run *run)
+static void write_headers(solve_run *run)
 {
     int j, n = run->robot->n;
-    fputs("id,solver,x,y,z", stdout);
+    (void)cli_out_puts(&run->out, "id,solver,x,y,z");
     if (run->mode == SWARMIK_IK_POSE)
-        fputs(",qx,qy,qz,qw", stdout);
+        (void)cli_out_puts(&run->out, ",qx,qy,qz,qw");
     else if (run->mode == SWARMIK_IK_AXIS)
-        fputs(",ax,ay,az", stdout);
+        (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
-        printf(",q%d", j + 1);
-    printf(",error_m%s,iterations,best_iteration,evaluations%s,status\n",
-           run->mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
-           run->a->no_times ? "" : ",solution_time_s,compute_time_s");
-    if (run->trace == NULL)
+        (void)cli_out_printf(&run->out, ",q%d", j + 1);
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s,status\n",
+                         run->mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
+                         run->a->no_times ? "" : ",solution_time_s,compute_time_s");
+    if (!run->tracing)
         return;
-    fputs("id,solver,iteration,best_error_m", run->trace);
+    (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
     for (j = 0; j < n; j++)
-        fprintf(run->trace, ",q%d", j + 1);
-    fputs(run->a->no_times ? "\n" : ",elapsed_s\n", run->trace);
+        (void)cli_out_printf(&run->trace, ",q%d", j + 1);
+    (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
 }
 
 /* The row's problem: position, pose or axis by the columns. */
@@ -140,7 +143,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
         set_stop(run, &ik, &cfg);
     hooks.clock = run->a->no_times ? NULL : cli_clock;
     hooks.clock_ctx = NULL;
-    hooks.trace = run->trace != NULL ? trace_row : NULL;
+    hooks.trace = run->tracing ? trace_row : NULL;
     hooks.trace_ctx = run;
     if (st == SWARMIK_OK)
         st = swarmik_solver_init(&run->solver, &cfg, &problem,
@@ -148,7 +151,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
     if (st == SWARMIK_OK)
         st = swarmik_solver_run(&run->solver) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
     if (st != SWARMIK_OK) {
-        cli_report(run->msg, run->t.in.name, run->t.in.line, "cannot solve this target: %s",
+        cli_reader_report(&run->t.in, run->t.in.line, "cannot solve this target: %s",
                    swarmik_status_name(st));
         return -1;
     }
@@ -191,12 +194,12 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
     bad |= cli_put_str(row, sizeof row, &pos, swarmik_ik_verdict_name(verdict));
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (bad) {
-        cli_report(run->msg, run->t.in.name, run->t.in.line, "output row too long");
+        cli_reader_report(&run->t.in, run->t.in.line, "output row too long");
         return -1;
     }
-    fputs(row, stdout);
+    (void)cli_out_write(&run->out, row, pos);
     /* A row costs milliseconds: hand it on at once, so a pipeline sees rows as they come. */
-    fflush(stdout);
+    (void)cli_out_flush(&run->out);
     return 0;
 }
 
@@ -204,7 +207,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
 #define CLI_UNIT_TOL 1e-6
 
 /* The row's quaternion or axis, checked for unit length: 0, or -1 after a message. */
-static int parse_orientation(const solve_run *run, swarmik_real orient[4])
+static int parse_orientation(solve_run *run, swarmik_real orient[4])
 {
     static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", ""}};
     int k, n = run->mode == SWARMIK_IK_POSE ? 4 : 3, which = run->mode == SWARMIK_IK_POSE ? 0 : 1;
@@ -217,7 +220,7 @@ static int parse_orientation(const solve_run *run, swarmik_real orient[4])
         const char *f = run->t.fields[run->ocol[k]];
         cli_num r = cli_parse_real(f, &v[k]);
         if (r != CLI_NUM_OK) {
-            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' %s", names[which][k], f,
+            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' %s", names[which][k], f,
                        cli_num_phrase(r));
             return -1;
         }
@@ -225,7 +228,7 @@ static int parse_orientation(const solve_run *run, swarmik_real orient[4])
     }
     norm = sqrt(norm);
     if (!(norm > 0) || fabs(norm - 1) > CLI_UNIT_TOL) {
-        cli_report(run->msg, run->t.in.name, run->t.in.line,
+        cli_reader_report(&run->t.in, run->t.in.line,
                    "%s has length %.9g, not 1 (within %g): %s", which == 0 ? "the quaternion qx,qy,qz,qw"
                    : "the axis ax,ay,az", norm, CLI_UNIT_TOL,
                    norm > 0 ? "normalise it" : "a zero vector has no direction");
@@ -244,7 +247,7 @@ static int solve_row(solve_run *run)
     int k;
     run->id = (uint64_t)run->t.ordinal;
     if (run->id_col >= 0 && cli_parse_u64(run->t.fields[run->id_col], &run->id) != CLI_NUM_OK) {
-        cli_report(run->msg, run->t.in.name, run->t.in.line, "id '%s' is not a non-negative integer",
+        cli_reader_report(&run->t.in, run->t.in.line, "id '%s' is not a non-negative integer",
                    run->t.fields[run->id_col]);
         return -1;
     }
@@ -253,12 +256,12 @@ static int solve_row(solve_run *run)
         double v;
         cli_num r = cli_parse_real(f, &v);
         if (r != CLI_NUM_OK) {
-            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' %s", axis[k], f,
+            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' %s", axis[k], f,
                        cli_num_phrase(r));
             return -1;
         }
         if (v > CLI_MAX_COORD || v < -CLI_MAX_COORD) {
-            cli_report(run->msg, run->t.in.name, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f,
+            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f,
                        CLI_MAX_COORD);
             return -1;
         }
@@ -317,6 +320,8 @@ static int map_columns(solve_run *run)
         if (run->xcol[k] == -1)
             cli_report(run->msg, run->t.in.name, run->t.header_line,
                        "missing column '%s' (targets need x,y,z)", axis[k]);
+        if (run->xcol[k] == -1)
+            cli_table_hint(&run->t, axis[k]);
         if (run->xcol[k] < 0)
             return -1;
     }
@@ -326,23 +331,28 @@ static int map_columns(solve_run *run)
     return map_orientation(run);
 }
 
+static int output_failed(const solve_run *run)
+{
+    return cli_out_failed(&run->out) || (run->tracing && cli_out_failed(&run->trace));
+}
+
 static int solve_stream(solve_run *run, FILE *fp, const char *name)
 {
     cli_progress prog;
     int r, bad = 0;
     if (cli_table_begin(&run->t, fp, name, run->msg) != 0 || map_columns(run) != 0)
         return CLI_EXIT_DATAERR;
+    run->t.in.strict = run->a->strict; /* so the reader's messages do not say "skipped" */
     write_headers(run);
     cli_progress_begin(&prog, run->a->progress, fp, run->msg);
-    while ((r = cli_table_next(&run->t)) != 0) {
+    /* Stop at the first failed write (of the rows or of the trace): nobody gets the rest. */
+    while (!output_failed(run) && (r = cli_table_next(&run->t)) != 0) {
         if (r < 0 || solve_row(run) != 0) {
             bad = 1;
             if (run->a->strict)
                 break;
         }
         cli_progress_row(&prog);
-        if (ferror(stdout))
-            break;
     }
     cli_progress_end(&prog);
     if (!(bad && run->a->strict) && cli_table_end(&run->t) != 0)
@@ -355,25 +365,32 @@ static int solve_file(solve_run *run)
 {
     const cli_solve_args *a = run->a;
     const char *name;
+    cli_file_id inputs[2];
     int rc, out;
-    FILE *fp = cli_open_input(run->msg, a->input, &name);
-    if (fp == NULL)
-        return CLI_EXIT_NOINPUT;
-    if (a->trace != NULL && (run->trace = fopen(a->trace, "w")) == NULL) {
-        cli_error(run->msg, "--trace %s: cannot open for writing", a->trace);
-        cli_close_input(fp);
-        return CLI_EXIT_USAGE;
+    FILE *fp;
+    rc = cli_open_input(run->msg, a->input, &name, &fp);
+    if (rc != 0)
+        return rc;
+    if (a->trace != NULL) {
+        /* Neither the input nor the robot file may be the trace: it would be emptied. */
+        inputs[0] = cli_file_id_stream(fp);
+        inputs[1] = cli_file_id_path(a->robot);
+        rc = cli_out_open_file(&run->trace, a->trace, "--trace", inputs, 2, run->msg);
+        if (rc != 0) {
+            cli_close_input(fp);
+            return rc;
+        }
+        run->tracing = 1;
     }
+    cli_out_stdout(&run->out);
     rc = solve_stream(run, fp, name);
     cli_close_input(fp);
-    if (run->trace != NULL) {
-        int failed = fflush(run->trace) != 0 || ferror(run->trace);
-        if (fclose(run->trace) != 0 || failed) {
-            cli_error(run->msg, "--trace %s: write error", a->trace);
+    out = cli_out_close(&run->out, run->msg);
+    if (run->tracing) {
+        if (cli_out_close(&run->trace, run->msg) != 0)
             rc = CLI_EXIT_IOERR;
-        }
+        cli_out_close_file(&run->trace);
     }
-    out = cli_finish_output(run->msg);
     return out != 0 ? out : rc;
 }
 
@@ -386,11 +403,11 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     int rc = cli_solve_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
         cli_help_solve(stdout);
-        return CLI_EXIT_OK;
+        return cli_finish_output(msg);
     }
     if (rc == CLI_PARSE_VERSION) {
         cli_print_version(stdout);
-        return CLI_EXIT_OK;
+        return cli_finish_output(msg);
     }
     if (rc != CLI_PARSE_OK) {
         cli_error(msg, "solve: %s", err);

@@ -8,34 +8,69 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include "cli.h"
+#include "output.h"
 #include "shortest.h"
+
+/* Control bytes of a message (from the input, echoed) as C escapes: never raw to a terminal. */
+static void put_escaped(FILE *msg, const char *s)
+{
+    char out[2048];
+    size_t n = 0;
+    for (; *s != '\0' && n + 5 < sizeof out; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c >= 0x20 && c != 0x7f) {
+            out[n++] = (char)c;
+            continue;
+        }
+        out[n++] = '\\';
+        if (c == '\r' || c == '\t' || c == '\n')
+            out[n++] = c == '\r' ? 'r' : c == '\t' ? 't' : 'n';
+        else
+            n += (size_t)snprintf(out + n, sizeof out - n, "x%02x", c);
+    }
+    out[n++] = '\n';
+    out[n] = '\0';
+    fputs(out, msg);
+}
+
+void cli_vreport(FILE *msg, const char *file, long line, const char *fmt, va_list ap)
+{
+    char text[1536];
+    size_t n;
+    if (msg == NULL)
+        return;
+    if (line > 0)
+        snprintf(text, sizeof text, "swarmik: %s:%ld: ", file, line);
+    else
+        snprintf(text, sizeof text, "swarmik: %s: ", file);
+    n = strlen(text);
+    vsnprintf(text + n, sizeof text - n, fmt, ap);
+    put_escaped(msg, text);
+}
 
 void cli_report(FILE *msg, const char *file, long line, const char *fmt, ...)
 {
     va_list ap;
-    if (msg == NULL)
-        return;
-    if (line > 0)
-        fprintf(msg, "swarmik: %s:%ld: ", file, line);
-    else
-        fprintf(msg, "swarmik: %s: ", file);
     va_start(ap, fmt);
-    vfprintf(msg, fmt, ap);
+    cli_vreport(msg, file, line, fmt, ap);
     va_end(ap);
-    fputc('\n', msg);
 }
 
 void cli_error(FILE *msg, const char *fmt, ...)
 {
+    char text[1536];
     va_list ap;
     if (msg == NULL)
         return;
-    fputs("swarmik: ", msg);
+    strcpy(text, "swarmik: ");
     va_start(ap, fmt);
-    vfprintf(msg, fmt, ap);
+    vsnprintf(text + 9, sizeof text - 9, fmt, ap);
     va_end(ap);
-    fputc('\n', msg);
+    put_escaped(msg, text);
 }
 
 const char *cli_num_phrase(cli_num r)
@@ -46,6 +81,7 @@ const char *cli_num_phrase(cli_num r)
     case CLI_NUM_SYNTAX: return "is not a number";
     case CLI_NUM_NOTFINITE: return "is not a finite number";
     case CLI_NUM_RANGE: return "is out of range";
+    case CLI_NUM_FLOAT: return "is out of range for float (at most 3.40282347e+38)";
     }
     return "is bad";
 }
@@ -87,7 +123,7 @@ cli_num cli_parse_real(const char *s, double *out)
         return CLI_NUM_NOTFINITE;
 #ifdef SWARMIK_REAL_FLOAT
     if (fabs(v) > (double)FLT_MAX)
-        return CLI_NUM_NOTFINITE;
+        return CLI_NUM_FLOAT;
 #endif
     *out = v;
     return CLI_NUM_OK;
@@ -206,18 +242,56 @@ int cli_put_long(char *buf, size_t cap, size_t *pos, long v)
     return put_bytes(buf, cap, pos, tmp, n + u64_text(tmp + n, (uint64_t)m));
 }
 
-FILE *cli_open_input(FILE *msg, const char *path, const char **name)
+/* An input that is also standard output or error: refused, it would read what it writes. */
+static int is_an_output(cli_file_id id)
 {
-    FILE *fp;
+    return cli_same_file(id, cli_file_id_fd(STDOUT_FILENO)) ||
+           cli_same_file(id, cli_file_id_fd(STDERR_FILENO));
+}
+
+int cli_open_input(FILE *msg, const char *path, const char **name, FILE **fp)
+{
+    struct stat st;
+    int fl;
+    *fp = NULL;
     if (path == NULL || strcmp(path, "-") == 0) {
         *name = CLI_STDIN_NAME;
-        return stdin;
+        fl = fcntl(STDIN_FILENO, F_GETFL);
+        if (fl == -1 || (fl & O_ACCMODE) == O_WRONLY) {
+            cli_error(msg, "%s: cannot read: standard input is closed", *name);
+            return CLI_EXIT_NOINPUT;
+        }
+        if (fstat(STDIN_FILENO, &st) == 0 && S_ISDIR(st.st_mode)) {
+            cli_error(msg, "%s: cannot read: %s", *name, strerror(EISDIR));
+            return CLI_EXIT_NOINPUT;
+        }
+        if (is_an_output(cli_file_id_fd(STDIN_FILENO))) {
+            cli_error(msg, "%s: refused: standard input is also the output file", *name);
+            return CLI_EXIT_USAGE;
+        }
+        *fp = stdin;
+        return 0;
     }
     *name = path;
-    fp = fopen(path, "r");
-    if (fp == NULL)
+    *fp = fopen(path, "r");
+    if (*fp == NULL) {
         cli_error(msg, "%s: cannot open: %s", path, strerror(errno));
-    return fp;
+        return CLI_EXIT_NOINPUT;
+    }
+    /* fopen opens a directory; reading it fails later with no clear reason. */
+    if (fstat(fileno(*fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+        cli_error(msg, "%s: cannot open: %s", path, strerror(EISDIR));
+        fclose(*fp);
+        *fp = NULL;
+        return CLI_EXIT_NOINPUT;
+    }
+    if (is_an_output(cli_file_id_stream(*fp))) {
+        cli_error(msg, "%s: refused: the file is also the standard output or error", path);
+        fclose(*fp);
+        *fp = NULL;
+        return CLI_EXIT_USAGE;
+    }
+    return 0;
 }
 
 void cli_close_input(FILE *fp)
@@ -238,7 +312,10 @@ double cli_clock(void *ctx)
 int cli_finish_output(FILE *msg)
 {
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        cli_error(msg, "error writing the output: %s", strerror(errno));
+        if (errno == EBADF)
+            cli_error(msg, "cannot write the output: it is closed or not open for writing");
+        else
+            cli_error(msg, "error writing the output: %s", strerror(errno));
         return CLI_EXIT_IOERR;
     }
     return CLI_EXIT_OK;

@@ -1,7 +1,10 @@
 /* csv.c - bounded line reader and CSV field splitter (see csv.h). */
+#include <errno.h>
+#include <stdarg.h>
 #include <string.h>
 #include "csv.h"
 #include "cli.h"
+#include "output.h"
 
 void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)
 {
@@ -10,39 +13,97 @@ void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)
     r->msg = msg;
     r->line = 0;
     r->len = 0;
+    r->err = 0;
+    r->reports = 0;
+    r->strict = 0;
     r->buf[0] = '\0';
 }
 
-/* Drop the rest of an over-long line. */
-static void skip_rest(FILE *fp)
+void cli_reader_report(cli_reader *r, long line, const char *fmt, ...)
 {
-    int c;
-    while ((c = getc(fp)) != EOF && c != '\n')
-        ;
+    va_list ap;
+    if (r->reports++ >= CLI_MAX_REPORTS)
+        return;
+    va_start(ap, fmt);
+    cli_vreport(r->msg, r->name, line, fmt, ap);
+    va_end(ap);
+}
+
+void cli_reader_summary(cli_reader *r)
+{
+    if (r->reports > CLI_MAX_REPORTS)
+        cli_report(r->msg, r->name, 0, "%ld more messages about this input not shown (at most %d are)",
+                   r->reports - CLI_MAX_REPORTS, CLI_MAX_REPORTS);
+    r->reports = CLI_MAX_REPORTS < r->reports ? CLI_MAX_REPORTS : r->reports;
+}
+
+/* The next byte; EOF at the end or on an error (r->err).  A read cut short by a
+ * signal (EINTR: the handlers do not restart) lets the signal act, else goes on. */
+static int next_byte(cli_reader *r)
+{
+    for (;;) {
+        int c = getc(r->fp);
+        if (c != EOF || !ferror(r->fp))
+            return c;
+        if (errno != EINTR) {
+            r->err = errno != 0 ? errno : EIO;
+            return EOF;
+        }
+        clearerr(r->fp);
+        cli_signal_check();
+    }
+}
+
+/* Drop the rest of an over-long line: 0, or -1 when no line end comes within CLI_SKIP_MAX. */
+static int skip_rest(cli_reader *r)
+{
+    long n;
+    int c = 0;
+    for (n = 0; n < CLI_SKIP_MAX; n++)
+        if ((c = next_byte(r)) == EOF || c == '\n')
+            return 0;
+    return -1;
+}
+
+#define BOM "\xEF\xBB\xBF"
+
+/* A UTF-8 byte order mark before the first line: not part of the header. */
+static void drop_bom(cli_reader *r, size_t *n)
+{
+    if (r->line == 1 && *n >= 3 && memcmp(r->buf, BOM, 3) == 0) {
+        memmove(r->buf, r->buf + 3, *n - 3);
+        *n -= 3;
+    }
 }
 
 cli_line cli_reader_next(cli_reader *r)
 {
     size_t n = 0;
     int c, nul = 0;
-    while ((c = getc(r->fp)) != EOF && c != '\n') {
+    while ((c = next_byte(r)) != EOF && c != '\n') {
         /* buf[CLI_LINE_MAX] may take the '\r' of a full-length CRLF line, dropped below. */
         if (n > CLI_LINE_MAX || (n == CLI_LINE_MAX && c != '\r')) {
-            skip_rest(r->fp);
             r->line++;
             r->len = 0;
             r->buf[0] = '\0';
+            r->buf[1] = nul ? '\1' : '\0'; /* for the message: NUL bytes met */
+            if (skip_rest(r) != 0) {
+                cli_reader_report(r, r->line, "no line end within %ld bytes: not a text file? "
+                                  "Reading stopped", CLI_SKIP_MAX);
+                return CLI_LINE_IOERR;
+            }
             return CLI_LINE_TOOLONG;
         }
         if (c == '\0')
             nul = 1;
         r->buf[n++] = (char)c;
     }
-    if (c == EOF && ferror(r->fp))
+    if (c == EOF && r->err != 0)
         return CLI_LINE_IOERR;
     if (c == EOF && n == 0)
         return CLI_LINE_EOF;
     r->line++;
+    drop_bom(r, &n);
     if (n > 0 && r->buf[n - 1] == '\r')
         n--;
     r->buf[n] = '\0';
@@ -57,27 +118,57 @@ int cli_line_is_skippable(const char *line)
     return *line == '\0' || *line == '#';
 }
 
+/* NUL bytes at every other place, or a UTF-16 byte order mark: UTF-16 text. */
+static int looks_utf16(const cli_reader *r, size_t len)
+{
+    const unsigned char *b = (const unsigned char *)r->buf;
+    size_t i, even = 0, odd = 0;
+    if (r->line == 1 && len >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+        return 1;
+    for (i = 0; i < len; i++) {
+        if (b[i] != 0)
+            continue;
+        if (i % 2)
+            odd++;
+        else
+            even++;
+    }
+    return len >= 4 && (even + 1 >= len / 2 || odd + 1 >= len / 2);
+}
+
+cli_line cli_reader_check(cli_reader *r, cli_line st)
+{
+    const char *what = r->strict ? "stopped (--strict)" : "skipped";
+    switch (st) {
+    case CLI_LINE_TOOLONG:
+        cli_reader_report(r, r->line, "line longer than %d bytes, %s", CLI_LINE_MAX, what);
+        break;
+    case CLI_LINE_NUL:
+        if (looks_utf16(r, r->len)) {
+            cli_reader_report(r, r->line, "the input looks like UTF-16 (NUL bytes between the "
+                              "characters); convert it to UTF-8, e.g. iconv -f UTF-16 -t UTF-8. "
+                              "Reading stopped");
+            return CLI_LINE_IOERR;
+        }
+        cli_reader_report(r, r->line, "line holds a NUL byte, %s", what);
+        break;
+    case CLI_LINE_IOERR:
+        if (r->err != 0)
+            cli_reader_report(r, r->line + 1, "read error: %s", strerror(r->err));
+        break;
+    case CLI_LINE_OK:
+    case CLI_LINE_EOF:
+        break;
+    }
+    return st;
+}
+
 cli_line cli_reader_next_data(cli_reader *r)
 {
     for (;;) {
         cli_line st = cli_reader_next(r);
-        switch (st) {
-        case CLI_LINE_OK:
-            if (!cli_line_is_skippable(r->buf))
-                return CLI_LINE_OK;
-            break;
-        case CLI_LINE_TOOLONG:
-            cli_report(r->msg, r->name, r->line, "line longer than %d bytes, skipped", CLI_LINE_MAX);
-            return st;
-        case CLI_LINE_NUL:
-            cli_report(r->msg, r->name, r->line, "line holds a NUL byte, skipped");
-            return st;
-        case CLI_LINE_IOERR:
-            cli_report(r->msg, r->name, r->line + 1, "read error");
-            return st;
-        case CLI_LINE_EOF:
-            return st;
-        }
+        if (st != CLI_LINE_OK || !cli_line_is_skippable(r->buf))
+            return cli_reader_check(r, st);
     }
 }
 

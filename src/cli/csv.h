@@ -18,13 +18,18 @@
 
 #define CLI_LINE_MAX 4096  /* bytes in one line, the line end not counted */
 #define CLI_MAX_FIELDS 64  /* fields in one row */
+/* An over-long line is skipped up to its end, but no further than this:
+ * input with no line end in sight (/dev/zero, a binary) stops the reading. */
+#define CLI_SKIP_MAX (256L * CLI_LINE_MAX)
+/* Messages about one input; the rest are counted and the count is given. */
+#define CLI_MAX_REPORTS 100
 
 typedef enum cli_line {
     CLI_LINE_OK = 0,   /* a line is in reader->buf */
     CLI_LINE_EOF,      /* no more lines */
     CLI_LINE_TOOLONG,  /* the line was longer than CLI_LINE_MAX: skipped */
     CLI_LINE_NUL,      /* the line held a NUL byte: skipped */
-    CLI_LINE_IOERR     /* reading failed */
+    CLI_LINE_IOERR     /* reading failed, or the input is not text (reported): stop */
 } cli_line;
 
 typedef struct cli_reader {
@@ -32,6 +37,9 @@ typedef struct cli_reader {
     const char *name;           /* for messages: a path or "<stdin>" */
     FILE *msg;                  /* where they go (cli_report); NULL: nowhere */
     long line;                  /* number of the line last read, from 1 */
+    int err;                    /* errno of a failed read; 0: none */
+    long reports;               /* messages about this input so far (cli_reader_report) */
+    int strict;                 /* 1: a bad line stops the reading (for the messages' wording) */
     size_t len;                 /* its length */
     char buf[CLI_LINE_MAX + 1]; /* the line, NUL-terminated, without its end */
 } cli_reader;
@@ -39,11 +47,31 @@ typedef struct cli_reader {
 /* Read fp; messages about its lines name it name and go to msg (NULL: none). */
 void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg);
 
-/* Read the next line. */
+/*
+ * Read the next line.  A UTF-8 byte order mark before the first line is
+ * dropped.  A read interrupted by a signal lets cli_signal_check act.
+ */
 cli_line cli_reader_next(cli_reader *r);
+
+/* Report what is wrong with a line cli_reader_next returned as st (TOOLONG, NUL,
+ * IOERR); returns st, or CLI_LINE_IOERR when the input cannot be read further. */
+cli_line cli_reader_check(cli_reader *r, cli_line st);
 
 /* The next line that is not blank or a '#' comment; messages for skipped bad lines. */
 cli_line cli_reader_next_data(cli_reader *r);
+
+/*
+ * "swarmik: NAME:LINE: what" for this input (line 0: no line), at most
+ * CLI_MAX_REPORTS of them; control bytes are shown escaped.
+ */
+void cli_reader_report(cli_reader *r, long line, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* After the last message: how many were not shown, if any. */
+void cli_reader_summary(cli_reader *r);
 
 /* 1 when the line is empty, all blanks, or a '#' comment. */
 int cli_line_is_skippable(const char *line);

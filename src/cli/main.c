@@ -7,6 +7,7 @@
 #include <string.h>
 #include "cli.h"
 #include "commands.h"
+#include "output.h"
 
 typedef struct command {
     const char *name;
@@ -52,21 +53,28 @@ static int help(int argc, char **argv)
     const command *c;
     if (argc == 0) {
         usage(stdout);
-        return CLI_EXIT_OK;
+        return cli_finish_output(stderr);
     }
     c = find(argv[0]);
-    if (c == NULL || argc > 1) {
+    if (c == NULL) {
         cli_error(stderr, "help: unknown command '%s'", argv[0]);
         usage(stderr);
         return CLI_EXIT_USAGE;
     }
+    if (argc > 1) {
+        cli_error(stderr, "help takes one COMMAND, got '%s' after '%s'", argv[1], argv[0]);
+        return CLI_EXIT_USAGE;
+    }
     c->help(stdout);
-    return CLI_EXIT_OK;
+    return cli_finish_output(stderr);
 }
 
 int main(int argc, char **argv)
 {
     const command *c;
+    /* First: no file opened later may take descriptor 0, 1 or 2. */
+    cli_std_fds();
+    cli_signals_install();
     if (argc < 2) {
         usage(stderr);
         return CLI_EXIT_USAGE;

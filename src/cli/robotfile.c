@@ -7,6 +7,11 @@
 #include "urdf.h"
 
 #define ROBOT_COLUMNS 6
+/* A robot has a few rows: past this many errors the file is not a robot file. */
+#define CLI_ROBOT_MAX_ERRORS 20
+/* Lengths beyond this (a, d, prismatic travel, frame offsets) are refused: the
+ * positions of such an arm overflow (inf, nan); solve's targets have the same bound. */
+#define CLI_MAX_LENGTH 1e15
 
 static const char *const column_name[ROBOT_COLUMNS] = {"a", "alpha", "d", "theta", "min", "max"};
 
@@ -38,12 +43,10 @@ static void default_order(robot_reader *rr)
 /* A header: each of the six names exactly once, nothing else. */
 static int read_header(robot_reader *rr, char *fields[], int nf)
 {
-    const char *name = rr->in.name;
-    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     int i, k;
     if (nf != ROBOT_COLUMNS) {
-        cli_report(msg, name, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)",
+        cli_reader_report(&rr->in, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)",
                    nf, ROBOT_COLUMNS);
         return -1;
     }
@@ -54,12 +57,12 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
             if (strcmp(fields[i], column_name[k]) == 0)
                 break;
         if (k == ROBOT_COLUMNS) {
-            cli_report(msg, name, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max)",
+            cli_reader_report(&rr->in, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max)",
                        fields[i]);
             return -1;
         }
         if (rr->order[k] >= 0) {
-            cli_report(msg, name, line, "robot column '%s' appears twice", fields[i]);
+            cli_reader_report(&rr->in, line, "robot column '%s' appears twice", fields[i]);
             return -1;
         }
         rr->order[k] = i;
@@ -74,20 +77,18 @@ static const char *const row_kind_name[] = {"revolute", "prismatic", "continuous
 /* Parse the six (or, continuous, four) numbers of a joint row into v. */
 static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, double v[])
 {
-    const char *name = rr->in.name;
-    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     int k, nk = ROBOT_COLUMNS;
     if (kind == ROW_CONTINUOUS && nf == 4 && rr->order[4] == 4 && rr->order[5] == 5) {
         nk = 4; /* continuous,a,alpha,d,theta: no limits to give */
     } else if (kind == ROW_CONTINUOUS && nf == ROBOT_COLUMNS) {
         if (fields[rr->order[4]][0] != '\0' || fields[rr->order[5]][0] != '\0') {
-            cli_report(msg, name, line, "a continuous joint has no limits: leave min and max empty");
+            cli_reader_report(&rr->in, line, "a continuous joint has no limits: leave min and max empty");
             return -1;
         }
         nk = 4;
     } else if (nf != ROBOT_COLUMNS) {
-        cli_report(msg, name, line, "%s fields in a %s%srobot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
+        cli_reader_report(&rr->in, line, "%s fields in a %s%srobot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
                    nf < ROBOT_COLUMNS ? "too few" : "too many", kind == ROW_REVOLUTE ? "" : row_kind_name[kind],
                    kind == ROW_REVOLUTE ? "" : " ", nf, ROBOT_COLUMNS,
                    kind == ROW_CONTINUOUS ? " with min and max empty, or 4" : "");
@@ -97,7 +98,7 @@ static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, dou
         const char *f = fields[rr->order[k]];
         cli_num r = cli_parse_real(f, &v[k]);
         if (r != CLI_NUM_OK) {
-            cli_report(msg, name, line, "robot column '%s': '%s' %s", column_name[k], f, cli_num_phrase(r));
+            cli_reader_report(&rr->in, line, "robot column '%s': '%s' %s", column_name[k], f, cli_num_phrase(r));
             return -1;
         }
     }
@@ -119,23 +120,44 @@ static void take_frames(robot_reader *rr, swarmik_joint_def *j)
     rr->pending = 0;
 }
 
+/* A length of the robot within CLI_MAX_LENGTH: 0, or -1 after a message. */
+static int length_ok(robot_reader *rr, const char *what, double v)
+{
+    if (fabs(v) <= CLI_MAX_LENGTH)
+        return 0;
+    cli_reader_report(&rr->in, rr->in.line, "%s = %.9g m is beyond %g m: no arm is this large", what, v,
+                      CLI_MAX_LENGTH);
+    return -1;
+}
+
 /* One joint row into rr->def.joint[rr->n] (when there is room). */
 static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
 {
-    const char *name = rr->in.name;
-    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     double v[ROBOT_COLUMNS] = {0, 0, 0, 0, 0, 0};
     swarmik_joint_def *j;
     swarmik_dh *row;
+    char what[40];
     if (joint_numbers(rr, fields, nf, kind, v) != 0)
         return -1;
+    snprintf(what, sizeof what, "joint %d: a", rr->n + 1);
+    if (length_ok(rr, what, v[0]) != 0)
+        return -1;
+    snprintf(what, sizeof what, "joint %d: d", rr->n + 1);
+    if (length_ok(rr, what, v[2]) != 0)
+        return -1;
+    snprintf(what, sizeof what, "joint %d: min", rr->n + 1);
+    if (kind == ROW_PRISMATIC && length_ok(rr, what, v[4]) != 0)
+        return -1;
+    snprintf(what, sizeof what, "joint %d: max", rr->n + 1);
+    if (kind == ROW_PRISMATIC && length_ok(rr, what, v[5]) != 0)
+        return -1;
     if (kind != ROW_CONTINUOUS && v[4] > v[5]) {
-        cli_report(msg, name, line, "joint %d: min %.9g is above max %.9g", rr->n + 1, v[4], v[5]);
+        cli_reader_report(&rr->in, line, "joint %d: min %.9g is above max %.9g", rr->n + 1, v[4], v[5]);
         return -1;
     }
     if (rr->n >= SWARMIK_MAX_JOINTS) {
-        cli_report(msg, name, line, "more than %d joints (SWARMIK_MAX_JOINTS of this build)",
+        cli_reader_report(&rr->in, line, "more than %d joints (SWARMIK_MAX_JOINTS of this build)",
                    SWARMIK_MAX_JOINTS);
         return -1;
     }
@@ -158,7 +180,7 @@ static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
     if (rr->modified)
         j->kind |= SWARMIK_JOINT_MODIFIED;
     if (!isfinite((double)(row->qmax - row->qmin))) {
-        cli_report(msg, name, line, "joint %d: the range from min %.9g to max %.9g is too large",
+        cli_reader_report(&rr->in, line, "joint %d: the range from min %.9g to max %.9g is too large",
                    rr->n + 1, v[4], v[5]);
         return -1;
     }
@@ -173,26 +195,27 @@ static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
  */
 static int read_frame(robot_reader *rr, char *fields[], int nf)
 {
-    const char *name = rr->in.name;
-    FILE *msg = rr->in.msg;
     long line = rr->in.line;
     double v[7];
     swarmik_real T[12];
     int k;
     if (nf != 6 && nf != 7) {
-        cli_report(msg, name, line,
+        cli_reader_report(&rr->in, line,
                    "a frame row has 6 numbers (x,y,z,roll,pitch,yaw) or 7 (x,y,z,qx,qy,qz,qw), not %d", nf);
         return -1;
     }
     for (k = 0; k < nf; k++) {
         cli_num r = cli_parse_real(fields[k], &v[k]);
         if (r != CLI_NUM_OK) {
-            cli_report(msg, name, line, "frame value %d: '%s' %s", k + 1, fields[k], cli_num_phrase(r));
+            cli_reader_report(&rr->in, line, "frame value %d: '%s' %s", k + 1, fields[k], cli_num_phrase(r));
             return -1;
         }
     }
+    if (length_ok(rr, "frame x", v[0]) != 0 || length_ok(rr, "frame y", v[1]) != 0 ||
+        length_ok(rr, "frame z", v[2]) != 0)
+        return -1;
     if (cli_frame_from_values(v, nf, T) != 0) {
-        cli_report(msg, name, line, "frame quaternion has length 0 (or too large)");
+        cli_reader_report(&rr->in, line, "frame quaternion has length 0 (or too large)");
         return -1;
     }
     if (rr->pending)
@@ -252,7 +275,7 @@ static int read_convention(robot_reader *rr, char *fields[], int nf)
         rr->modified = 1;
         return 0;
     }
-    cli_report(rr->in.msg, rr->in.name, rr->in.line,
+    cli_reader_report(&rr->in, rr->in.line,
                "a dh row is 'dh,standard' or 'dh,modified'");
     return -1;
 }
@@ -313,7 +336,7 @@ static void read_line(robot_reader *rr)
         return;
     nf = cli_csv_split(rr->in.buf, fields, CLI_MAX_FIELDS);
     if (nf < 0) {
-        cli_report(rr->in.msg, rr->in.name, rr->in.line, "unterminated quoted field");
+        cli_reader_report(&rr->in, rr->in.line, "unterminated quoted field");
         rr->bad = 1;
         return;
     }
@@ -355,7 +378,13 @@ static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik
             rr.bad = 1;
         if (st == CLI_LINE_IOERR)
             break;
+        if (rr.in.reports >= CLI_ROBOT_MAX_ERRORS) {
+            cli_report(msg, name, 0, "stopped reading after %d errors: is this a robot file?",
+                       CLI_ROBOT_MAX_ERRORS);
+            break;
+        }
     }
+    cli_reader_summary(&rr.in);
     if (rr.n == 0 && !rr.bad) {
         cli_report(msg, name, 0, "robot file has no joints");
         return CLI_EXIT_DATAERR;
@@ -434,9 +463,9 @@ int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const ch
         swarmik_robot_paper(robot);
         return 0;
     }
-    fp = cli_open_input(msg, path, &name);
-    if (fp == NULL)
-        return CLI_EXIT_NOINPUT;
+    rc = cli_open_input(msg, path, &name, &fp);
+    if (rc != 0)
+        return rc;
     rc = cli_robot_read_any(fp, name, msg, base, tip, robot);
     cli_close_input(fp);
     return rc;

@@ -385,6 +385,34 @@ static int parse_setting(const cli_opts *s, int positive, double *out, char *err
     return 0;
 }
 
+/*
+ * PSO options the chosen variant ignores are refused (the output would be the
+ * same bytes without them): the inertia weights under constriction, chi
+ * under inertia.
+ */
+static int check_variant(const cli_solve_args *a, const char *const value[], char *err, size_t errlen)
+{
+    static const struct { int id; swarmik_pso_variant uses; } only[] = {
+        {OPT_CHI, SWARMIK_PSO_CONSTRICTION}, {OPT_WSTART, SWARMIK_PSO_INERTIA},
+        {OPT_WEND, SWARMIK_PSO_INERTIA}
+    };
+    swarmik_pso_variant v = a->config.u.pso.variant;
+    size_t i;
+    if (a->config.kind != SWARMIK_SOLVER_PSO)
+        return 0;
+    for (i = 0; i < sizeof only / sizeof only[0]; i++) {
+        const solve_option *o = option_with_id(only[i].id);
+        if (value[o - solve_options] == NULL || v == only[i].uses)
+            continue;
+        snprintf(err, errlen, "--%s does nothing under --pso-variant %s%s: it is a parameter of "
+                 "--pso-variant %s", o->opt.name, v == SWARMIK_PSO_INERTIA ? "inertia" : "constriction",
+                 value[option_with_id(OPT_VARIANT) - solve_options] != NULL ? "" : " (the default)",
+                 only[i].uses == SWARMIK_PSO_INERTIA ? "inertia" : "constriction");
+        return -1;
+    }
+    return 0;
+}
+
 /* The non-tuning options: 0, 1 to stop with rc in *rc, or -1 for a usage error. */
 static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
 {
@@ -457,7 +485,8 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
             return rc;
     }
     swarmik_solver_config_default(&a->config, a->config.kind);
-    if (apply_tuning(a, value, err, errlen) != 0 || check_config(a, value, err, errlen) != 0)
+    if (apply_tuning(a, value, err, errlen) != 0 || check_variant(a, value, err, errlen) != 0 ||
+        check_config(a, value, err, errlen) != 0)
         return CLI_PARSE_USAGE;
     return CLI_PARSE_OK;
 }

@@ -21,6 +21,8 @@ typedef struct cli_table {
     long ordinal;                    /* data rows met so far, bad ones included */
     long good;                       /* rows returned */
     int ioerr;                       /* reading failed (reported) */
+    long comment_line;               /* the last '#' line before the header (0: none) */
+    char comment[256];               /* its start, for cli_table_hint */
 } cli_table;
 
 /*
@@ -31,6 +33,12 @@ int cli_table_begin(cli_table *t, FILE *fp, const char *name, FILE *msg);
 
 /* The index of column name: -1 when absent; a message and -2 when it appears twice. */
 int cli_table_column(cli_table *t, const char *name);
+
+/*
+ * After a message that column name is missing: when a '#' comment line
+ * before the header names it, say that the line was read as a comment.
+ */
+void cli_table_hint(cli_table *t, const char *name);
 
 /* 1: a row is in t->fields; 0: the end; -1: a bad line, reported and skipped. */
 int cli_table_next(cli_table *t);

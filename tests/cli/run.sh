@@ -423,7 +423,7 @@ err_has "$T/minmax.csv:2: joint 1: min 90 is above max -90"
 printf 'a,alpha,d,theta,min,max\n0.1,0,0,0,-1e308,1e308\n' >"$T/wide.csv"
 run "robot range overflows" 65 $NUL "$S" sample --robot "$T/wide.csv"
 if [ "$REAL" = float ]; then # beyond float already: refused as a number
-    err_has "$T/wide.csv:2: robot column 'min': '-1e308' is not a finite number"
+    err_has "$T/wide.csv:2: robot column 'min': '-1e308' is out of range for float"
 else
     err_has "$T/wide.csv:2: joint 1: the range from min -1e+308 to max 1e+308 is too large"
 fi

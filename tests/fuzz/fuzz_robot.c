@@ -2,9 +2,10 @@
  * fuzz_robot.c - the robot file reader (--robot FILE), src/cli/robotfile.c.
  *
  * Any bytes: cli_robot_read must return without a crash.  When it accepts
- * the file, the robot must be usable: forward kinematics at three poses
- * stays inside the reach bound swarmik_robot_reach promises (when the numbers
- * are finite), and a tiny ABC solve keeps its answer within the limits.
+ * the file, the robot must be usable: forward kinematics at three poses is
+ * finite (no inf or nan: absurd link lengths are refused) and stays inside
+ * the reach bound swarmik_robot_reach promises, and a tiny ABC solve keeps
+ * its answer within the limits.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -33,6 +34,9 @@ static void check_pose(const swarmik_robot *robot, const swarmik_real q[])
     dy = (double)p[1] - c[1];
     dz = (double)p[2] - c[2];
     dist = sqrt(dx * dx + dy * dy + dz * dz);
+    /* Link lengths are bounded when the file is read: an accepted robot never gives inf or nan. */
+    fuzz_check(isfinite((double)p[0]) && isfinite((double)p[1]) && isfinite((double)p[2]));
+    fuzz_check(isfinite(r) && isfinite(dist));
     if (isfinite(dist) && isfinite(r) && r < 1e30 && fabs(c[2]) < 1e30)
         fuzz_check(dist <= r * (1 + REACH_REL * robot->n) + REACH_REL * fabs(c[2]) + 1e-30);
 }

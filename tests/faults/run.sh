@@ -1,0 +1,385 @@
+#!/bin/sh
+# tests/faults/run.sh SWARMIK [REAL] - the promises of the command line under faults.
+#
+# Issue 14: closed standard descriptors, a full disk, signals in mid-stream,
+# a full or closed pipe, an input that is also an output, endless and binary
+# input, a BOM, a directory, absurd robot files, options that do nothing,
+# bounded messages, and clear messages for the usual mistakes.  Each check
+# runs the real binary and asserts its exit status, its output and its
+# messages.  Signals are sent at an arbitrary moment; what is asserted (every
+# line whole, the exit status) holds whenever they come.  Run from the top
+# of the tree.  FAULTS_NO_SIGNALS=1 leaves out the signal checks (memcheck).
+set -u
+S=${1:?usage: run.sh SWARMIK [double|float]}
+REAL=${2:-double}
+case $S in /*) ;; *) S=$(pwd)/$S ;; esac
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-faults.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+
+passed=0
+failed=0
+current=""
+
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL: $current: $*" >&2
+    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -5 >&2; fi
+}
+ok() { passed=$((passed + 1)); }
+
+# run NAME WANT_RC STDIN CMD... : CMD with stdin from STDIN, into $T/out and $T/err.
+run() {
+    current=$1 want=$2 in=$3
+    shift 3
+    "$@" <"$in" >"$T/out" 2>"$T/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then ok; else fail "exit $rc, expected $want"; fi
+}
+# expect_rc WANT : the last status ($rc) is WANT.
+expect_rc() {
+    if [ "$rc" -eq "$1" ]; then ok; else fail "exit $rc, expected $1"; fi
+}
+err_has() {
+    if grep -qF -- "$1" "$T/err"; then ok; else fail "stderr lacks '$1'"; fi
+}
+err_lacks() {
+    if grep -qF -- "$1" "$T/err"; then fail "stderr has '$1'"; else ok; fi
+}
+out_has() {
+    if grep -qF -- "$1" "$T/out"; then ok; else fail "stdout lacks '$1'"; fi
+}
+# check TEXT COMMAND... : COMMAND succeeds, else a failure saying TEXT.
+check() {
+    text=$1
+    shift
+    if "$@"; then ok; else fail "$text"; fi
+}
+# whole FILE FIELDS : every line of FILE ends with a newline and has FIELDS fields
+# (the first line may be a header with the same count).
+whole() {
+    [ ! -s "$1" ] || [ "$(tail -c 1 "$1" | od -An -c | tr -d ' ')" = '\n' ] || return 1
+    awk -F, -v n="$2" 'NF != n { bad++ } END { exit bad ? 1 : 0 }' "$1"
+}
+# lines FILE : its number of lines.
+lines() { wc -l <"$1" | tr -d ' '; }
+
+NUL=/dev/null
+J=7
+SOLVE_FIELDS=$((5 + J + 5))           # with --no-times
+TRACE_FIELDS=$((4 + J))               # with --no-times
+SAMPLE_FIELDS=$((4 + J))
+printf 'x,y,z\n0.3,0.2,0.6\n' >"$T/one.csv"
+printf 'id,x,y,z\n1,0.3,0.2,0.6\n2,0.3,zero,0.6\n3,0.1,-0.4,0.5\n' >"$T/bad.csv"
+"$S" sample -n 2000 >"$T/s2000.csv" 2>/dev/null
+
+# ---- 1. a UTF-8 byte order mark is accepted and dropped ----------------------
+printf '\357\273\277id,x,y,z\n7,0.3,0.2,0.6\n9,0.1,-0.4,0.5\n' >"$T/bom.csv"
+run "BOM before the header (solve)" 0 "$T/bom.csv" "$S" solve --iters 2 --no-times
+check "BOM: ids 7 and 9 kept" [ "$(cut -d, -f1 "$T/out" | tr '\n' ' ')" = "id 7 9 " ]
+printf '\357\273\277id,q1,q2,q3,q4,q5,q6,q7\n5,0,0,0,0,0,0,0\n' >"$T/bomfk.csv"
+run "BOM before the header (fk)" 0 "$T/bomfk.csv" "$S" fk
+check "BOM: fk keeps id 5" [ "$(sed -n 2p "$T/out" | cut -d, -f1)" = 5 ]
+printf '\357\273\277a,alpha,d,theta,min,max\n0.5,0,0,0,-90,90\n' >"$T/bomrobot.csv"
+run "BOM before a robot file's header" 0 $NUL "$S" robot --robot "$T/bomrobot.csv"
+out_has "a,alpha,d,theta,min,max"
+printf 'x,y,z\n\357\273\2770.3,0.2,0.6\n' >"$T/bom2.csv"
+run "a BOM later is data, not dropped" 65 "$T/bom2.csv" "$S" solve --iters 2
+err_has "<stdin>:2: x:"
+
+# ---- 2. closed standard descriptors, every combination ----------------------
+# solve FILE --trace FILE with one bad row: the trace holds only trace lines,
+# whatever is closed; stdout closed is a write error (74); else 65.
+for c in 0 1 2 01 02 12 012; do
+    redir=""
+    case $c in *0*) redir="$redir <&-" ;; esac
+    case $c in *1*) redir="$redir >&-" ;; esac
+    case $c in *2*) redir="$redir 2>&-" ;; esac
+    rm -f "$T/tr.csv"
+    current="fds closed: $c"
+    eval "\"\$S\" solve --iters 2 --no-times --trace \"\$T/tr.csv\" \"\$T/bad.csv\" $redir" \
+        >"$T/out0" 2>"$T/err0"
+    rc=$?
+    case $c in *1*) expect_rc 74 ;; *) expect_rc 65 ;; esac
+    check "fds closed $c: the trace holds only trace lines" whole "$T/tr.csv" $TRACE_FIELDS
+    check "fds closed $c: no message in the trace" sh -c "! grep -q swarmik '$T/tr.csv'"
+    case $c in *1*) ids="" ;; *) ids="1 3 " ;; esac
+    check "fds closed $c: trace rows of ids '$ids'" \
+        [ "$(cut -d, -f1 "$T/tr.csv" | sed 1d | sort -u | tr '\n' ' ')" = "$ids" ]
+done
+current="stdout closed: the message says so"
+"$S" sample -n 3 >&- 2>"$T/err"
+rc=$?
+expect_rc 74
+err_has "cannot write the output: it is closed"
+current="stdin closed, solve reads stdin"
+"$S" solve <&- >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 66
+err_has "<stdin>: cannot read: standard input is closed"
+current="stderr closed, stdout closed, --robot FILE: exit status still says it"
+"$S" fk --robot "$T/bomrobot.csv" 0 >&- 2>&-
+rc=$?
+expect_rc 74
+current="--help with stdout closed"
+"$S" --help >&- 2>"$T/err"
+rc=$?
+expect_rc 74
+
+# ---- 4. a full disk: every command, --help and --version ---------------------
+full() {
+    name=$1
+    shift
+    current="/dev/full: $name"
+    "$@" >/dev/full 2>"$T/err"
+    rc=$?
+    expect_rc 74
+    err_has "No space left on device"
+}
+full "--help" "$S" --help
+full "-h" "$S" -h
+full "--version" "$S" --version
+full "help" "$S" help
+full "help solve" "$S" help solve
+for cmd in solve fk sample robot; do
+    full "$cmd --help" "$S" $cmd --help
+    full "$cmd --version" "$S" $cmd --version
+done
+full "solve" "$S" solve --iters 2 "$T/one.csv"
+full "solve --trace" "$S" solve --iters 2 --trace "$T/tr.csv" "$T/one.csv"
+full "fk Q..." "$S" fk 0 0 0 0 0 0 0
+full "fk FILE" "$S" fk "$T/s2000.csv"
+full "fk --frames FILE" "$S" fk --frames "$T/s2000.csv"
+full "sample" "$S" sample -n 5
+full "robot" "$S" robot
+full "robot --exact" "$S" robot --exact
+current="--trace /dev/full"
+"$S" solve --iters 2 --trace /dev/full "$T/one.csv" >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 74
+err_has "error writing /dev/full: No space left on device"
+
+# ---- 8. fk stops at the first failed write -----------------------------------
+# fk reads stdin from a file whose offset it shares with cat: what cat prints
+# afterwards is what fk left unread.  All read means fk ran every row.
+awk 'BEGIN { print "q1,q2,q3,q4,q5,q6,q7"; for (i = 0; i < 60000; i++) print "10,20,30,40,50,60,70" }' \
+    >"$T/many.csv"
+current="fk >/dev/full stops at the first failed write"
+{ "$S" fk >/dev/full 2>"$T/err"; echo $? >"$T/rc"; cat >"$T/rest"; } <"$T/many.csv"
+rc=$(cat "$T/rc")
+expect_rc 74
+check "fk read on after the failed write (left $(lines "$T/rest") of 60001 lines)" \
+    [ "$(lines "$T/rest")" -gt 30000 ]
+
+# ---- 6. signals in mid-stream: whole lines, exit 128 + signal ----------------
+# timeout(1) sends the signal; it runs in the foreground of this script, so
+# SIGINT is not ignored as it would be in a background job.
+if [ "${FAULTS_NO_SIGNALS:-0}" = 1 ]; then
+    echo "faults: signal checks left out (FAULTS_NO_SIGNALS=1)"
+elif ! command -v timeout >/dev/null 2>&1; then
+    echo "faults: timeout(1) not found: the signal checks skipped"
+else
+    TO="timeout --preserve-status"
+    current="SIGINT: sample to a file"
+    $TO -s INT 0.3 "$S" sample -n 1000000000 >"$T/sig1" 2>"$T/err"
+    rc=$?
+    expect_rc 130
+    check "SIGINT: every sample line whole" whole "$T/sig1" $SAMPLE_FIELDS
+    check "SIGINT: some rows came out" [ "$(lines "$T/sig1")" -gt 1 ]
+
+    current="SIGTERM: fk stream to a file"
+    "$S" sample -n 1000000000 2>/dev/null | $TO -s TERM 0.3 "$S" fk >"$T/sig2" 2>"$T/err"
+    rc=$?
+    expect_rc 143
+    check "SIGTERM: every fk line whole" whole "$T/sig2" 4
+
+    current="SIGTERM: solve with --trace"
+    awk 'BEGIN { print "x,y,z"; for (i = 0; i < 100000; i++) print "0.3,0.2,0.6" }' >"$T/targets.csv"
+    $TO -s TERM 0.5 "$S" solve --solver pso --pop 4 --iters 500 --no-times --trace "$T/sig3t" \
+        "$T/targets.csv" >"$T/sig3" 2>"$T/err"
+    rc=$?
+    expect_rc 143
+    check "SIGTERM: every result line whole" whole "$T/sig3" $SOLVE_FIELDS
+    check "SIGTERM: every trace line whole" whole "$T/sig3t" $TRACE_FIELDS
+    check "SIGTERM: the trace got rows" [ "$(lines "$T/sig3t")" -gt 1 ]
+
+    current="SIGTERM: sample blocked on a full pipe"
+    $TO -s TERM 0.3 "$S" sample -n 1000000000 2>"$T/err" | { sleep 1; cat >"$T/sig4"; }
+    check "full pipe: every line whole" whole "$T/sig4" $SAMPLE_FIELDS
+    check "full pipe: rows came out" [ "$(lines "$T/sig4")" -gt 1 ]
+
+    current="SIGHUP: solve from a pipe that never ends"
+    { cat "$T/one.csv"; sleep 2; } | $TO -s HUP 0.5 "$S" solve --iters 2 --no-times >"$T/sig5" 2>"$T/err"
+    rc=$?
+    expect_rc 129
+    check "SIGHUP: the row before it whole" [ "$(lines "$T/sig5")" -eq 2 ]
+    check "SIGHUP: whole lines" whole "$T/sig5" $SOLVE_FIELDS
+
+    current="closed pipe, SIGPIPE ignored: write error, stop"
+    ( trap '' PIPE; "$S" sample -n 1000000000 2>"$T/err"; echo $? >"$T/rc" ) | head -c 1000 >/dev/null
+    rc=$(cat "$T/rc")
+    expect_rc 74
+    err_has "Broken pipe"
+fi
+
+# ---- 7. an input that is also an output is refused ---------------------------
+cp "$T/bad.csv" "$T/keep.csv"
+run "--trace is the input" 2 $NUL "$S" solve --iters 2 --trace "$T/keep.csv" "$T/keep.csv"
+err_has "--trace $T/keep.csv: the file is also an input of this command; refused"
+check "the input survives" cmp -s "$T/bad.csv" "$T/keep.csv"
+ln "$T/keep.csv" "$T/link.csv"
+run "--trace is the input under another name (same inode)" 2 $NUL \
+    "$S" solve --iters 2 --trace "$T/link.csv" "$T/keep.csv"
+check "the input survives the hard link" cmp -s "$T/bad.csv" "$T/keep.csv"
+run "--trace is stdin's file" 2 "$T/keep.csv" "$S" solve --iters 2 --trace "$T/keep.csv"
+check "stdin's file survives" cmp -s "$T/bad.csv" "$T/keep.csv"
+cp "$T/bomrobot.csv" "$T/robot.csv"
+run "--trace is the robot file" 2 "$T/one.csv" "$S" solve --iters 2 --robot "$T/robot.csv" --trace "$T/robot.csv"
+check "the robot file survives" cmp -s "$T/bomrobot.csv" "$T/robot.csv"
+current="--trace is the standard output file"
+"$S" solve --iters 2 --trace "$T/o.csv" "$T/one.csv" >"$T/o.csv" 2>"$T/err"
+rc=$?
+expect_rc 2
+err_has "the file is also the standard output"
+current="fk FILE >> FILE"
+cp "$T/s2000.csv" "$T/self.csv"
+"$S" fk "$T/self.csv" >>"$T/self.csv" 2>"$T/err"
+rc=$?
+expect_rc 2
+err_has "refused: the file is also the standard output"
+check "fk's input survives" cmp -s "$T/s2000.csv" "$T/self.csv"
+current="fk < FILE >> FILE"
+"$S" fk <"$T/self.csv" >>"$T/self.csv" 2>"$T/err"
+rc=$?
+expect_rc 2
+check "fk's stdin file survives" cmp -s "$T/s2000.csv" "$T/self.csv"
+current="solve FILE 2>> FILE"
+cp "$T/bad.csv" "$T/self2.csv"
+"$S" solve --iters 2 "$T/self2.csv" >"$T/out" 2>>"$T/self2.csv"
+rc=$?
+expect_rc 2
+check "solve's input survives (the refusal is appended, as 2>> asks)" \
+    cmp -s -n "$(wc -c <"$T/bad.csv")" "$T/bad.csv" "$T/self2.csv"
+current="/dev/null as input and output is no clash"
+"$S" fk </dev/null >/dev/null 2>"$T/err"
+rc=$?
+expect_rc 65
+err_has "empty input"
+
+# ---- 10. endless input, bounded messages --------------------------------------
+current="solve /dev/zero ends"
+timeout 30 "$S" solve /dev/zero >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 65
+err_has "/dev/zero:1: no line end within 1048576 bytes"
+current="robot --robot /dev/urandom ends, few messages"
+timeout 30 "$S" robot --robot /dev/urandom >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 65
+err_has "stopped reading after 20 errors"
+check "at most 21 messages ($(lines "$T/err"))" [ "$(lines "$T/err")" -le 21 ]
+current="yes | robot --robot - ends"
+yes '0.1,0,0,0,-90,90' | timeout 30 "$S" robot --robot - >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 65
+err_has "more than 16 joints"
+awk 'BEGIN { print "x,y,z"; for (i = 0; i < 1000; i++) print "0.3,zero,0.6"; print "0.3,0.2,0.6" }' >"$T/many_bad.csv"
+run "1000 bad rows: 100 messages and a count" 65 "$T/many_bad.csv" "$S" solve --iters 2 --no-times
+check "at most 101 messages ($(lines "$T/err"))" [ "$(lines "$T/err")" -eq 101 ]
+err_has "<stdin>: 900 more messages about this input not shown (at most 100 are)"
+check "the good row still solved" [ "$(lines "$T/out")" -eq 2 ]
+awk 'BEGIN { print "x,y,z"; for (i = 0; i < 2; i++) { s = ""; for (k = 0; k < 5000; k++) s = s "0"; print s } print "0.3,0.2,0.6" }' >"$T/long.csv"
+run "long lines are still skipped" 65 "$T/long.csv" "$S" solve --iters 2 --no-times
+check "the row after them solved" [ "$(lines "$T/out")" -eq 2 ]
+
+# ---- 5. a directory, read errors -----------------------------------------------
+run "a directory as input" 66 $NUL "$S" solve "$T"
+err_has "$T: cannot open: Is a directory"
+run "a directory as fk input" 66 $NUL "$S" fk "$T"
+err_has "Is a directory"
+run "a directory as the robot" 66 $NUL "$S" sample --robot "$T"
+err_has "$T: cannot open: Is a directory"
+run "a directory as stdin" 66 "$T" "$S" solve
+err_has "<stdin>: cannot read: Is a directory"
+if [ -r /proc/self/mem ]; then
+    run "a read error says why" 65 $NUL "$S" solve /proc/self/mem
+    err_has "/proc/self/mem:1: read error: Input/output error"
+fi
+
+# ---- 3. absurd robot files -------------------------------------------------------
+if [ "$REAL" = float ]; then HUGE=3e38; else HUGE=1e308; fi
+HUGE_G="${HUGE%e*}e+${HUGE#*e}"  # as %g prints it
+printf 'a,alpha,d,theta,min,max\n0.1,0,0,0,-90,90\n%s,0,0,0,-90,90\n' $HUGE >"$T/huge_a.csv"
+printf 'a,alpha,d,theta,min,max\n0.1,0,-%s,0,-90,90\n' $HUGE >"$T/huge_d.csv"
+run "a huge link length (a)" 65 $NUL "$S" fk --robot "$T/huge_a.csv" 10 10
+err_has "$T/huge_a.csv:3: joint 2: a = $HUGE_G m is beyond 1e+15 m"
+run "a huge link length (d), solve" 65 "$T/one.csv" "$S" solve --iters 2 --robot "$T/huge_d.csv"
+err_has "$T/huge_d.csv:2: joint 1: d = -$HUGE_G m is beyond 1e+15 m"
+run "a huge link length, sample" 65 $NUL "$S" sample --robot "$T/huge_a.csv"
+check "no inf or nan in the output" sh -c "! grep -qi 'inf\|nan' '$T/out'"
+
+# ---- 9. options that do nothing under the chosen variant -----------------------
+run "--w-start under constriction" 2 "$T/one.csv" "$S" solve --solver pso --w-start 0.8
+err_has "--w-start does nothing under --pso-variant constriction (the default)"
+run "--w-end under constriction" 2 "$T/one.csv" "$S" solve --solver pso --pso-variant constriction --w-end 0.3
+err_has "--w-end does nothing under --pso-variant constriction: it is a parameter of --pso-variant inertia"
+run "--chi under inertia" 2 "$T/one.csv" "$S" solve --solver pso --pso-variant inertia --chi 0.7
+err_has "--chi does nothing under --pso-variant inertia"
+run "--w-start under inertia is taken" 0 "$T/one.csv" "$S" solve --solver pso --pso-variant inertia --w-start 0.8 --iters 2
+run "--chi under constriction is taken" 0 "$T/one.csv" "$S" solve --solver pso --chi 0.7 --iters 2
+
+# ---- 11. CFLAGS reach the link line ---------------------------------------------
+if command -v make >/dev/null 2>&1; then
+    current="CFLAGS on the link line"
+    MAKEFLAGS= make -s -C "$ROOT" -n -B O="$T/mk" CFLAGS=-DSWARMIK_LINK_MARK cli >"$T/mk.txt" 2>&1
+    check "the link of swarmik lacks CFLAGS" \
+        sh -c "grep -- '-o $T/mk/swarmik ' '$T/mk.txt' | grep -q -- -DSWARMIK_LINK_MARK"
+fi
+
+# ---- unclear messages -------------------------------------------------------------
+printf 'x,y,z\n0.3\r,0.2,0.6\n' >"$T/cr.csv"
+run "a stray CR is shown" 65 "$T/cr.csv" "$S" solve --iters 2
+err_has "x: '0.3\\r' is not a number"
+printf 'x,y,z\r0.3,0.2,0.6\r' >"$T/cronly.csv"
+run "CR-only line ends" 65 "$T/cronly.csv" "$S" solve --iters 2
+err_has "carriage return (CR): are the line ends CR only?"
+printf '\377\376x\000,\000y\000,\000z\000\n\0000\000.\0003\000,\0000\000,\0000\000\n\000' >"$T/utf16.csv"
+run "UTF-16 input" 65 "$T/utf16.csv" "$S" solve --iters 2
+err_has "the input looks like UTF-16"
+check "UTF-16: one message" [ "$(lines "$T/err")" -eq 1 ]
+printf '#id,x,y,z\n1,0.3,0.2,0.6\n' >"$T/hash.csv"
+run "a header starting with #" 65 "$T/hash.csv" "$S" solve --iters 2
+err_has "<stdin>:1: this line names 'x' but starts with '#': it is a comment, not the header"
+printf '# q1,q2,q3,q4,q5,q6,q7\n0,0,0,0,0,0,0\n' >"$T/hashfk.csv"
+run "a header starting with # (fk)" 65 "$T/hashfk.csv" "$S" fk
+err_has "<stdin>:1: this line names 'q1' but starts with '#'"
+printf 'x,y,z\n1e39,0,0\n' >"$T/e39.csv"
+if [ "$REAL" = float ]; then
+    run "1e39 in float" 65 "$T/e39.csv" "$S" solve --iters 2
+    err_has "x: '1e39' is out of range for float (at most 3.40282347e+38)"
+else
+    run "1e39 in double" 65 "$T/e39.csv" "$S" solve --iters 2
+    err_has "x: '1e39' is beyond 1e+15 m"
+fi
+run "help solve extra" 2 $NUL "$S" help solve extra
+err_has "help takes one COMMAND, got 'extra' after 'solve'"
+err_lacks "unknown command"
+for cmd in fk sample robot solve; do
+    run "$cmd --version" 0 $NUL "$S" $cmd --version
+    out_has "swarmik "
+    run "$cmd -V" 0 $NUL "$S" $cmd -V
+done
+printf 'x,y,z\n\033[2J\033]0;pwned\007,0.2,0.6\n' >"$T/esc.csv"
+run "escape bytes are not echoed raw" 65 "$T/esc.csv" "$S" solve --iters 2
+err_has "x: '\\x1b[2J\\x1b]0;pwned\\x07' is not a number"
+check "no ESC byte on stderr" sh -c "! grep -q \"$(printf '\033')\" '$T/err'"
+awk 'BEGIN { print "x,y,z"; s = ""; for (k = 0; k < 5000; k++) s = s "0"; print s; print "0.3,0.2,0.6" }' >"$T/long1.csv"
+run "--strict does not say skipped" 65 "$T/long1.csv" "$S" solve --iters 2 --strict
+err_has "line longer than 4096 bytes, stopped (--strict)"
+err_lacks "skipped"
+run "--trace into a missing folder says why" 2 "$T/one.csv" "$S" solve --trace "$T/no/such/t.csv"
+err_has "cannot open for writing: No such file or directory"
+
+echo "fault tests ($REAL): $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
