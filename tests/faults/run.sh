@@ -224,6 +224,7 @@ else
 fi
 
 # ---- 7. an input that is also an output is refused ---------------------------
+# (timeout: reading what it appends, the unguarded tool never ends)
 cp "$T/bad.csv" "$T/keep.csv"
 run "--trace is the input" 2 $NUL "$S" solve --iters 2 --trace "$T/keep.csv" "$T/keep.csv"
 err_has "--trace $T/keep.csv: the file is also an input of this command; refused"
@@ -244,19 +245,19 @@ expect_rc 2
 err_has "the file is also the standard output"
 current="fk FILE >> FILE"
 cp "$T/s2000.csv" "$T/self.csv"
-"$S" fk "$T/self.csv" >>"$T/self.csv" 2>"$T/err"
+timeout 30 "$S" fk "$T/self.csv" >>"$T/self.csv" 2>"$T/err"
 rc=$?
 expect_rc 2
 err_has "refused: the file is also the standard output"
 check "fk's input survives" cmp -s "$T/s2000.csv" "$T/self.csv"
 current="fk < FILE >> FILE"
-"$S" fk <"$T/self.csv" >>"$T/self.csv" 2>"$T/err"
+timeout 30 "$S" fk <"$T/self.csv" >>"$T/self.csv" 2>"$T/err"
 rc=$?
 expect_rc 2
 check "fk's stdin file survives" cmp -s "$T/s2000.csv" "$T/self.csv"
 current="solve FILE 2>> FILE"
 cp "$T/bad.csv" "$T/self2.csv"
-"$S" solve --iters 2 "$T/self2.csv" >"$T/out" 2>>"$T/self2.csv"
+timeout 30 "$S" solve --iters 2 "$T/self2.csv" >"$T/out" 2>>"$T/self2.csv"
 rc=$?
 expect_rc 2
 check "solve's input survives (the refusal is appended, as 2>> asks)" \
