@@ -333,7 +333,7 @@ run "--chi under constriction is taken" 0 "$T/one.csv" "$S" solve --solver pso -
 # ---- 11. CFLAGS reach the link line ---------------------------------------------
 if command -v make >/dev/null 2>&1; then
     current="CFLAGS on the link line"
-    MAKEFLAGS= make -s -C "$ROOT" -n -B O="$T/mk" CFLAGS=-DSWARMIK_LINK_MARK cli >"$T/mk.txt" 2>&1
+    MAKEFLAGS= make -s -C "$ROOT" -n -B O="$T/mk" REAL=double CFLAGS=-DSWARMIK_LINK_MARK cli >"$T/mk.txt" 2>&1
     check "the link of swarmik lacks CFLAGS" \
         sh -c "grep -- '-o $T/mk/swarmik ' '$T/mk.txt' | grep -q -- -DSWARMIK_LINK_MARK"
 fi
