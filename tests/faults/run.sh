@@ -317,6 +317,12 @@ run "a huge link length (a)" 65 $NUL "$S" fk --robot "$T/huge_a.csv" 10 10
 err_has "$T/huge_a.csv:3: joint 2: a = $HUGE_G m is beyond 1e+15 m"
 run "a huge link length (d), solve" 65 "$T/one.csv" "$S" solve --iters 2 --robot "$T/huge_d.csv"
 err_has "$T/huge_d.csv:2: joint 1: d = -$HUGE_G m is beyond 1e+15 m"
+printf 'a,alpha,d,theta,min,max\nprismatic,0.1,0,0,0,0,%s\n' $HUGE >"$T/huge_p.csv"
+run "a huge prismatic travel" 65 $NUL "$S" robot --robot "$T/huge_p.csv"
+err_has "$T/huge_p.csv:2: joint 1: max = $HUGE_G m is beyond 1e+15 m"
+printf 'frame,0,%s,0,0,0,0\n0.1,0,0,0,-90,90\n' $HUGE >"$T/huge_f.csv"
+run "a huge frame offset" 65 $NUL "$S" robot --robot "$T/huge_f.csv"
+err_has "$T/huge_f.csv:1: frame y = $HUGE_G m is beyond 1e+15 m"
 run "a huge link length, sample" 65 $NUL "$S" sample --robot "$T/huge_a.csv"
 check "no inf or nan in the output" sh -c "! grep -qi 'inf\|nan' '$T/out'"
 
