@@ -60,6 +60,27 @@ bench: $(BENCH) $(CLI)
 	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh mk/deps.sh bench)"; \
 	fi
 
+# 6-D pose targets (issue 12): swarmik's hybrid beside KDL's LMA with all six weights,
+# on the paper's arm and each preset (mk/bench_pose.sh); part of make bench.
+KDL_POSE := $(BUILD)/kdl_pose
+$(KDL_POSE): src/tools/kdl_pose.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
+	    -o $@ src/tools/kdl_pose.cpp -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)
+
+.PHONY: bench-pose
+bench-pose: $(CLI)
+	@echo; echo "== pose: $(BENCH_TARGETS) random reachable 6-D targets per arm; ok = 1e-9 m and 1e-9 rad within limits"
+	@if sh mk/deps.sh kdl >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
+	    $(MAKE) --no-print-directory $(KDL_POSE) >/dev/null; then \
+	    sh mk/bench_pose.sh $(CLI) $(KDL_POSE) $(BENCH_TARGETS) $(BENCH_SEED) | tee $(BUILD)/bench-pose.out; \
+	else \
+	    echo "(KDL rows skipped: Orocos KDL, kdl_parser or $(CXX) not installed: sh mk/deps.sh kdl)"; \
+	    sh mk/bench_pose.sh $(CLI) "" $(BENCH_TARGETS) $(BENCH_SEED) | tee $(BUILD)/bench-pose.out; \
+	fi
+
+bench: bench-pose
+
 # The command line's hybrid solver and --refine (in make test, both precisions).
 .PHONY: refine-cli-test
 refine-cli-test: $(CLI)

@@ -47,6 +47,10 @@
 #ifndef HYBRID_BOUND_M
 #define HYBRID_BOUND_M 2e-5
 #endif
+/* The 6-D solve: accepted at POSE_TOL m and POSE_TOL rad (float's floor is near 1e-6). */
+#ifndef POSE_TOL
+#define POSE_TOL 2e-5
+#endif
 #define SEED 1u
 
 #ifdef SWARMIK_FW_ROBOT
@@ -57,6 +61,8 @@
 static swarmik_robot robot;
 static swarmik_ik ik;
 static swarmik_problem problem;
+static swarmik_ik ik_pose;       /* the 6-D target */
+static swarmik_problem problem_pose;
 static swarmik_solver solver; /* one solve at a time: the largest solver's state */
 
 static long ticks;
@@ -267,6 +273,67 @@ static int solve(swarmik_solver_kind kind, const char *name, const swarmik_real 
     return report(name, swarmik_solver_result(&solver), &m, target, target_q, bound);
 }
 
+/*
+ * A 6-D target: the pose (position and orientation) of the joints q, solved by
+ * the hybrid (Levenberg-Marquardt on the 6-D residual), one attempt per control
+ * tick; both errors printed, the library's own (float).
+ */
+static int solve_pose(const swarmik_real q[])
+{
+    swarmik_solver_config cfg;
+    struct meter m = {0, 0, 0, 0};
+    swarmik_real P[16], pos[3], quat[4], pe, re;
+    swarmik_status st;
+    uint32_t t;
+    int ok;
+    swarmik_fk_pose(&robot, q, P);
+    pos[0] = P[3], pos[1] = P[7], pos[2] = P[11];
+    swarmik_transform_quat(P, quat);
+    put_vector("6-D target: x,y,z (m):", pos, 3, 0);
+    put_vector("  qx,qy,qz,qw:", quat, 4, 0);
+    if (swarmik_ik_init_pose(&ik_pose, &robot, pos, quat, SWARMIK_R(SWARMIK_IK_ROT_WEIGHT), &problem_pose) !=
+        SWARMIK_OK) {
+        fw_puts("swarmik-fw: cannot set up the pose problem\n");
+        return 0;
+    }
+    swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
+    cfg.u.hybrid.swarm.max_cycles = 0; /* as `swarmik solve` does for pose targets */
+    cfg.u.hybrid.tol = swarmik_ik_objective_tol(&ik_pose, SWARMIK_R(POSE_TOL), SWARMIK_R(POSE_TOL));
+    t = SYST_CVR;
+    if (swarmik_solver_init(&solver, &cfg, &problem_pose, swarmik_seed_derive(SEED, 1), NULL) !=
+        SWARMIK_OK) {
+        fw_puts("swarmik-fw: 6-D solver init failed\n");
+        return 0;
+    }
+    m.init = meter_since(t);
+    ticks = 0;
+    do {
+        t = SYST_CVR;
+        st = swarmik_solver_step(&solver);
+        meter_step(&m, t);
+        control_tick();
+    } while (st == SWARMIK_OK);
+    swarmik_ik_errors(&ik_pose, swarmik_solver_result(&solver)->x, &pe, &re);
+    ok = swarmik_ik_assess(&ik_pose, swarmik_solver_result(&solver)->x, swarmik_solver_result(&solver)->f,
+                           SWARMIK_R(POSE_TOL), SWARMIK_R(POSE_TOL), &pe, &re) == SWARMIK_IK_OK &&
+         swarmik_robot_within_limits(&robot, swarmik_solver_result(&solver)->x);
+    fw_puts("hybrid, 6-D: ");
+    fw_put_long(swarmik_solver_result(&solver)->iterations);
+    fw_puts(" attempts, ");
+    fw_put_long(swarmik_solver_result(&solver)->evaluations);
+    fw_puts(" evaluations\n");
+    put_vector("  q (deg):", swarmik_solver_result(&solver)->x, robot.n, 1);
+    put_meter(&m);
+    fw_puts("  error_m: ");
+    fw_put_sci(pe, 3);
+    fw_puts(", rot_error_rad: ");
+    fw_put_sci(re, 3);
+    fw_puts(ok ? " <= " : " > ");
+    fw_put_sci((float)POSE_TOL, 1);
+    fw_puts(ok ? " ok\n" : " FAIL\n");
+    return ok;
+}
+
 #ifdef SWARMIK_FW_ROBOT
 /* The robot of robot_def.h: the hybrid on the FK of the joints at 37 % of their ranges. */
 static int main_robot_file(void)
@@ -325,6 +392,7 @@ int main(void)
     ok = solve(SWARMIK_SOLVER_PSO, "PSO (300 particles, 500 iterations)", target, q, PSO_BOUND_M) && ok;
     ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M) && ok;
+    ok = solve_pose(q) && ok;
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }

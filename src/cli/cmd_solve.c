@@ -111,7 +111,8 @@ static swarmik_status make_problem(const solve_run *run, const swarmik_real targ
 /*
  * The solver's stop tolerance for this row: with --stop-at-tol (and always
  * for the hybrid, whose budget is one of restarts) the objective value at
- * which both acceptance tolerances hold; else 0, the whole budget.
+ * which both acceptance tolerances hold; else 0, the whole budget.  The
+ * hybrid's attempts on pose targets start from its initial population.
  */
 static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_config *cfg)
 {
@@ -119,6 +120,14 @@ static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_
                                                  (swarmik_real)run->a->tol_rot);
     if (cfg->kind == SWARMIK_SOLVER_HYBRID)
         cfg->u.hybrid.tol = stop;
+    /* Pose and axis targets: the swarm's initial population alone picks the start of
+     * each attempt (mk/bench_pose.sh: a cycle costs more than it finds in 6-D). */
+    if (cfg->kind == SWARMIK_SOLVER_HYBRID && ik->mode != SWARMIK_IK_POSITION) {
+        cfg->u.hybrid.swarm.max_cycles = 0;
+        /* near a wrist singularity LM converges linearly: give it room (a converging
+         * attempt stops at the tolerance; a stuck one at the damping limit) */
+        cfg->u.hybrid.refine.max_iterations = 200;
+    }
     else if (cfg->kind == SWARMIK_SOLVER_PSO)
         cfg->u.pso.tol = run->a->stop_at_tol ? stop : 0;
     else
