@@ -2,11 +2,12 @@
  * swarmik/problem.h - what a solver minimises: an objective over box bounds.
  *
  * The solvers know nothing of robots.  A problem is an objective, its
- * bounds and two optional hooks a problem may offer to go faster or
- * further: an incremental form (ABC changes one variable per move) and a
- * local refinement (the hybrid solver's second stage, and --refine).
- * Inverse kinematics (ik.h) is one problem that sets both; a caller's own
- * function (testfn.h, or any other) is another, usually with neither.
+ * bounds and optional hooks a problem may offer to go faster or further:
+ * an incremental form (ABC changes one variable per move), a batch form
+ * (PSO evaluates its whole swarm at once) and a local refinement (the
+ * hybrid solver's second stage, and --refine).  Inverse kinematics (ik.h)
+ * is one problem that sets them; a caller's own function (testfn.h, or any
+ * other) is another, usually with none.
  */
 #ifndef SWARMIK_PROBLEM_H
 #define SWARMIK_PROBLEM_H
@@ -41,6 +42,17 @@ typedef struct swarmik_incremental {
     /* The moved point replaces the cached one: bring cache up to date from scratch. */
     void (*accept)(void *ctx, int dim, int j, const swarmik_real scratch[], swarmik_real cache[]);
 } swarmik_incremental;
+
+/*
+ * Optional: the objective of count points at once, point k at x + k * stride
+ * (dim values each), into f[k]: the same bits as objective() gives for each
+ * (a NaN too; the solver maps it as swarmik_problem_eval does).  PSO hands
+ * its whole swarm to it; a problem can then evaluate the points side by
+ * side (IK: the FK of all particles in structure-of-arrays form, which the
+ * compiler vectorises).  ctx is the problem's.
+ */
+typedef void (*swarmik_batch_fn)(void *ctx, const swarmik_real *x, int stride, int count, int dim,
+                                 swarmik_real f[]);
 
 /* Settings of a local refinement (a bounded damped least-squares, for IK). */
 typedef struct swarmik_refine_config {
@@ -81,6 +93,7 @@ typedef struct swarmik_problem {
     const swarmik_real *hi;  /* upper bounds, dim values, hi[j] >= lo[j] */
     const swarmik_incremental *incremental; /* optional, NULL: none */
     swarmik_refine_fn refine;               /* optional, NULL: none */
+    swarmik_batch_fn batch;                 /* optional, NULL: none */
 } swarmik_problem;
 
 /* A problem without hooks. */

@@ -35,9 +35,17 @@ typedef struct swarmik_pso_config {
 } swarmik_pso_config;
 
 /*
+ * Particles moved ahead of their evaluation at a time (pso.c): the
+ * iteration goes block by block, the block's random numbers drawn at once
+ * and, for a problem with a batch hook, its particles evaluated together.
+ */
+#define SWARMIK_PSO_BLOCK 32
+
+/*
  * Solver state, caller-owned.  Size: about 3 * SWARMIK_MAX_POP *
- * SWARMIK_MAX_DIM reals (240 KiB in double with the defaults; 25 KiB in
- * float for -DSWARMIK_MAX_DIM=7 -DSWARMIK_MAX_POP=300).  sizeof tells exactly.
+ * SWARMIK_MAX_DIM + 4 * SWARMIK_PSO_BLOCK * SWARMIK_MAX_DIM reals (272 KiB in
+ * double with the defaults; 29 KiB in float for -DSWARMIK_MAX_DIM=7
+ * -DSWARMIK_MAX_POP=300).  sizeof tells exactly.
  */
 typedef struct swarmik_pso {
     swarmik_pso_config cfg;
@@ -51,6 +59,11 @@ typedef struct swarmik_pso {
     swarmik_real p[SWARMIK_MAX_POP][SWARMIK_MAX_DIM]; /* personal bests */
     swarmik_real pf[SWARMIK_MAX_POP];                 /* their values */
     swarmik_result result;                            /* x is the global best */
+    /* one block (pso.c): its draws, its moved particles, their values */
+    swarmik_real draws[SWARMIK_PSO_BLOCK * 2 * SWARMIK_MAX_DIM];
+    swarmik_real xn[SWARMIK_PSO_BLOCK][SWARMIK_MAX_DIM];
+    swarmik_real vn[SWARMIK_PSO_BLOCK][SWARMIK_MAX_DIM];
+    swarmik_real fn[SWARMIK_PSO_BLOCK];
 } swarmik_pso;
 
 /* Constriction PSO with the paper's 300 particles and 500 iterations. */

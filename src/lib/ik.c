@@ -105,6 +105,114 @@ static void ik_accept(void *ctx, int dim, int j, const swarmik_real scratch[], s
 static const swarmik_incremental ik_incremental = {ik_full, ik_move, ik_accept};
 static const swarmik_incremental ik_incremental_fast = {ik_full_fast, ik_move_fast, ik_accept};
 
+/*
+ * The batch hook: the FK of IK_LANES points side by side, structure of
+ * arrays, every loop over the lanes of fixed length so that gcc vectorises
+ * it (SSE2 at plain -O2: 2 doubles or 4 floats a register; gcc 12's -O2
+ * vectorises loops of constant trip count).  Each lane does exactly the
+ * scalar path's arithmetic (swarmik_sincos_fast, swarmik_chain_joint,
+ * swarmik_distance) in its order: the same bits as the objective.  Only the
+ * table lookup of the sine/cosine is lane by lane (SSE2 has no gather), and
+ * angles outside the fast range go to libm as in the scalar path.  Robots
+ * with more than the paper's chain (general) get no batch hook.
+ */
+#define IK_LANES 16
+
+static void sincos_lanes(const swarmik_real x[IK_LANES], swarmik_real s[IK_LANES],
+                         swarmik_real c[IK_LANES])
+{
+    swarmik_real xs[IK_LANES], fk[IK_LANES], sr[IK_LANES], cm1[IK_LANES], ts[IK_LANES], tc[IK_LANES];
+    int idx[IK_LANES], out[IK_LANES], k, any = 0;
+    for (k = 0; k < IK_LANES; k++) {
+        /* out of range (or NaN): libm below; compute on 0 meanwhile.  & not
+         * &&: no branch in the loop, which would stop the vectoriser */
+        int in = (x[k] >= -FT_RANGE) & (x[k] <= FT_RANGE);
+        xs[k] = in ? x[k] : 0;
+        out[k] = !in;
+    }
+    for (k = 0; k < IK_LANES; k++) {
+        swarmik_real r, z;
+        fk[k] = (xs[k] * FT_32OPI + FT_SHIFTER) - FT_SHIFTER;
+        r = ((xs[k] - fk[k] * FT_P1) - fk[k] * FT_P2) - fk[k] * FT_P3;
+        z = r * r;
+        sr[k] = poly_sin(r, z);
+        cm1[k] = poly_cos_m1(z);
+    }
+    /* |fk| < 2^20: an int holds it, and its low six bits are the long's */
+    for (k = 0; k < IK_LANES; k++)
+        idx[k] = (int)fk[k] & 63;
+    for (k = 0; k < IK_LANES; k++) {
+        ts[k] = swarmik_ft_table[idx[k]][0];
+        tc[k] = swarmik_ft_table[idx[k]][1];
+        any |= out[k];
+    }
+    for (k = 0; k < IK_LANES; k++) {
+        s[k] = ts[k] + (ts[k] * cm1[k] + tc[k] * sr[k]);
+        c[k] = tc[k] + (tc[k] * cm1[k] - ts[k] * sr[k]);
+    }
+    if (any)
+        for (k = 0; k < IK_LANES; k++)
+            if (out[k]) {
+                s[k] = r_sin(x[k]);
+                c[k] = r_cos(x[k]);
+            }
+}
+
+/* swarmik_chain_joint on every lane. */
+static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real c[IK_LANES],
+                        const swarmik_real s[IK_LANES], swarmik_real x[IK_LANES],
+                        swarmik_real y[IK_LANES], swarmik_real z[IK_LANES])
+{
+    const swarmik_real a = robot->joint[i].a, d = robot->joint[i].d;
+    const swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
+    int k;
+    for (k = 0; k < IK_LANES; k++) {
+        swarmik_real ux = x[k] + a;
+        swarmik_real uy = ca * y[k] - sa * z[k];
+        swarmik_real uz = sa * y[k] + ca * z[k] + d;
+        x[k] = c[k] * ux - s[k] * uy;
+        y[k] = s[k] * ux + c[k] * uy;
+        z[k] = uz;
+    }
+}
+
+static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stride, int m,
+                           swarmik_real f[])
+{
+    const swarmik_robot *robot = ik->robot;
+    swarmik_real x[IK_LANES], y[IK_LANES], z[IK_LANES], th[IK_LANES], s[IK_LANES], c[IK_LANES];
+    int i, k;
+    const swarmik_real *row[IK_LANES];
+    for (k = 0; k < IK_LANES; k++) {
+        x[k] = y[k] = z[k] = 0;
+        row[k] = q + (long)(k < m ? k : 0) * stride; /* idle lanes redo the first point */
+    }
+    for (i = robot->n - 1; i >= 0; i--) {
+        const swarmik_real off = robot->joint[i].theta_offset;
+        for (k = 0; k < IK_LANES; k++)
+            th[k] = row[k][i] + off;
+        sincos_lanes(th, s, c);
+        joint_lanes(robot, i, c, s, x, y, z);
+    }
+    for (k = 0; k < IK_LANES; k++) {
+        swarmik_real dx = x[k] - ik->target[0], dy = y[k] - ik->target[1], dz = z[k] - ik->target[2];
+        th[k] = r_sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    for (k = 0; k < m; k++)
+        f[k] = th[k];
+}
+
+static void ik_batch_fast(void *ctx, const swarmik_real *x, int stride, int count, int dim,
+                          swarmik_real f[])
+{
+    const swarmik_ik *ik = (const swarmik_ik *)ctx;
+    int b;
+    (void)dim;
+    for (b = 0; b < count; b += IK_LANES)
+        ik_batch_lanes(ik, x + (long)b * stride, stride, count - b < IK_LANES ? count - b : IK_LANES,
+                       f + b);
+}
+
 swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim)
 {
     const swarmik_ik *ik = (const swarmik_ik *)ctx;
@@ -153,6 +261,7 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
     /* The cached chain is the paper's (no base, tool, fixed transforms, prismatic or
      * modified joints): other robots are evaluated whole. */
     problem->incremental = robot->general ? NULL : &ik_incremental_fast;
+    problem->batch = robot->general ? NULL : ik_batch_fast;
     problem->refine = ik_refine;
     return SWARMIK_OK;
 }
@@ -162,6 +271,7 @@ void swarmik_ik_use_libm(swarmik_problem *problem)
     if (problem == NULL)
         return;
     problem->objective = swarmik_ik_objective;
+    problem->batch = NULL; /* its lanes use the fast sin/cos */
     if (problem->incremental != NULL)
         problem->incremental = &ik_incremental;
 }

@@ -14,6 +14,7 @@ void swarmik_problem_init(swarmik_problem *problem, swarmik_objective_fn objecti
     problem->hi = hi;
     problem->incremental = NULL;
     problem->refine = NULL;
+    problem->batch = NULL;
 }
 
 void swarmik_refine_config_default(swarmik_refine_config *cfg)

@@ -84,9 +84,9 @@ static swarmik_solver_limits limits_of(const swarmik_pso *pso)
     return lim;
 }
 
-static void evaluate_particle(swarmik_pso *pso, int i)
+/* Particle i (at x[i]) has value f: count it, keep it as the best or its own best. */
+static void take_value(swarmik_pso *pso, int i, swarmik_real f)
 {
-    swarmik_real f = swarmik_problem_eval(&pso->problem, pso->x[i]);
     swarmik_solver_offer(&pso->result, pso->x[i], f);
     if (f < pso->pf[i]) {
         int j;
@@ -94,6 +94,11 @@ static void evaluate_particle(swarmik_pso *pso, int i)
         for (j = 0; j < pso->problem.dim; j++)
             pso->p[i][j] = pso->x[i][j];
     }
+}
+
+static void evaluate_particle(swarmik_pso *pso, int i)
+{
+    take_value(pso, i, swarmik_problem_eval(&pso->problem, pso->x[i]));
 }
 
 swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
@@ -147,18 +152,21 @@ static swarmik_real inertia(const swarmik_pso *pso)
     return pso->cfg.w_start + (pso->cfg.w_end - pso->cfg.w_start) * t;
 }
 
-static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real chi)
+/*
+ * Particle i's move (Eq. 11-12) with its draws r (r1, r2 per dimension), from
+ * x[i], v[i] into xo, vo (which may be x[i], v[i]).
+ */
+static void move_into(const swarmik_pso *pso, int i, const swarmik_real r[], swarmik_real w,
+                      swarmik_real chi, swarmik_real xo[], swarmik_real vo[])
 {
-    /* Locals, so the compiler need not reload them after every store to x and v. */
+    /* Locals, so the compiler need not reload them after every store to xo and vo. */
     const swarmik_real *g = pso->result.x, *lo = pso->problem.lo, *hi = pso->problem.hi;
     const swarmik_real c1 = pso->cfg.c1, c2 = pso->cfg.c2;
-    swarmik_real *xi = pso->x[i], *vi = pso->v[i];
-    const swarmik_real *pi = pso->p[i];
-    swarmik_rng rng = pso->rng;
+    const swarmik_real *xi = pso->x[i], *vi = pso->v[i], *pi = pso->p[i];
     const int dim = pso->problem.dim;
     int j;
     for (j = 0; j < dim; j++) {
-        swarmik_real r1 = swarmik_pcg32_unit(&rng), r2 = swarmik_pcg32_unit(&rng);
+        swarmik_real r1 = r[2 * j], r2 = r[2 * j + 1];
         swarmik_real x = xi[j];
         swarmik_real v = chi * (w * vi[j] + c1 * r1 * (pi[j] - x) + c2 * r2 * (g[j] - x));
         v = swarmik_solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
@@ -167,10 +175,43 @@ static void move_particle(swarmik_pso *pso, int i, swarmik_real w, swarmik_real 
             x = swarmik_solver_clamp(x, lo[j], hi[j]);
             v = 0;
         }
-        xi[j] = x;
-        vi[j] = v;
+        xo[j] = x;
+        vo[j] = v;
     }
-    pso->rng = rng;
+}
+
+/*
+ * A block of nb particles from `first` with the batch hook.  The iteration is
+ * asynchronous (a particle moves towards the global best as it is after the
+ * particles before it), so: move the rest of the block towards today's best,
+ * evaluate it in one call, take the values in order, and when one of them
+ * moves the global best, move and evaluate the particles after it again.
+ * The best moves about 0.2 times per iteration at the paper's settings; the
+ * answers are those of one particle after the other, bit for bit.
+ */
+static void block_batched(swarmik_pso *pso, int first, int nb, swarmik_real w, swarmik_real chi)
+{
+    const int dim = pso->problem.dim;
+    int i = 0, pass, k, j;
+    for (pass = 0; pass < nb && i < nb; pass++) {
+        for (k = i; k < nb; k++)
+            move_into(pso, first + k, &pso->draws[k * 2 * dim], w, chi, pso->xn[k], pso->vn[k]);
+        pso->problem.batch(pso->problem.ctx, pso->xn[i], SWARMIK_MAX_DIM, nb - i, dim, &pso->fn[i]);
+        for (k = i; k < nb; k++) {
+            long best = pso->result.best_evaluation;
+            swarmik_real f = pso->fn[k];
+            for (j = 0; j < dim; j++) {
+                pso->x[first + k][j] = pso->xn[k][j];
+                pso->v[first + k][j] = pso->vn[k][j];
+            }
+            take_value(pso, first + k, f == f ? f : R_HUGE); /* as swarmik_problem_eval */
+            if (pso->result.best_evaluation != best) {
+                k++;
+                break;
+            }
+        }
+        i = k;
+    }
 }
 
 swarmik_status swarmik_pso_step(swarmik_pso *pso)
@@ -190,10 +231,22 @@ swarmik_status swarmik_pso_step(swarmik_pso *pso)
         w = SWARMIK_R(1);
         chi = pso->cfg.chi;
     }
-    /* Asynchronous gbest: a particle sees improvements made earlier in the same iteration. */
-    for (i = 0; i < pso->cfg.particles; i++) {
-        move_particle(pso, i, w, chi);
-        evaluate_particle(pso, i);
+    /* Asynchronous gbest: a particle sees improvements made earlier in the same
+     * iteration.  Block by block: the draws of a block at once (the same stream). */
+    for (i = 0; i < pso->cfg.particles; i += SWARMIK_PSO_BLOCK) {
+        int nb = pso->cfg.particles - i < SWARMIK_PSO_BLOCK ? pso->cfg.particles - i
+                                                            : SWARMIK_PSO_BLOCK;
+        int k;
+        swarmik_pcg32_fill_unit(&pso->rng, pso->draws, nb * 2 * pso->problem.dim);
+        if (pso->problem.batch != NULL) {
+            block_batched(pso, i, nb, w, chi);
+            continue;
+        }
+        for (k = 0; k < nb; k++) {
+            move_into(pso, i + k, &pso->draws[k * 2 * pso->problem.dim], w, chi, pso->x[i + k],
+                      pso->v[i + k]);
+            evaluate_particle(pso, i + k);
+        }
     }
     lim = limits_of(pso);
     return swarmik_solver_after_iteration(&pso->result, &pso->hooks, pso->t0, &lim);

@@ -9,8 +9,9 @@
  *                        pso use the default objective (fast sin/cos)
  *
  * Prints, one section after another:
- *   fk      ns per position FK: reference (libm), fast sin/cos, and ABC's
- *           incremental one-joint move; median of 5N samples of 100000 calls
+ *   fk      ns per position FK: reference (libm), fast sin/cos, ABC's
+ *           incremental one-joint move, and the batch hook PSO uses (structure of
+ *           arrays, SWARMIK_PSO_BLOCK points a call); median of 5N samples of 100000
  *   rates   rows/s of the library work behind one row of the CLI's sample
  *           and fk (mk/bench_cli.sh sets the CLI's own rows/s beside them)
  *   paper   ms per solve at the paper's settings: ABC NP=100 x 500 cycles
@@ -140,9 +141,31 @@ static double move_ns(int libm)
     return t / (double)FK_CALLS * 1e9;
 }
 
+/* The IK problem's batch hook (PSO's path): blocks of SWARMIK_PSO_BLOCK points. */
+static double batch_ns(void)
+{
+    swarmik_real target[3] = {SWARMIK_R(0.3), SWARMIK_R(0.4), SWARMIK_R(0.5)};
+    swarmik_real f[SWARMIK_PSO_BLOCK];
+    swarmik_problem prob;
+    swarmik_ik ik;
+    double acc = 0, t;
+    long i;
+    swarmik_ik_init(&ik, &robot, target, &prob);
+    if (prob.batch == NULL)
+        return 0;
+    t = now_s();
+    for (i = 0; i < FK_CALLS; i += SWARMIK_PSO_BLOCK) {
+        prob.batch(&ik, fkq[i & (FK_VECTORS - 1)], SWARMIK_MAX_JOINTS, SWARMIK_PSO_BLOCK, robot.n, f);
+        acc += (double)f[0];
+    }
+    t = now_s() - t;
+    sink = acc;
+    return t / (double)i * 1e9;
+}
+
 static void bench_fk(int reps)
 {
-    double ref[MAX_SAMPLES], fast[MAX_SAMPLES], mv[MAX_SAMPLES], mvf[MAX_SAMPLES];
+    double ref[MAX_SAMPLES], fast[MAX_SAMPLES], mv[MAX_SAMPLES], mvf[MAX_SAMPLES], bat[MAX_SAMPLES];
     swarmik_rng rng;
     int r, k;
     swarmik_rng_seed(&rng, 7, 1);
@@ -153,6 +176,7 @@ static void bench_fk(int reps)
         fast[r] = fk_ns(swarmik_fk_position_fast);
         mv[r] = move_ns(1);
         mvf[r] = move_ns(0);
+        bat[r] = batch_ns();
     }
     printf("\n== fk: ns per position FK evaluation (%d samples of %ld calls; target <= 60 ns)\n",
            reps, FK_CALLS);
@@ -161,6 +185,7 @@ static void bench_fk(int reps)
     printf("fk_fast_sincos,%.1f,%.1f\n", median(fast, reps), minimum(fast, reps));
     printf("abc_move_incremental_libm,%.1f,%.1f\n", median(mv, reps), minimum(mv, reps));
     printf("abc_move_incremental_fast,%.1f,%.1f\n", median(mvf, reps), minimum(mvf, reps));
+    printf("fk_batch_soa_fast,%.1f,%.1f\n", median(bat, reps), minimum(bat, reps));
 }
 
 static void paper_target(swarmik_real target[3])

@@ -5,6 +5,7 @@
 /* The private fast sin/cos and the cached chain of the library (white-box tests). */
 #include "../../src/lib/fasttrig.h"
 #include "../../src/lib/chain.h"
+#include "../../src/lib/rng_inline.h"
 
 static void random_q(swarmik_rng *rng, const swarmik_robot *r, swarmik_real q[])
 {
@@ -232,6 +233,108 @@ START_TEST(abc_incremental_same_bits)
 }
 END_TEST
 
+/* Bitwise equality, NaN equal to NaN. */
+static int same_real(swarmik_real a, swarmik_real b)
+{
+    return memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b);
+}
+
+static swarmik_real bq[200][SWARMIK_MAX_DIM], bf[200];
+
+/*
+ * The batch hook gives each point the objective's own bits: random joints,
+ * offsets, angles beyond the fast range (libm there) and NaN, every lane
+ * count of a block (1..IK_LANES and beyond, idle lanes included).
+ */
+START_TEST(batch_fk_same_bits)
+{
+    static const double odd[] = {0, 1e5, -1e5, 4095.9, 4096.1, 65535.9, 65536.5, -70000, 1e30};
+    swarmik_robot r;
+    swarmik_ik ik;
+    swarmik_problem p;
+    swarmik_rng rng;
+    int i, j, count, start, k;
+    ik_problem(&r, &ik, &p);
+    ck_assert(p.batch != NULL);
+    for (j = 0; j < r.n; j++)
+        r.joint[j].theta_offset = SWARMIK_R(0.1) * (swarmik_real)(j - 3); /* still the paper's chain */
+    swarmik_rng_seed(&rng, 17, 3);
+    for (i = 0; i < 200; i++)
+        for (j = 0; j < r.n; j++)
+            bq[i][j] = swarmik_rng_range(&rng, -4, 4);
+    for (i = 0; i < 9; i++)
+        bq[3 * i + 1][i % 7] = (swarmik_real)odd[i];
+    bq[100][2] = (swarmik_real)NAN;
+    bq[101][0] = (swarmik_real)INFINITY;
+    for (start = 0, count = 1; start + count <= 200; start += count, count++) {
+        memset(bf, 0, sizeof bf);
+        p.batch(p.ctx, bq[start], SWARMIK_MAX_DIM, count, r.n, &bf[start]);
+        for (k = start; k < start + count; k++)
+            ck_assert_msg(same_real(bf[k], p.objective(p.ctx, bq[k], r.n)), "point %d of %d", k - start, count);
+    }
+    /* libm's objective has no batch form; a general robot none either */
+    swarmik_ik_use_libm(&p);
+    ck_assert(p.batch == NULL);
+}
+END_TEST
+
+static swarmik_pso pb, ps;
+
+/* PSO with the batch hook: the same bits as one particle after the other. */
+START_TEST(pso_batch_same_bits)
+{
+    swarmik_robot r;
+    swarmik_ik ik;
+    swarmik_problem p, scalar;
+    swarmik_pso_config c;
+    int v;
+    ik_problem(&r, &ik, &p);
+    scalar = p;
+    scalar.batch = NULL;
+    for (v = 0; v < 3; v++) {
+        swarmik_pso_config_default(&c);
+        if (v == 1)
+            swarmik_pso_config_inertia(&c);
+        c.max_iterations = 120;
+        c.particles = v == 2 ? 45 : 300; /* 45: a short last block */
+        if (v == 2)
+            c.tol = SWARMIK_R(1e-4);
+        ck_assert_int_eq(swarmik_pso_init(&pb, &c, &p, 7 + (uint64_t)v, NULL), SWARMIK_OK);
+        ck_assert_int_eq(swarmik_pso_init(&ps, &c, &scalar, 7 + (uint64_t)v, NULL), SWARMIK_OK);
+        swarmik_pso_run(&pb);
+        swarmik_pso_run(&ps);
+        ck_assert(same_real(pb.result.f, ps.result.f));
+        ck_assert(memcmp(pb.result.x, ps.result.x, sizeof pb.result.x) == 0);
+        ck_assert(memcmp(pb.x, ps.x, sizeof pb.x) == 0);
+        ck_assert(memcmp(pb.v, ps.v, sizeof pb.v) == 0);
+        ck_assert(memcmp(pb.p, ps.p, sizeof pb.p) == 0);
+        ck_assert(memcmp(pb.pf, ps.pf, sizeof pb.pf) == 0);
+        ck_assert_int_eq(pb.result.evaluations, ps.result.evaluations);
+        ck_assert_int_eq(pb.result.best_evaluation, ps.result.best_evaluation);
+        ck_assert_int_eq(pb.result.best_iteration, ps.result.best_iteration);
+        ck_assert_int_eq(pb.result.iterations, ps.result.iterations);
+        ck_assert_int_eq(pb.result.stop, ps.result.stop);
+    }
+}
+END_TEST
+
+/* PSO's block draws: the values and the state of one draw after another. */
+START_TEST(pcg32_fill_is_the_stream)
+{
+    swarmik_real out[64];
+    swarmik_rng a, b;
+    int n, k;
+    for (n = 0; n <= 64; n++) {
+        swarmik_rng_seed(&a, 42u + (uint64_t)n, 54u);
+        b = a;
+        swarmik_pcg32_fill_unit(&a, out, n);
+        for (k = 0; k < n; k++)
+            ck_assert(same_real(out[k], swarmik_pcg32_unit(&b)));
+        ck_assert(a.state == b.state && a.inc == b.inc);
+    }
+}
+END_TEST
+
 /* The fast objective solves too, and a caller's objective has no incremental form. */
 START_TEST(fast_objective_and_caller_objectives)
 {
@@ -274,6 +377,9 @@ Suite *fastfk_suite(void)
     tcase_add_loop_test(tc, incremental_cache_stays_exact, 0, 2);
     tcase_add_test(tc, abc_incremental_same_bits);
     tcase_add_test(tc, fast_objective_and_caller_objectives);
+    tcase_add_test(tc, batch_fk_same_bits);
+    tcase_add_test(tc, pso_batch_same_bits);
+    tcase_add_test(tc, pcg32_fill_is_the_stream);
     suite_add_tcase(s, tc);
     return s;
 }
