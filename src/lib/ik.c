@@ -372,6 +372,7 @@ static swarmik_status init_oriented(swarmik_ik *ik, const swarmik_robot *robot, 
     }
     problem->objective = pose_objective;
     problem->incremental = NULL;
+    problem->batch = NULL; /* the batch hook is position error only */
     problem->refine = pose_refine;
     return SWARMIK_OK;
 }
