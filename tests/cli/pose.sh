@@ -77,6 +77,10 @@ check "sample --pose: the pose of its joints (FK written apart)" "$(sed 1d "$T/s
 judge "$T/out" "sample --pose | solve --solver hybrid"
 "$S" sample -n 25 --seed 5 --axis | "$S" solve --solver hybrid --no-times >"$T/out" 2>"$T/err"
 judge "$T/out" "sample --axis | solve --solver hybrid"
+# fk --pose of the sampled joints -> solve: the round trip through the tool's own FK output
+"$S" fk --pose "$T/s" >"$T/fkpose" || check "fk --pose" "exit $?"
+"$S" solve --solver hybrid --no-times "$T/fkpose" >"$T/out" 2>"$T/err"
+judge "$T/out" "fk --pose | solve --solver hybrid"
 "$S" sample --pose --axis >/dev/null 2>"$T/err"
 check "sample --pose --axis refused" "$( [ $? -eq 2 ] && grep -q "give one of them" "$T/err" && echo ok || cat "$T/err")"
 
