@@ -123,6 +123,15 @@ run "fk --pose panda" 0 "$S" fk --pose --no-limits --robot "$PANDA" --tip panda_
 # (1e-5: the URDF writes pi/2 as 1.5708.)
 ok_if "panda flange position" "$(awk -F, -v t=1e-5 'NR == 2 { d1 = $1 - 0.088; d3 = $3 - 0.926; if (d1 < 0) d1 = -d1; if (d3 < 0) d3 = -d3; print (d1 < t && d3 < t && $2 * $2 < t * t) ? "ok" : $0 }' "$T/out")"
 ok_if "panda flange quaternion" "$(awk -F, -v t=1e-5 'NR == 2 { a = $4 - 1; print (a * a + $5 * $5 + $6 * $6 + $7 * $7 < t * t && $7 >= 0) ? "ok" : $0 }' "$T/out")"
+# Franka's published Craig table (data/robots/panda_dh.csv) against the URDF's chain: the
+# same arm, up to the URDF's 1.5708 for pi/2 (measured 1e-11 in double).
+run "sample panda" 0 "$S" sample -n 200 --seed 3 --robot "$PANDA" --tip panda_link8
+cp "$T/out" "$T/pq.csv"
+run "fk --pose panda_dh.csv" 0 "$S" fk --pose --no-limits --robot "$ROOT/data/robots/panda_dh.csv" "$T/pq.csv"
+cp "$T/out" "$T/craig.out"
+run "fk --pose panda.urdf" 0 "$S" fk --pose --robot "$PANDA" --tip panda_link8 "$T/pq.csv"
+if [ "$REAL" = float ]; then CT=2e-5; else CT=1e-10; fi
+ok_if "Franka's modified DH table gives panda.urdf's poses" "$(close "$T/out" "$T/craig.out" "$CT")"
 run "fk --frames --pose" 0 "$S" fk --frames --pose --robot "$IIWA" --base iiwa_link_0 --tip iiwa_link_ee_kuka 0 0 0 0 0 0 0
 ok_if "frames --pose rows" "$(awk -F, 'NR == 1 && $0 != "frame,x,y,z,qx,qy,qz,qw" { print "header " $0; exit } END { print NR == 9 ? "ok" : NR " lines" }' "$T/out")"
 # iiwa straight up: flange at 0.1575 + 0.2025 + 0.2045 + 0.2155 + 0.1845 + 0.2155 + 0.081 + 0.045 = 1.306
