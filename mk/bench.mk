@@ -40,7 +40,7 @@ $(BASELINE): $(BASELINE_SRC)
 	$(BASELINE_CC) -O2 -std=c99 -D_DEFAULT_SOURCE $(BASELINE_SRC) -o $@ -lm
 
 bench: $(BENCH) $(CLI)
-	@echo "make bench: $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)"
+	@mkdir -p $(BUILD) && echo "make bench: $$(date -u '+%Y-%m-%d %H:%M UTC'), $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), $$($(CC) --version | head -1), CFLAGS $(CFLAGS), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)" | tee $(BUILD)/bench-env.out
 	@if [ -f $(BASELINE_SRC) ]; then $(MAKE) --no-print-directory $(BASELINE) >/dev/null; fi
 	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
 	    --targets-out $(BUILD)/bench-targets.csv \
@@ -101,3 +101,28 @@ bench-callgrind: $(BENCH)
 	        awk '/refs:/ { gsub(",", "", $$NF); print $$NF }'); \
 	    echo "$$s,$$((n - base))"; \
 	done
+
+# make bench-cli-ref REF=COMMIT: the CLI's rows/s at COMMIT beside this tree's, measured
+# one after the other in one call (the ratio is the figure; the machine may be shared).
+# COMMIT is built from `git archive` under $(O)/ref.  Needs $(BUILD)/bench.out (make bench)
+# only for the library-rate columns.
+REF ?= HEAD
+.PHONY: bench-cli-ref
+bench-cli-ref: $(CLI)
+	rm -rf $(O)/ref && mkdir -p $(O)/ref
+	git archive $(REF) | tar -x -C $(O)/ref
+	$(MAKE) --no-print-directory -C $(O)/ref cli >/dev/null
+	@touch $(BUILD)/bench.out
+	@sh mk/bench_cli.sh $(O)/ref/build/swarmik $(BUILD)/bench.out > $(BUILD)/bench-cli-ref.out
+	@sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out > $(BUILD)/bench-cli-new.out
+	@echo "== cli vs $(REF) ($$(git rev-parse --short $(REF))): rows per second, each a median of 3 runs"
+	@awk -F, 'NR == FNR { if (FNR > 1) ref[$$1] = $$4; next } FNR > 1 && ($$1 in ref) { \
+	    printf "%s,%s,%s,%.2f\n", $$1, ref[$$1], $$4, $$4 / ref[$$1] }' \
+	    $(BUILD)/bench-cli-ref.out $(BUILD)/bench-cli-new.out | \
+	    { echo "job,ref_rows_per_s,rows_per_s,speedup"; cat; } | tee $(BUILD)/bench-cli-vs-ref.out
+
+# make bench-readme: make bench, then the README's generated performance block
+# (between the bench:begin and bench:end marks) rewritten from its output (mk/readme_perf.sh).
+.PHONY: bench-readme
+bench-readme: bench
+	sh mk/readme_perf.sh $(BUILD) README.md
