@@ -173,45 +173,100 @@ check "fk read on after the failed write (left $(lines "$T/rest") of 60001 lines
     [ "$(lines "$T/rest")" -gt 30000 ]
 
 # ---- 6. signals in mid-stream: whole lines, exit 128 + signal ----------------
-# timeout(1) sends the signal; it runs in the foreground of this script, so
-# SIGINT is not ignored as it would be in a background job.
+# The command runs in the foreground of this script (so SIGINT is not ignored
+# as it would be in a background job), its pid in $T/pid; a watcher in the
+# background sends the signal once the command is mid-stream (its output has
+# rows, or it has filled a pipe), however slowly a loaded machine gets there:
+# no fixed delay that load could make too short.  After 60 s of waiting it
+# sends KILL instead (exit 137, a failure), so a hung run still ends.
+# as_pid CMD...: CMD in this process, its pid written to $T/pid first.
+as_pid() { sh -c 'echo $$ >"$0"; exec "$@"' "$T/pid" "$@"; }
+# signal_when SIG TEST...: the watcher; touches $T/sent when it has signalled.
+signal_when() {
+    sig=$1
+    shift
+    rm -f "$T/pid" "$T/sent" "$T/killed"
+    (
+        start=$(date +%s)
+        while [ $(($(date +%s) - start)) -lt 60 ]; do
+            if [ -s "$T/pid" ] && "$@"; then
+                kill -s "$sig" "$(cat "$T/pid")"
+                touch "$T/sent"
+                exit 0
+            fi
+            sleep 0.1
+        done
+        [ -s "$T/pid" ] && kill -s KILL "$(cat "$T/pid")"
+        touch "$T/killed" "$T/sent"
+    ) &
+}
+# lines_in FILE N: FILE has at least N lines.
+lines_in() { [ -f "$1" ] && [ "$(wc -l <"$1")" -ge "$2" ]; }
+# pipe_full: the command is blocked writing to a pipe nobody reads yet, after
+# some rows (Linux /proc: its wait channel and the bytes it wrote; elsewhere,
+# or where the wait channel is hidden: 32 KiB written, or a second).
+pipe_full() {
+    pid=$(cat "$T/pid")
+    if [ -r "/proc/$pid/io" ]; then
+        awk '$1 == "wchar:" { exit !($2 >= 16384) }' "/proc/$pid/io" || return 1
+        case $(cat "/proc/$pid/wchan" 2>/dev/null) in
+        *pipe*) return 0 ;;
+        ''|0) awk '$1 == "wchar:" { exit !($2 >= 32768) }' "/proc/$pid/io" ;;
+        *) return 1 ;;
+        esac
+    else
+        sleep 1
+    fi
+}
 if [ "${FAULTS_NO_SIGNALS:-0}" = 1 ]; then
-    echo "faults: signal checks left out (FAULTS_NO_SIGNALS=1)"
-elif ! command -v timeout >/dev/null 2>&1; then
-    echo "faults: timeout(1) not found: the signal checks skipped"
+    echo "faults: signal checks skipped (FAULTS_NO_SIGNALS=1: valgrind's start-up outlasts them)"
 else
-    TO="timeout --preserve-status"
     current="SIGINT: sample to a file"
-    $TO -s INT 0.3 "$S" sample -n 1000000000 >"$T/sig1" 2>"$T/err"
+    signal_when INT lines_in "$T/sig1" 20
+    as_pid "$S" sample -n 1000000000 >"$T/sig1" 2>"$T/err"
     rc=$?
+    wait
     expect_rc 130
     check "SIGINT: every sample line whole" whole "$T/sig1" $SAMPLE_FIELDS
     check "SIGINT: some rows came out" [ "$(lines "$T/sig1")" -gt 1 ]
 
     current="SIGTERM: fk stream to a file"
-    "$S" sample -n 1000000000 2>/dev/null | $TO -s TERM 0.3 "$S" fk >"$T/sig2" 2>"$T/err"
+    signal_when TERM lines_in "$T/sig2" 20
+    "$S" sample -n 1000000000 2>/dev/null | as_pid "$S" fk >"$T/sig2" 2>"$T/err"
     rc=$?
+    wait
     expect_rc 143
     check "SIGTERM: every fk line whole" whole "$T/sig2" 4
 
     current="SIGTERM: solve with --trace"
     awk 'BEGIN { print "x,y,z"; for (i = 0; i < 100000; i++) print "0.3,0.2,0.6" }' >"$T/targets.csv"
-    $TO -s TERM 0.5 "$S" solve --solver pso --pop 4 --iters 500 --no-times --trace "$T/sig3t" \
+    signal_when TERM lines_in "$T/sig3t" 20
+    as_pid "$S" solve --solver pso --pop 4 --iters 500 --no-times --trace "$T/sig3t" \
         "$T/targets.csv" >"$T/sig3" 2>"$T/err"
     rc=$?
+    wait
     expect_rc 143
     check "SIGTERM: every result line whole" whole "$T/sig3" $SOLVE_FIELDS
     check "SIGTERM: every trace line whole" whole "$T/sig3t" $TRACE_FIELDS
     check "SIGTERM: the trace got rows" [ "$(lines "$T/sig3t")" -gt 1 ]
 
     current="SIGTERM: sample blocked on a full pipe"
-    $TO -s TERM 0.3 "$S" sample -n 1000000000 2>"$T/err" | { sleep 1; cat >"$T/sig4"; }
+    # the reader holds off until the signal is sent, so sample blocks on the full pipe
+    signal_when TERM pipe_full
+    as_pid "$S" sample -n 1000000000 2>"$T/err" |
+        { while [ ! -f "$T/sent" ]; do sleep 0.1; done; cat >"$T/sig4"; }
+    wait
+    check "full pipe: TERM came while sample was blocked, not the 60 s KILL" [ ! -f "$T/killed" ]
     check "full pipe: every line whole" whole "$T/sig4" $SAMPLE_FIELDS
     check "full pipe: rows came out" [ "$(lines "$T/sig4")" -gt 1 ]
 
     current="SIGHUP: solve from a pipe that never ends"
-    { cat "$T/one.csv"; sleep 2; } | $TO -s HUP 0.5 "$S" solve --iters 2 --no-times >"$T/sig5" 2>"$T/err"
+    # the input stays open until the signal has been sent
+    signal_when HUP lines_in "$T/sig5" 2
+    { cat "$T/one.csv"; while [ ! -f "$T/sent" ]; do sleep 0.1; done; } |
+        as_pid "$S" solve --iters 2 --no-times >"$T/sig5" 2>"$T/err"
     rc=$?
+    wait
     expect_rc 129
     check "SIGHUP: the row before it whole" [ "$(lines "$T/sig5")" -eq 2 ]
     check "SIGHUP: whole lines" whole "$T/sig5" $SOLVE_FIELDS
