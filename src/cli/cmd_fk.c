@@ -146,9 +146,19 @@ static int write_position(cli_out *out, const swarmik_robot *robot, const swarmi
     swarmik_real F[SWARMIK_MAX_JOINTS + 1][12], P[16], p[3];
     size_t pos = 0;
     int bad = 0, f, k, nf = frames ? robot->n + 1 : 1;
-    if (frames)
+    if (frames) {
         swarmik_fk_frame_poses(robot, q, F);
-    else if (pose)
+        /* The tip row says what fk without --frames says, to the bit. */
+        if (pose) {
+            swarmik_fk_pose(robot, q, P);
+            memcpy(F[robot->n], P, sizeof F[robot->n]);
+        } else {
+            swarmik_fk_position(robot, q, p);
+            F[robot->n][3] = p[0];
+            F[robot->n][7] = p[1];
+            F[robot->n][11] = p[2];
+        }
+    } else if (pose)
         swarmik_fk_pose(robot, q, P);
     else
         swarmik_fk_position(robot, q, p);

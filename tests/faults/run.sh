@@ -443,5 +443,17 @@ err_lacks "skipped"
 run "--trace into a missing folder says why" 2 "$T/one.csv" "$S" solve --trace "$T/no/such/t.csv"
 err_has "cannot open for writing: No such file or directory"
 
+# ---- newcomer friction ----------------------------------------------------------
+# fk --frames prints the tip with the bits of fk (and --pose those of fk --pose).
+"$S" sample -n 300 --seed 4 >"$T/s300.csv" 2>/dev/null
+for p in "" --pose; do
+    current="fk --frames $p: the tip row is fk $p's row"
+    "$S" fk $p "$T/s300.csv" >"$T/plain.csv" 2>"$T/err"
+    "$S" fk --frames $p "$T/s300.csv" 2>>"$T/err" | awk -F, -v n=$J 'NR == 1 || $2 == n' |
+        cut -d, -f1,3- >"$T/tips.csv"
+    check "fk --frames $p tip rows differ from fk $p ($(cmp "$T/plain.csv" "$T/tips.csv" 2>&1 | head -1))" \
+        cmp -s "$T/plain.csv" "$T/tips.csv"
+done
+
 echo "fault tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
