@@ -5,6 +5,9 @@
 #   plots     gnuplot-nox            (make demo/plots; optional)
 #   firmware  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 #                                    (make firmware, firmware-run; optional)
+#   riscv     gcc-riscv64-unknown-elf (the RISC-V build of firmware-test; optional)
+#   parallel  parallel               (GNU parallel: the README's sharding, its check
+#                                    in make test; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
@@ -12,6 +15,8 @@
 #   analyze   cppcheck clang-tidy    (make analyze; optional)
 #   memcheck  valgrind               (make memcheck; optional)
 #
+# apt-get runs with --no-install-recommends (gnuplot-nox alone, not 95
+# packages) and its progress shows on stderr.
 # Installs with apt-get as root, or through sudo when it needs no password.
 # Where it can do neither it prints the one command to run and exits 1.
 set -u
@@ -20,6 +25,8 @@ group=${1:-test}
 case $group in
 test)     pkgs="check pkg-config libexpat1-dev"; probe='pkg-config --exists check && pkg-config --exists expat' ;;
 plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
+riscv)    pkgs="gcc-riscv64-unknown-elf"; probe='command -v riscv64-unknown-elf-gcc' ;;
+parallel) pkgs="parallel";                probe='parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
 firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
           probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
 fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
@@ -28,7 +35,7 @@ kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
           probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
 memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
 esac
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0
@@ -38,7 +45,7 @@ if [ "$(id -u)" = 0 ]; then
 elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
     sudo="sudo -n"
 else
-    echo "deps.sh: $group needs: $pkgs. Run: sudo apt-get install -y $pkgs" >&2
+    echo "deps.sh: $group needs: $pkgs. Run: sudo apt-get install -y --no-install-recommends $pkgs" >&2
     exit 1
 fi
 if ! command -v apt-get >/dev/null 2>&1; then
@@ -48,10 +55,11 @@ fi
 
 echo "deps.sh: installing $pkgs (for $group) with apt-get" >&2
 export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get install -y -qq $pkgs >/dev/null 2>&1 ||
-    { $sudo apt-get update -qq >/dev/null 2>&1 && $sudo apt-get install -y -qq $pkgs >/dev/null 2>&1; }
+# Progress on stderr (stdout may be a make recipe's output someone reads).
+$sudo apt-get install -y --no-install-recommends $pkgs >&2 ||
+    { $sudo apt-get update >&2 && $sudo apt-get install -y --no-install-recommends $pkgs >&2; }
 if sh -c "$probe" >/dev/null 2>&1; then
     exit 0
 fi
-echo "deps.sh: could not install $pkgs. Run: sudo apt-get update && sudo apt-get install -y $pkgs" >&2
+echo "deps.sh: could not install $pkgs. Run: sudo apt-get update && sudo apt-get install -y --no-install-recommends $pkgs" >&2
 exit 1

@@ -191,4 +191,4 @@ firmware-test:
 	else echo "firmware: skipped, $(FW_CC) or its newlib not installed (sh mk/deps.sh firmware)"; fi
 	@if command -v $(RV_CROSS)gcc >/dev/null 2>&1; then \
 	    $(MAKE) -s --no-print-directory firmware-riscv || exit 1; \
-	else echo "firmware-riscv: skipped, $(RV_CROSS)gcc not installed"; fi
+	else echo "firmware-riscv: skipped, $(RV_CROSS)gcc not installed (package gcc-riscv64-unknown-elf: sh mk/deps.sh riscv)"; fi
