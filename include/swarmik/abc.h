@@ -62,6 +62,8 @@ typedef struct swarmik_abc_config {
     swarmik_real gbest_c;  /* psi range of the gbest variant; default 1.5 */
     int incremental;       /* 1 (default): use the problem's incremental hook when it
                               has one (same results, fewer sin/cos); 0: always the full one */
+    const swarmik_real *start; /* NULL (default), or dim values within the bounds: food
+                                  source 0 starts there (a warm start; read at init only) */
 } swarmik_abc_config;
 
 /*

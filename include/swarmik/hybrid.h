@@ -12,6 +12,16 @@
  * attempt per call: at most (colony/2 + colony/2 + 1) * (swarm.max_cycles + 1)
  * objective calls plus refine.max_iterations + 2 FK passes) or
  * swarmik_hybrid_run; the answer is swarmik_hybrid_result().
+ *
+ * Paths: with has_start the first attempt refines start itself (no swarm:
+ * a warm start costs a few FK passes).  With max_step, an answer within the
+ * tolerance but farther than max_step from start (in any variable) is kept
+ * only until a nearer one is found: attempts 2..1+step_retries start from
+ * start's neighbourhood, and if none is near, the solve ends with the
+ * smallest such jump (stop TOLERANCE; swarmik_max_change tells).  A
+ * preference (prefer) moves the converged answer along the solutions
+ * (problem.h's prefer hook) in the step that converges, never to a larger
+ * error nor to a jump.
  */
 #ifndef SWARMIK_HYBRID_H
 #define SWARMIK_HYBRID_H
@@ -24,6 +34,17 @@ typedef struct swarmik_hybrid_config {
     swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
     long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
     long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
+    /* Paths (a start where the arm is, a preference, continuity): */
+    int has_start;                       /* 1: attempt 1 refines from start[]; default 0 */
+    swarmik_real start[SWARMIK_MAX_DIM]; /* within the bounds (init refuses others) */
+    swarmik_prefer prefer;               /* once converged (problem.h); default NONE;
+                                            NEAREST needs has_start */
+    swarmik_real max_step;               /* > 0 (needs has_start): an answer that moves a
+                                            variable farther than this from start is a jump;
+                                            default 0: no such rule */
+    long step_retries;                   /* with max_step: attempts 2..1+step_retries refine
+                                            from start + uniform noise within +-max_step before
+                                            swarm attempts; default 8 */
 } swarmik_hybrid_config;
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg);

@@ -81,6 +81,29 @@ typedef swarmik_status (*swarmik_refine_fn)(void *ctx, swarmik_real x[], int dim
                                             swarmik_refine_result *out);
 
 /*
+ * Which of many exact answers a solver prefers (redundant problems: a 7-joint
+ * arm reaches a position with a 4-D family of joint vectors).  A secondary
+ * objective only: it never costs accuracy (see swarmik_prefer_fn).
+ */
+typedef enum swarmik_prefer {
+    SWARMIK_PREFER_NONE = 0,    /* whatever the solver finds (default) */
+    SWARMIK_PREFER_NEAREST = 1, /* nearest to the start: smallest sum (x_j - start_j)^2 */
+    SWARMIK_PREFER_CENTER = 2   /* away from the limits: smallest sum ((x_j - mid_j) / range_j)^2 */
+} swarmik_prefer;
+
+/*
+ * Optional: move a converged x[dim] towards ref[] (smaller
+ * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0) while the objective stays at
+ * most max(its value at x, cfg->tol), never leaving the bounds; for IK,
+ * null-space steps with LM re-convergence (refine.h).  out may not be NULL;
+ * out->error is the objective at the new x.  SWARMIK_OK, or an error.
+ */
+typedef swarmik_status (*swarmik_prefer_fn)(void *ctx, swarmik_real x[], int dim,
+                                            const swarmik_real ref[], const swarmik_real scale[],
+                                            const swarmik_refine_config *cfg,
+                                            swarmik_refine_result *out);
+
+/*
  * An objective with its bounds.  lo, hi (and ctx) point to memory the caller
  * keeps alive.  Fill it with swarmik_problem_init (the hooks then are NULL)
  * or a problem maker such as swarmik_ik_init.
@@ -94,6 +117,7 @@ typedef struct swarmik_problem {
     const swarmik_incremental *incremental; /* optional, NULL: none */
     swarmik_refine_fn refine;               /* optional, NULL: none */
     swarmik_batch_fn batch;                 /* optional, NULL: none */
+    swarmik_prefer_fn prefer;               /* optional, NULL: none (preferences do nothing) */
 } swarmik_problem;
 
 /* A problem without hooks. */
@@ -103,6 +127,20 @@ void swarmik_problem_init(swarmik_problem *problem, swarmik_objective_fn objecti
 /* Check a problem: SWARMIK_EINVAL, SWARMIK_ETOOBIG, SWARMIK_ENOTFINITE (also for a
  * range hi - lo that overflows) or SWARMIK_EBOUNDS. */
 swarmik_status swarmik_problem_check(const swarmik_problem *problem);
+
+/*
+ * Apply a preference to a converged x[dim] with value *f (nothing for
+ * SWARMIK_PREFER_NONE or a problem without a prefer hook): NEAREST towards
+ * start[] (may be NULL otherwise) in plain units, CENTER towards the middle
+ * of the bounds in units of each range.  *f and x are updated, *evaluations
+ * grows by the work done.  SWARMIK_OK, or the hook's error (x, *f unchanged).
+ */
+swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_prefer prefer,
+                                      const swarmik_real start[], const swarmik_refine_config *cfg,
+                                      swarmik_real x[], swarmik_real *f, long *evaluations);
+
+/* The largest |a_j - b_j| over dim values: how far a move goes in any one variable. */
+swarmik_real swarmik_max_change(const swarmik_real a[], const swarmik_real b[], int dim);
 
 /* Evaluate, mapping NaN to +infinity so that comparisons stay total. */
 swarmik_real swarmik_problem_eval(const swarmik_problem *problem, const swarmik_real x[]);

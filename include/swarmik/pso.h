@@ -32,6 +32,8 @@ typedef struct swarmik_pso_config {
     swarmik_real vmax_frac;/* velocity clamp as a share of the range, default 0.5 */
     swarmik_real tol;      /* stop when best f <= tol; 0 = never (default) */
     long max_evaluations;  /* 0 = no budget (default) */
+    const swarmik_real *start; /* NULL (default), or dim values within the bounds: particle
+                                  0 starts there (a warm start; read at init only) */
 } swarmik_pso_config;
 
 /*

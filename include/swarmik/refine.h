@@ -43,4 +43,24 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
 swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
                                    const swarmik_refine_config *cfg, swarmik_refine_result *out);
 
+/*
+ * Redundancy: move a q[robot->n] that reaches target[3] towards ref[]
+ * (smaller h(q) = sum ((q_j - ref_j) / scale_j)^2, every scale_j > 0) without
+ * losing accuracy.  Each round takes the step to the point nearest ref on
+ * the tangent space of the solutions, the null-space projection
+ * dq = -S (I - Js^+ Js) S^-1 (q - ref) with Js = J S and S = diag(scale),
+ * then swarmik_refine re-converges the position; the round is kept only if
+ * h fell and the error stays at most max(the starting error, cfg->tol),
+ * else the step is halved (at most 3 times).  At most
+ * SWARMIK_REFINE_TOWARD_ROUNDS rounds, stopping when a step changes no
+ * joint by more than sqrt(epsilon) (relative).  q stays within the limits;
+ * out->error is |FK(q) - target|.  The errors of swarmik_refine, and
+ * SWARMIK_EINVAL for a NULL ref or scale or a scale that is not > 0.
+ */
+#define SWARMIK_REFINE_TOWARD_ROUNDS 8
+swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_real target[3],
+                                     swarmik_real q[], const swarmik_real ref[],
+                                     const swarmik_real scale[], const swarmik_refine_config *cfg,
+                                     swarmik_refine_result *out);
+
 #endif /* SWARMIK_REFINE_H */

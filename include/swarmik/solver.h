@@ -13,6 +13,13 @@
  * refinement included.  The problem is any swarmik_problem (problem.h); the
  * hybrid needs one with a refine hook (ik.h makes such problems).
  *
+ * A start (has_start, start[]): ABC, PSO and GABC place one member of the
+ * initial population there; the hybrid's first attempt refines it (its
+ * has_start and start are set from these).  prefer: the hybrid applies it
+ * once converged (set into u.hybrid.prefer); ABC, PSO and GABC after the
+ * final refinement (refine 1) when it converged.  u.hybrid.max_step bounds
+ * the hybrid's steps from the start (hybrid.h).
+ *
  * Adding a solver: its own header and source with config_default,
  * config_check, init, step and result (as abc.h), one enum value below, one
  * member in each union, one row in the table in solver.c.
@@ -42,6 +49,11 @@ typedef struct swarmik_solver_config {
     int refine;                       /* 1: polish the final answer with the problem's
                                          refine hook; default 0 */
     swarmik_refine_config refine_cfg; /* its settings; default swarmik_refine_config_default */
+    /* Paths: where the arm is, and which answer to prefer (default: no start, NONE). */
+    int has_start;                       /* 1: start[] (within the bounds) is the start */
+    swarmik_real start[SWARMIK_MAX_DIM];
+    swarmik_prefer prefer;               /* problem.h; NEAREST needs a start; for ABC, PSO
+                                            and GABC it needs refine (it acts after it) */
 } swarmik_solver_config;
 
 /*
@@ -55,6 +67,9 @@ typedef struct swarmik_solver {
     swarmik_refine_config refine_cfg;
     int phase;                        /* 0 not initialised, 1 running, 2 finished (and refined) */
     swarmik_result refined;           /* the answer after the final refinement */
+    int has_start;                    /* the config's start and preference */
+    swarmik_real start[SWARMIK_MAX_DIM];
+    swarmik_prefer prefer;
     union {
         swarmik_abc abc;
         swarmik_pso pso;

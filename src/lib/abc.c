@@ -20,6 +20,7 @@ void swarmik_abc_config_default(swarmik_abc_config *cfg)
     cfg->variant = SWARMIK_ABC_STANDARD;
     cfg->gbest_c = SWARMIK_R(1.5);
     cfg->incremental = 1;
+    cfg->start = NULL;
 }
 
 #define RULE_COLONY "even, 4..SWARMIK_MAX_POP (" SWARMIK_XSTR(SWARMIK_MAX_POP) " in this build)"
@@ -102,6 +103,18 @@ static void scatter_source(swarmik_abc *abc, int i)
     evaluate_source(abc, i);
 }
 
+/* A warm start: the source at x; the random draws are made all the same, so
+ * the other sources are those of a cold start. */
+static void place_source(swarmik_abc *abc, int i, const swarmik_real x[])
+{
+    int j;
+    for (j = 0; j < abc->problem.dim; j++) {
+        (void)swarmik_rng_range(&abc->rng, abc->problem.lo[j], abc->problem.hi[j]);
+        abc->x[i][j] = x[j];
+    }
+    evaluate_source(abc, i);
+}
+
 static swarmik_solver_limits limits_of(const swarmik_abc *abc)
 {
     swarmik_solver_limits lim;
@@ -127,7 +140,10 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     st = swarmik_problem_check(problem);
     if (st != SWARMIK_OK)
         return st;
+    if (cfg->start != NULL && !swarmik_problem_within_bounds(problem, cfg->start))
+        return SWARMIK_EBOUNDS;
     abc->cfg = *cfg;
+    abc->cfg.start = NULL; /* read here only: the caller's memory need not outlive init */
     abc->problem = *problem;
     abc->foods = cfg->colony / 2;
     abc->inc = (SWARMIK_ABC_INCREMENTAL && cfg->incremental &&
@@ -137,8 +153,12 @@ swarmik_status swarmik_abc_init(swarmik_abc *abc, const swarmik_abc_config *cfg,
     abc->limit = cfg->limit > 0 ? cfg->limit : (long)abc->foods * problem->dim;
     swarmik_rng_seed(&abc->rng, seed, 0xda3e39cb94b95bdbULL);
     swarmik_solver_begin(&abc->hooks, hooks, &abc->t0, &abc->result, problem->dim);
-    for (i = 0; i < abc->foods; i++)
-        scatter_source(abc, i);
+    for (i = 0; i < abc->foods; i++) {
+        if (i == 0 && cfg->start != NULL)
+            place_source(abc, 0, cfg->start);
+        else
+            scatter_source(abc, i);
+    }
     lim = limits_of(abc);
     /* A stop found already (tol met by a random source) shows in result.stop. */
     (void)swarmik_solver_after_init(&abc->result, &abc->hooks, abc->t0, &lim);

@@ -6,6 +6,7 @@
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
+    int i;
     swarmik_abc_config_default(&cfg->swarm);
     /* Measured on 1000 targets (make bench): 5 food sources and one cycle
      * find a basin LM finishes in ~1.05 attempts on average; longer swarms
@@ -20,6 +21,37 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 #endif
     cfg->max_attempts = 200;
     cfg->max_evaluations = 0;
+    cfg->has_start = 0;
+    for (i = 0; i < SWARMIK_MAX_DIM; i++)
+        cfg->start[i] = 0;
+    cfg->prefer = SWARMIK_PREFER_NONE;
+    cfg->max_step = 0;
+    cfg->step_retries = 8;
+}
+
+/* The path fields: a start, a preference, a step bound. */
+static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_config_fault *fault)
+{
+    int i;
+    if (cfg->has_start != 0 && cfg->has_start != 1)
+        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
+    for (i = 0; i < SWARMIK_MAX_DIM && cfg->has_start; i++)
+        if (!r_finite(cfg->start[i]))
+            return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
+        cfg->prefer != SWARMIK_PREFER_CENTER)
+        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
+    if (cfg->prefer == SWARMIK_PREFER_NEAREST && !cfg->has_start)
+        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
+                             SWARMIK_EINVAL);
+    if (!(cfg->max_step >= 0) || !r_finite(cfg->max_step))
+        return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
+    if (cfg->max_step > 0 && !cfg->has_start)
+        return swarmik_fault(fault, "max_step", "0 without a start (has_start 1)", SWARMIK_EINVAL);
+    if (cfg->step_retries < 0 || cfg->step_retries > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "step_retries", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    return SWARMIK_OK;
 }
 
 swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
@@ -39,6 +71,9 @@ swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
                              cfg->max_evaluations < 0 ? SWARMIK_EINVAL : SWARMIK_ETOOBIG);
     if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
         return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
+    st = check_path(cfg, fault);
+    if (st != SWARMIK_OK)
+        return st;
     st = swarmik_abc_config_check(&cfg->swarm, fault);
     if (st != SWARMIK_OK) {
         if (fault != NULL)
@@ -78,20 +113,51 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
         return st;
     if (problem->refine == NULL)
         return SWARMIK_EINVAL;
+    if (cfg->has_start && !swarmik_problem_within_bounds(problem, cfg->start))
+        return SWARMIK_EBOUNDS;
     h->cfg = *cfg;
+    h->cfg.swarm.start = NULL; /* its start is has_start/start (attempt 1), not the swarm's */
     h->problem = *problem;
     h->seed = seed;
     swarmik_solver_begin(&h->hooks, hooks, &h->t0, &h->result, problem->dim);
     return SWARMIK_OK;
 }
 
-/* One attempt: a small swarm from a derived seed, then refinement of its best. */
+/*
+ * Where a warm attempt starts: attempt 1 at the start itself; with max_step,
+ * attempts 2..1+step_retries at start + uniform noise within +-max_step
+ * (clamped), from the attempt's derived seed.  0: a swarm attempt.
+ */
+static int warm_point(const swarmik_hybrid *h, long a, swarmik_real q[])
+{
+    const swarmik_hybrid_config *c = &h->cfg;
+    swarmik_rng rng;
+    int i;
+    if (!c->has_start || (a > 1 && !(c->max_step > 0 && a <= 1 + c->step_retries)))
+        return 0;
+    swarmik_rng_seed(&rng, swarmik_seed_derive(h->seed, (uint64_t)a), 0x2545f4914f6cdd1dULL);
+    for (i = 0; i < h->problem.dim; i++) {
+        swarmik_real v = c->start[i];
+        if (a > 1)
+            v += swarmik_rng_range(&rng, -c->max_step, c->max_step);
+        q[i] = swarmik_solver_clamp(v, h->problem.lo[i], h->problem.hi[i]);
+    }
+    return 1;
+}
+
+/* One attempt: a small swarm from a derived seed (or a warm point), then refinement of its best. */
 static swarmik_status attempt(swarmik_hybrid *h, long a, swarmik_real q[], swarmik_real *err,
                               long *evals)
 {
     swarmik_refine_result rr;
     swarmik_status st;
     int i;
+    if (warm_point(h, a, q)) {
+        st = h->problem.refine(h->problem.ctx, q, h->problem.dim, &h->cfg.refine, &rr);
+        *err = rr.error;
+        *evals = rr.evaluations;
+        return st;
+    }
     st = swarmik_abc_init(&h->abc, &h->cfg.swarm, &h->problem,
                           swarmik_seed_derive(h->seed, (uint64_t)a), NULL);
     if (st != SWARMIK_OK)
@@ -110,6 +176,63 @@ static swarmik_status attempt(swarmik_hybrid *h, long a, swarmik_real q[], swarm
 static double clock_now(const swarmik_hybrid *h)
 {
     return h->hooks.clock != NULL ? h->hooks.clock(h->hooks.clock_ctx) : -1.0;
+}
+
+static int converged(const swarmik_hybrid *h, const swarmik_real x[], swarmik_real f)
+{
+    return f <= h->cfg.tol && swarmik_problem_within_bounds(&h->problem, x);
+}
+
+/* With max_step: no variable farther than max_step from the start. */
+static int near_start(const swarmik_hybrid *h, const swarmik_real x[])
+{
+    return swarmik_max_change(x, h->cfg.start, h->problem.dim) <= h->cfg.max_step;
+}
+
+/*
+ * With max_step, answers rank: converged and near the start, then converged
+ * (the smaller jump first), then the rest by error.
+ */
+static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarmik_real err)
+{
+    const swarmik_result *res = &h->result;
+    int cq = converged(h, q, err), cb = converged(h, res->x, res->f);
+    int rq = cq ? (near_start(h, q) ? 0 : 1) : 2, rb = cb ? (near_start(h, res->x) ? 0 : 1) : 2;
+    if (rq != rb)
+        return rq < rb;
+    if (rq == 1)
+        return swarmik_max_change(q, h->cfg.start, h->problem.dim) <
+               swarmik_max_change(res->x, h->cfg.start, h->problem.dim);
+    return err < res->f;
+}
+
+/*
+ * The preference on a converged answer (problem.h), kept only when the
+ * answer stays converged and, with max_step, no farther from the start.
+ */
+static void prefer_answer(swarmik_hybrid *h)
+{
+    swarmik_result *res = &h->result;
+    swarmik_real x[SWARMIK_MAX_DIM], f = res->f;
+    long evals = 0;
+    int i, n = h->problem.dim;
+    if (h->cfg.prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
+        return;
+    for (i = 0; i < n; i++)
+        x[i] = res->x[i];
+    if (swarmik_problem_prefer(&h->problem, h->cfg.prefer, h->cfg.start, &h->cfg.refine, x, &f,
+                               &evals) != SWARMIK_OK)
+        return;
+    res->evaluations += evals;
+    if (!converged(h, x, f) ||
+        (h->cfg.max_step > 0 && near_start(h, res->x) && !near_start(h, x)))
+        return;
+    for (i = 0; i < n; i++)
+        res->x[i] = x[i];
+    res->f = f;
+    res->best_evaluation = res->evaluations;
+    if (h->t0 >= 0)
+        res->solution_time_s = res->compute_time_s = clock_now(h) - h->t0;
 }
 
 swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
@@ -132,7 +255,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     res->evaluations += evals;
     /* The first attempt always counts, as ABC and PSO keep their first point:
      * with an error of inf or NaN, x would otherwise stay 0, maybe off limits. */
-    if (err < res->f || a == 1) {
+    if (a == 1 || (h->cfg.max_step > 0 ? better_on_path(h, q, err) : err < res->f)) {
         for (i = 0; i < h->problem.dim; i++)
             res->x[i] = q[i];
         res->f = err;
@@ -143,9 +266,11 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     }
     if (h->t0 >= 0)
         res->compute_time_s = clock_now(h) - h->t0;
-    if (res->f <= h->cfg.tol && swarmik_problem_within_bounds(&h->problem, res->x))
+    if (converged(h, res->x, res->f) && (h->cfg.max_step <= 0 || near_start(h, res->x) ||
+                                         a >= 1 + h->cfg.step_retries)) {
         res->stop = SWARMIK_STOP_TOLERANCE;
-    else if (h->cfg.max_evaluations > 0 && res->evaluations >= h->cfg.max_evaluations)
+        prefer_answer(h);
+    } else if (h->cfg.max_evaluations > 0 && res->evaluations >= h->cfg.max_evaluations)
         res->stop = SWARMIK_STOP_EVALUATIONS;
     else if (a >= h->cfg.max_attempts)
         res->stop = SWARMIK_STOP_ITERATIONS;

@@ -231,6 +231,16 @@ static swarmik_status ik_refine(void *ctx, swarmik_real q[], int dim, const swar
     return swarmik_refine(ik->robot, ik->target, q, cfg, out);
 }
 
+/* The prefer hook: null-space steps towards ref (refine.c). */
+static swarmik_status ik_prefer(void *ctx, swarmik_real q[], int dim, const swarmik_real ref[],
+                                const swarmik_real scale[], const swarmik_refine_config *cfg,
+                                swarmik_refine_result *out)
+{
+    const swarmik_ik *ik = (const swarmik_ik *)ctx;
+    (void)dim;
+    return swarmik_refine_toward(ik->robot, ik->target, q, ref, scale, cfg, out);
+}
+
 swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
                                const swarmik_real target[3], swarmik_problem *problem)
 {
@@ -263,6 +273,7 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
     problem->incremental = robot->general ? NULL : &ik_incremental_fast;
     problem->batch = robot->general ? NULL : ik_batch_fast;
     problem->refine = ik_refine;
+    problem->prefer = ik_prefer;
     return SWARMIK_OK;
 }
 
@@ -374,6 +385,7 @@ static swarmik_status init_oriented(swarmik_ik *ik, const swarmik_robot *robot, 
     problem->incremental = NULL;
     problem->batch = NULL; /* the batch hook is position error only */
     problem->refine = pose_refine;
+    problem->prefer = NULL; /* the null-space steps are position-only (refine.h): no preference */
     return SWARMIK_OK;
 }
 

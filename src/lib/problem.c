@@ -15,6 +15,55 @@ void swarmik_problem_init(swarmik_problem *problem, swarmik_objective_fn objecti
     problem->incremental = NULL;
     problem->refine = NULL;
     problem->batch = NULL;
+    problem->prefer = NULL;
+}
+
+swarmik_real swarmik_max_change(const swarmik_real a[], const swarmik_real b[], int dim)
+{
+    swarmik_real m = 0;
+    int j;
+    for (j = 0; j < dim; j++) {
+        swarmik_real d = r_fabs(a[j] - b[j]);
+        m = d > m || d != d ? d : m; /* a NaN shows */
+    }
+    return m;
+}
+
+swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_prefer prefer,
+                                      const swarmik_real start[], const swarmik_refine_config *cfg,
+                                      swarmik_real x[], swarmik_real *f, long *evaluations)
+{
+    swarmik_real ref[SWARMIK_MAX_DIM], scale[SWARMIK_MAX_DIM], y[SWARMIK_MAX_DIM];
+    swarmik_refine_result rr;
+    swarmik_status st;
+    int j, n = problem->dim;
+    if (prefer == SWARMIK_PREFER_NONE || problem->prefer == NULL)
+        return SWARMIK_OK;
+    if (prefer == SWARMIK_PREFER_NEAREST && start == NULL)
+        return SWARMIK_EINVAL;
+    for (j = 0; j < n; j++) {
+        swarmik_real w = problem->hi[j] - problem->lo[j];
+        if (prefer == SWARMIK_PREFER_NEAREST) {
+            ref[j] = start[j];
+            scale[j] = SWARMIK_R(1);
+        } else {
+            /* the middle, and the range as the unit (a zero-width range cannot move) */
+            ref[j] = problem->lo[j] + w / SWARMIK_R(2);
+            scale[j] = w > 0 ? w : SWARMIK_R(1);
+        }
+        y[j] = x[j];
+    }
+    st = problem->prefer(problem->ctx, y, n, ref, scale, cfg, &rr);
+    if (st != SWARMIK_OK)
+        return st;
+    *evaluations += rr.evaluations;
+    /* The hook promises not to lose accuracy; hold it to that here too. */
+    if (!(rr.error <= *f || rr.error <= cfg->tol) || !swarmik_problem_within_bounds(problem, y))
+        return SWARMIK_OK;
+    for (j = 0; j < n; j++)
+        x[j] = y[j];
+    *f = rr.error;
+    return SWARMIK_OK;
 }
 
 void swarmik_refine_config_default(swarmik_refine_config *cfg)

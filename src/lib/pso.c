@@ -18,6 +18,7 @@ void swarmik_pso_config_default(swarmik_pso_config *cfg)
     cfg->vmax_frac = SWARMIK_R(0.5);
     cfg->tol = 0;
     cfg->max_evaluations = 0;
+    cfg->start = NULL;
 }
 
 void swarmik_pso_config_inertia(swarmik_pso_config *cfg)
@@ -117,7 +118,10 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
     st = swarmik_problem_check(problem);
     if (st != SWARMIK_OK)
         return st;
+    if (cfg->start != NULL && !swarmik_problem_within_bounds(problem, cfg->start))
+        return SWARMIK_EBOUNDS;
     pso->cfg = *cfg;
+    pso->cfg.start = NULL; /* read here only */
     pso->problem = *problem;
     swarmik_rng_seed(&pso->rng, seed, 0x5851f42d4c957f2dULL);
     swarmik_solver_begin(&pso->hooks, hooks, &pso->t0, &pso->result, problem->dim);
@@ -127,6 +131,9 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
         for (j = 0; j < problem->dim; j++) {
             pso->x[i][j] = swarmik_rng_range(&pso->rng, problem->lo[j], problem->hi[j]);
             pso->v[i][j] = swarmik_rng_range(&pso->rng, -pso->vmax[j], pso->vmax[j]);
+            /* a warm start: particle 0 there, the draws made all the same */
+            if (i == 0 && cfg->start != NULL)
+                pso->x[i][j] = cfg->start[j];
         }
         pso->pf[i] = R_HUGE;
         evaluate_particle(pso, i);

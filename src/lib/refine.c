@@ -472,3 +472,134 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
         *out = res;
     return SWARMIK_OK;
 }
+
+/* ---- redundancy: null-space steps towards a preferred point ---- */
+
+/* h(q) = sum ((q_j - ref_j) / scale_j)^2 */
+static swarmik_real preference_cost(int n, const swarmik_real q[], const swarmik_real ref[],
+                                    const swarmik_real scale[])
+{
+    swarmik_real h = 0;
+    int i;
+    for (i = 0; i < n; i++) {
+        swarmik_real d = (q[i] - ref[i]) / scale[i];
+        h += d * d;
+    }
+    return h;
+}
+
+/*
+ * The step to the point nearest ref on the tangent space at q (scaled
+ * units): dq = -S (d - Js^T (Js Js^T)^-1 Js d), d = S^-1 (q - ref).  A tiny
+ * damping keeps the 3 x 3 system solvable near a singularity; the
+ * re-convergence after the step makes up for it.  0: no step (J vanished).
+ */
+static int null_space_step(int n, const swarmik_real J[][3], const swarmik_real q[],
+                           const swarmik_real ref[], const swarmik_real scale[], swarmik_real dq[])
+{
+    swarmik_real Js[SWARMIK_MAX_JOINTS][3], d[SWARMIK_MAX_JOINTS];
+    swarmik_real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0}, y[3], trace;
+    int i, r, c;
+    for (i = 0; i < n; i++) {
+        d[i] = (q[i] - ref[i]) / scale[i];
+        for (r = 0; r < 3; r++) {
+            Js[i][r] = J[i][r] * scale[i];
+            b[r] += Js[i][r] * d[i];
+        }
+        for (r = 0; r < 3; r++)
+            for (c = 0; c <= r; c++)
+                A[r][c] += Js[i][r] * Js[i][c];
+    }
+    trace = A[0][0] + A[1][1] + A[2][2];
+    if (!(trace > 0))
+        return 0;
+    for (r = 0; r < 3; r++) {
+        A[r][r] += SWARMIK_REAL_EPSILON * trace;
+        for (c = r + 1; c < 3; c++)
+            A[r][c] = A[c][r];
+    }
+    if (!solve3((const swarmik_real(*)[3])A, b, y))
+        return 0;
+    for (i = 0; i < n; i++)
+        dq[i] = -scale[i] * (d[i] - (Js[i][0] * y[0] + Js[i][1] * y[1] + Js[i][2] * y[2]));
+    return 1;
+}
+
+/* One round: a null-space step (halved up to 3 times), re-converged; 1 if q moved. */
+static int toward_round(const swarmik_robot *robot, const swarmik_real target[3], swarmik_real q[],
+                        const swarmik_real ref[], const swarmik_real scale[],
+                        const swarmik_refine_config *cfg, swarmik_real bound,
+                        swarmik_refine_result *res)
+{
+    chain_state cs;
+    swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
+    swarmik_real alpha = 1, h0, big = 0;
+    swarmik_refine_result rr;
+    int i, k, n = robot->n;
+    forward_pass(robot, q, target, &cs);
+    res->evaluations++;
+    jacobian(robot, &cs, J);
+    if (!null_space_step(n, (const swarmik_real(*)[3])J, q, ref, scale, dq))
+        return 0;
+    for (i = 0; i < n; i++) {
+        swarmik_real rel = r_fabs(dq[i]) / scale[i];
+        big = rel > big ? rel : big;
+    }
+    if (!(big > r_sqrt(SWARMIK_REAL_EPSILON)))
+        return 0; /* at the preferred point already, as far as the precision tells */
+    h0 = preference_cost(n, q, ref, scale);
+    for (k = 0; k < 4; k++, alpha *= SWARMIK_R(0.5)) {
+        for (i = 0; i < n; i++)
+            qt[i] = keep_in_range(robot, i, q[i] + alpha * dq[i]);
+        if (swarmik_refine(robot, target, qt, cfg, &rr) != SWARMIK_OK)
+            return 0;
+        res->evaluations += rr.evaluations;
+        res->iterations += rr.iterations;
+        if (rr.error <= bound && preference_cost(n, qt, ref, scale) < h0) {
+            for (i = 0; i < n; i++)
+                q[i] = qt[i];
+            res->error = rr.error;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_real target[3],
+                                     swarmik_real q[], const swarmik_real ref[],
+                                     const swarmik_real scale[], const swarmik_refine_config *cfg,
+                                     swarmik_refine_result *out)
+{
+    swarmik_refine_result res;
+    swarmik_real p[3], bound;
+    swarmik_status st = check_refine(robot, target, q, cfg);
+    int i, round;
+    if (st != SWARMIK_OK)
+        return st;
+    if (ref == NULL || scale == NULL)
+        return SWARMIK_EINVAL;
+    for (i = 0; i < robot->n; i++) {
+        if (!r_finite(ref[i]) || !r_finite(scale[i]))
+            return SWARMIK_ENOTFINITE;
+        if (!(scale[i] > 0))
+            return SWARMIK_EINVAL;
+        q[i] = keep_in_range(robot, i, q[i]);
+    }
+    swarmik_fk_position(robot, q, p);
+    res.error = swarmik_distance(p, target);
+    res.evaluations = 1;
+    res.iterations = 0;
+    /* never worse than the answer given, nor than the refinement's own tolerance */
+    bound = res.error > cfg->tol ? res.error : cfg->tol;
+    for (round = 0; round < SWARMIK_REFINE_TOWARD_ROUNDS; round++)
+        if (!toward_round(robot, target, q, ref, scale, cfg, bound, &res))
+            break;
+    /* Report the error the IK objective would give for q. */
+    swarmik_fk_position(robot, q, p);
+    res.error = swarmik_distance(p, target);
+    res.evaluations++;
+    res.converged = res.error <= cfg->tol;
+    if (out != NULL)
+        *out = res;
+    return SWARMIK_OK;
+}

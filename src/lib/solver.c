@@ -2,6 +2,7 @@
 #include <stddef.h>
 #include "swarmik/solver.h"
 #include "solver_internal.h"
+#include "rmath.h"
 
 /* One row per solver kind, in enum order. */
 static const struct solver_entry {
@@ -57,6 +58,7 @@ swarmik_status swarmik_solver_find(const char *name, swarmik_solver_kind *kind)
 
 void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_kind kind)
 {
+    int k;
     cfg->kind = known(kind) ? kind : SWARMIK_SOLVER_ABC;
     switch (cfg->kind) {
     case SWARMIK_SOLVER_PSO:
@@ -76,6 +78,32 @@ void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_ki
     }
     cfg->refine = 0;
     swarmik_refine_config_default(&cfg->refine_cfg);
+    cfg->has_start = 0;
+    for (k = 0; k < SWARMIK_MAX_DIM; k++)
+        cfg->start[k] = 0;
+    cfg->prefer = SWARMIK_PREFER_NONE;
+}
+
+/* The start and the preference: what every kind shares. */
+static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
+{
+    int k;
+    if (cfg->has_start != 0 && cfg->has_start != 1)
+        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
+    for (k = 0; k < SWARMIK_MAX_DIM && cfg->has_start; k++)
+        if (!r_finite(cfg->start[k]))
+            return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
+        cfg->prefer != SWARMIK_PREFER_CENTER)
+        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
+    if (cfg->prefer == SWARMIK_PREFER_NEAREST && !cfg->has_start &&
+        !(cfg->kind == SWARMIK_SOLVER_HYBRID && cfg->u.hybrid.has_start))
+        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
+                             SWARMIK_EINVAL);
+    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->kind != SWARMIK_SOLVER_HYBRID && !cfg->refine)
+        return swarmik_fault(fault, "prefer", "NONE unless refine is 1 (or the solver the hybrid)",
+                             SWARMIK_EINVAL);
+    return SWARMIK_OK;
 }
 
 swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
@@ -86,6 +114,9 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
         return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
     if (cfg->refine != 0 && cfg->refine != 1)
         return swarmik_fault(fault, "refine", "0 or 1", SWARMIK_EINVAL);
+    st = check_path(cfg, fault);
+    if (st != SWARMIK_OK)
+        return st;
     if (cfg->refine) {
         st = swarmik_refine_config_check(&cfg->refine_cfg, fault);
         if (st != SWARMIK_OK) {
@@ -122,11 +153,47 @@ swarmik_real swarmik_solver_tolerance(const swarmik_solver_config *cfg)
     return 0;
 }
 
+/* The kind's own init, with the start and the preference passed on. */
+static swarmik_status init_kind(swarmik_solver *s, const swarmik_solver_config *cfg,
+                                const swarmik_problem *problem, uint64_t seed,
+                                const swarmik_hooks *hooks)
+{
+    swarmik_abc_config abc;
+    swarmik_pso_config pso;
+    int k;
+    switch (cfg->kind) {
+    case SWARMIK_SOLVER_PSO:
+        pso = cfg->u.pso;
+        if (cfg->has_start)
+            pso.start = cfg->start;
+        return swarmik_pso_init(&s->u.pso, &pso, problem, seed, hooks);
+    case SWARMIK_SOLVER_HYBRID:
+        /* the hybrid config is large (a start of its own): changed in place, in the state */
+        s->u.hybrid.cfg = cfg->u.hybrid;
+        if (cfg->has_start) {
+            s->u.hybrid.cfg.has_start = 1;
+            for (k = 0; k < SWARMIK_MAX_DIM; k++)
+                s->u.hybrid.cfg.start[k] = cfg->start[k];
+        }
+        if (cfg->prefer != SWARMIK_PREFER_NONE)
+            s->u.hybrid.cfg.prefer = cfg->prefer;
+        return swarmik_hybrid_init(&s->u.hybrid, &s->u.hybrid.cfg, problem, seed, hooks);
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default:
+        abc = cfg->u.abc;
+        if (cfg->has_start)
+            abc.start = cfg->start;
+        return swarmik_abc_init(&s->u.abc, &abc, problem, seed, hooks);
+    }
+}
+
 swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_config *cfg,
                                    const swarmik_problem *problem, uint64_t seed,
                                    const swarmik_hooks *hooks)
 {
     swarmik_status st;
+    int k;
     if (s == NULL)
         return SWARMIK_EINVAL;
     s->phase = 0; /* unusable until init succeeds */
@@ -138,19 +205,11 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
     s->kind = cfg->kind;
     s->refine = cfg->refine;
     s->refine_cfg = cfg->refine_cfg;
-    switch (cfg->kind) {
-    case SWARMIK_SOLVER_PSO:
-        st = swarmik_pso_init(&s->u.pso, &cfg->u.pso, problem, seed, hooks);
-        break;
-    case SWARMIK_SOLVER_HYBRID:
-        st = swarmik_hybrid_init(&s->u.hybrid, &cfg->u.hybrid, problem, seed, hooks);
-        break;
-    case SWARMIK_SOLVER_ABC:
-    case SWARMIK_SOLVER_GABC:
-    default:
-        st = swarmik_abc_init(&s->u.abc, &cfg->u.abc, problem, seed, hooks);
-        break;
-    }
+    s->has_start = cfg->has_start;
+    s->prefer = cfg->prefer;
+    for (k = 0; k < SWARMIK_MAX_DIM; k++)
+        s->start[k] = cfg->start[k];
+    st = init_kind(s, cfg, problem, seed, hooks);
     if (st == SWARMIK_OK)
         s->phase = 1;
     return st;
@@ -210,6 +269,11 @@ static void refine_answer(swarmik_solver *s)
     }
     s->refined.f = rr.error;
     s->refined.evaluations += rr.evaluations;
+    /* the preference, once the refinement converged (never at the cost of accuracy) */
+    if (rr.converged)
+        (void)swarmik_problem_prefer(problem, s->prefer, s->has_start ? s->start : NULL,
+                                     &s->refine_cfg, s->refined.x, &s->refined.f,
+                                     &s->refined.evaluations);
     if (t1 >= 0 && s->refined.compute_time_s >= 0) {
         s->refined.compute_time_s += hooks->clock(hooks->clock_ctx) - t1;
         s->refined.solution_time_s = s->refined.compute_time_s;

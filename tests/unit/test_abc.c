@@ -60,7 +60,7 @@ START_TEST(never_leaves_limits)
 {
     swarmik_abc_config c;
     swarmik_real lo[5] = {-1, 0, 2, -3, SWARMIK_R(0.5)}, hi[5] = {1, 0, 3, -2, SWARMIK_R(0.6)};
-    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL, NULL};
+    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL, NULL, NULL};
     int mode;
     for (mode = 0; mode < 4; mode++) {
         long cyc;
@@ -255,7 +255,7 @@ START_TEST(all_sources_infinitely_bad)
 {
     swarmik_abc_config c;
     swarmik_real lo[3] = {-1, -1, -1}, hi[3] = {1, 1, 1};
-    swarmik_problem p = {nowhere_objective, NULL, 3, lo, hi, NULL, NULL, NULL};
+    swarmik_problem p = {nowhere_objective, NULL, 3, lo, hi, NULL, NULL, NULL, NULL};
     int sel;
     for (sel = 0; sel < 2; sel++) {
         swarmik_abc_config_default(&c);

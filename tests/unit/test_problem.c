@@ -13,7 +13,7 @@ static swarmik_real nan_objective(void *ctx, const swarmik_real x[], int dim)
 START_TEST(problem_check)
 {
     swarmik_real lo[2] = {-1, -1}, hi[2] = {1, 1};
-    swarmik_problem p = {swarmik_sphere, NULL, 2, lo, hi, NULL, NULL, NULL};
+    swarmik_problem p = {swarmik_sphere, NULL, 2, lo, hi, NULL, NULL, NULL, NULL};
     ck_assert_int_eq(swarmik_problem_check(&p), SWARMIK_OK);
     ck_assert_int_eq(swarmik_problem_check(NULL), SWARMIK_EINVAL);
     p.dim = 0;
@@ -48,7 +48,7 @@ END_TEST
 START_TEST(eval_maps_nan_to_worst)
 {
     swarmik_real lo[1] = {0}, hi[1] = {1}, x[1] = {SWARMIK_R(0.5)};
-    swarmik_problem p = {nan_objective, NULL, 1, lo, hi, NULL, NULL, NULL};
+    swarmik_problem p = {nan_objective, NULL, 1, lo, hi, NULL, NULL, NULL, NULL};
     swarmik_real f = swarmik_problem_eval(&p, x);
     ck_assert(f > 0 && isinf((double)f));
     p.objective = swarmik_sphere;

@@ -63,7 +63,7 @@ START_TEST(never_leaves_limits)
 {
     swarmik_pso_config c;
     swarmik_real lo[5] = {-1, 0, 2, -3, SWARMIK_R(0.5)}, hi[5] = {1, 0, 3, -2, SWARMIK_R(0.6)};
-    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL, NULL};
+    swarmik_problem p = {swarmik_sphere, NULL, 5, lo, hi, NULL, NULL, NULL, NULL};
     int variant;
     for (variant = 0; variant < 2; variant++) {
         long it;
