@@ -89,6 +89,18 @@ int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
 
 
+/* Joint limits are checked with this slack (degrees), for angles printed and read back. */
+#define CLI_LIMIT_SLACK_DEG 1e-6
+
+/*
+ * Joint j's value as the user gives it (degrees; metres for a prismatic
+ * joint) -> the library's, checked against the joint's limits (unless
+ * no_limits); 0, or -1 with the reason in err ("q2 = 400 is outside ...").
+ * fk's angles, solve's --init and start columns (cmd_fk.c).
+ */
+int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
+                    swarmik_real *q, char *err, size_t errlen);
+
 /*
  * Open FILE for reading ("-" or NULL is stdin) into *fp: 0, or after a
  * message on msg CLI_EXIT_NOINPUT (cannot open, a directory, stdin closed)

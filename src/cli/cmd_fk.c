@@ -17,7 +17,6 @@
 #include "robotfile.h"
 #include "table.h"
 
-#define CLI_LIMIT_SLACK_DEG 1e-6
 
 enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP, OPT_VERSION };
 
@@ -95,8 +94,7 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
     return CLI_PARSE_OK;
 }
 
-/* A joint value (degrees, or metres for a prismatic joint) with the limit check; 0, or -1 with err filled. */
-static int joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
+int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
                        swarmik_real *q, char *err, size_t errlen)
 {
     int prismatic = cli_joint_is_prismatic(robot, j);
@@ -208,7 +206,7 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, F
             cli_error(msg, "fk: q%d: '%s' %s", j + 1, a->operands[j], cli_num_phrase(r));
             return CLI_EXIT_USAGE;
         }
-        if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+        if (cli_joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
             cli_error(msg, "fk: %s", err);
             return CLI_EXIT_DATAERR;
         }
@@ -293,7 +291,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
                        cli_num_phrase(r));
             return -1;
         }
-        if (joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+        if (cli_joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
             cli_reader_report(&s->t.in, s->t.in.line, "%s", err);
             return -1;
         }

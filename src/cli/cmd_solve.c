@@ -36,6 +36,16 @@ typedef struct solve_run {
     cli_out trace;            /* --trace FILE, when tracing */
     int tracing;
     uint64_t id;
+    /* paths: the current row's config (its start), and where starts come from */
+    swarmik_solver_config cfg;
+    int with_dq;              /* rows have starts: the dq_deg column */
+    int has_init;
+    swarmik_real init[SWARMIK_MAX_JOINTS];  /* --init (radians) */
+    int qcol[SWARMIK_MAX_JOINTS];           /* --row-starts: the q1..qN columns */
+    int path_col;                           /* --follow: the `path` column, or -1 */
+    int have_prev;
+    swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
+    char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
     swarmik_solver solver;    /* the current row's solve */
 } solve_run;
 
@@ -85,15 +95,41 @@ static void write_headers(solve_run *run)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
-    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s,status\n",
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s,status\n",
                          run->mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
-                         run->a->no_times ? "" : ",solution_time_s,compute_time_s");
+                         run->a->no_times ? "" : ",solution_time_s,compute_time_s",
+                         run->with_dq ? ",dq_deg" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->trace, ",q%d", j + 1);
     (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
+}
+
+/* The dq_deg field (empty without a start) and the status: jump beyond --max-step. */
+static void put_path_fields(const solve_run *run, const swarmik_solver_config *cfg,
+                            const swarmik_result *r, swarmik_ik_verdict v, char *row, size_t cap,
+                            size_t *pos, int *bad)
+{
+    swarmik_real dq = cfg->has_start ? swarmik_max_change(r->x, cfg->start, run->robot->n) : 0;
+    double shown = 0;
+    int j;
+    /* in the output's units: degrees (metres for a prismatic joint) */
+    for (j = 0; j < run->robot->n && cfg->has_start; j++)
+        shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->x[j]) -
+                                 cli_joint_to_user(run->robot, j, cfg->start[j])));
+    if (run->with_dq) {
+        *bad |= cli_put_str(row, cap, pos, ",");
+        if (cfg->has_start)
+            *bad |= cli_put_real(row, cap, pos, shown);
+    }
+    *bad |= cli_put_str(row, cap, pos, ",");
+    if (v == SWARMIK_IK_OK && cfg->has_start && cfg->kind == SWARMIK_SOLVER_HYBRID &&
+        cfg->u.hybrid.max_step > 0 && dq > cfg->u.hybrid.max_step)
+        *bad |= cli_put_str(row, cap, pos, "jump");
+    else
+        *bad |= cli_put_str(row, cap, pos, swarmik_ik_verdict_name(v));
 }
 
 /* The row's problem: position, pose or axis by the columns. */
@@ -137,7 +173,7 @@ static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_
 /* Solve the current row's target and write its output row. */
 static int solve_target(solve_run *run, const swarmik_real target[3], const swarmik_real orient[4])
 {
-    swarmik_solver_config cfg = run->a->config;
+    swarmik_solver_config cfg = run->cfg; /* with the row's start */
     const swarmik_result *r;
     swarmik_hooks hooks;
     swarmik_problem problem;
@@ -199,8 +235,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
         bad |= cli_put_str(row, sizeof row, &pos, ",");
         bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
     }
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
-    bad |= cli_put_str(row, sizeof row, &pos, swarmik_ik_verdict_name(verdict));
+    put_path_fields(run, &cfg, r, verdict, row, sizeof row, &pos, &bad);
     bad |= cli_put_str(row, sizeof row, &pos, "\n");
     if (bad) {
         cli_reader_report(&run->t.in, run->t.in.line, "output row too long");
@@ -209,6 +244,74 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
     (void)cli_out_write(&run->out, row, pos);
     /* A row costs milliseconds: hand it on at once, so a pipeline sees rows as they come. */
     (void)cli_out_flush(&run->out);
+    if (run->a->follow) {
+        for (k = 0; k < run->robot->n; k++)
+            run->prev[k] = r->x[k];
+        run->have_prev = 1;
+    }
+    return 0;
+}
+
+/* A joint vector in degrees from the start columns: 0, or -1 after a message. */
+static int row_start_columns(solve_run *run, swarmik_real q[])
+{
+    char err[200];
+    int j;
+    for (j = 0; j < run->robot->n; j++) {
+        const char *f = run->t.fields[run->qcol[j]];
+        double v;
+        cli_num r = cli_parse_real(f, &v);
+        if (r != CLI_NUM_OK) {
+            cli_reader_report(&run->t.in, run->t.in.line, "start q%d: '%s' %s", j + 1, f,
+                       cli_num_phrase(r));
+            return -1;
+        }
+        if (cli_joint_value(run->robot, j, v, 0, &q[j], err, sizeof err) != 0) {
+            cli_reader_report(&run->t.in, run->t.in.line, "start %s", err);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/*
+ * The current row's start into run->cfg: its q columns (--row-starts), the
+ * previous answer (--follow, unless the `path` value changed), --init, or
+ * none.  0, or -1 after a message.
+ */
+static int row_start(solve_run *run)
+{
+    swarmik_solver_config *c = &run->cfg;
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    const swarmik_real *from = NULL;
+    int j;
+    if (!run->with_dq)
+        return 0;
+    if (run->a->row_starts) {
+        if (row_start_columns(run, q) != 0)
+            return -1;
+        from = q;
+    } else if (run->a->follow) {
+        if (run->path_col >= 0) {
+            const char *p = run->t.fields[run->path_col];
+            if (strcmp(p, run->prev_path) != 0)
+                run->have_prev = 0; /* a new path: its chain starts afresh */
+            snprintf(run->prev_path, sizeof run->prev_path, "%s", p);
+        }
+        from = run->have_prev ? run->prev : NULL;
+    }
+    if (from == NULL && run->has_init)
+        from = run->init;
+    c->has_start = from != NULL;
+    for (j = 0; j < run->robot->n && from != NULL; j++) /* within the limits: the library's rule */
+        c->start[j] = from[j] < run->robot->joint[j].qmin   ? run->robot->joint[j].qmin
+                      : from[j] > run->robot->joint[j].qmax ? run->robot->joint[j].qmax
+                                                            : from[j];
+    /* without a start: no nearest, no step bound (the row is solved cold) */
+    c->prefer = c->has_start || run->a->config.prefer != SWARMIK_PREFER_NEAREST
+                    ? run->a->config.prefer : SWARMIK_PREFER_NONE;
+    if (c->kind == SWARMIK_SOLVER_HYBRID)
+        c->u.hybrid.max_step = c->has_start ? run->a->config.u.hybrid.max_step : 0;
     return 0;
 }
 
@@ -276,7 +379,7 @@ static int solve_row(solve_run *run)
         }
         target[k] = (swarmik_real)v;
     }
-    if (parse_orientation(run, orient) != 0)
+    if (parse_orientation(run, orient) != 0 || row_start(run) != 0)
         return -1;
     return solve_target(run, target, orient);
 }
@@ -320,6 +423,26 @@ static int map_orientation(solve_run *run)
     return 0;
 }
 
+/* --row-starts: the q1..qN columns; --follow: the optional `path` column.  0, or -1. */
+static int map_path_columns(solve_run *run)
+{
+    char name[16];
+    int j;
+    run->path_col = -1;
+    if (run->a->follow && (run->path_col = cli_table_column(&run->t, "path")) == -2)
+        return -1;
+    for (j = 0; j < run->robot->n && run->a->row_starts; j++) {
+        snprintf(name, sizeof name, "q%d", j + 1);
+        run->qcol[j] = cli_table_column(&run->t, name);
+        if (run->qcol[j] == -1)
+            cli_report(run->msg, run->t.in.name, run->t.header_line,
+                       "missing column '%s' (--row-starts reads q1..q%d)", name, run->robot->n);
+        if (run->qcol[j] < 0)
+            return -1;
+    }
+    return 0;
+}
+
 static int map_columns(solve_run *run)
 {
     static const char *const axis[3] = {"x", "y", "z"};
@@ -337,7 +460,9 @@ static int map_columns(solve_run *run)
     run->id_col = cli_table_column(&run->t, "id");
     if (run->id_col == -2)
         return -1;
-    return map_orientation(run);
+    if (map_orientation(run) != 0)
+        return -1;
+    return map_path_columns(run);
 }
 
 static int output_failed(const solve_run *run)
@@ -403,6 +528,48 @@ static int solve_file(solve_run *run)
     return out != 0 ? out : rc;
 }
 
+/* --init Q1,...,QN: the robot's joint count, numbers, within the limits.  0, or -1 with err. */
+static int parse_init(solve_run *run, const char *arg, char *err, size_t errlen)
+{
+    char buf[CLI_LINE_MAX + 1], *p, *comma;
+    int n = 0;
+    if (strlen(arg) >= sizeof buf) {
+        snprintf(err, errlen, "--init: too long");
+        return -1;
+    }
+    strcpy(buf, arg);
+    for (p = buf; p != NULL; p = comma != NULL ? comma + 1 : NULL) {
+        double v;
+        cli_num r;
+        comma = strchr(p, ',');
+        if (comma != NULL)
+            *comma = '\0';
+        if (n >= run->robot->n) {
+            n++;
+            continue; /* counted for the message */
+        }
+        r = cli_parse_real(p, &v);
+        if (r != CLI_NUM_OK) {
+            snprintf(err, errlen, "--init: q%d '%.40s' %s", n + 1, p, cli_num_phrase(r));
+            return -1;
+        }
+        if (cli_joint_value(run->robot, n, v, 0, &run->init[n], err, errlen) != 0) {
+            char why[200];
+            snprintf(why, sizeof why, "%s", err);
+            snprintf(err, errlen, "--init: %.150s", why);
+            return -1;
+        }
+        n++;
+    }
+    if (n != run->robot->n) {
+        snprintf(err, errlen, "--init: %d value%s for a robot of %d joints (one per joint, "
+                 "comma-separated)", n, n == 1 ? "" : "s", run->robot->n);
+        return -1;
+    }
+    run->has_init = 1;
+    return 0;
+}
+
 int cli_cmd_solve(int argc, char **argv, FILE *msg)
 {
     cli_solve_args a;
@@ -436,6 +603,13 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->a = &a;
     run->robot = &robot;
     run->msg = msg;
+    run->cfg = a.config;
+    run->with_dq = a.config.has_start;
+    if (a.init != NULL && parse_init(run, a.init, err, sizeof err) != 0) {
+        cli_error(msg, "solve: %s", err);
+        free(run);
+        return CLI_EXIT_USAGE;
+    }
     rc = solve_file(run);
     free(run);
     return rc;

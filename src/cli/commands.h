@@ -66,6 +66,12 @@ typedef struct cli_solve_args {
     double tol_rot;      /* --tol-rot: acceptance, rad (default CLI_TOL) */
     double rot_weight;   /* --rot-weight: m per rad in the swarm objective of pose targets */
     int stop_at_tol;     /* --stop-at-tol: abc, pso, gabc stop once the answer is ok */
+    /* paths (issue 13); config.has_start says whether rows have starts */
+    const char *init;      /* --init Q1,...,QN (degrees), read against the robot in cmd_solve.c */
+    int row_starts;        /* --row-starts: q1..qN columns are the rows' starts */
+    int follow;            /* --follow: the previous answer is the next start */
+    const char *prefer;    /* --prefer, as given (NULL: the default), in config.prefer */
+    const char *max_step;  /* --max-step, as given, in config.u.hybrid.max_step */
 } cli_solve_args;
 
 /* The default acceptance tolerances (m and rad): what float can resolve, else 1e-9. */

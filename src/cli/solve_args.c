@@ -21,7 +21,8 @@ enum {
     OPT_SOLVER = 1, OPT_POP, OPT_ITERS, OPT_LIMIT, OPT_SELECTION, OPT_VARIANT, OPT_C1, OPT_C2,
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
-    OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION
+    OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
+    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -84,6 +85,12 @@ static const solve_option solve_options[] = {
     {{"quiet", 'q', 0, OPT_QUIET}, 0, NULL, NULL},
     {{"help", 'h', 0, OPT_HELP}, 0, NULL, NULL},
     {{"version", 'V', 0, OPT_VERSION}, 0, NULL, NULL},
+    /* paths (issue 13): checked together in path_rules, the --init values in cmd_solve.c */
+    {{"init", 0, 1, OPT_INIT}, 0, NULL, NULL},
+    {{"row-starts", 0, 0, OPT_ROW_STARTS}, 0, NULL, NULL},
+    {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
+    {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
+    {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -141,7 +148,27 @@ void cli_help_solve(FILE *out)
             "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
             "                       for every iteration (0 = initial population; the\n"
-            "                       hybrid: one row per attempt) to FILE\n"
+            "                       hybrid: one row per attempt) to FILE\n",
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, CLI_TOL, CLI_TOL, SWARMIK_IK_ROT_WEIGHT);
+    fputs(
+            "\n"
+            "Paths (each row starts where the arm is; see swarmik(1), PATHS):\n"
+            "      --init Q1,...,QN start every row at these joint values (degrees)\n"
+            "      --row-starts     each row's start is its q1..qN columns (without this\n"
+            "                       option q columns are ignored, e.g. sample's\n"
+            "                       generating angles)\n"
+            "      --follow         start each row at the previous row's answer (the first\n"
+            "                       at --init, or cold); a `path` column restarts the chain\n"
+            "                       where its value changes\n"
+            "      --prefer P       among exact answers: nearest (to the start; default\n"
+            "                       with a start and the hybrid or --refine), center (away\n"
+            "                       from the limits) or none (default otherwise)\n"
+            "      --max-step DEG   hybrid: an answer moving a joint more than DEG from its\n"
+            "                       start is retried from the start's neighbourhood; if\n"
+            "                       still too far, status jump (the best answer written)\n"
+            "      With a start, the output has a column dq_deg before status: the largest\n"
+            "      joint change from the row's start (empty for a row without one).\n"
+            "\n"
             "      --no-times       leave out solution_time_s and compute_time_s (and the\n"
             "                       trace's elapsed_s), so that runs compare byte for byte\n"
             "      --strict         stop at the first bad row\n"
@@ -155,10 +182,12 @@ void cli_help_solve(FILE *out)
             "        unreachable    the target is farther from the first joint's axis point\n"
             "                       (0,0,d1) than |a1| + sum sqrt(a^2+d^2) of the other\n"
             "                       joints: no pose reaches it; solved best-effort anyway\n"
+            "        jump           (--max-step) within the tolerance, but a joint moved\n"
+            "                       more than --max-step from the row's start\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
-            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, CLI_TOL, CLI_TOL, SWARMIK_IK_ROT_WEIGHT);
+          out);
 }
 
 /* ---- the handlers of the tuning options ---- */
@@ -436,6 +465,11 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_STRICT: a->strict = 1; return 0;
     case OPT_PROGRESS: a->progress = 1; return 0;
     case OPT_QUIET: a->progress = -1; return 0;
+    case OPT_INIT: a->init = s->arg; return 0;
+    case OPT_ROW_STARTS: a->row_starts = 1; return 0;
+    case OPT_FOLLOW: a->follow = 1; return 0;
+    case OPT_PREFER: a->prefer = s->arg; return 0;
+    case OPT_MAX_STEP: a->max_step = s->arg; return 0;
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
     case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
     case CLI_OPT_OPERAND:
@@ -449,6 +483,77 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
         snprintf(err, errlen, "%s", s->err);
         return -1;
     }
+}
+
+/* --prefer's word: 0, or -1 with the reason. */
+static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t errlen)
+{
+    if (strcmp(arg, "nearest") == 0)
+        *p = SWARMIK_PREFER_NEAREST;
+    else if (strcmp(arg, "center") == 0)
+        *p = SWARMIK_PREFER_CENTER;
+    else if (strcmp(arg, "none") == 0)
+        *p = SWARMIK_PREFER_NONE;
+    else {
+        snprintf(err, errlen, "--prefer '%.40s': expected nearest, center or none", arg);
+        return -1;
+    }
+    return 0;
+}
+
+/*
+ * The path options together (the --init values need the robot: cmd_solve.c).
+ * Rows get a start from --init, --follow or --row-starts; the preference
+ * defaults to nearest when they do and the solver refines (the hybrid, or
+ * --refine), else none.  The config then says has_start 1 (the rows fill
+ * the start in; a row without one clears it) so the library's check sees
+ * the combination the rows will have.
+ */
+static int path_rules(cli_solve_args *a, char *err, size_t errlen)
+{
+    swarmik_solver_config *c = &a->config;
+    int hybrid = c->kind == SWARMIK_SOLVER_HYBRID, refines = hybrid || c->refine;
+    int starts = a->init != NULL || a->follow || a->row_starts;
+    swarmik_prefer p = starts && refines ? SWARMIK_PREFER_NEAREST : SWARMIK_PREFER_NONE;
+    double step;
+    if (a->row_starts && a->follow) {
+        snprintf(err, errlen, "--row-starts and --follow both choose each row's start: give one");
+        return -1;
+    }
+    if (a->prefer != NULL && parse_prefer(a->prefer, &p, err, errlen) != 0)
+        return -1;
+    if (p != SWARMIK_PREFER_NONE && !refines) {
+        snprintf(err, errlen, "--prefer %s: the preference acts after a local refinement: "
+                 "use --solver hybrid or --refine", a->prefer);
+        return -1;
+    }
+    if (p == SWARMIK_PREFER_NEAREST && !starts) {
+        snprintf(err, errlen, "--prefer nearest needs a start: --init, --follow or --row-starts");
+        return -1;
+    }
+    if (p == SWARMIK_PREFER_CENTER && a->follow) {
+        snprintf(err, errlen, "--prefer center with --follow: the preference would pull each row "
+                 "away from the previous answer that --follow starts from (use nearest or none)");
+        return -1;
+    }
+    if (a->max_step != NULL) {
+        if (cli_parse_real(a->max_step, &step) != CLI_NUM_OK || !(step > 0)) {
+            snprintf(err, errlen, "--max-step '%.40s': expected a number of degrees > 0", a->max_step);
+            return -1;
+        }
+        if (!hybrid) {
+            snprintf(err, errlen, "--max-step needs --solver hybrid (its retries from the start)");
+            return -1;
+        }
+        if (!starts) {
+            snprintf(err, errlen, "--max-step needs a start: --init, --follow or --row-starts");
+            return -1;
+        }
+        c->u.hybrid.max_step = swarmik_deg2rad((swarmik_real)step);
+    }
+    c->has_start = starts;
+    c->prefer = p;
+    return 0;
 }
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
@@ -486,6 +591,7 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
     }
     swarmik_solver_config_default(&a->config, a->config.kind);
     if (apply_tuning(a, value, err, errlen) != 0 || check_variant(a, value, err, errlen) != 0 ||
+        path_rules(a, err, errlen) != 0 ||
         check_config(a, value, err, errlen) != 0)
         return CLI_PARSE_USAGE;
     return CLI_PARSE_OK;

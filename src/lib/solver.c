@@ -106,9 +106,24 @@ static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_confi
     return SWARMIK_OK;
 }
 
+/* The hybrid's config with the solver config's start and preference set into it. */
+static void merge_hybrid(const swarmik_solver_config *cfg, swarmik_hybrid_config *h)
+{
+    int k;
+    *h = cfg->u.hybrid;
+    if (cfg->has_start) {
+        h->has_start = 1;
+        for (k = 0; k < SWARMIK_MAX_DIM; k++)
+            h->start[k] = cfg->start[k];
+    }
+    if (cfg->prefer != SWARMIK_PREFER_NONE)
+        h->prefer = cfg->prefer;
+}
+
 swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
                                            swarmik_config_fault *fault)
 {
+    swarmik_hybrid_config hybrid;
     swarmik_status st;
     if (cfg == NULL)
         return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
@@ -137,7 +152,8 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
     case SWARMIK_SOLVER_PSO:
         return swarmik_pso_config_check(&cfg->u.pso, fault);
     case SWARMIK_SOLVER_HYBRID:
-        return swarmik_hybrid_config_check(&cfg->u.hybrid, fault);
+        merge_hybrid(cfg, &hybrid);
+        return swarmik_hybrid_config_check(&hybrid, fault);
     }
     return swarmik_fault(fault, "kind", "a swarmik_solver_kind", SWARMIK_EINVAL);
 }
@@ -160,7 +176,6 @@ static swarmik_status init_kind(swarmik_solver *s, const swarmik_solver_config *
 {
     swarmik_abc_config abc;
     swarmik_pso_config pso;
-    int k;
     switch (cfg->kind) {
     case SWARMIK_SOLVER_PSO:
         pso = cfg->u.pso;
@@ -168,15 +183,8 @@ static swarmik_status init_kind(swarmik_solver *s, const swarmik_solver_config *
             pso.start = cfg->start;
         return swarmik_pso_init(&s->u.pso, &pso, problem, seed, hooks);
     case SWARMIK_SOLVER_HYBRID:
-        /* the hybrid config is large (a start of its own): changed in place, in the state */
-        s->u.hybrid.cfg = cfg->u.hybrid;
-        if (cfg->has_start) {
-            s->u.hybrid.cfg.has_start = 1;
-            for (k = 0; k < SWARMIK_MAX_DIM; k++)
-                s->u.hybrid.cfg.start[k] = cfg->start[k];
-        }
-        if (cfg->prefer != SWARMIK_PREFER_NONE)
-            s->u.hybrid.cfg.prefer = cfg->prefer;
+        /* the hybrid config is large (a start of its own): merged in place, in the state */
+        merge_hybrid(cfg, &s->u.hybrid.cfg);
         return swarmik_hybrid_init(&s->u.hybrid, &s->u.hybrid.cfg, problem, seed, hooks);
     case SWARMIK_SOLVER_ABC:
     case SWARMIK_SOLVER_GABC:
