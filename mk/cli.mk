@@ -21,6 +21,12 @@ uninstall: uninstall-man
 uninstall-man:
 	rm -f $(DESTDIR)$(MANDIR)/man1/swarmik.1
 
+# paths-test (in make test, both precisions): tests/cli/paths.sh, solve's
+# --init, --row-starts, --follow, --prefer, --max-step (issue 13).
+.PHONY: paths-test
+paths-test: $(CLI)
+	@sh tests/cli/paths.sh $(CLI) $(REAL)
+
 # golden-test (in make test, both precisions): answers bit-identical to the
 # files in tests/golden/ (made before the solver interface moved, issue 10).
 .PHONY: golden-test

@@ -35,6 +35,7 @@ check-one: unit-test         # below: the Check unit suites (tests/unit)
 check-one: abi-test          # below: every exported symbol carries the ABI tag
 check-one: cli-test          # mk/cli.mk: tests/cli/run.sh drives the binary
 check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
+check-one: paths-test        # mk/cli.mk: tests/cli/paths.sh, warm starts and continuity
 check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
 check-one: pose-cli-test     # mk/cli.mk: pose and tool-axis targets (tests/cli/pose.sh)
 check-one: demo-test         # mk/demo.mk: a small make demo run

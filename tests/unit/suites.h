@@ -18,6 +18,7 @@ Suite *precision_suite(void);
 Suite *model_suite(void);
 Suite *solver_suite(void);
 Suite *pose_suite(void);
+Suite *paths_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

@@ -1,0 +1,196 @@
+#!/bin/sh
+# tests/cli/paths.sh SWARMIK [REAL] - solve's paths: --init, --row-starts,
+# --follow, --prefer, --max-step, the dq_deg column and status jump.
+#
+# The path is a smooth joint motion written here (sines per joint, degrees);
+# its targets come from `swarmik fk`, and every answer's angles go through
+# tests/cli/fk.awk (forward kinematics written apart from the C code): on
+# target and within the limits.  Continuity is measured from the printed
+# angles themselves (row to row, and from each row's start for dq_deg).
+set -u
+S=${1:?usage: paths.sh SWARMIK [double|float]}
+REAL=${2:-double}
+case $S in /*) ;; *) S=$(pwd)/$S ;; esac
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+ARM=$ROOT/data/paper_arm.csv
+T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-paths.XXXXXX")
+trap 'rm -rf "$T"' EXIT INT TERM
+# POS: FK of the printed angles against the target (m); DQ: degrees of slack
+if [ "$REAL" = float ]; then POS=1e-4 DQ=1e-3; else POS=2e-9 DQ=1e-7; fi
+passed=0 failed=0 current=""
+
+fail() {
+    failed=$((failed + 1))
+    echo "FAIL: $current: $*" >&2
+    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -3 >&2; fi
+}
+pass() { passed=$((passed + 1)); }
+run() { # NAME WANT_RC CMD... (stdin from /dev/null unless redirected by the caller)
+    current=$1 want=$2
+    shift 2
+    "$@" >"$T/out" 2>"$T/err"
+    rc=$?
+    if [ "$rc" -eq "$want" ]; then pass; else fail "exit $rc, expected $want"; fi
+}
+err_has() { if grep -qF -- "$1" "$T/err"; then pass; else fail "stderr lacks '$1'"; fi; }
+check() { # TEXT RESULT: RESULT "ok", else a failure
+    if [ "$2" = ok ]; then pass; else fail "$1: $2"; fi
+}
+
+# ---- bad input: usage errors, exit 2, with the reason ------------------------
+H="--solver hybrid"
+for c in "--init 1,2,3|--init: 3 values for a robot of 7 joints" \
+         "--init 1,2,3,4,5,6,7,8|--init: 8 values for a robot of 7 joints" \
+         "--init 1,2,3,x,5,6,7|--init: q4 'x' is not a number" \
+         "--init 1,2,3,4,5,6,|--init: q7 '' " \
+         "--init 0,0,0,0,0,0,95|--init: q7 = 95 is outside the joint's limits" \
+         "--init 0,nan,0,0,0,0,0|--init: q2 'nan'" \
+         "--follow --max-step 0|--max-step '0': expected a number of degrees > 0" \
+         "--follow --max-step -3|--max-step '-3': expected" \
+         "--follow --max-step nan|--max-step 'nan': expected" \
+         "--follow --max-step x|--max-step 'x': expected" \
+         "--follow --prefer center|--prefer center with --follow" \
+         "--prefer nearest|--prefer nearest needs a start" \
+         "--follow --prefer sideways|--prefer 'sideways': expected nearest, center or none" \
+         "--max-step 2|--max-step needs a start" \
+         "--follow --row-starts|--row-starts and --follow both choose"; do
+    args=${c%%|*} reason=${c#*|}
+    # shellcheck disable=SC2086
+    run "solve $H $args" 2 "$S" solve $H $args </dev/null
+    err_has "$reason"
+    if [ -s "$T/out" ]; then fail "stdout not empty"; else pass; fi
+done
+run "prefer without refinement" 2 "$S" solve --solver abc --init 0,0,0,0,0,0,0 --prefer center </dev/null
+err_has "use --solver hybrid or --refine"
+run "max-step without the hybrid" 2 "$S" solve --solver pso --follow --max-step 3 </dev/null
+err_has "--max-step needs --solver hybrid"
+
+# ---- the smooth joint path, its targets ------------------------------------------
+# q_j(t) = c_j + 20 sin(2 pi t + j), 200 rows: a step of at most ~0.63 degrees
+awk 'BEGIN { pi = atan2(0, -1); split("40 -30 40 20 30 20 30", c, " ")
+    printf "id"; for (j = 1; j <= 7; j++) printf ",q%d", j; print ""
+    for (i = 0; i < 200; i++) { printf "%d", i + 1
+        for (j = 1; j <= 7; j++) printf ",%.9f", c[j] + 20 * sin(2 * pi * i / 200 + j); print "" } }' >"$T/qpath.csv"
+"$S" fk "$T/qpath.csv" >"$T/path.csv" || fail "fk of the path"
+INIT=$(sed -n 2p "$T/qpath.csv" | cut -d, -f2-)
+GEN=$(awk -F, 'NR > 2 { for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d < 0 ? -d : d; if (d > m) m = d } }
+    NR > 1 { for (j = 2; j <= 8; j++) p[j] = $j } END { print m }' "$T/qpath.csv")
+
+# rows FILE: every row ok, FK of its angles on target and within the limits
+rows_ok() {
+    awk -v robot="$ARM" -f "$HERE/fk.awk" "$1" >"$T/ref" || { echo "fk.awk failed"; return; }
+    awk -F, -v pos="$POS" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        function bad(m) { if (!msg) msg = "row " NR - 1 ": " m }
+        { if ($(c["status"]) != "ok") bad("status " $(c["status"]))
+          dx = $(c["fx"]) - $(c["x"]); dy = $(c["fy"]) - $(c["y"]); dz = $(c["fz"]) - $(c["z"])
+          if (sqrt(dx * dx + dy * dy + dz * dz) > pos + 0) bad("FK of the angles is off target")
+          if ($(c["inlim"]) != 1) bad("outside the limits") }
+        END { print msg ? msg : (NR > 1 ? "ok" : "no rows") }' "$T/ref"
+}
+# steps FILE: the largest row-to-row joint change of the answers (degrees)
+steps() {
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        { for (j = 1; j <= 7; j++) { v = $(c["q" j]); if (NR > 2) { d = v - p[j]; d = d < 0 ? -d : d
+              if (d > m) m = d } p[j] = v } } END { print m + 0 }' "$1"
+}
+
+run "follow the path" 0 "$S" solve $H --no-times --follow --init "$INIT" "$T/path.csv"
+cp "$T/out" "$T/followed"
+check "followed rows" "$(rows_ok "$T/followed")"
+check "followed: row-to-row change at most 3x the generating motion's ($GEN deg)" \
+    "$(awk -v s="$(steps "$T/followed")" -v g="$GEN" 'BEGIN { print (s <= 3 * g ? "ok" : s " deg") }')"
+# dq_deg is the largest change from the row's start: the previous answer (the first: --init)
+check "followed: dq_deg from the previous answer" "$(awk -F, -v init="$INIT" -v tol="$DQ" '
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split(init, p, ","); next }
+    { m = 0; for (j = 1; j <= 7; j++) { v = $(c["q" j]); d = v - p[j]; d = d < 0 ? -d : d
+          if (d > m) m = d; p[j] = v }
+      e = $(c["dq_deg"]) - m; if ((e < 0 ? -e : e) > tol + 0 && !msg) msg = "row " NR - 1 ": dq_deg " $(c["dq_deg"]) " vs " m }
+    END { print msg ? msg : "ok" }' "$T/followed")"
+current="followed: header"
+if head -1 "$T/followed" | grep -q ',evaluations,dq_deg,status$'; then pass; else fail "$(head -1 "$T/followed")"; fi
+# the same targets cold: the arm jumps (what --follow is for; the test can tell)
+run "the path cold" 0 "$S" solve $H --no-times "$T/path.csv"
+check "cold rows" "$(rows_ok "$T/out")"
+check "cold: jumps of more than 30 deg" \
+    "$(awk -v s="$(steps "$T/out")" 'BEGIN { print (s > 30 ? "ok" : "only " s " deg") }')"
+current="cold: no dq_deg column"
+if head -1 "$T/out" | grep -q ',evaluations,status$'; then pass; else fail "$(head -1 "$T/out")"; fi
+# fewer evaluations warm than cold
+check "followed: fewer evaluations than cold" "$(awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; f++; next }
+    { e[f] += $(c["evaluations"]) } END { print e[1] < e[2] ? "ok" : e[1] " vs " e[2] }' "$T/followed" "$T/out")"
+
+# ---- starts from the rows' own q columns ---------------------------------------------
+# sample writes id,x,y,z and the generating angles: started there, nothing moves
+"$S" sample -n 20 --seed 5 >"$T/s20"
+run "row-starts at the answers" 0 "$S" solve $H --no-times --row-starts "$T/s20"
+check "row-starts rows" "$(rows_ok "$T/out")"
+check "row-starts: dq_deg 0, one attempt" "$(awk -F, -v tol="$DQ" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["dq_deg"]) + 0 > tol + 0 || $(c["iterations"]) != 1 { if (!msg) msg = "row " NR - 1 ": " $0 }
+    END { print msg ? msg : "ok" }' "$T/out")"
+# without --row-starts the q columns mean nothing (the demo's targets100.csv has them)
+"$S" solve $H --no-times "$T/s20" >"$T/a" 2>/dev/null
+cut -d, -f1-4 "$T/s20" | "$S" solve $H --no-times >"$T/b" 2>/dev/null
+current="q columns ignored without --row-starts"
+if cmp -s "$T/a" "$T/b"; then pass; else fail "answers differ"; fi
+printf 'id,x,y,z\n1,0.3,0.2,0.6\n' >"$T/noq.csv"
+run "row-starts without q columns" 65 "$S" solve $H --row-starts "$T/noq.csv"
+err_has "missing column 'q1' (--row-starts reads q1..q7)"
+{ head -2 "$T/s20"; sed -n 3p "$T/s20" | awk -F, 'BEGIN { OFS = "," } { $5 = "400"; print }'; sed -n 4p "$T/s20"; } >"$T/badq.csv"
+run "row-starts: a start outside the limits" 65 "$S" solve $H --no-times --row-starts "$T/badq.csv"
+err_has "badq.csv:3: start q1 = 400 is outside the joint's limits"
+check "the good rows still solved" "$( [ "$(wc -l <"$T/out")" -eq 3 ] && echo ok || echo "$(wc -l <"$T/out") lines")"
+
+# ---- preferences: never less accurate, and they do what they say -------------------
+printf 'id,x,y,z\n' >"$T/few.csv"; sed -n '2,11p' "$T/path.csv" | awk -F, 'BEGIN { OFS = "," } { print $1, $2, $3, $4 }' >>"$T/few.csv"
+Z=0,0,0,0,0,0,0
+for p in nearest none center; do
+    "$S" solve $H --no-times --init "$Z" --prefer $p "$T/few.csv" >"$T/p_$p" 2>"$T/err" || fail "--prefer $p"
+    current="--prefer $p rows"; check "rows" "$(rows_ok "$T/p_$p")"
+done
+# cost COLUMN-FILE REF SCALE: per row, sum ((q - ref) / scale)^2
+cost() {
+    awk -F, -v ref="$2" -v sc="$3" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split(ref, r, ","); split(sc, s, ","); next }
+        { h = 0; for (j = 1; j <= 7; j++) { d = ($(c["q" j]) - r[j]) / s[j]; h += d * d } printf "%.12g\n", h }' "$1"
+}
+ONES=1,1,1,1,1,1,1 MID=0,-30,15,0,0,0,30 RANGE=360,120,210,180,180,180,120
+cost "$T/p_nearest" "$Z" "$ONES" >"$T/hn"; cost "$T/p_none" "$Z" "$ONES" >"$T/h0"
+check "nearest: no farther from the start than none, nearer on some row" "$(paste -d, "$T/hn" "$T/h0" |
+    awk -F, '$1 > $2 * (1 + 1e-9) + 1e-12 { bad = NR } $1 < $2 * 0.999 { better++ }
+        END { print bad ? "row " bad " farther" : (better ? "ok" : "never nearer") }')"
+cost "$T/p_center" "$MID" "$RANGE" >"$T/hc"; cost "$T/p_none" "$MID" "$RANGE" >"$T/h0"
+check "center: no farther from the middle than none, nearer on some row" "$(paste -d, "$T/hc" "$T/h0" |
+    awk -F, '$1 > $2 * (1 + 1e-9) + 1e-12 { bad = NR } $1 < $2 * 0.999 { better++ }
+        END { print bad ? "row " bad " farther" : (better ? "ok" : "never nearer") }')"
+
+# ---- --max-step: retries, then status jump ---------------------------------------------------
+# From all zeros the nearest answer to these targets is tens of degrees away.
+run "max-step 2 from zeros" 0 "$S" solve $H --no-times --init "$Z" --max-step 2 "$T/few.csv"
+check "jump rows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["status"]) != "jump" || $(c["dq_deg"]) + 0 <= 2 || $(c["error_m"]) + 0 > 1e-5 { if (!msg) msg = "row " NR - 1 ": " $(c["status"]) " " $(c["dq_deg"]) }
+    END { print msg ? msg : "ok" }' "$T/out")"
+check "jump rows keep their answer (FK on target)" "$(awk -F, 'BEGIN { OFS = "," } { sub(/,jump$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
+run "max-step 90 from zeros" 0 "$S" solve $H --no-times --init "$Z" --max-step 90 "$T/few.csv"
+check "within 90: ok" "$(rows_ok "$T/out")"
+run "followed with max-step 3" 0 "$S" solve $H --no-times --follow --init "$INIT" --max-step 3 "$T/path.csv"
+check "followed with max-step: every row ok" "$(rows_ok "$T/out")"
+
+# ---- a path column: each path its own chain; shards of whole paths -------------------------
+{ echo "path,id,x,y,z"; sed -n '2,6p' "$T/path.csv" | sed 's/^/a,/'; sed -n '101,105p' "$T/path.csv" | sed 's/^/b,/'; } >"$T/two.csv"
+run "two paths" 0 "$S" solve $H --no-times --follow "$T/two.csv"
+check "each path starts cold (empty dq_deg), then follows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $(c["dq_deg"]) == ""; want = (NR == 2 || NR == 7); if (e != want && !msg) msg = "row " NR - 1 " dq_deg \"" $(c["dq_deg"]) "\"" }
+    END { print msg ? msg : "ok" }' "$T/out")"
+cp "$T/out" "$T/whole"
+{ head -1 "$T/two.csv"; grep '^a,' "$T/two.csv"; } | "$S" solve $H --no-times --follow >"$T/sa"
+{ head -1 "$T/two.csv"; grep '^b,' "$T/two.csv"; } | "$S" solve $H --no-times --follow | sed 1d >"$T/sb"
+cat "$T/sa" "$T/sb" >"$T/shards"
+current="shards of whole paths = one process"
+if cmp -s "$T/shards" "$T/whole"; then pass; else fail "answers differ"; fi
+
+# ---- other solvers: a warm start seeds one member ----------------------------------------------
+run "abc --refine from the answers" 0 "$S" solve --solver abc --iters 5 --refine --no-times --row-starts "$T/s20"
+check "abc+refine rows from the answers" "$(awk -F, '{ sub(/,not_converged$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
+
+echo "paths tests ($REAL): $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
