@@ -330,18 +330,15 @@ Suite *paths_suite(void)
 {
     Suite *s = suite_create("paths");
     TCase *tc = tcase_create("warm starts");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, warm_start_one_attempt);
     tcase_add_test(tc, follow_a_path);
     tcase_add_test(tc, swarm_member_at_start);
     suite_add_tcase(s, tc);
     tc = tcase_create("preferences");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, toward_never_less_accurate);
     tcase_add_test(tc, hybrid_preferences);
     suite_add_tcase(s, tc);
     tc = tcase_create("continuity");
-    tcase_set_timeout(tc, 60);
     tcase_add_test(tc, max_step_jump);
     tcase_add_test(tc, path_config_faults);
     suite_add_tcase(s, tc);
