@@ -18,6 +18,8 @@
 #    iterations, no early stop, with a per-iteration trace.
 # 2. The 100-point study: TARGETS solved by both solvers at the same settings,
 #    once per run seed 1..POINT_SEEDS.
+# 4. The path study (scripts/path_study.sh): a 0.1 m circle solved cold and
+#    with --follow; Figs. 13-14 and a table in REPORT.md.
 # 3. Statistics over the seeds (scripts/groupstats.awk), Fig. 10's arm frames,
 #    the summary on stdout and RESULTS/REPORT.md (scripts/report.sh).
 # Plots are drawn by scripts/plots.sh (make demo calls it after this).
@@ -162,6 +164,9 @@ frames() {      # LABEL q1..q7 -> pose,frame,x,y,z rows
     # shellcheck disable=SC2046
     frames pso $(angles_of "$OUT/single_pso.csv" "$REP_PSO")
 } > "$OUT/arm.csv"
+
+# --- 4. the path study (issue 13): a 0.1 m circle, cold and with --follow ------
+SWARMIK=$SWARMIK RESULTS=$OUT sh "$HERE/path_study.sh" > /dev/null || die "the path study failed"
 
 rm -rf "$OUT/tmp"
 elapsed=$(( $(date +%s) - start ))

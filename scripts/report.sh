@@ -107,6 +107,21 @@ row2 "share under 1e-6 m" "$abc_pshare %" "$pso_pshare %"
 row2 "time median (s)" "$(m "$abc_ptime")" "$(m "$pso_ptime")"
 printf '\n%s\n\nReport: %s/REPORT.md\n' "$claim" "$OUT"
 
+# The path study (scripts/path_study.sh): its summary as a table, when it ran.
+path_section() {
+    [ -r "$OUT/path_summary.csv" ] || return 0
+    printf '\n## Paths: a 0.1 m circle, cold and with --follow (beyond the paper)\n\n'
+    printf 'The tool traces a closed circle of %s points (radius 0.1 m in the x-z plane around the manual\n' \
+        "$(awk -F, 'NR == 2 { print $2 }' "$OUT/path_summary.csv")"
+    printf 'target), solved by the hybrid (1e-9 m) cold and with `--follow --init 45,0,45,0,45,0,0`\n'
+    printf '(each row from the previous answer; `--prefer nearest`). step = the largest joint change from\n'
+    printf 'one point to the next; time = each row'"'"'s compute_time_s (`path_cold.csv`, `path_follow.csv`).\n\n'
+    printf '| mode | points | ok | largest step (deg) | median time (us) | p90 time (us) | mean evaluations |\n'
+    printf '| --- | --- | --- | --- | --- | --- | --- |\n'
+    awk -F, 'NR > 1 { printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7 }' "$OUT/path_summary.csv"
+    printf '\nFigures: fig13_path_angles.png (cold: jumps; followed: smooth curves), fig14_path_time.png.\n'
+}
+
 # --- REPORT.md ----------------------------------------------------------------
 rows_t2() {
     j=1
@@ -200,10 +215,13 @@ set beside these.
 | fig10_arm.png | Fig. 10 | the arm in 3-D: manual pose, ABC and PSO solutions |
 | fig11_points_error.png | Fig. 11 | error at each of the 100 points, median and min-max over seeds (log y) |
 | fig12_points_time.png | Fig. 12 | computation time at each of the 100 points |
+| fig13_path_angles.png | — | joint angles along the 0.1 m circle, cold and with \`--follow\` |
+| fig14_path_time.png | — | solve time per point along the circle, cold and with \`--follow\` |
 
 Data: \`single_abc.csv\`, \`single_pso.csv\` (one row per run), \`trace_abc.csv\`, \`trace_pso.csv\`
 (per iteration), \`conv_abc.csv\`, \`conv_pso.csv\` (per-iteration statistics), \`points_abc.csv\`,
 \`points_pso.csv\` (100-point rows with their seed), \`points_stats_abc.csv\`, \`points_stats_pso.csv\`
 (per-point statistics), \`arm.csv\` (joint origins), \`manual.csv\` (the target).
 EOF
+    path_section
 } > "$OUT/REPORT.md"

@@ -10,7 +10,7 @@
 #    tests/demo/check_columns.sh: every CSV has the columns the gnuplot scripts read.
 # 3. REPORT.md's ABC median error is the median of single_abc.csv's error_m,
 #    recomputed here another way (sort, then the middle rows).
-# 4. With gnuplot installed, scripts/plots.sh draws 7 PNG files without a warning.
+# 4. With gnuplot installed, scripts/plots.sh draws 9 PNG files without a warning.
 # 5. make validate's tool on a small budget: ABC gets Sphere (D=30) below 1e-4
 #    in 50,000 evaluations, and 1 or 2 worker processes print the same table.
 set -u
@@ -90,7 +90,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     for p in "$WORK"/results/fig*.png; do
         [ "$(od -An -c -N4 "$p" 2>/dev/null | tr -d ' ')" = "211PNG" ] && n=$((n + 1))
     done
-    if [ "$n" -eq 7 ]; then ok; else fail "want 7 PNG files, found $n"; fi
+    if [ "$n" -eq 9 ]; then ok; else fail "want 9 PNG files, found $n"; fi
 else
     echo "demo-test: plot checks skipped: gnuplot is not installed (sh mk/deps.sh plots; CI installs gnuplot-nox)"
 fi
