@@ -126,3 +126,10 @@ bench-cli-ref: $(CLI)
 .PHONY: bench-readme
 bench-readme: bench
 	sh mk/readme_perf.sh $(BUILD) README.md
+
+# make bench-paths (part of make bench): the issue-13 numbers on a smooth joint path of
+# BENCH_TARGETS points: cold against --follow (scripts/path_bench.sh).
+.PHONY: bench-paths
+bench: bench-paths
+bench-paths: $(CLI)
+	@SWARMIK=$(CLI) sh scripts/path_bench.sh $(BENCH_TARGETS)

@@ -1,0 +1,49 @@
+#!/bin/sh
+# scripts/path_bench.sh - the issue-13 path numbers (make bench runs it).
+#
+#   SWARMIK=build/swarmik sh scripts/path_bench.sh [POINTS]
+#
+# A smooth joint motion of POINTS rows (default 1000; q_j = c_j + 20 sin(2 pi t + j)
+# degrees, inside the paper arm's limits), its targets by `swarmik fk`, then
+# solve --solver hybrid cold, with --follow (default preference: nearest) and
+# with --follow --prefer none, each --follow run starting at the motion's
+# first joint vector.  Prints per mode: rows ok at 1e-9 m, rows within the
+# limits (by the answers' own printed angles against the robot's limits),
+# the largest row-to-row joint change against the generating motion's, and
+# the median and mean compute_time_s per row (us).
+set -eu
+SWARMIK=${SWARMIK:-build/swarmik}
+N=${1:-1000}
+T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-pathbench.XXXXXX")
+trap 'rm -rf "$T"' EXIT INT TERM
+export LC_ALL=C
+awk -v n="$N" 'BEGIN { pi = atan2(0, -1); split("40 -30 40 20 30 20 30", c, " ")
+    printf "id"; for (j = 1; j <= 7; j++) printf ",q%d", j; print ""
+    for (i = 0; i < n; i++) { printf "%d", i + 1
+        for (j = 1; j <= 7; j++) printf ",%.9f", c[j] + 20 * sin(2 * pi * i / n + j); print "" } }' >"$T/q.csv"
+"$SWARMIK" fk "$T/q.csv" >"$T/targets.csv"
+INIT=$(sed -n 2p "$T/q.csv" | cut -d, -f2-)
+GEN=$(awk -F, 'NR > 2 { for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d < 0 ? -d : d; if (d > m) m = d } }
+    NR > 1 { for (j = 2; j <= 8; j++) p[j] = $j } END { print m }' "$T/q.csv")
+LIMITS=$("$SWARMIK" robot | awk -F, '/^[-0-9.]/ { lo = lo $5 " "; hi = hi $6 " " } END { print lo "|" hi }')
+"$SWARMIK" solve --solver hybrid --quiet "$T/targets.csv" >"$T/cold.csv"
+"$SWARMIK" solve --solver hybrid --quiet --follow --init "$INIT" "$T/targets.csv" >"$T/follow.csv"
+"$SWARMIK" solve --solver hybrid --quiet --follow --init "$INIT" --prefer none "$T/targets.csv" >"$T/follow_none.csv"
+echo "== paths (issue 13): $N-point smooth joint path, largest generating step $GEN deg; hybrid, 1e-9 m"
+echo "mode,points,ok_1e-9,within_limits,max_step_deg,step_vs_motion,median_us,mean_us"
+for m in cold follow follow_none; do
+    awk -F, -v m="$m" -v gen="$GEN" -v lim="$LIMITS" '
+        BEGIN { split(lim, h, "|"); split(h[1], lo, " "); split(h[2], hi, " ") }
+        NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        { n++; ok += ($(c["status"]) == "ok" && $(c["error_m"]) + 0 <= 1e-9); inl = 1
+          for (j = 1; j <= 7; j++) { v = $(c["q" j]); if (v < lo[j] - 1e-6 || v > hi[j] + 1e-6) inl = 0
+              if (n > 1) { d = v - p[j]; d = d < 0 ? -d : d; if (d > mx) mx = d } p[j] = v }
+          within += inl; t[n] = 1e6 * $(c["compute_time_s"]); sum += t[n] }
+        END { # median by insertion into a sorted copy (n is small)
+              for (i = 1; i <= n; i++) s[i] = t[i]
+              for (i = 2; i <= n; i++) { v = s[i]; for (k = i - 1; k >= 1 && s[k] > v; k--) s[k + 1] = s[k]; s[k + 1] = v }
+              printf "%s,%d,%.1f%%,%.1f%%,%.4g,%.2fx,%.3g,%.3g\n", m, n, 100 * ok / n, 100 * within / n, mx,
+                  mx / gen, s[int((n + 1) / 2)], sum / n }' "$T/$m.csv"
+done | tee "$T/summary"
+awk -F, '$1 == "cold" { c = $7 } $1 == "follow" { f = $7 } $1 == "follow_none" { g = $7 }
+    END { if (f > 0) printf "median time per point: cold / follow %.1fx, cold / follow --prefer none %.1fx\n", c / f, c / g }' "$T/summary"
