@@ -174,7 +174,8 @@ fuzz:
 
 # --- valgrind ---------------------------------------------------------------
 # The CLI tests (tests/cli/run.sh) and the fault tests (tests/faults/run.sh,
-# without its signal checks: valgrind's start-up outlasts their timing)
+# without its signal checks, which valgrind's start-up outlasts, and its
+# closed-descriptor checks: valgrind's log file takes the closed descriptor)
 # drive a wrapper that runs the real binary under memcheck; the fuzz replays
 # run under it too.  Any memcheck error, or a definite or indirect leak,
 # fails.  Both precisions; output under $(O)/memcheck.  The binary is built
@@ -197,7 +198,7 @@ memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@printf '#!/bin/sh\nexec %s %s "$$@"\n' '$(VALGRIND)' '$(abspath $(CLI))' > $(BUILD)/vg/swarmik
 	@chmod +x $(BUILD)/vg/swarmik
 	@sh tests/cli/run.sh $(BUILD)/vg/swarmik $(REAL)
-	@FAULTS_NO_SIGNALS=1 sh tests/faults/run.sh $(BUILD)/vg/swarmik $(REAL)
+	@FAULTS_NO_SIGNALS=1 FAULTS_NO_CLOSED_FDS=1 sh tests/faults/run.sh $(BUILD)/vg/swarmik $(REAL)
 	@for t in $(FUZZ_NAMES); do \
 	    $(VALGRIND) $(BUILD)/fuzz/replay/$$t tests/fuzz/corpus/$$t tests/fuzz/regress/$$t \
 	        >/dev/null || exit 1; \

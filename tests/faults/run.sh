@@ -8,7 +8,8 @@
 # runs the real binary and asserts its exit status, its output and its
 # messages.  Signals are sent at an arbitrary moment; what is asserted (every
 # line whole, the exit status) holds whenever they come.  Run from the top
-# of the tree.  FAULTS_NO_SIGNALS=1 leaves out the signal checks (memcheck).
+# of the tree.  FAULTS_NO_SIGNALS=1 and FAULTS_NO_CLOSED_FDS=1 leave out the
+# signal and the closed-descriptor checks (memcheck: see each section).
 set -u
 S=${1:?usage: run.sh SWARMIK [double|float]}
 REAL=${2:-double}
@@ -89,43 +90,49 @@ run "a BOM later is data, not dropped" 65 "$T/bom2.csv" "$S" solve --iters 2
 err_has "<stdin>:2: x:"
 
 # ---- 2. closed standard descriptors, every combination ----------------------
-# solve FILE --trace FILE with one bad row: the trace holds only trace lines,
-# whatever is closed; stdout closed is a write error (74); else 65.
-for c in 0 1 2 01 02 12 012; do
-    redir=""
-    case $c in *0*) redir="$redir <&-" ;; esac
-    case $c in *1*) redir="$redir >&-" ;; esac
-    case $c in *2*) redir="$redir 2>&-" ;; esac
-    rm -f "$T/tr.csv"
-    current="fds closed: $c"
-    eval "\"\$S\" solve --iters 2 --no-times --trace \"\$T/tr.csv\" \"\$T/bad.csv\" $redir" \
-        >"$T/out0" 2>"$T/err0"
+# (FAULTS_NO_CLOSED_FDS=1 under memcheck: valgrind opens its log file before the
+# program starts, on the lowest free descriptor, so the program never sees it closed.)
+if [ "${FAULTS_NO_CLOSED_FDS:-0}" = 1 ]; then
+    echo "faults: closed-descriptor checks skipped (FAULTS_NO_CLOSED_FDS=1: valgrind holds the closed descriptor)"
+else
+    # solve FILE --trace FILE with one bad row: the trace holds only trace lines,
+    # whatever is closed; stdout closed is a write error (74); else 65.
+    for c in 0 1 2 01 02 12 012; do
+        redir=""
+        case $c in *0*) redir="$redir <&-" ;; esac
+        case $c in *1*) redir="$redir >&-" ;; esac
+        case $c in *2*) redir="$redir 2>&-" ;; esac
+        rm -f "$T/tr.csv"
+        current="fds closed: $c"
+        eval "\"\$S\" solve --iters 2 --no-times --trace \"\$T/tr.csv\" \"\$T/bad.csv\" $redir" \
+            >"$T/out0" 2>"$T/err0"
+        rc=$?
+        case $c in *1*) expect_rc 74 ;; *) expect_rc 65 ;; esac
+        check "fds closed $c: the trace holds only trace lines" whole "$T/tr.csv" $TRACE_FIELDS
+        check "fds closed $c: no message in the trace" sh -c "! grep -q swarmik '$T/tr.csv'"
+        case $c in *1*) ids="" ;; *) ids="1 3 " ;; esac
+        check "fds closed $c: trace rows of ids '$ids'" \
+            [ "$(cut -d, -f1 "$T/tr.csv" | sed 1d | sort -u | tr '\n' ' ')" = "$ids" ]
+    done
+    current="stdout closed: the message says so"
+    "$S" sample -n 3 >&- 2>"$T/err"
     rc=$?
-    case $c in *1*) expect_rc 74 ;; *) expect_rc 65 ;; esac
-    check "fds closed $c: the trace holds only trace lines" whole "$T/tr.csv" $TRACE_FIELDS
-    check "fds closed $c: no message in the trace" sh -c "! grep -q swarmik '$T/tr.csv'"
-    case $c in *1*) ids="" ;; *) ids="1 3 " ;; esac
-    check "fds closed $c: trace rows of ids '$ids'" \
-        [ "$(cut -d, -f1 "$T/tr.csv" | sed 1d | sort -u | tr '\n' ' ')" = "$ids" ]
-done
-current="stdout closed: the message says so"
-"$S" sample -n 3 >&- 2>"$T/err"
-rc=$?
-expect_rc 74
-err_has "cannot write the output: it is closed"
-current="stdin closed, solve reads stdin"
-"$S" solve <&- >"$T/out" 2>"$T/err"
-rc=$?
-expect_rc 66
-err_has "<stdin>: cannot read: standard input is closed"
-current="stderr closed, stdout closed, --robot FILE: exit status still says it"
-"$S" fk --robot "$T/bomrobot.csv" 0 >&- 2>&-
-rc=$?
-expect_rc 74
-current="--help with stdout closed"
-"$S" --help >&- 2>"$T/err"
-rc=$?
-expect_rc 74
+    expect_rc 74
+    err_has "cannot write the output: it is closed"
+    current="stdin closed, solve reads stdin"
+    "$S" solve <&- >"$T/out" 2>"$T/err"
+    rc=$?
+    expect_rc 66
+    err_has "<stdin>: cannot read: standard input is closed"
+    current="stderr closed, stdout closed, --robot FILE: exit status still says it"
+    "$S" fk --robot "$T/bomrobot.csv" 0 >&- 2>&-
+    rc=$?
+    expect_rc 74
+    current="--help with stdout closed"
+    "$S" --help >&- 2>"$T/err"
+    rc=$?
+    expect_rc 74
+fi
 
 # ---- 4. a full disk: every command, --help and --version ---------------------
 full() {
