@@ -340,8 +340,14 @@ current="robot --robot /dev/urandom ends, few messages"
 timeout 30 "$S" robot --robot /dev/urandom >"$T/out" 2>"$T/err"
 rc=$?
 expect_rc 65
-err_has "stopped reading after 20 errors"
+# (random bytes starting with '<' are read as a URDF and refused at once instead)
 check "at most 21 messages ($(lines "$T/err"))" [ "$(lines "$T/err")" -le 21 ]
+current="yes garbage | robot --robot - stops after 20 errors"
+yes 'x,y' | timeout 30 "$S" robot --robot - >"$T/out" 2>"$T/err"
+rc=$?
+expect_rc 65
+err_has "stopped reading after 20 errors: is this a robot file?"
+check "at most 22 messages ($(lines "$T/err"))" [ "$(lines "$T/err")" -le 22 ]
 current="yes | robot --robot - ends"
 yes '0.1,0,0,0,-90,90' | timeout 30 "$S" robot --robot - >"$T/out" 2>"$T/err"
 rc=$?
