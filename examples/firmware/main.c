@@ -334,6 +334,89 @@ static int solve_pose(const swarmik_real q[])
     return ok;
 }
 
+/*
+ * Streaming IK (issue 13): a path of PATH_POINTS targets, the FK of a smooth
+ * joint motion around q0 (about 0.1 rad per joint, a closed loop), one
+ * warm-started hybrid solve per control tick: the start is the previous
+ * answer (the first: q0), so attempt 1 refines it with LM and no swarm runs.
+ * Prints the instructions per solve (init + run: median, mean, max), the
+ * largest error against the double FK and the largest joint step.
+ */
+#define PATH_POINTS 100
+static uint32_t path_cost[PATH_POINTS];
+
+static int solve_path(const swarmik_real q0[])
+{
+    /* cos and sin of 2 pi / PATH_POINTS: the motion turns by one step per tick */
+    const swarmik_real C = SWARMIK_R(0.99802672842827156), S = SWARMIK_R(0.06279051952931337);
+    swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS], prev[SWARMIK_PAPER_JOINTS], target[3];
+    swarmik_solver_config cfg;
+    double worst = 0, step = 0;
+    uint64_t sum = 0;
+    uint32_t mx = 0;
+    int i, j, k, ok = 1;
+    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+        prev[j] = q0[j];
+    for (i = 0; i < PATH_POINTS; i++) {
+        const swarmik_result *r;
+        swarmik_real cn = c * C - s0 * S;
+        uint32_t t;
+        s0 = s0 * C + c * S;
+        c = cn;
+        for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) /* within the paper arm's limits around q0 */
+            qt[j] = q0[j] + SWARMIK_R(0.1) * ((j & 1) ? s0 : c - 1);
+        swarmik_fk_position(&robot, qt, target);
+        if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK)
+            return 0;
+        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
+        cfg.has_start = 1;
+        for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+            cfg.start[j] = prev[j];
+        t = SYST_CVR;
+        if (swarmik_solver_init(&solver, &cfg, &problem, swarmik_seed_derive(SEED, (uint64_t)i), NULL) !=
+                SWARMIK_OK ||
+            swarmik_solver_run(&solver) != SWARMIK_DONE)
+            return 0;
+        path_cost[i] = meter_since(t);
+        control_tick();
+        r = swarmik_solver_result(&solver);
+        sum += path_cost[i];
+        mx = path_cost[i] > mx ? path_cost[i] : mx;
+        worst = error_double(r->x, qt) > worst ? error_double(r->x, qt) : worst;
+        for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) {
+            double d = (double)r->x[j] - (double)prev[j];
+            d = d < 0 ? -d : d;
+            step = d > step ? d : step;
+            prev[j] = r->x[j];
+        }
+        ok = ok && r->stop == SWARMIK_STOP_TOLERANCE && swarmik_robot_within_limits(&robot, r->x);
+    }
+    for (i = 1; i < PATH_POINTS; i++) { /* insertion sort, for the median */
+        uint32_t v = path_cost[i];
+        for (k = i - 1; k >= 0 && path_cost[k] > v; k--)
+            path_cost[k + 1] = path_cost[k];
+        path_cost[k + 1] = v;
+    }
+    fw_puts("path: ");
+    fw_put_long(PATH_POINTS);
+    fw_puts(" targets, one warm-started hybrid solve per tick (start: the previous answer)\n");
+    fw_puts("  " METER_UNIT " per solve: median ");
+    fw_put_long((long)path_cost[PATH_POINTS / 2] * METER_UNITS_PER_TICK);
+    fw_puts(", mean ");
+    fw_put_long((long)(sum / PATH_POINTS) * METER_UNITS_PER_TICK);
+    fw_puts(", max ");
+    fw_put_long((long)mx * METER_UNITS_PER_TICK);
+    fw_puts(" (SysTick, +-");
+    fw_put_long(METER_UNITS_PER_TICK);
+    fw_puts(")\n  largest error (double FK): ");
+    fw_put_sci((float)worst, 3);
+    fw_puts(", largest joint step (deg): ");
+    fw_put_fixed(swarmik_rad2deg((swarmik_real)step), 4);
+    ok = ok && worst <= HYBRID_BOUND_M;
+    fw_puts(ok ? "\n  ok\n" : "\n  FAIL\n");
+    return ok;
+}
+
 #ifdef SWARMIK_FW_ROBOT
 /* The robot of robot_def.h: the hybrid on the FK of the joints at 37 % of their ranges. */
 static int main_robot_file(void)
@@ -393,6 +476,7 @@ int main(void)
     ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M) && ok;
     ok = solve_pose(q) && ok;
+    ok = solve_path(q) && ok;
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }
