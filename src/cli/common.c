@@ -28,7 +28,7 @@ static void put_escaped(FILE *msg, const char *s)
         }
         out[n++] = '\\';
         if (c == '\r' || c == '\t' || c == '\n')
-            out[n++] = c == '\r' ? 'r' : c == '\t' ? 't' : 'n';
+            out[n++] = (char)(c == '\r' ? 'r' : c == '\t' ? 't' : 'n');
         else
             n += (size_t)snprintf(out + n, sizeof out - n, "x%02x", c);
     }

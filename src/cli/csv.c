@@ -58,10 +58,11 @@ static int next_byte(cli_reader *r)
 static int skip_rest(cli_reader *r)
 {
     long n;
-    int c = 0;
-    for (n = 0; n < CLI_SKIP_MAX; n++)
-        if ((c = next_byte(r)) == EOF || c == '\n')
+    for (n = 0; n < CLI_SKIP_MAX; n++) {
+        int c = next_byte(r);
+        if (c == EOF || c == '\n')
             return 0;
+    }
     return -1;
 }
 

@@ -1,5 +1,5 @@
 /* output.c - whole-line output, signals, standard descriptors (see output.h). */
-#define _XOPEN_SOURCE 700
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>

@@ -85,16 +85,22 @@ static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 /* p[0..2] (p[2] most significant) >> r as 64 bits; -1 when it does not fit. */
 static int shr192(const uint64_t p[3], int r, uint64_t *out)
 {
-    int w = r / 64, sh = r % 64, i;
-    uint64_t lo, hi;
-    for (i = w + 2; i < 3; i++)
-        if (p[i] != 0)
-            return -1;
-    if (w + 1 < 3 && (sh != 0 ? p[w + 1] >> sh : p[w + 1]) != 0)
+    /* a zero word above p, so that every index below is within q */
+    const uint64_t q[4] = {p[0], p[1], p[2], 0};
+    int w, sh;
+    if (r < 0)
         return -1;
-    lo = p[w];
-    hi = w + 1 < 3 ? p[w + 1] : 0;
-    *out = sh != 0 ? (lo >> sh) | (hi << (64 - sh)) : lo;
+    if (r >= 192) {
+        *out = 0;
+        return 0;
+    }
+    w = r / 64; /* 0..2 */
+    sh = r % 64;
+    if (w == 0 && q[2] != 0)
+        return -1;
+    if ((sh != 0 ? q[w + 1] >> sh : q[w + 1]) != 0)
+        return -1;
+    *out = sh != 0 ? (q[w] >> sh) | (q[w + 1] << (64 - sh)) : q[w];
     return 0;
 }
 
@@ -133,9 +139,18 @@ static int is_integer(uint64_t b, int e, int E)
 {
     if (E <= 0)
         return trailing_zeros(b) + e - E >= 0;
-    /* 5^28 > 2^64: no b is a multiple of a higher power of five. */
-    if (E > 27 || b % (pow10_u64[E] >> E) != 0)
+    /* 5^28 > 2^64: no b is a multiple of a higher power of five.  5^E by
+     * multiplication: pow10_u64 holds only 10^0..10^19. */
+    if (E > 27)
         return 0;
+    {
+        uint64_t p5 = 1;
+        int k;
+        for (k = 0; k < E; k++)
+            p5 *= 5;
+        if (b % p5 != 0)
+            return 0;
+    }
     return trailing_zeros(b) + e - E >= 0;
 }
 
@@ -227,8 +242,13 @@ static int cmp_exact(uint64_t b, int e, int E, uint64_t f)
 /* P = b * T(E) and the shift R with floor = P >> R. */
 static int scaled_product(uint64_t b, int e, int E, uint64_t p[3])
 {
-    const struct pow10_entry *t = &pow10_table[E - POW10_MIN];
+    const struct pow10_entry *t;
     uint64_t h1, l1, h2, l2;
+    if (E < POW10_MIN || E > POW10_MAX) { /* never for a double's E: a shift out of range */
+        p[0] = p[1] = p[2] = 0;
+        return 0;
+    }
+    t = &pow10_table[E - POW10_MIN];
     mul64(b, t->lo, &h1, &l1);
     mul64(b, t->hi, &h2, &l2);
     p[0] = l1;
@@ -412,7 +432,7 @@ static size_t put_exponent(char *p, int x)
 /* The text of "%.Pg" for the decimal q (exactly prec digits) * 10^(x - prec + 1). */
 static size_t put_g(char *out, uint64_t q, int prec, int x)
 {
-    char dig[20];
+    char dig[20] = {0};
     int k = prec, i;
     size_t n = 0;
     for (i = prec - 1; i >= 0; i--) {
@@ -439,7 +459,7 @@ static size_t put_g(char *out, uint64_t q, int prec, int x)
         return n + (size_t)k;
     }
     for (i = 0; i <= x; i++)
-        out[n++] = i < k ? dig[i] : '0';
+        out[n++] = (char)(i < k ? dig[i] : '0');
     if (k > x + 1) {
         out[n++] = '.';
         memcpy(out + n, dig + x + 1, (size_t)(k - x - 1));
@@ -489,7 +509,10 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
         shi.f = cli_scaled_floor(bhi.b, bhi.e, E, &shi.exact);
     d = digit_count(f);
     for (n = nmin; n <= nmax; n++) {
-        uint64_t pw = pow10_u64[d - n], qd = f / pw, r = f % pw, half = pw / 2;
+        uint64_t pw, qd, r, half;
+        if (d - n < 0 || d - n > 19)
+            break; /* f has 18..20 digits and n <= 17: never (pow10_u64 has 10^0..10^19) */
+        pw = pow10_u64[d - n], qd = f / pw, r = f % pw, half = pw / 2;
         int x = E + d - 1;
         if (r > half || (r == half && (!exact || (qd & 1) != 0)))
             qd++;

@@ -407,7 +407,9 @@ void swarmik_ik_errors(const swarmik_ik *ik, const swarmik_real q[], swarmik_rea
                        swarmik_real *rotation)
 {
     if (ik->mode == SWARMIK_IK_POSITION) {
-        *position = swarmik_ik_objective((void *)(uintptr_t)ik, q, ik->robot->n);
+        swarmik_real p[3];
+        swarmik_fk_position(ik->robot, q, p); /* swarmik_ik_objective's arithmetic */
+        *position = swarmik_distance(p, ik->target);
         *rotation = 0;
         return;
     }

@@ -299,7 +299,7 @@ static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], pose_state *
 static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_real J[][6])
 {
     const swarmik_robot *robot = ik->robot;
-    swarmik_real zt[3] = {ps->T[2], ps->T[6], ps->T[10]};
+    const swarmik_real zt[3] = {ps->T[2], ps->T[6], ps->T[10]};
     int i, r;
     for (i = 0; i < robot->n; i++) {
         const swarmik_real *z = ps->z[i];
@@ -333,7 +333,7 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
 /* Solve the m x m SPD system A y = b by Cholesky, in place in L; 0 when not positive definite. */
 static int solve_spd(int m, swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real L[6][6], t[6];
+    swarmik_real L[6][6] = {{0}}, t[6] = {0};
     int i, j, k;
     for (i = 0; i < m; i++)
         for (j = 0; j <= i; j++) {

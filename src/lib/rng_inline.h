@@ -56,17 +56,17 @@ static inline swarmik_real swarmik_pcg32_to_unit(uint32_t u)
 static inline void swarmik_pcg32_fill_unit(swarmik_rng *rng, swarmik_real out[], int count)
 {
     const uint64_t a = SWARMIK_PCG32_MULT, c = rng->inc;
-    const uint64_t a2 = a * a, a3 = a2 * a, a4 = a2 * a2;
+    const uint64_t m2 = a * a, m3 = m2 * a, m4 = m2 * m2;
     const uint64_t c2 = a * c + c, c3 = a * c2 + c, c4 = a * c3 + c;
     uint64_t st = rng->state;
     int k = 0;
     for (; k + 4 <= count; k += 4) {
-        uint64_t s1 = a * st + c, s2 = a2 * st + c2, s3 = a3 * st + c3;
+        uint64_t s1 = a * st + c, s2 = m2 * st + c2, s3 = m3 * st + c3;
         out[k] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));
         out[k + 1] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s1));
         out[k + 2] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s2));
         out[k + 3] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s3));
-        st = a4 * st + c4;
+        st = m4 * st + c4;
     }
     for (; k < count; k++) {
         out[k] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));

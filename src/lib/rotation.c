@@ -40,7 +40,7 @@ static void axis_near_pi(const swarmik_real E[3][3], const swarmik_real v[3], sw
     len = norm3(a);
     dot = a[0] * v[0] + a[1] * v[1] + a[2] * v[2];
     for (j = 0; j < 3; j++)
-        a[j] = len > 0 ? (dot < 0 ? -a[j] : a[j]) / len : (j == 2);
+        a[j] = len > 0 ? (dot < 0 ? -a[j] : a[j]) / len : (j == 2 ? SWARMIK_R(1) : SWARMIK_R(0));
 }
 
 swarmik_real swarmik_rotation_error(const swarmik_real R[9], const swarmik_real T[12], swarmik_real w[3])
@@ -76,7 +76,8 @@ swarmik_real swarmik_rotation_error(const swarmik_real R[9], const swarmik_real 
 
 swarmik_real swarmik_axis_error(const swarmik_real a[3], const swarmik_real T[12], swarmik_real w[3])
 {
-    swarmik_real z[3] = {T[2], T[6], T[10]}, v[3], s, c, angle;
+    const swarmik_real z[3] = {T[2], T[6], T[10]};
+    swarmik_real v[3], s, c, angle;
     int i;
     v[0] = z[1] * a[2] - z[2] * a[1];
     v[1] = z[2] * a[0] - z[0] * a[2];

@@ -270,13 +270,14 @@ static void bench_baseline(const char *program, int runs, double abc_ms, double 
     double babc = 0, bpso = 0;
     FILE *fp;
     snprintf(cmd, sizeof cmd, "'%s' %d 100 500", program, runs);
-    fp = popen(cmd, "r");
+    /* The baseline is a program of the user's checkout, run on purpose (a benchmark tool). */
+    fp = popen(cmd, "r"); /* NOLINT(cert-env33-c) */
     if (fp == NULL) {
         printf("\n== baseline: skipped: cannot run %s\n", program);
         return;
     }
     while (fgets(line, sizeof line, fp) != NULL)
-        (void)sscanf(line, "abc mean time %lf ms, pso %lf ms", &babc, &bpso);
+        (void)sscanf(line, "abc mean time %lf ms, pso %lf ms", &babc, &bpso); /* NOLINT(cert-err34-c): 0 = no line */
     if (pclose(fp) != 0 || babc <= 0 || bpso <= 0) {
         printf("\n== baseline: skipped: %s gave no 'abc mean time' line\n", program);
         return;
