@@ -61,7 +61,7 @@ static swarmik_status hybrid_solve(const swarmik_hybrid_config *c, const swarmik
     return st != SWARMIK_OK ? st : swarmik_hybrid_run(&hybrid);
 }
 
-static void hybrid_limits(const swarmik_problem *p)
+static void hybrid_limits(const swarmik_problem *p, const swarmik_problem *far)
 {
     swarmik_hybrid_config c;
     swarmik_hybrid_config_default(&c);
@@ -73,11 +73,12 @@ static void hybrid_limits(const swarmik_problem *p)
     c.swarm.max_cycles = 10000;
     EXPECT(hybrid_solve(&c, p) == SWARMIK_ETOOBIG);
     /* An evaluation budget bounds the count: then it is accepted, and stops after
-     * the attempt that spends it (tol 0 is never met). */
+     * the attempt that spends it (tol 0 is never met on a target out of reach; on
+     * the reachable one an exact 0 can happen, and depends on the compiler). */
     c.max_evaluations = 20000;
     c.swarm.max_cycles = 100;
     c.tol = 0;
-    EXPECT(hybrid_solve(&c, p) == SWARMIK_DONE);
+    EXPECT(hybrid_solve(&c, far) == SWARMIK_DONE);
     EXPECT(hybrid.result.stop == SWARMIK_STOP_EVALUATIONS);
     EXPECT(hybrid.result.evaluations <= 20000 + (SWARMIK_MAX_POP + 1) * 101L + 62);
     c.refine.max_iterations = -1;
@@ -87,15 +88,16 @@ static void hybrid_limits(const swarmik_problem *p)
 int main(void)
 {
     static swarmik_robot robot;
-    static swarmik_ik ik;
-    swarmik_problem p;
-    swarmik_real q[SWARMIK_PAPER_JOINTS] = {0}, target[3];
+    static swarmik_ik ik, ik_far;
+    swarmik_problem p, far;
+    swarmik_real q[SWARMIK_PAPER_JOINTS] = {0}, target[3], out_of_reach[3] = {3, 3, 3};
     swarmik_robot_paper(&robot);
     swarmik_fk_position(&robot, q, target);
     EXPECT(swarmik_ik_init(&ik, &robot, target, &p) == SWARMIK_OK);
     abc_limits(&p);
     pso_limits(&p);
-    hybrid_limits(&p);
+    EXPECT(swarmik_ik_init(&ik_far, &robot, out_of_reach, &far) == SWARMIK_OK);
+    hybrid_limits(&p, &far);
     printf("limits (%s): %s\n", SWARMIK_REAL_NAME, failures == 0 ? "all refused or accepted as expected" : "FAILED");
     return failures == 0 ? 0 : 1;
 }
