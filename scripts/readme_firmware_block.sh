@@ -1,0 +1,19 @@
+#!/bin/sh
+# scripts/readme_firmware_block.sh LOG [README] - the README's copy of what the firmware image
+# prints, from a real run: `make firmware-run 2>&1 | tee build/fw.log` (or a `make test` log),
+# then this script: the lines from the image's banner to its PASS/FAIL line replace the block
+# between the README's firmware-output markers.
+set -eu
+LOG=${1:?usage: readme_firmware_block.sh LOG [README]}
+README=${2:-README.md}
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T" "$T.block"' EXIT INT TERM
+awk '/^swarmik .* firmware example: Cortex-M4F/ { on = 1; n = 0 } on { l[++n] = $0 }
+     on && /^swarmik-fw: (PASS|FAIL)/ { for (i = 1; i <= n; i++) print l[i]; exit }' "$LOG" > "$T.block"
+[ -s "$T.block" ] || { echo "readme_firmware_block.sh: no firmware output in $LOG" >&2; exit 1; }
+awk -v block="$T.block" '
+    /<!-- firmware-output -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
+    /<!-- end firmware-output -->/ { skip = 0 }
+    !skip { print }' "$README" > "$T"
+grep -q '<!-- firmware-output -->' "$T" || { echo "readme_firmware_block.sh: no markers in $README" >&2; exit 1; }
+cat "$T" > "$README"

@@ -1,0 +1,19 @@
+#!/bin/sh
+# scripts/readme_test_block.sh LOG [README] - the README's "What make test prints" block from a
+# real run: `make test 2>&1 | tee build/test.log; sh scripts/readme_test_block.sh build/test.log`.
+# Keeps the summary line of every suite (counts as printed) and replaces the block between the
+# README's make-test-summary markers; nothing else changes.
+set -eu
+LOG=${1:?usage: readme_test_block.sh LOG [README]}
+README=${2:-README.md}
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T" "$T.block"' EXIT INT TERM
+grep -E '^(heapfree: ok|swarmik-fw: PASS|swarmik unit tests|[0-9]+%: Checks|[a-z0-9 -]+ \((double|float)\): .*(passed|checks|failures|refused)|[a-z-]+: [0-9]+ passed|install-test|kdl tests|abi \(|golden \(|pose-cli|paths|faults|urdf cli|numbers|check_numbers)' "$LOG" |
+    grep -v '^gcc\|^clang' > "$T.block" || true
+[ -s "$T.block" ] || { echo "readme_test_block.sh: no summary lines in $LOG" >&2; exit 1; }
+awk -v block="$T.block" '
+    /<!-- make-test-summary -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
+    /<!-- end make-test-summary -->/ { skip = 0 }
+    !skip { print }' "$README" > "$T"
+grep -q '<!-- make-test-summary -->' "$T" || { echo "readme_test_block.sh: no markers in $README" >&2; exit 1; }
+cat "$T" > "$README"
