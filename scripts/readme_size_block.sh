@@ -1,0 +1,18 @@
+#!/bin/sh
+# scripts/readme_size_block.sh LOG [README] - the README's copy of `make size`, from a real run:
+# `make size > build/size.log && sh scripts/readme_size_block.sh build/size.log`.  The lines from
+# "swarmik sizes:" to the end of the struct table replace the block between the README's
+# size-output markers.
+set -eu
+LOG=${1:?usage: readme_size_block.sh LOG [README]}
+README=${2:-README.md}
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T" "$T.block"' EXIT INT TERM
+awk '/^swarmik sizes:/ { on = 1 } on && !/^make/ { print }' "$LOG" > "$T.block"
+[ -s "$T.block" ] || { echo "readme_size_block.sh: no make size output in $LOG" >&2; exit 1; }
+awk -v block="$T.block" '
+    /<!-- size-output -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
+    /<!-- end size-output -->/ { skip = 0 }
+    !skip { print }' "$README" > "$T"
+grep -q '<!-- size-output -->' "$T" || { echo "readme_size_block.sh: no markers in $README" >&2; exit 1; }
+cat "$T" > "$README"
