@@ -131,5 +131,16 @@ bench-readme: bench
 # BENCH_TARGETS points: cold against --follow (scripts/path_bench.sh).
 .PHONY: bench-paths
 bench: bench-paths
+KDL_PATH := $(BUILD)/kdl_path
+$(KDL_PATH): src/tools/kdl_path.cpp
+	@mkdir -p $(@D)
+	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
+	    -o $@ src/tools/kdl_path.cpp $$(pkg-config --libs orocos-kdl)
 bench-paths: $(CLI)
-	@SWARMIK=$(CLI) sh scripts/path_bench.sh $(BENCH_TARGETS)
+	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
+	    $(MAKE) --no-print-directory $(KDL_PATH) >/dev/null; then \
+	    SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh scripts/path_bench.sh $(BENCH_TARGETS); \
+	else \
+	    echo "(the KDL warm-start row is skipped: Orocos KDL or $(CXX) not installed: sh mk/deps.sh bench)"; \
+	    SWARMIK=$(CLI) sh scripts/path_bench.sh $(BENCH_TARGETS); \
+	fi

@@ -47,3 +47,11 @@ for m in cold follow follow_none; do
 done | tee "$T/summary"
 awk -F, '$1 == "cold" { c = $7 } $1 == "follow" { f = $7 } $1 == "follow_none" { g = $7 }
     END { if (f > 0) printf "median time per point: cold / follow %.1fx, cold / follow --prefer none %.1fx\n", c / f, c / g }' "$T/summary"
+# The peer (KDL_PATH=build/kdl_path, src/tools/kdl_path.cpp): KDL's LMA from the previous answer.
+if [ -n "${KDL_PATH:-}" ] && [ -x "$KDL_PATH" ]; then
+    echo "peer,points,ok_1e-9,max_step_deg,median_us,mean_us"
+    "$KDL_PATH" "$T/targets.csv" "$INIT" | tee "$T/kdl"
+    awk -F, 'FNR == NR { if ($1 == "follow") f = $7; if ($1 == "follow_none") g = $7; next }
+        $1 == "kdl_lma_warm" && f > 0 { printf "median time per point: KDL warm-started / follow %.1fx, / follow --prefer none %.1fx\n", $5 / f, $5 / g }' \
+        "$T/summary" "$T/kdl"
+fi

@@ -11,9 +11,4 @@ trap 'rm -f "$T" "$T.block"' EXIT INT TERM
 awk '/^swarmik .* firmware example: Cortex-M4F/ { on = 1; n = 0 } on { l[++n] = $0 }
      on && /^swarmik-fw: (PASS|FAIL)/ { for (i = 1; i <= n; i++) print l[i]; exit }' "$LOG" > "$T.block"
 [ -s "$T.block" ] || { echo "readme_firmware_block.sh: no firmware output in $LOG" >&2; exit 1; }
-awk -v block="$T.block" '
-    /<!-- firmware-output -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
-    /<!-- end firmware-output -->/ { skip = 0 }
-    !skip { print }' "$README" > "$T"
-grep -q '<!-- firmware-output -->' "$T" || { echo "readme_firmware_block.sh: no markers in $README" >&2; exit 1; }
-cat "$T" > "$README"
+sh "$(dirname "$0")/readme_block.sh" firmware-output "$T.block" "$README"

@@ -10,9 +10,4 @@ T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
 trap 'rm -f "$T" "$T.block"' EXIT INT TERM
 awk '/^swarmik sizes:/ { on = 1 } on && !/^make/ { print }' "$LOG" > "$T.block"
 [ -s "$T.block" ] || { echo "readme_size_block.sh: no make size output in $LOG" >&2; exit 1; }
-awk -v block="$T.block" '
-    /<!-- size-output -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
-    /<!-- end size-output -->/ { skip = 0 }
-    !skip { print }' "$README" > "$T"
-grep -q '<!-- size-output -->' "$T" || { echo "readme_size_block.sh: no markers in $README" >&2; exit 1; }
-cat "$T" > "$README"
+sh "$(dirname "$0")/readme_block.sh" size-output "$T.block" "$README"

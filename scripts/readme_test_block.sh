@@ -11,9 +11,4 @@ trap 'rm -f "$T" "$T.block"' EXIT INT TERM
 grep -E '^(heapfree: ok|swarmik-fw: PASS|swarmik unit tests|[0-9]+%: Checks|[a-z0-9 -]+ \((double|float)\): .*(passed|checks|failures|refused)|[a-z-]+: [0-9]+ passed|install-test|kdl tests|abi \(|golden \(|pose-cli|paths|faults|urdf cli|numbers|check_numbers)' "$LOG" |
     grep -v '^gcc\|^clang' > "$T.block" || true
 [ -s "$T.block" ] || { echo "readme_test_block.sh: no summary lines in $LOG" >&2; exit 1; }
-awk -v block="$T.block" '
-    /<!-- make-test-summary -->/ { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
-    /<!-- end make-test-summary -->/ { skip = 0 }
-    !skip { print }' "$README" > "$T"
-grep -q '<!-- make-test-summary -->' "$T" || { echo "readme_test_block.sh: no markers in $README" >&2; exit 1; }
-cat "$T" > "$README"
+sh "$(dirname "$0")/readme_block.sh" make-test-summary "$T.block" "$README"

@@ -1,0 +1,17 @@
+#!/bin/sh
+# scripts/readme_block.sh NAME FILE [README] - put FILE's lines, as a code block, between the
+# README's markers <!-- NAME --> and <!-- end NAME -->, so numbers in the README are copies of a
+# real run's output, never hand-kept.  The readme_*_block.sh scripts pick the lines to copy.
+set -eu
+NAME=${1:?usage: readme_block.sh NAME FILE [README]}
+FILE=${2:?usage: readme_block.sh NAME FILE [README]}
+README=${3:-README.md}
+[ -s "$FILE" ] || { echo "readme_block.sh: $FILE is empty: nothing to copy" >&2; exit 1; }
+grep -q "<!-- $NAME -->" "$README" || { echo "readme_block.sh: no <!-- $NAME --> in $README" >&2; exit 1; }
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T"' EXIT INT TERM
+awk -v name="$NAME" -v block="$FILE" '
+    $0 == "<!-- " name " -->" { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
+    $0 == "<!-- end " name " -->" { skip = 0 }
+    !skip { print }' "$README" > "$T"
+cat "$T" > "$README"

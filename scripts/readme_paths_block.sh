@@ -1,0 +1,10 @@
+#!/bin/sh
+# scripts/readme_paths_block.sh LOG [README] - the README's copy of `make bench-paths`, from a real
+# run: `make bench-paths > build/bench-paths.out && sh scripts/readme_paths_block.sh build/bench-paths.out`.
+set -eu
+LOG=${1:?usage: readme_paths_block.sh LOG [README]}
+README=${2:-README.md}
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T"' EXIT INT TERM
+awk '/^== paths/ { on = 1 } on { print }' "$LOG" > "$T"
+sh "$(dirname "$0")/readme_block.sh" bench-paths "$T" "$README"
