@@ -1,0 +1,10 @@
+#!/bin/sh
+# scripts/readme_callgrind_block.sh LOG [README] - the README's copy of `make bench-callgrind`, from
+# a real run: `make bench-callgrind > build/callgrind.out && sh scripts/readme_callgrind_block.sh build/callgrind.out`.
+set -eu
+LOG=${1:?usage: readme_callgrind_block.sh LOG [README]}
+README=${2:-README.md}
+T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
+trap 'rm -f "$T"' EXIT INT TERM
+awk '/^solve,instructions/ { on = 1 } on && /^[a-z]/ { print }' "$LOG" > "$T"
+sh "$(dirname "$0")/readme_block.sh" bench-callgrind "$T" "$README"
