@@ -537,7 +537,7 @@ static int parse_init(solve_run *run, const char *arg, char *err, size_t errlen)
         snprintf(err, errlen, "--init: too long");
         return -1;
     }
-    strcpy(buf, arg);
+    memcpy(buf, arg, strlen(arg) + 1); /* fits: checked above */
     for (p = buf; p != NULL; p = comma != NULL ? comma + 1 : NULL) {
         double v;
         cli_num r;

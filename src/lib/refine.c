@@ -548,7 +548,9 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
     if (!(big > r_sqrt(SWARMIK_REAL_EPSILON)))
         return 0; /* at the preferred point already, as far as the precision tells */
     h0 = preference_cost(n, q, ref, scale);
-    for (k = 0; k < 4; k++, alpha *= SWARMIK_R(0.5)) {
+    for (k = 0; k < 4; k++) {
+        if (k > 0)
+            alpha *= SWARMIK_R(0.5); /* halve the step for the next try */
         for (i = 0; i < n; i++)
             qt[i] = keep_in_range(robot, i, q[i] + alpha * dq[i]);
         if (swarmik_refine(robot, target, qt, cfg, &rr) != SWARMIK_OK)

@@ -116,7 +116,7 @@ START_TEST(follow_a_path)
 {
     swarmik_robot r;
     swarmik_hybrid_config c;
-    swarmik_real q[SWARMIK_MAX_JOINTS], prev[SWARMIK_MAX_JOINTS], t[3];
+    swarmik_real q[SWARMIK_MAX_JOINTS] = {0}, prev[SWARMIK_MAX_JOINTS] = {0}, t[3];
     double p[3], gen = 0, worst = 0;
     static const double center[7] = {0.7, -0.5, 0.7, 0.35, 0.5, 0.35, 0.5};
     int i, j;
