@@ -35,6 +35,8 @@ Suite *paths_suite(void);
 /* fixtures.c: shared by the solver suites. */
 void paper_target(swarmik_real target[3]);            /* FK of 45,0,45,0,45,0,0 deg */
 int inside_box(const swarmik_problem *p, const swarmik_real x[]);
+/* The end point's distance from t by fk_frames (a path apart from the solvers' FK), in double. */
+double frame_error(const swarmik_robot *r, const swarmik_real q[], const swarmik_real t[3]);
 /* IK of target by the hybrid in one call: ik_init, hybrid_init, hybrid_run. */
 swarmik_status hybrid_solve(swarmik_hybrid *h, const swarmik_hybrid_config *c, const swarmik_robot *r,
                             const swarmik_real target[3], uint64_t seed);

@@ -17,16 +17,6 @@ static void random_q(swarmik_rng *rng, const swarmik_robot *r, swarmik_real q[])
 }
 
 /* Distance by the 4x4 frame products, a path independent of the one refine uses. */
-static double frame_error(const swarmik_robot *r, const swarmik_real q[], const swarmik_real t[3])
-{
-    swarmik_real o[SWARMIK_MAX_JOINTS + 1][3];
-    double dx, dy, dz;
-    swarmik_fk_frames(r, q, o);
-    dx = (double)o[r->n][0] - (double)t[0];
-    dy = (double)o[r->n][1] - (double)t[1];
-    dz = (double)o[r->n][2] - (double)t[2];
-    return sqrt(dx * dx + dy * dy + dz * dz);
-}
 
 /* From a nearby start (the last joint +-0.3 rad off) LM converges, to the error it reports. */
 START_TEST(converges_from_near_start)

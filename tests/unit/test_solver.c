@@ -9,17 +9,6 @@
 #define EXACT_TOL 1e-9
 #endif
 
-/* The end point by fk_frames (a different code path from the solvers' FK), in double. */
-static double frame_error(const swarmik_robot *r, const swarmik_real q[], const swarmik_real t[3])
-{
-    swarmik_real o[SWARMIK_MAX_JOINTS + 1][3];
-    double dx, dy, dz;
-    swarmik_fk_frames(r, q, o);
-    dx = (double)o[r->n][0] - (double)t[0];
-    dy = (double)o[r->n][1] - (double)t[1];
-    dz = (double)o[r->n][2] - (double)t[2];
-    return sqrt(dx * dx + dy * dy + dz * dz);
-}
 
 static swarmik_solver s1;
 static swarmik_abc abc;
