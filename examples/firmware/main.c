@@ -335,29 +335,36 @@ static int solve_pose(const swarmik_real q[])
 }
 
 /*
- * Streaming IK (issue 13): a path of PATH_POINTS targets, the FK of a smooth
- * joint motion around q0 (about 0.1 rad per joint, a closed loop), one
+ * Streaming IK (issue 13): a closed path of `points` targets, the FK of a
+ * smooth joint motion around q0 (amplitude 0.1 rad per joint), one
  * warm-started hybrid solve per control tick: the start is the previous
  * answer (the first: q0), so attempt 1 refines it with LM and no swarm runs.
- * Prints the instructions per solve (init + run: median, mean, max), the
- * largest error against the double FK and the largest joint step.
+ * The joints' peak speed at a 1 kHz tick is 0.1 rad * 2 pi * 1000 / points:
+ * 100 points is 6.3 rad/s, beyond any joint of the iiwa 14 (1.5-3.1 rad/s)
+ * or the Panda (2.2-2.6 rad/s); 400 points is 1.6 rad/s, within them.
+ * Prints the instructions per solve (init + run: median, mean, max), the FK
+ * passes per solve, the largest error against the double FK and the largest
+ * joint step.
  */
-#define PATH_POINTS 100
-static uint32_t path_cost[PATH_POINTS];
+#define PATH_MAX_POINTS 400
+static uint32_t path_cost[PATH_MAX_POINTS];
 
-static int solve_path(const swarmik_real q0[])
+static int solve_path(const swarmik_real q0[], int points)
 {
-    /* cos and sin of 2 pi / PATH_POINTS: the motion turns by one step per tick */
-    const swarmik_real C = SWARMIK_R(0.99802672842827156), S = SWARMIK_R(0.06279051952931337);
+    swarmik_real C, S; /* cos and sin of 2 pi / points: the motion turns by one step per tick */
     swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS], prev[SWARMIK_PAPER_JOINTS], target[3];
     swarmik_solver_config cfg;
     double worst = 0, step = 0;
     uint64_t sum = 0;
     uint32_t mx = 0;
+    long evals = 0;
     int i, j, k, ok = 1;
+    if (points < 1 || points > PATH_MAX_POINTS)
+        return 0;
+    swarmik_cos_sin(SWARMIK_R(6.283185307179586) / (swarmik_real)points, &C, &S);
     for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
         prev[j] = q0[j];
-    for (i = 0; i < PATH_POINTS; i++) {
+    for (i = 0; i < points; i++) {
         const swarmik_result *r;
         swarmik_real cn = c * C - s0 * S;
         uint32_t t;
@@ -380,6 +387,7 @@ static int solve_path(const swarmik_real q0[])
         path_cost[i] = meter_since(t);
         control_tick();
         r = swarmik_solver_result(&solver);
+        evals += r->evaluations;
         sum += path_cost[i];
         mx = path_cost[i] > mx ? path_cost[i] : mx;
         worst = error_double(r->x, qt) > worst ? error_double(r->x, qt) : worst;
@@ -391,24 +399,27 @@ static int solve_path(const swarmik_real q0[])
         }
         ok = ok && r->stop == SWARMIK_STOP_TOLERANCE && swarmik_robot_within_limits(&robot, r->x);
     }
-    for (i = 1; i < PATH_POINTS; i++) { /* insertion sort, for the median */
+    for (i = 1; i < points; i++) { /* insertion sort, for the median */
         uint32_t v = path_cost[i];
         for (k = i - 1; k >= 0 && path_cost[k] > v; k--)
             path_cost[k + 1] = path_cost[k];
         path_cost[k + 1] = v;
     }
     fw_puts("path: ");
-    fw_put_long(PATH_POINTS);
-    fw_puts(" targets, one warm-started hybrid solve per tick (start: the previous answer)\n");
-    fw_puts("  " METER_UNIT " per solve: median ");
-    fw_put_long((long)path_cost[PATH_POINTS / 2] * METER_UNITS_PER_TICK);
+    fw_put_long(points);
+    fw_puts(" targets, one warm-started hybrid solve per tick (start: the previous answer), peak joint speed ");
+    fw_put_fixed(SWARMIK_R(628.3185307179586) / (swarmik_real)points, 2);
+    fw_puts(" rad/s at 1 kHz\n  " METER_UNIT " per solve: median ");
+    fw_put_long((long)path_cost[points / 2] * METER_UNITS_PER_TICK);
     fw_puts(", mean ");
-    fw_put_long((long)(sum / PATH_POINTS) * METER_UNITS_PER_TICK);
+    fw_put_long((long)(sum / (uint64_t)points) * METER_UNITS_PER_TICK);
     fw_puts(", max ");
     fw_put_long((long)mx * METER_UNITS_PER_TICK);
     fw_puts(" (SysTick, +-");
     fw_put_long(METER_UNITS_PER_TICK);
-    fw_puts(")\n  largest error (double FK): ");
+    fw_puts("), FK passes per solve: mean ");
+    fw_put_fixed((swarmik_real)evals / (swarmik_real)points, 2);
+    fw_puts("\n  largest error (double FK): ");
     fw_put_sci((float)worst, 3);
     fw_puts(", largest joint step (deg): ");
     fw_put_fixed(swarmik_rad2deg((swarmik_real)step), 4);
@@ -476,7 +487,8 @@ int main(void)
     ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M) && ok;
     ok = solve_pose(q) && ok;
-    ok = solve_path(q) && ok;
+    ok = solve_path(q, 400) && ok; /* within real arms' joint speeds at 1 kHz */
+    ok = solve_path(q, 100) && ok; /* 4x faster: beyond them, the harder case */
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }

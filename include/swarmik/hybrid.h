@@ -69,6 +69,7 @@ typedef struct swarmik_hybrid {
     swarmik_hooks hooks;
     uint64_t seed;
     double t0;
+    int timed; /* t0 >= 0 (a clock hook): an int, as a Cortex-M4F has no double compare */
     swarmik_abc abc;
     swarmik_result result;
 } swarmik_hybrid;

@@ -96,7 +96,9 @@ typedef enum swarmik_prefer {
  * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0) while the objective stays at
  * most max(its value at x, cfg->tol), never leaving the bounds; for IK,
  * null-space steps with LM re-convergence (refine.h).  out may not be NULL;
- * out->error is the objective at the new x.  SWARMIK_OK, or an error.
+ * out->error is the objective at the new x (when x is left unchanged it may
+ * be an estimate: swarmik_problem_prefer then keeps the caller's value).
+ * SWARMIK_OK, or an error.
  */
 typedef swarmik_status (*swarmik_prefer_fn)(void *ctx, swarmik_real x[], int dim,
                                             const swarmik_real ref[], const swarmik_real scale[],

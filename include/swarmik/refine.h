@@ -53,9 +53,17 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
  * h fell and the error stays at most max(the starting error, cfg->tol),
  * else the step is halved (at most 3 times).  At most
  * SWARMIK_REFINE_TOWARD_ROUNDS rounds, stopping when a step changes no
- * joint by more than sqrt(epsilon) (relative).  q stays within the limits;
- * out->error is |FK(q) - target|.  The errors of swarmik_refine, and
- * SWARMIK_EINVAL for a NULL ref or scale or a scale that is not > 0.
+ * joint by more than sqrt(epsilon) (relative) or would shorten the scaled
+ * distance sqrt(h) by no more than sqrt(epsilon) (a converged LM answer
+ * from a nearby start is already nearest to first order: its null-space
+ * part is second order, and so is what a round could gain).  The step's
+ * direction comes from a chain product with the fast sine and cosine (the
+ * re-convergence by swarmik_refine judges every answer).  q stays within
+ * the limits; out->error is |FK(q) - target| by swarmik_fk_position when a
+ * round moved q; when none did, q is returned as given (clamped into the
+ * limits) and out->error is the first round's estimate of it (within a few
+ * ulp).  The errors of swarmik_refine, and SWARMIK_EINVAL for a NULL ref or
+ * scale or a scale that is not > 0.
  */
 #define SWARMIK_REFINE_TOWARD_ROUNDS 8
 swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_real target[3],

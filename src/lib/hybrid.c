@@ -120,6 +120,7 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
     h->problem = *problem;
     h->seed = seed;
     swarmik_solver_begin(&h->hooks, hooks, &h->t0, &h->result, problem->dim);
+    h->timed = h->t0 >= 0;
     return SWARMIK_OK;
 }
 
@@ -231,7 +232,7 @@ static void prefer_answer(swarmik_hybrid *h)
         res->x[i] = x[i];
     res->f = f;
     res->best_evaluation = res->evaluations;
-    if (h->t0 >= 0)
+    if (h->timed)
         res->solution_time_s = res->compute_time_s = clock_now(h) - h->t0;
 }
 
@@ -261,10 +262,10 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
         res->f = err;
         res->best_iteration = a;
         res->best_evaluation = res->evaluations;
-        if (h->t0 >= 0)
+        if (h->timed)
             res->solution_time_s = clock_now(h) - h->t0;
     }
-    if (h->t0 >= 0)
+    if (h->timed)
         res->compute_time_s = clock_now(h) - h->t0;
     if (converged(h, res->x, res->f) && (h->cfg.max_step <= 0 || near_start(h, res->x) ||
                                          a >= 1 + h->cfg.step_retries)) {

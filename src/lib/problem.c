@@ -39,7 +39,7 @@ swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_pr
     int j, n = problem->dim;
     if (prefer == SWARMIK_PREFER_NONE || problem->prefer == NULL)
         return SWARMIK_OK;
-    if (prefer == SWARMIK_PREFER_NEAREST && start == NULL)
+    if ((prefer == SWARMIK_PREFER_NEAREST && start == NULL) || n < 1 || n > SWARMIK_MAX_DIM)
         return SWARMIK_EINVAL;
     for (j = 0; j < n; j++) {
         swarmik_real w = problem->hi[j] - problem->lo[j];
@@ -57,6 +57,8 @@ swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_pr
     if (st != SWARMIK_OK)
         return st;
     *evaluations += rr.evaluations;
+    if (swarmik_max_change(x, y, n) == 0)
+        return SWARMIK_OK; /* nothing moved: *f stays the objective's own value */
     /* The hook promises not to lose accuracy; hold it to that here too. */
     if (!(rr.error <= *f || rr.error <= cfg->tol) || !swarmik_problem_within_bounds(problem, y))
         return SWARMIK_OK;

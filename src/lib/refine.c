@@ -5,6 +5,7 @@
 #include "solver_internal.h"
 #include "rmath.h"
 #include "rotation.h"
+#include "fasttrig.h"
 
 #define LAMBDA_UP SWARMIK_R(4)
 #define LAMBDA_DOWN SWARMIK_R(0.25)
@@ -53,6 +54,45 @@ static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
         swarmik_real th = q[i] + j->theta_offset;
         swarmik_real c = r_cos(th), s = r_sin(th);
         swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
+        for (r = 0; r < 3; r++) {
+            swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
+            swarmik_real t2 = T[2][r];
+            cs->z[i][r] = t2;
+            cs->o[i][r] = T[3][r];
+            T[0][r] = u;
+            T[1][r] = ca * w + sa * t2;
+            T[2][r] = ca * t2 - sa * w;
+            T[3][r] = T[3][r] + j->a * u + j->d * t2;
+        }
+    }
+    for (r = 0; r < 3; r++) {
+        cs->p[r] = T[3][r];
+        cs->e[r] = target[r] - T[3][r];
+    }
+    cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
+}
+
+/*
+ * forward_pass with the fast sine and cosine (fasttrig.h): for the
+ * null-space rounds, whose step direction and bound do not need libm's
+ * last bits (the re-convergence judges the answer).  A copy rather than a
+ * flag: LM's own pass stays the code that gives its answers their bits.
+ */
+static void forward_pass_fast(const swarmik_robot *robot, const swarmik_real q[],
+                              const swarmik_real target[3], chain_state *cs)
+{
+    swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
+    int i, r;
+    if (robot->general) {
+        general_pass(robot, q, target, cs);
+        return;
+    }
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        swarmik_real th = q[i] + j->theta_offset;
+        swarmik_real c, s;
+        swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
+        swarmik_sincos_fast(th, &s, &c);
         for (r = 0; r < 3; r++) {
             swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
             swarmik_real t2 = T[2][r];
@@ -219,7 +259,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
                               swarmik_real q[], const swarmik_refine_config *cfg,
                               swarmik_refine_result *out)
 {
-    chain_state cur, trial;
+    chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
     swarmik_real lambda, p[3];
     swarmik_refine_result res;
@@ -230,24 +270,26 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     n = robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(robot, i, q[i]);
-    forward_pass(robot, q, target, &cur);
+    forward_pass(robot, q, target, cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
-    jacobian(robot, &cur, J);
-    while (cur.err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
+    jacobian(robot, cur, J);
+    while (cur->err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         res.iterations++;
-        if (!bounded_step(robot, q, J, cur.e, lambda, dq))
+        if (!bounded_step(robot, q, J, cur->e, lambda, dq))
             break; /* every joint frozen on a limit, or J vanished: nothing moves */
         for (i = 0; i < n; i++)
             qt[i] = keep_in_range(robot, i, q[i] + dq[i]);
-        forward_pass(robot, qt, target, &trial);
+        forward_pass(robot, qt, target, trial);
         res.evaluations++;
-        if (trial.err < cur.err) {
+        if (trial->err < cur->err) {
             for (i = 0; i < n; i++)
                 q[i] = qt[i];
+            t = cur;
             cur = trial;
-            jacobian(robot, &cur, J);
+            trial = t;
+            jacobian(robot, cur, J);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
             lambda *= LAMBDA_UP;
@@ -528,26 +570,38 @@ static int null_space_step(int n, const swarmik_real J[][3], const swarmik_real 
 /* One round: a null-space step (halved up to 3 times), re-converged; 1 if q moved. */
 static int toward_round(const swarmik_robot *robot, const swarmik_real target[3], swarmik_real q[],
                         const swarmik_real ref[], const swarmik_real scale[],
-                        const swarmik_refine_config *cfg, swarmik_real bound,
+                        const swarmik_refine_config *cfg, swarmik_real *bound,
                         swarmik_refine_result *res)
 {
     chain_state cs;
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real alpha = 1, h0, big = 0;
+    swarmik_real alpha = 1, h0, big = 0, gain = 0;
     swarmik_refine_result rr;
     int i, k, n = robot->n;
-    forward_pass(robot, q, target, &cs);
+    /* Only the direction of the step and a bound come from this pass (the
+     * re-convergence below judges the answer): the fast sine and cosine. */
+    forward_pass_fast(robot, q, target, &cs);
     res->evaluations++;
+    if (*bound < 0) { /* the first round: never worse than the answer given, nor than cfg->tol */
+        *bound = cs.err > cfg->tol ? cs.err : cfg->tol;
+        res->error = cs.err;
+    }
     jacobian(robot, &cs, J);
     if (!null_space_step(n, (const swarmik_real(*)[3])J, q, ref, scale, dq))
         return 0;
     for (i = 0; i < n; i++) {
         swarmik_real rel = r_fabs(dq[i]) / scale[i];
         big = rel > big ? rel : big;
+        gain += rel * rel;
     }
-    if (!(big > r_sqrt(SWARMIK_REAL_EPSILON)))
-        return 0; /* at the preferred point already, as far as the precision tells */
     h0 = preference_cost(n, q, ref, scale);
+    /* The full step would shorten the scaled distance sqrt(h) to about
+     * sqrt(h0 - |S^-1 dq|^2) (dq is the projection of d onto the null space,
+     * orthogonal to what is left): a round that gains no more than
+     * sqrt(epsilon) in that distance is not worth its re-convergence. */
+    gain = r_sqrt(h0) - r_sqrt(h0 > gain ? h0 - gain : 0);
+    if (!(big > r_sqrt(SWARMIK_REAL_EPSILON)) || !(gain > r_sqrt(SWARMIK_REAL_EPSILON)))
+        return 0; /* at the preferred point already, as far as the precision tells */
     for (k = 0; k < 4; k++) {
         if (k > 0)
             alpha *= SWARMIK_R(0.5); /* halve the step for the next try */
@@ -557,7 +611,7 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
             return 0;
         res->evaluations += rr.evaluations;
         res->iterations += rr.iterations;
-        if (rr.error <= bound && preference_cost(n, qt, ref, scale) < h0) {
+        if (rr.error <= *bound && preference_cost(n, qt, ref, scale) < h0) {
             for (i = 0; i < n; i++)
                 q[i] = qt[i];
             res->error = rr.error;
@@ -573,7 +627,7 @@ swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_r
                                      swarmik_refine_result *out)
 {
     swarmik_refine_result res;
-    swarmik_real p[3], bound;
+    swarmik_real p[3], bound = -1;
     swarmik_status st = check_refine(robot, target, q, cfg);
     int i, round;
     if (st != SWARMIK_OK)
@@ -587,19 +641,16 @@ swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_r
             return SWARMIK_EINVAL;
         q[i] = keep_in_range(robot, i, q[i]);
     }
-    swarmik_fk_position(robot, q, p);
-    res.error = swarmik_distance(p, target);
-    res.evaluations = 1;
+    res.evaluations = 0;
     res.iterations = 0;
-    /* never worse than the answer given, nor than the refinement's own tolerance */
-    bound = res.error > cfg->tol ? res.error : cfg->tol;
     for (round = 0; round < SWARMIK_REFINE_TOWARD_ROUNDS; round++)
-        if (!toward_round(robot, target, q, ref, scale, cfg, bound, &res))
+        if (!toward_round(robot, target, q, ref, scale, cfg, &bound, &res))
             break;
-    /* Report the error the IK objective would give for q. */
-    swarmik_fk_position(robot, q, p);
-    res.error = swarmik_distance(p, target);
-    res.evaluations++;
+    if (round > 0) { /* q moved: report the error the IK objective gives for it */
+        swarmik_fk_position(robot, q, p);
+        res.error = swarmik_distance(p, target);
+        res.evaluations++;
+    }
     res.converged = res.error <= cfg->tol;
     if (out != NULL)
         *out = res;

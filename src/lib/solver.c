@@ -120,10 +120,9 @@ static void merge_hybrid(const swarmik_solver_config *cfg, swarmik_hybrid_config
         h->prefer = cfg->prefer;
 }
 
-swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
-                                           swarmik_config_fault *fault)
+/* What the kinds' own checks do not see: refine, the path fields, the kind and the ABC variant. */
+static swarmik_status check_shared(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
 {
-    swarmik_hybrid_config hybrid;
     swarmik_status st;
     if (cfg == NULL)
         return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
@@ -148,14 +147,32 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
             return swarmik_fault(fault, "variant",
                                  "SWARMIK_ABC_STANDARD for abc, SWARMIK_ABC_GBEST for gabc",
                                  SWARMIK_EINVAL);
-        return swarmik_abc_config_check(&cfg->u.abc, fault);
+        return SWARMIK_OK;
+    case SWARMIK_SOLVER_PSO:
+    case SWARMIK_SOLVER_HYBRID:
+        return SWARMIK_OK;
+    }
+    return swarmik_fault(fault, "kind", "a swarmik_solver_kind", SWARMIK_EINVAL);
+}
+
+swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
+                                           swarmik_config_fault *fault)
+{
+    swarmik_hybrid_config hybrid;
+    swarmik_status st = check_shared(cfg, fault);
+    if (st != SWARMIK_OK)
+        return st;
+    switch (cfg->kind) {
     case SWARMIK_SOLVER_PSO:
         return swarmik_pso_config_check(&cfg->u.pso, fault);
     case SWARMIK_SOLVER_HYBRID:
         merge_hybrid(cfg, &hybrid);
         return swarmik_hybrid_config_check(&hybrid, fault);
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default:
+        return swarmik_abc_config_check(&cfg->u.abc, fault);
     }
-    return swarmik_fault(fault, "kind", "a swarmik_solver_kind", SWARMIK_EINVAL);
 }
 
 swarmik_real swarmik_solver_tolerance(const swarmik_solver_config *cfg)
@@ -205,7 +222,9 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
     if (s == NULL)
         return SWARMIK_EINVAL;
     s->phase = 0; /* unusable until init succeeds */
-    st = swarmik_solver_config_check(cfg, NULL);
+    /* The kind's own init checks its config (once: a warm solve per control tick
+     * is a few thousand instructions, and checks were a fifth of them). */
+    st = check_shared(cfg, NULL);
     if (st != SWARMIK_OK)
         return st;
     if (cfg->refine && problem != NULL && problem->refine == NULL)
