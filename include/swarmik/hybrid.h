@@ -45,6 +45,11 @@ typedef struct swarmik_hybrid_config {
     long step_retries;                   /* with max_step: attempts 2..1+step_retries refine
                                             from start + uniform noise within +-max_step before
                                             swarm attempts; default 8 */
+    swarmik_real warm_lambda0;           /* > 0: refine.lambda0 for the attempts from the start
+                                            (a swarm's best is far and wants refine.lambda0's
+                                            damping; a start near the answer takes nearly
+                                            Gauss-Newton steps, and a failing step raises the
+                                            damping 4x as always); default 1e-6 */
 } swarmik_hybrid_config;
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg);

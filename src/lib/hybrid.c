@@ -27,6 +27,9 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->prefer = SWARMIK_PREFER_NONE;
     cfg->max_step = 0;
     cfg->step_retries = 8;
+    /* Measured on make bench-paths' path: 5 FK passes per point instead of 6 (the
+     * damping of 1e-3 bounds LM's error reduction to ~1/300 per step there). */
+    cfg->warm_lambda0 = SWARMIK_R(1e-6);
 }
 
 /* The path fields: a start, a preference, a step bound. */
@@ -51,6 +54,8 @@ static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_confi
     if (cfg->step_retries < 0 || cfg->step_retries > SWARMIK_MAX_ITERATIONS)
         return swarmik_fault(fault, "step_retries", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
                              SWARMIK_EINVAL);
+    if (!(cfg->warm_lambda0 > 0) || !r_finite(cfg->warm_lambda0))
+        return swarmik_fault(fault, "warm_lambda0", "a finite number > 0", SWARMIK_EINVAL);
     return SWARMIK_OK;
 }
 
@@ -154,7 +159,9 @@ static swarmik_status attempt(swarmik_hybrid *h, long a, swarmik_real q[], swarm
     swarmik_status st;
     int i;
     if (warm_point(h, a, q)) {
-        st = h->problem.refine(h->problem.ctx, q, h->problem.dim, &h->cfg.refine, &rr);
+        swarmik_refine_config warm = h->cfg.refine;
+        warm.lambda0 = h->cfg.warm_lambda0;
+        st = h->problem.refine(h->problem.ctx, q, h->problem.dim, &warm, &rr);
         *err = rr.error;
         *evals = rr.evaluations;
         return st;

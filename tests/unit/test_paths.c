@@ -289,6 +289,45 @@ START_TEST(path_config_faults)
     ck_assert_int_eq(swarmik_solver_config_check(&sc, &f), SWARMIK_EINVAL);
     sc.has_start = 1; /* the solver's start counts for the hybrid's step bound */
     ck_assert_int_eq(swarmik_solver_config_check(&sc, &f), SWARMIK_OK);
+    swarmik_hybrid_config_default(&c);
+    c.warm_lambda0 = 0;
+    ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
+    ck_assert_str_eq(f.field, "warm_lambda0");
+    c.warm_lambda0 = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
+    ck_assert_str_eq(f.field, "warm_lambda0");
+}
+END_TEST
+
+/* swarmik_solver_init refuses what swarmik_solver_config_check refuses, kind by kind. */
+START_TEST(solver_init_checks_kinds)
+{
+    static const swarmik_solver_kind kinds[4] = {SWARMIK_SOLVER_ABC, SWARMIK_SOLVER_GABC,
+                                                 SWARMIK_SOLVER_PSO, SWARMIK_SOLVER_HYBRID};
+    static swarmik_solver s;
+    swarmik_solver_config sc;
+    swarmik_problem pb;
+    swarmik_ik ik;
+    swarmik_robot r;
+    swarmik_real t[3];
+    int k;
+    swarmik_robot_paper(&r);
+    paper_target(t);
+    ck_assert_int_eq(swarmik_ik_init(&ik, &r, t, &pb), SWARMIK_OK);
+    for (k = 0; k < 4; k++) {
+        swarmik_solver_config_default(&sc, kinds[k]);
+        ck_assert_int_eq(swarmik_solver_init(&s, &sc, &pb, 1, NULL), SWARMIK_OK);
+        switch (kinds[k]) {
+        case SWARMIK_SOLVER_PSO: sc.u.pso.particles = 1; break;
+        case SWARMIK_SOLVER_HYBRID: sc.u.hybrid.warm_lambda0 = -1; break;
+        case SWARMIK_SOLVER_ABC:
+        case SWARMIK_SOLVER_GABC:
+        default: sc.u.abc.colony = 1; break;
+        }
+        ck_assert_int_eq(swarmik_solver_config_check(&sc, NULL), SWARMIK_EINVAL);
+        ck_assert_int_eq(swarmik_solver_init(&s, &sc, &pb, 1, NULL), SWARMIK_EINVAL);
+        ck_assert_int_eq(swarmik_solver_step(&s), SWARMIK_EINVAL); /* unusable after a refused init */
+    }
 }
 END_TEST
 
@@ -341,6 +380,7 @@ Suite *paths_suite(void)
     tc = tcase_create("continuity");
     tcase_add_test(tc, max_step_jump);
     tcase_add_test(tc, path_config_faults);
+    tcase_add_test(tc, solver_init_checks_kinds);
     suite_add_tcase(s, tc);
     return s;
 }
