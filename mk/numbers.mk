@@ -1,16 +1,24 @@
-# mk/numbers.mk - the CLI's number text (src/cli/shortest.c) against printf/strtod.
+# mk/numbers.mk - the CLI's number text (src/cli/shortest.c) against printf/strtod,
+# and its number reading (src/cli/decimal.c) against strtod.
 #
 #   numbers-test        (in make test, both precisions) tests/numbers/numbers.c:
 #                       the 128-bit table, the exact scaling, edge cases and
 #                       NUMBERS_COUNT x 8 random values, byte for byte against the
 #                       former printf/strtod code, every text read back
+#                       tests/numbers/parse.c: PARSE_COUNT x ~9 strings (digit
+#                       strings, printed doubles, half-way points, edges) read by
+#                       the fast path and by strtod, to the same bits
 #   make numbers-long   the same with NUMBERS_LONG_COUNT values (a few minutes)
+#   make parse-long     the reading with PARSE_LONG_COUNT x ~9 strings (a few minutes)
 #   mk/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
 
 NUMBERS := $(BUILD)/check_numbers
 NUMBERS_COUNT ?= 150000
 NUMBERS_LONG_COUNT ?= 20000000
 NUMBERS_PORTABLE_COUNT ?= 20000
+PARSE := $(BUILD)/check_parse
+PARSE_COUNT ?= 100000
+PARSE_LONG_COUNT ?= 10000000
 
 .PHONY: numbers-test numbers-long
 
@@ -28,9 +36,22 @@ $(NUMBERS)-portable: tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
 
-numbers-test: $(NUMBERS) $(NUMBERS)-portable
+numbers-test: $(NUMBERS) $(NUMBERS)-portable $(PARSE) $(PARSE)-portable
 	$(NUMBERS) $(NUMBERS_COUNT)
 	$(NUMBERS)-portable $(NUMBERS_PORTABLE_COUNT)
+	$(PARSE) $(PARSE_COUNT)
+	$(PARSE)-portable $(NUMBERS_PORTABLE_COUNT)
 
 numbers-long: $(NUMBERS)
 	$(NUMBERS) $(NUMBERS_LONG_COUNT)
+
+# tests/numbers/parse.c: the CLI's number reading (src/cli/decimal.c) against strtod
+.PHONY: parse-long
+DEPFILES += $(BUILD)/obj/numbers/parse.d
+$(PARSE): $(BUILD)/obj/numbers/parse.o $(BUILD)/obj/cli/decimal.o $(BUILD)/obj/cli/shortest.o
+	$(LINK) -o $@ $^ $(LINK_LIBS)
+$(PARSE)-portable: tests/numbers/parse.c src/cli/decimal.c src/cli/decimal.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/parse.c src/cli/decimal.c src/cli/shortest.c $(LINK_LIBS)
+parse-long: $(PARSE)
+	$(PARSE) $(PARSE_LONG_COUNT)

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "cli.h"
+#include "decimal.h"
 #include "output.h"
 #include "shortest.h"
 
@@ -113,7 +114,18 @@ cli_num cli_parse_real(const char *s, double *out)
 {
     char *end;
     double v;
-    if (s == NULL || only_blanks(s))
+    if (s == NULL)
+        return CLI_NUM_EMPTY;
+    /* Most numbers: strtod's value without strtod (decimal.c), ~10x faster. */
+    if (cli_decimal_fast(s, &v)) {
+#ifdef SWARMIK_REAL_FLOAT
+        if (fabs(v) > (double)FLT_MAX)
+            return CLI_NUM_FLOAT;
+#endif
+        *out = v;
+        return CLI_NUM_OK;
+    }
+    if (only_blanks(s))
         return CLI_NUM_EMPTY;
     errno = 0;
     v = strtod(s, &end);

@@ -82,6 +82,11 @@ static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 }
 #endif
 
+void cli_mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+{
+    mul64(a, b, hi, lo);
+}
+
 /* p[0..2] (p[2] most significant) >> r as 64 bits; -1 when it does not fit. */
 static int shr192(const uint64_t p[3], int r, uint64_t *out)
 {

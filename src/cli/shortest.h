@@ -45,4 +45,7 @@ int cli_pow10_max(void);
 /* The table entry for 10^-E: ceil(10^-E * 2^s) = hi * 2^64 + lo. */
 void cli_pow10_entry(int E, uint64_t *hi, uint64_t *lo, int *s);
 
+/* a * b = hi * 2^64 + lo (decimal.c shares the table and this product). */
+void cli_mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo);
+
 #endif
