@@ -1,7 +1,10 @@
 /* csv.c - bounded line reader and CSV field splitter (see csv.h). */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <stdarg.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include "csv.h"
 #include "cli.h"
 #include "output.h"
@@ -9,6 +12,10 @@
 void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)
 {
     r->fp = fp;
+    r->fd = -1;
+    r->may_block = 0;
+    r->eof = 0;
+    r->at = r->end = 0;
     r->name = name;
     r->msg = msg;
     r->line = 0;
@@ -37,31 +44,90 @@ void cli_reader_summary(cli_reader *r)
     r->reports = CLI_MAX_REPORTS < r->reports ? CLI_MAX_REPORTS : r->reports;
 }
 
-/* The next byte; EOF at the end or on an error (r->err).  A read cut short by a
- * signal (EINTR: the handlers do not restart) lets the signal act, else goes on. */
-static int next_byte(cli_reader *r)
+void cli_reader_direct(cli_reader *r)
 {
+    struct stat st;
+    int fd = fileno(r->fp);
+    if (feof(r->fp)) {
+        r->eof = 1; /* read to its end already (e.g. stdin as --robot -) */
+        return;
+    }
+    if (fd < 0)
+        return; /* not a descriptor (fmemopen): stdio it is */
+    r->fd = fd;
+    r->may_block = !(fstat(fd, &st) == 0 && S_ISREG(st.st_mode));
+}
+
+/*
+ * Refill r->in: the bytes read (> 0), 0 at the end, -1 after a failed read
+ * (r->err; it stays failed).  A read cut short by a signal (EINTR: the
+ * handlers do not restart) lets the signal act, else goes on.  Before a
+ * read that may wait (a pipe, a terminal), every output hands on its whole
+ * lines: the rows of the input so far reach the reader before more input
+ * is waited for.
+ */
+static long fill(cli_reader *r)
+{
+    long n;
+    r->at = r->end = 0;
+    if (r->err != 0)
+        return -1;
+    if (r->eof)
+        return 0;
     for (;;) {
-        int c = getc(r->fp);
-        if (c != EOF || !ferror(r->fp))
-            return c;
-        if (errno != EINTR) {
-            r->err = errno != 0 ? errno : EIO;
-            return EOF;
+        if (r->fd >= 0) {
+            if (r->may_block)
+                cli_out_flush_live();
+            n = (long)read(r->fd, r->in, sizeof r->in);
+            if (n >= 0)
+                break;
+            if (errno != EINTR) {
+                r->err = errno != 0 ? errno : EIO;
+                return -1;
+            }
+        } else {
+            n = (long)fread(r->in, 1, sizeof r->in, r->fp);
+            if (!ferror(r->fp))
+                break;
+            if (errno != EINTR) {
+                r->err = errno != 0 ? errno : EIO;
+                if (n == 0)
+                    return -1;
+                break; /* the bytes before the failure first */
+            }
+            clearerr(r->fp);
+            if (n > 0)
+                break;
         }
-        clearerr(r->fp);
         cli_signal_check();
     }
+    cli_signal_check();
+    r->eof = n == 0;
+    r->end = (size_t)n;
+    return n;
 }
 
 /* Drop the rest of an over-long line: 0, or -1 when no line end comes within CLI_SKIP_MAX. */
 static int skip_rest(cli_reader *r)
 {
-    long n;
-    for (n = 0; n < CLI_SKIP_MAX; n++) {
-        int c = next_byte(r);
-        if (c == EOF || c == '\n')
+    long left = CLI_SKIP_MAX;
+    while (left > 0) {
+        const char *p = r->in + r->at, *nl;
+        size_t avail = r->end - r->at;
+        if (avail == 0) {
+            if (fill(r) <= 0)
+                return 0;
+            continue;
+        }
+        if (avail > (size_t)left)
+            avail = (size_t)left;
+        nl = memchr(p, '\n', avail);
+        if (nl != NULL) {
+            r->at += (size_t)(nl - p) + 1;
             return 0;
+        }
+        r->at += avail;
+        left -= (long)avail;
     }
     return -1;
 }
@@ -77,32 +143,66 @@ static void drop_bom(cli_reader *r, size_t *n)
     }
 }
 
+/* The line is longer than CLI_LINE_MAX: skipped (buf[1] says whether NUL bytes were met). */
+static cli_line too_long(cli_reader *r, int nul)
+{
+    r->line++;
+    r->len = 0;
+    r->buf[0] = '\0';
+    r->buf[1] = nul ? '\1' : '\0';
+    if (skip_rest(r) != 0) {
+        cli_reader_report(r, r->line, "no line end within %ld bytes: not a text file? "
+                          "Reading stopped", CLI_SKIP_MAX);
+        return CLI_LINE_IOERR;
+    }
+    return CLI_LINE_TOOLONG;
+}
+
+/*
+ * A line holds at most CLI_LINE_MAX bytes, or CLI_LINE_MAX and a '\r' (of
+ * its "\r\n"); the byte after those ends it (too long) unless it is the '\n'.
+ */
 cli_line cli_reader_next(cli_reader *r)
 {
     size_t n = 0;
-    int c, nul = 0;
-    while ((c = next_byte(r)) != EOF && c != '\n') {
-        /* buf[CLI_LINE_MAX] may take the '\r' of a full-length CRLF line, dropped below. */
-        if (n > CLI_LINE_MAX || (n == CLI_LINE_MAX && c != '\r')) {
-            r->line++;
-            r->len = 0;
-            r->buf[0] = '\0';
-            r->buf[1] = nul ? '\1' : '\0'; /* for the message: NUL bytes met */
-            if (skip_rest(r) != 0) {
-                cli_reader_report(r, r->line, "no line end within %ld bytes: not a text file? "
-                                  "Reading stopped", CLI_SKIP_MAX);
+    int nul = 0;
+    for (;;) {
+        const char *p = r->in + r->at, *nl;
+        size_t avail = r->end - r->at, take;
+        long got;
+        if (avail == 0) {
+            got = fill(r);
+            if (got < 0)
                 return CLI_LINE_IOERR;
-            }
-            return CLI_LINE_TOOLONG;
+            if (got == 0 && n == 0)
+                return CLI_LINE_EOF;
+            if (got == 0)
+                break; /* a last line without its line end */
+            continue;
         }
-        if (c == '\0')
-            nul = 1;
-        r->buf[n++] = (char)c;
+        nl = memchr(p, '\n', avail);
+        take = nl != NULL ? (size_t)(nl - p) : avail;
+        if (n + take > CLI_LINE_MAX) {
+            /* k: the line's first byte beyond the bound (one further when the byte at
+             * CLI_LINE_MAX is a '\r', which buf may take: dropped below with the "\r\n") */
+            size_t k = CLI_LINE_MAX;
+            if ((n > CLI_LINE_MAX ? r->buf[CLI_LINE_MAX] : p[CLI_LINE_MAX - n]) == '\r')
+                k++;
+            if (n + take > k) {
+                nul |= memchr(p, '\0', k - n) != NULL;
+                r->at += k - n + 1; /* that byte goes with the rest of the line */
+                return too_long(r, nul);
+            }
+        }
+        nul |= memchr(p, '\0', take) != NULL;
+        memcpy(r->buf + n, p, take);
+        n += take;
+        r->at += take;
+        if (nl != NULL) {
+            r->at++;
+            break;
+        }
     }
-    if (c == EOF && r->err != 0)
-        return CLI_LINE_IOERR;
-    if (c == EOF && n == 0)
-        return CLI_LINE_EOF;
     r->line++;
     drop_bom(r, &n);
     if (n > 0 && r->buf[n - 1] == '\r')

@@ -8,8 +8,12 @@
  * ',', blanks around a field are dropped, and a field may be quoted
  * RFC 4180 style ("a ""b"", c" is one field).
  *
- * Every function works on any FILE*, so a fuzzer can feed one opened with
- * fmemopen; cli_csv_split works on a plain string.
+ * Input is read in blocks of CLI_IN_BUF bytes into the reader's own buffer:
+ * with fread on the FILE*, or, after cli_reader_direct, with read(2) on its
+ * descriptor, which returns what a pipe or terminal has without waiting for
+ * a whole block (fread would wait).  Every function works on any FILE*, so a
+ * fuzzer can feed one opened with fmemopen; cli_csv_split works on a plain
+ * string.
  */
 #ifndef SWARMIK_CLI_CSV_H
 #define SWARMIK_CLI_CSV_H
@@ -18,6 +22,7 @@
 
 #define CLI_LINE_MAX 4096  /* bytes in one line, the line end not counted */
 #define CLI_MAX_FIELDS 64  /* fields in one row */
+#define CLI_IN_BUF 16384   /* bytes read at a time */
 /* An over-long line is skipped up to its end, but no further than this:
  * input with no line end in sight (/dev/zero, a binary) stops the reading. */
 #define CLI_SKIP_MAX (256L * CLI_LINE_MAX)
@@ -34,6 +39,10 @@ typedef enum cli_line {
 
 typedef struct cli_reader {
     FILE *fp;
+    int fd;                     /* read(2) from it (cli_reader_direct); -1: fread on fp */
+    int may_block;              /* fd is not a regular file: a read may wait */
+    int eof;                    /* the input has ended */
+    size_t at, end;             /* the bytes read and not yet taken: in[at..end) */
     const char *name;           /* for messages: a path or "<stdin>" */
     FILE *msg;                  /* where they go (cli_report); NULL: nowhere */
     long line;                  /* number of the line last read, from 1 */
@@ -42,10 +51,20 @@ typedef struct cli_reader {
     int strict;                 /* 1: a bad line stops the reading (for the messages' wording) */
     size_t len;                 /* its length */
     char buf[CLI_LINE_MAX + 1]; /* the line, NUL-terminated, without its end */
+    char in[CLI_IN_BUF];        /* input read ahead */
 } cli_reader;
 
 /* Read fp; messages about its lines name it name and go to msg (NULL: none). */
 void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg);
+
+/*
+ * Read fp's descriptor directly from now on (when it has one), for a stream
+ * nothing has read from yet (bytes stdio holds would be skipped); a stream
+ * already at its end stays there.  Before a read that may wait (fp is not a
+ * regular file), every output hands on its whole lines (cli_out_flush_live):
+ * answers to the input so far are never held back waiting for more input.
+ */
+void cli_reader_direct(cli_reader *r);
 
 /*
  * Read the next line.  A UTF-8 byte order mark before the first line is

@@ -137,6 +137,14 @@ int cli_out_flush(cli_out *o)
     return drain(o, whole_lines(o));
 }
 
+void cli_out_flush_live(void)
+{
+    int i;
+    for (i = 0; i < CLI_OUT_LIVE; i++)
+        if (live[i] != NULL)
+            (void)cli_out_flush(live[i]);
+}
+
 int cli_out_failed(const cli_out *o)
 {
     return o->err != 0;
@@ -283,13 +291,11 @@ int cli_signal_pending(void)
 void cli_signal_check(void)
 {
     struct sigaction dfl;
-    int i, sig = (int)caught;
+    int sig = (int)caught;
     if (sig == 0)
         return;
     caught = 0;
-    for (i = 0; i < CLI_OUT_LIVE; i++)
-        if (live[i] != NULL)
-            (void)cli_out_flush(live[i]);
+    cli_out_flush_live();
     memset(&dfl, 0, sizeof dfl);
     dfl.sa_handler = SIG_DFL;
     sigemptyset(&dfl.sa_mask);

@@ -59,6 +59,9 @@ int cli_out_printf(cli_out *o, const char *fmt, ...)
 /* Write every complete line buffered so far: 0, or -1 once failed. */
 int cli_out_flush(cli_out *o);
 
+/* cli_out_flush on every open cli_out (before the input may keep the process waiting). */
+void cli_out_flush_live(void);
+
 /* 1 once a write has failed. */
 int cli_out_failed(const cli_out *o);
 

@@ -45,6 +45,7 @@ int cli_table_begin(cli_table *t, FILE *fp, const char *name, FILE *msg)
     cli_line st;
     int n, i;
     cli_reader_init(&t->in, fp, name, msg);
+    cli_reader_direct(&t->in); /* fk's and solve's inputs: opened for the table alone */
     t->ncols = 0;
     t->header_line = 0;
     t->ordinal = 0;

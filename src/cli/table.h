@@ -28,6 +28,8 @@ typedef struct cli_table {
 /*
  * Read the header.  0, or CLI_EXIT_DATAERR after a message (empty input, bad
  * header).  This and every later message about the table go to msg (NULL: none).
+ * fp must not have been read from: the table reads its descriptor directly
+ * (cli_reader_direct).
  */
 int cli_table_begin(cli_table *t, FILE *fp, const char *name, FILE *msg);
 
