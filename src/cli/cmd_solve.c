@@ -21,6 +21,9 @@
 /* Targets farther out would overflow squared distances in float; no arm is this large. */
 #define CLI_MAX_COORD 1e15
 
+/* Rows done are handed on at least this often (seconds). */
+#define CLI_FLUSH_S 0.1
+
 /* ---- the run ---- */
 
 /* One `solve` command's working state: large (the solver's), so malloc'd once. */
@@ -46,6 +49,7 @@ typedef struct solve_run {
     int have_prev;
     swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
     char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
+    double flushed;           /* cli_clock when the rows were last handed on */
     swarmik_solver solver;    /* the current row's solve */
 } solve_run;
 
@@ -170,6 +174,20 @@ static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_
         cfg->u.abc.tol = run->a->stop_at_tol ? stop : 0;
 }
 
+/*
+ * Rows reach a pipeline as they come: written at most CLI_FLUSH_S after they
+ * are done (and before the reader waits for more input: cli_reader_direct),
+ * but not with a write(2) per row, which costs as much as a fast row's solve.
+ */
+static void hand_on(solve_run *run)
+{
+    double now = cli_clock(NULL);
+    if (now - run->flushed < CLI_FLUSH_S)
+        return;
+    (void)cli_out_flush(&run->out);
+    run->flushed = now;
+}
+
 /* Solve the current row's target and write its output row. */
 static int solve_target(solve_run *run, const swarmik_real target[3], const swarmik_real orient[4])
 {
@@ -242,8 +260,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
         return -1;
     }
     (void)cli_out_write(&run->out, row, pos);
-    /* A row costs milliseconds: hand it on at once, so a pipeline sees rows as they come. */
-    (void)cli_out_flush(&run->out);
+    hand_on(run);
     if (run->a->follow) {
         for (k = 0; k < run->robot->n; k++)
             run->prev[k] = r->x[k];
