@@ -371,6 +371,48 @@ out_lines 2; err_empty
 { echo "id,x,y,z,pad"; pad 4097; echo; } >"$T/edge1.csv"
 run "a line of 4097 bytes" 65 "$T/edge1.csv" "$S" solve --iters 3 --no-times
 out_lines 1; err_has "<stdin>:2: line longer than 4096 bytes"
+# The reader takes its input in blocks: lines of every length (1..5000 bytes,
+# LF or CRLF) fall across the block edges at every offset.  awk writes the
+# file and, apart, the ids that must come out and the lines that must be
+# reported (longer than 4096 bytes, the CR not counted before its LF); every
+# row has the same angles, so every answer is the same.  Read from a file
+# and through a pipe (other block edges).
+awk -v ids="$T/blocks.ids" -v long="$T/blocks.long" 'BEGIN { srand(7); line = 1
+    print "id,q1,q2,q3,q4,q5,q6,q7,pad"
+    for (id = 1; id <= 400; id++) {
+        r = rand(); n = r < 0.1 ? 4096 : r < 0.15 ? 4097 : r < 0.2 ? 4095 : int(1 + rand() * 5000)
+        row = id ",10,20,30,40,50,60,70,"; pad = n - length(row)
+        if (pad < 0) pad = 0
+        printf "%s", row; for (k = 0; k < pad; k++) printf "p"; printf (rand() < 0.5 ? "\r\n" : "\n")
+        line++
+        if (length(row) + pad > 4096) print line > long; else print id > ids
+    } }' >"$T/blocks.csv"
+"$S" fk 10 20 30 40 50 60 70 | sed -n 2p >"$T/blocks.pos"
+for how in file pipe; do
+    if [ $how = file ]; then
+        run "lines across the read blocks ($how)" 65 $NUL "$S" fk "$T/blocks.csv"
+        name=$T/blocks.csv
+    else
+        current="lines across the read blocks ($how)"
+        cat "$T/blocks.csv" | "$S" fk >"$T/out" 2>"$T/err"
+        rc=$?
+        if [ "$rc" -eq 65 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 65"; fi
+        name="<stdin>"
+    fi
+    sed 1d "$T/out" | cut -d, -f1 >"$T/blocks.got"
+    same "$T/blocks.got" "$T/blocks.ids" "ids of the rows that fit ($how)"
+    ok_if "every answer the same ($how)" "$(sed 1d "$T/out" | cut -d, -f2- | sort -u |
+        { read -r a; read -r b; [ -z "${b:-}" ] && [ "$a" = "$(cat "$T/blocks.pos")" ] && echo ok || echo "differ: $a"; })"
+    awk -v f="$name" '{ print "swarmik: " f ":" $1 ": line longer than 4096 bytes, skipped" }' \
+        "$T/blocks.long" >"$T/blocks.msg"
+    same "$T/err" "$T/blocks.msg" "messages about the long lines ($how)"
+done
+# Input that comes in pieces (a row cut in two by a pause): read whole.
+current="a row in two pieces"
+{ printf 'q1,q2,q3,q4,q5,q6,q7\n10,20,'; sleep 0.3; printf '30,40,50,60,70\n'; } | "$S" fk >"$T/out" 2>"$T/err"
+rc=$?
+if [ "$rc" -eq 0 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 0"; fi
+line_is 2 "$(cat "$T/blocks.pos")"
 printf 'id,x,y,z\n1,1e300,0,0\n2,0.3,0.2,0.6\n' >"$T/huge.csv"
 run "a target beyond 1e15 m" 65 "$T/huge.csv" "$S" solve --iters 3 --no-times
 err_has "<stdin>:2: x: '1e300'"; out_lines 2
