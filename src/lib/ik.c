@@ -1,5 +1,7 @@
 /* ik.c - position IK as a problem: objective, incremental form, refinement, verdict. */
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 #include "swarmik/ik.h"
 #include "swarmik/kinematics.h"
 #include "swarmik/refine.h"
@@ -111,67 +113,79 @@ static const swarmik_incremental ik_incremental_fast = {ik_full_fast, ik_move_fa
  * it (SSE2 at plain -O2: 2 doubles or 4 floats a register; gcc 12's -O2
  * vectorises loops of constant trip count).  Each lane does exactly the
  * scalar path's arithmetic (swarmik_sincos_fast, swarmik_chain_joint,
- * swarmik_distance) in its order: the same bits as the objective.  Only the
- * table lookup of the sine/cosine is lane by lane (SSE2 has no gather), and
- * angles outside the fast range go to libm as in the scalar path.  Robots
- * with more than the paper's chain (general) get no batch hook.
+ * swarmik_distance) in its order: the same bits as the objective.  The
+ * sines and cosines of all joints come first (they do not depend on the
+ * chain), then the chain.  Only the table lookup is lane by lane (SSE2 has
+ * no gather).  A lane with an angle outside the fast range (or NaN) is
+ * computed on 0 meanwhile and then redone whole by the scalar objective,
+ * which takes libm there.  Robots with more than the paper's chain
+ * (general) get no batch hook.
  */
 #define IK_LANES 16
 
-static void sincos_lanes(const swarmik_real x[IK_LANES], swarmik_real s[IK_LANES],
-                         swarmik_real c[IK_LANES])
+/* The reduction and polynomials of swarmik_sincos_fast, lane by lane; bad[k]
+ * becomes nonzero for a lane with an angle outside the fast range (or NaN),
+ * whose values here are then meaningless (ik_batch_lanes redoes it). */
+static void reduce_lanes(const swarmik_real t[IK_LANES], swarmik_real shifted[IK_LANES],
+                         swarmik_real sr[IK_LANES], swarmik_real cm1[IK_LANES],
+                         swarmik_real bad[IK_LANES])
 {
-    swarmik_real xs[IK_LANES], fk[IK_LANES], sr[IK_LANES], cm1[IK_LANES], ts[IK_LANES], tc[IK_LANES];
-    int idx[IK_LANES], out[IK_LANES], k, any = 0;
+    int k;
     for (k = 0; k < IK_LANES; k++) {
-        /* out of range (or NaN): libm below; compute on 0 meanwhile.  & not
-         * &&: no branch in the loop, which would stop the vectoriser */
-        int in = (x[k] >= -FT_RANGE) & (x[k] <= FT_RANGE);
-        xs[k] = in ? x[k] : 0;
-        out[k] = !in;
-    }
-    for (k = 0; k < IK_LANES; k++) {
-        swarmik_real r, z;
-        fk[k] = (xs[k] * FT_32OPI + FT_SHIFTER) - FT_SHIFTER;
-        r = ((xs[k] - fk[k] * FT_P1) - fk[k] * FT_P2) - fk[k] * FT_P3;
+        swarmik_real sh, f, r, z;
+        /* a select of bad alone, no branch around the arithmetic: that one
+         * the vectoriser takes as a mask */
+        bad[k] = r_fabs(t[k]) <= FT_RANGE ? bad[k] : SWARMIK_R(1);
+        sh = t[k] * FT_32OPI + FT_SHIFTER;
+        f = sh - FT_SHIFTER;
+        r = ((t[k] - f * FT_P1) - f * FT_P2) - f * FT_P3;
         z = r * r;
+        shifted[k] = sh;
         sr[k] = poly_sin(r, z);
         cm1[k] = poly_cos_m1(z);
     }
-    /* |fk| < 2^20: an int holds it, and its low six bits are the long's */
-    for (k = 0; k < IK_LANES; k++)
-        idx[k] = (int)fk[k] & 63;
-    for (k = 0; k < IK_LANES; k++) {
-        ts[k] = swarmik_ft_table[idx[k]][0];
-        tc[k] = swarmik_ft_table[idx[k]][1];
-        any |= out[k];
-    }
-    for (k = 0; k < IK_LANES; k++) {
-        s[k] = ts[k] + (ts[k] * cm1[k] + tc[k] * sr[k]);
-        c[k] = tc[k] + (tc[k] * cm1[k] - ts[k] * sr[k]);
-    }
-    if (any)
-        for (k = 0; k < IK_LANES; k++)
-            if (out[k]) {
-                s[k] = r_sin(x[k]);
-                c[k] = r_cos(x[k]);
-            }
 }
 
-/* swarmik_chain_joint on every lane. */
-static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real c[IK_LANES],
-                        const swarmik_real s[IK_LANES], swarmik_real x[IK_LANES],
+/*
+ * The table's sin and cos of k pi/32 for each lane's k, read from the low
+ * bits of the shifted value k + 1.5 * 2^52 (2^23 in float): they are k mod
+ * 64, as the scalar path's (long)fk & 63, for every |k| below 2^51 (2^22), and
+ * some entry (never out of bounds) for a bad lane.
+ */
+#ifdef SWARMIK_REAL_FLOAT
+typedef uint32_t ik_bits;
+#else
+typedef uint64_t ik_bits;
+#endif
+static void table_lanes(const swarmik_real shifted[IK_LANES], swarmik_real ts[IK_LANES],
+                        swarmik_real tc[IK_LANES])
+{
+    int k;
+    for (k = 0; k < IK_LANES; k++) {
+        ik_bits b;
+        memcpy(&b, &shifted[k], sizeof b);
+        ts[k] = swarmik_ft_table[b & 63u][0];
+        tc[k] = swarmik_ft_table[b & 63u][1];
+    }
+}
+
+/* swarmik_sincos_fast's last step and swarmik_chain_joint on every lane. */
+static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real ts[IK_LANES],
+                        const swarmik_real tc[IK_LANES], const swarmik_real sr[IK_LANES],
+                        const swarmik_real cm1[IK_LANES], swarmik_real x[IK_LANES],
                         swarmik_real y[IK_LANES], swarmik_real z[IK_LANES])
 {
     const swarmik_real a = robot->joint[i].a, d = robot->joint[i].d;
     const swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
     int k;
     for (k = 0; k < IK_LANES; k++) {
+        swarmik_real s = ts[k] + (ts[k] * cm1[k] + tc[k] * sr[k]);
+        swarmik_real c = tc[k] + (tc[k] * cm1[k] - ts[k] * sr[k]);
         swarmik_real ux = x[k] + a;
         swarmik_real uy = ca * y[k] - sa * z[k];
         swarmik_real uz = sa * y[k] + ca * z[k] + d;
-        x[k] = c[k] * ux - s[k] * uy;
-        y[k] = s[k] * ux + c[k] * uy;
+        x[k] = c * ux - s * uy;
+        y[k] = s * ux + c * uy;
         z[k] = uz;
     }
 }
@@ -180,26 +194,33 @@ static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stri
                            swarmik_real f[])
 {
     const swarmik_robot *robot = ik->robot;
-    swarmik_real x[IK_LANES], y[IK_LANES], z[IK_LANES], th[IK_LANES], s[IK_LANES], c[IK_LANES];
+    const int n = robot->n;
+    swarmik_real th[SWARMIK_MAX_JOINTS][IK_LANES], sh[SWARMIK_MAX_JOINTS][IK_LANES];
+    swarmik_real sr[SWARMIK_MAX_JOINTS][IK_LANES], cm1[SWARMIK_MAX_JOINTS][IK_LANES];
+    swarmik_real ts[IK_LANES], tc[IK_LANES], x[IK_LANES], y[IK_LANES], z[IK_LANES], bad[IK_LANES];
     int i, k;
-    const swarmik_real *row[IK_LANES];
     for (k = 0; k < IK_LANES; k++) {
-        x[k] = y[k] = z[k] = 0;
-        row[k] = q + (long)(k < m ? k : 0) * stride; /* idle lanes redo the first point */
+        const swarmik_real *row = q + (long)(k < m ? k : 0) * stride; /* idle lanes redo the first */
+        for (i = 0; i < n; i++)
+            th[i][k] = row[i] + robot->joint[i].theta_offset;
+        x[k] = y[k] = z[k] = bad[k] = 0;
     }
-    for (i = robot->n - 1; i >= 0; i--) {
-        const swarmik_real off = robot->joint[i].theta_offset;
-        for (k = 0; k < IK_LANES; k++)
-            th[k] = row[k][i] + off;
-        sincos_lanes(th, s, c);
-        joint_lanes(robot, i, c, s, x, y, z);
+    for (i = 0; i < n; i++)
+        reduce_lanes(th[i], sh[i], sr[i], cm1[i], bad);
+    for (i = n - 1; i >= 0; i--) {
+        table_lanes(sh[i], ts, tc);
+        joint_lanes(robot, i, ts, tc, sr[i], cm1[i], x, y, z);
     }
-    for (k = 0; k < IK_LANES; k++) {
-        swarmik_real dx = x[k] - ik->target[0], dy = y[k] - ik->target[1], dz = z[k] - ik->target[2];
-        th[k] = r_sqrt(dx * dx + dy * dy + dz * dz);
+    for (k = 0; k < m; k++) {
+        if (bad[k] != 0) {
+            swarmik_real p[3]; /* swarmik_ik_objective_fast */
+            swarmik_fk_position_fast(robot, q + (long)k * stride, p);
+            f[k] = swarmik_distance(p, ik->target);
+        } else {
+            swarmik_real dx = x[k] - ik->target[0], dy = y[k] - ik->target[1], dz = z[k] - ik->target[2];
+            f[k] = r_sqrt(dx * dx + dy * dy + dz * dz);
+        }
     }
-    for (k = 0; k < m; k++)
-        f[k] = th[k];
 }
 
 static void ik_batch_fast(void *ctx, const swarmik_real *x, int stride, int count, int dim,
