@@ -44,12 +44,13 @@ typedef struct swarmik_incremental {
 } swarmik_incremental;
 
 /*
- * Optional: the objective of count points at once, point k at x + k * stride
- * (dim values each), into f[k]: the same bits as objective() gives for each
- * (a NaN too; the solver maps it as swarmik_problem_eval does).  PSO hands
- * its whole swarm to it; a problem can then evaluate the points side by
- * side (IK: the FK of all particles in structure-of-arrays form, which the
- * compiler vectorises).  ctx is the problem's.
+ * Optional: the objective of count points at once, structure of arrays:
+ * value j of point k at x[j * stride + k] (stride >= count), into f[k]: the
+ * same bits as objective() gives for each (a NaN too; the solver maps it as
+ * swarmik_problem_eval does).  PSO hands each block of its swarm to it; a
+ * problem can then evaluate the points side by side (IK: the FK of the
+ * particles lane by lane, which the compiler vectorises).  ctx is the
+ * problem's.
  */
 typedef void (*swarmik_batch_fn)(void *ctx, const swarmik_real *x, int stride, int count, int dim,
                                  swarmik_real f[]);

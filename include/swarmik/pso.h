@@ -39,15 +39,22 @@ typedef struct swarmik_pso_config {
 /*
  * Particles moved ahead of their evaluation at a time (pso.c): the
  * iteration goes block by block, the block's random numbers drawn at once
- * and, for a problem with a batch hook, its particles evaluated together.
+ * and, for a problem with a batch hook, its particles moved side by side
+ * and evaluated together.
  */
 #define SWARMIK_PSO_BLOCK 32
+/* SWARMIK_MAX_POP rounded up to whole blocks: the last block's moves run
+ * over all its lanes (the ones past the swarm are zeros, never used). */
+#define SWARMIK_PSO_POP_PAD \
+    ((SWARMIK_MAX_POP + SWARMIK_PSO_BLOCK - 1) / SWARMIK_PSO_BLOCK * SWARMIK_PSO_BLOCK)
 
 /*
- * Solver state, caller-owned.  Size: about 3 * SWARMIK_MAX_POP *
+ * Solver state, caller-owned.  Size: about 3 * SWARMIK_PSO_POP_PAD *
  * SWARMIK_MAX_DIM + 4 * SWARMIK_PSO_BLOCK * SWARMIK_MAX_DIM reals (272 KiB in
- * double with the defaults; 29 KiB in float for -DSWARMIK_MAX_DIM=7
- * -DSWARMIK_MAX_POP=300).  sizeof tells exactly.
+ * double with the defaults; 31 KiB in float for -DSWARMIK_MAX_DIM=7
+ * -DSWARMIK_MAX_POP=300).  sizeof tells exactly.  The swarm is kept as
+ * structure of arrays, coordinate j of particle i at x[j][i], so that the
+ * moves of a block are loops over particles that the compiler vectorises.
  */
 typedef struct swarmik_pso {
     swarmik_pso_config cfg;
@@ -56,16 +63,17 @@ typedef struct swarmik_pso {
     swarmik_rng rng;
     double t0;
     swarmik_real vmax[SWARMIK_MAX_DIM];
-    swarmik_real x[SWARMIK_MAX_POP][SWARMIK_MAX_DIM];
-    swarmik_real v[SWARMIK_MAX_POP][SWARMIK_MAX_DIM];
-    swarmik_real p[SWARMIK_MAX_POP][SWARMIK_MAX_DIM]; /* personal bests */
-    swarmik_real pf[SWARMIK_MAX_POP];                 /* their values */
-    swarmik_result result;                            /* x is the global best */
-    /* one block (pso.c): its draws, its moved particles, their values */
-    swarmik_real draws[SWARMIK_PSO_BLOCK * 2 * SWARMIK_MAX_DIM];
-    swarmik_real xn[SWARMIK_PSO_BLOCK][SWARMIK_MAX_DIM];
-    swarmik_real vn[SWARMIK_PSO_BLOCK][SWARMIK_MAX_DIM];
+    swarmik_real x[SWARMIK_MAX_DIM][SWARMIK_PSO_POP_PAD];
+    swarmik_real v[SWARMIK_MAX_DIM][SWARMIK_PSO_POP_PAD];
+    swarmik_real p[SWARMIK_MAX_DIM][SWARMIK_PSO_POP_PAD]; /* personal bests */
+    swarmik_real pf[SWARMIK_PSO_POP_PAD];                 /* their values */
+    swarmik_result result;                                /* x is the global best */
+    /* one block (pso.c): its draws r1, r2, its moved particles, their values */
+    swarmik_real draws[2][SWARMIK_MAX_DIM][SWARMIK_PSO_BLOCK];
+    swarmik_real xn[SWARMIK_MAX_DIM][SWARMIK_PSO_BLOCK];
+    swarmik_real vn[SWARMIK_MAX_DIM][SWARMIK_PSO_BLOCK];
     swarmik_real fn[SWARMIK_PSO_BLOCK];
+    swarmik_real row[SWARMIK_MAX_DIM]; /* one particle's coordinates side by side */
 } swarmik_pso;
 
 /* Constriction PSO with the paper's 300 particles and 500 iterations. */

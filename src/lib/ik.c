@@ -1,7 +1,6 @@
 /* ik.c - position IK as a problem: objective, incremental form, refinement, verdict. */
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 #include "swarmik/ik.h"
 #include "swarmik/kinematics.h"
 #include "swarmik/refine.h"
@@ -162,10 +161,14 @@ static void table_lanes(const swarmik_real shifted[IK_LANES], swarmik_real ts[IK
 {
     int k;
     for (k = 0; k < IK_LANES; k++) {
-        ik_bits b;
-        memcpy(&b, &shifted[k], sizeof b);
-        ts[k] = swarmik_ft_table[b & 63u][0];
-        tc[k] = swarmik_ft_table[b & 63u][1];
+        union { /* C99 6.5.2.3: the bytes reinterpreted (string.h's memcpy is no
+                 * freestanding header) */
+            swarmik_real r;
+            ik_bits b;
+        } u;
+        u.r = shifted[k];
+        ts[k] = swarmik_ft_table[u.b & 63u][0];
+        tc[k] = swarmik_ft_table[u.b & 63u][1];
     }
 }
 
@@ -190,6 +193,8 @@ static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real ts
     }
 }
 
+/* Points 0..m-1 (m <= IK_LANES) of the batch at q: value j of point k at
+ * q[j * stride + k]. */
 static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stride, int m,
                            swarmik_real f[])
 {
@@ -199,12 +204,17 @@ static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stri
     swarmik_real sr[SWARMIK_MAX_JOINTS][IK_LANES], cm1[SWARMIK_MAX_JOINTS][IK_LANES];
     swarmik_real ts[IK_LANES], tc[IK_LANES], x[IK_LANES], y[IK_LANES], z[IK_LANES], bad[IK_LANES];
     int i, k;
-    for (k = 0; k < IK_LANES; k++) {
-        const swarmik_real *row = q + (long)(k < m ? k : 0) * stride; /* idle lanes redo the first */
-        for (i = 0; i < n; i++)
-            th[i][k] = row[i] + robot->joint[i].theta_offset;
-        x[k] = y[k] = z[k] = bad[k] = 0;
+    for (i = 0; i < n; i++) {
+        const swarmik_real off = robot->joint[i].theta_offset, *qi = q + (long)i * stride;
+        if (m == IK_LANES)
+            for (k = 0; k < IK_LANES; k++)
+                th[i][k] = qi[k] + off;
+        else
+            for (k = 0; k < IK_LANES; k++)
+                th[i][k] = qi[k < m ? k : 0] + off; /* idle lanes redo the first point */
     }
+    for (k = 0; k < IK_LANES; k++)
+        x[k] = y[k] = z[k] = bad[k] = 0;
     for (i = 0; i < n; i++)
         reduce_lanes(th[i], sh[i], sr[i], cm1[i], bad);
     for (i = n - 1; i >= 0; i--) {
@@ -213,8 +223,10 @@ static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stri
     }
     for (k = 0; k < m; k++) {
         if (bad[k] != 0) {
-            swarmik_real p[3]; /* swarmik_ik_objective_fast */
-            swarmik_fk_position_fast(robot, q + (long)k * stride, p);
+            swarmik_real qk[SWARMIK_MAX_JOINTS], p[3]; /* swarmik_ik_objective_fast */
+            for (i = 0; i < n; i++)
+                qk[i] = q[(long)i * stride + k];
+            swarmik_fk_position_fast(robot, qk, p);
             f[k] = swarmik_distance(p, ik->target);
         } else {
             swarmik_real dx = x[k] - ik->target[0], dy = y[k] - ik->target[1], dz = z[k] - ik->target[2];
@@ -230,8 +242,7 @@ static void ik_batch_fast(void *ctx, const swarmik_real *x, int stride, int coun
     int b;
     (void)dim;
     for (b = 0; b < count; b += IK_LANES)
-        ik_batch_lanes(ik, x + (long)b * stride, stride, count - b < IK_LANES ? count - b : IK_LANES,
-                       f + b);
+        ik_batch_lanes(ik, x + b, stride, count - b < IK_LANES ? count - b : IK_LANES, f + b);
 }
 
 swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim)

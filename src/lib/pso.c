@@ -85,21 +85,32 @@ static swarmik_solver_limits limits_of(const swarmik_pso *pso)
     return lim;
 }
 
-/* Particle i (at x[i]) has value f: count it, keep it as the best or its own best. */
-static void take_value(swarmik_pso *pso, int i, swarmik_real f)
+/* Particle i, whose coordinates are also in row[], has value f: count it,
+ * keep it as the best or its own best. */
+static void take_value(swarmik_pso *pso, int i, const swarmik_real row[], swarmik_real f)
 {
-    swarmik_solver_offer(&pso->result, pso->x[i], f);
+    swarmik_solver_offer(&pso->result, row, f);
     if (f < pso->pf[i]) {
         int j;
         pso->pf[i] = f;
         for (j = 0; j < pso->problem.dim; j++)
-            pso->p[i][j] = pso->x[i][j];
+            pso->p[j][i] = row[j];
     }
+}
+
+/* Particle i's coordinates side by side in pso->row. */
+static const swarmik_real *row_of(swarmik_pso *pso, int i)
+{
+    int j;
+    for (j = 0; j < pso->problem.dim; j++)
+        pso->row[j] = pso->x[j][i];
+    return pso->row;
 }
 
 static void evaluate_particle(swarmik_pso *pso, int i)
 {
-    take_value(pso, i, swarmik_problem_eval(&pso->problem, pso->x[i]));
+    const swarmik_real *row = row_of(pso, i);
+    take_value(pso, i, row, swarmik_problem_eval(&pso->problem, row));
 }
 
 swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
@@ -127,20 +138,28 @@ swarmik_status swarmik_pso_init(swarmik_pso *pso, const swarmik_pso_config *cfg,
     swarmik_solver_begin(&pso->hooks, hooks, &pso->t0, &pso->result, problem->dim);
     for (j = 0; j < problem->dim; j++)
         pso->vmax[j] = cfg->vmax_frac * (problem->hi[j] - problem->lo[j]);
+    /* The lanes past the swarm (in the last block) are moved with the
+     * rest, never used: zeros, so that no lane reads indeterminate values. */
+    for (j = 0; j < problem->dim; j++)
+        for (i = cfg->particles; i < SWARMIK_PSO_POP_PAD; i++)
+            pso->x[j][i] = pso->v[j][i] = pso->p[j][i] = 0;
+    for (j = 0; j < problem->dim; j++)
+        for (i = 0; i < SWARMIK_PSO_BLOCK; i++)
+            pso->draws[0][j][i] = pso->draws[1][j][i] = 0;
     for (i = 0; i < cfg->particles; i++) {
         for (j = 0; j < problem->dim; j++) {
-            pso->x[i][j] = swarmik_rng_range(&pso->rng, problem->lo[j], problem->hi[j]);
-            pso->v[i][j] = swarmik_rng_range(&pso->rng, -pso->vmax[j], pso->vmax[j]);
+            pso->x[j][i] = swarmik_rng_range(&pso->rng, problem->lo[j], problem->hi[j]);
+            pso->v[j][i] = swarmik_rng_range(&pso->rng, -pso->vmax[j], pso->vmax[j]);
             /* a warm start: particle 0 there, the draws made all the same */
             if (i == 0 && cfg->start != NULL)
-                pso->x[i][j] = cfg->start[j];
+                pso->x[j][i] = cfg->start[j];
         }
         pso->pf[i] = R_HUGE;
         evaluate_particle(pso, i);
         if (pso->pf[i] == R_HUGE) {
             /* f = +inf never beats the initial value: still remember where it was. */
             for (j = 0; j < problem->dim; j++)
-                pso->p[i][j] = pso->x[i][j];
+                pso->p[j][i] = pso->x[j][i];
         }
     }
     lim = limits_of(pso);
@@ -160,38 +179,90 @@ static swarmik_real inertia(const swarmik_pso *pso)
 }
 
 /*
- * Particle i's move (Eq. 11-12) with its draws r (r1, r2 per dimension), from
- * x[i], v[i] into xo, vo (which may be x[i], v[i]).
+ * Particle i's move (Eq. 11-12) with its draws r1, r2 (draws[.][j][k]), in
+ * place and into pso->row.  move_block does the same arithmetic lane by lane.
  */
-static void move_into(const swarmik_pso *pso, int i, const swarmik_real r[], swarmik_real w,
-                      swarmik_real chi, swarmik_real xo[], swarmik_real vo[])
+static void move_particle(swarmik_pso *pso, int i, int k, swarmik_real w, swarmik_real chi)
 {
-    /* Locals, so the compiler need not reload them after every store to xo and vo. */
     const swarmik_real *g = pso->result.x, *lo = pso->problem.lo, *hi = pso->problem.hi;
     const swarmik_real c1 = pso->cfg.c1, c2 = pso->cfg.c2;
-    const swarmik_real *xi = pso->x[i], *vi = pso->v[i], *pi = pso->p[i];
     const int dim = pso->problem.dim;
     int j;
     for (j = 0; j < dim; j++) {
-        swarmik_real r1 = r[2 * j], r2 = r[2 * j + 1];
-        swarmik_real x = xi[j];
-        swarmik_real v = chi * (w * vi[j] + c1 * r1 * (pi[j] - x) + c2 * r2 * (g[j] - x));
+        swarmik_real r1 = pso->draws[0][j][k], r2 = pso->draws[1][j][k];
+        swarmik_real x = pso->x[j][i];
+        swarmik_real v = chi * (w * pso->v[j][i] + c1 * r1 * (pso->p[j][i] - x) + c2 * r2 * (g[j] - x));
         v = swarmik_solver_clamp(v, -pso->vmax[j], pso->vmax[j]);
         x += v;
         if (x < lo[j] || x > hi[j]) {
             x = swarmik_solver_clamp(x, lo[j], hi[j]);
             v = 0;
         }
-        xo[j] = x;
-        vo[j] = v;
+        pso->row[j] = pso->x[j][i] = x;
+        pso->v[j][i] = v;
+    }
+}
+
+/* The constants of one coordinate's move (move_lanes). */
+typedef struct move_consts {
+    swarmik_real w, chi, c1, c2, g, lo, hi, vmin, vmax;
+} move_consts;
+
+/*
+ * move_particle's arithmetic on SWARMIK_PSO_BLOCK lanes of one coordinate:
+ * a loop of constant length, which gcc vectorises (restrict: the lanes do
+ * not overlap).  Each comparison becomes a select of its own, on every
+ * lane; the clamps one after the other give swarmik_solver_clamp's values
+ * as lo <= hi.
+ */
+static void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
+                       const swarmik_real *restrict vi, const swarmik_real *restrict pi,
+                       const swarmik_real *restrict r1, const swarmik_real *restrict r2,
+                       swarmik_real *restrict xo, swarmik_real *restrict vo)
+{
+    const swarmik_real w = m->w, chi = m->chi, c1 = m->c1, c2 = m->c2, g = m->g;
+    const swarmik_real lo = m->lo, hi = m->hi, vmin = m->vmin, vmax = m->vmax;
+    int k;
+    for (k = 0; k < SWARMIK_PSO_BLOCK; k++) {
+        swarmik_real x = xi[k], xc;
+        swarmik_real v = chi * (w * vi[k] + c1 * r1[k] * (pi[k] - x) + c2 * r2[k] * (g - x));
+        v = v < vmin ? vmin : v;
+        v = v > vmax ? vmax : v;
+        x += v;
+        xc = x < lo ? lo : x;
+        xc = xc > hi ? hi : xc;
+        v = x < lo ? 0 : v;
+        v = x > hi ? 0 : v;
+        xo[k] = xc;
+        vo[k] = v;
+    }
+}
+
+/* Every lane of the block at `first` moved into xn, vn. */
+static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real chi)
+{
+    move_consts m;
+    int j;
+    m.w = w;
+    m.chi = chi;
+    m.c1 = pso->cfg.c1;
+    m.c2 = pso->cfg.c2;
+    for (j = 0; j < pso->problem.dim; j++) {
+        m.g = pso->result.x[j];
+        m.lo = pso->problem.lo[j];
+        m.hi = pso->problem.hi[j];
+        m.vmax = pso->vmax[j];
+        m.vmin = -pso->vmax[j];
+        move_lanes(&m, &pso->x[j][first], &pso->v[j][first], &pso->p[j][first], pso->draws[0][j],
+                   pso->draws[1][j], pso->xn[j], pso->vn[j]);
     }
 }
 
 /*
  * A block of nb particles from `first` with the batch hook.  The iteration is
  * asynchronous (a particle moves towards the global best as it is after the
- * particles before it), so: move the rest of the block towards today's best,
- * evaluate it in one call, take the values in order, and when one of them
+ * particles before it), so: move the block towards today's best, evaluate
+ * the rest of it in one call, take the values in order, and when one of them
  * moves the global best, move and evaluate the particles after it again.
  * The best moves about 0.2 times per iteration at the paper's settings; the
  * answers are those of one particle after the other, bit for bit.
@@ -201,17 +272,17 @@ static void block_batched(swarmik_pso *pso, int first, int nb, swarmik_real w, s
     const int dim = pso->problem.dim;
     int i = 0, pass, k, j;
     for (pass = 0; pass < nb && i < nb; pass++) {
-        for (k = i; k < nb; k++)
-            move_into(pso, first + k, &pso->draws[k * 2 * dim], w, chi, pso->xn[k], pso->vn[k]);
-        pso->problem.batch(pso->problem.ctx, pso->xn[i], SWARMIK_MAX_DIM, nb - i, dim, &pso->fn[i]);
+        move_block(pso, first, w, chi);
+        pso->problem.batch(pso->problem.ctx, &pso->xn[0][i], SWARMIK_PSO_BLOCK, nb - i, dim,
+                           &pso->fn[i]);
         for (k = i; k < nb; k++) {
             long best = pso->result.best_evaluation;
             swarmik_real f = pso->fn[k];
             for (j = 0; j < dim; j++) {
-                pso->x[first + k][j] = pso->xn[k][j];
-                pso->v[first + k][j] = pso->vn[k][j];
+                pso->row[j] = pso->x[j][first + k] = pso->xn[j][k];
+                pso->v[j][first + k] = pso->vn[j][k];
             }
-            take_value(pso, first + k, f == f ? f : R_HUGE); /* as swarmik_problem_eval */
+            take_value(pso, first + k, pso->row, f == f ? f : R_HUGE); /* as swarmik_problem_eval */
             if (pso->result.best_evaluation != best) {
                 k++;
                 break;
@@ -220,6 +291,29 @@ static void block_batched(swarmik_pso *pso, int first, int nb, swarmik_real w, s
         i = k;
     }
 }
+
+/*
+ * The block's draws, in the stream's order (particle by particle, r1 and r2
+ * of each coordinate), into draws[0][j][k] and draws[1][j][k].
+ */
+static void draw_block(swarmik_pso *pso, int nb)
+{
+    swarmik_pcg32_fill_pairs(&pso->rng, pso->draws[0][0], pso->draws[1][0], SWARMIK_PSO_BLOCK,
+                             pso->problem.dim, nb);
+}
+
+/*
+ * Moving a block side by side pays where the compiler has vector registers
+ * (x86-64's SSE2, NEON); elsewhere (Cortex-M4F) moving and evaluating one
+ * particle after the other is cheaper.  The same bits either way.
+ */
+#ifndef SWARMIK_PSO_BATCHED
+#if defined(__SSE2__) || defined(__ARM_NEON) || defined(__ALTIVEC__) || defined(__wasm_simd128__)
+#define SWARMIK_PSO_BATCHED 1
+#else
+#define SWARMIK_PSO_BATCHED 0
+#endif
+#endif
 
 swarmik_status swarmik_pso_step(swarmik_pso *pso)
 {
@@ -244,15 +338,14 @@ swarmik_status swarmik_pso_step(swarmik_pso *pso)
         int nb = pso->cfg.particles - i < SWARMIK_PSO_BLOCK ? pso->cfg.particles - i
                                                             : SWARMIK_PSO_BLOCK;
         int k;
-        swarmik_pcg32_fill_unit(&pso->rng, pso->draws, nb * 2 * pso->problem.dim);
-        if (pso->problem.batch != NULL) {
+        draw_block(pso, nb);
+        if (SWARMIK_PSO_BATCHED && pso->problem.batch != NULL) {
             block_batched(pso, i, nb, w, chi);
             continue;
         }
         for (k = 0; k < nb; k++) {
-            move_into(pso, i + k, &pso->draws[k * 2 * pso->problem.dim], w, chi, pso->x[i + k],
-                      pso->v[i + k]);
-            evaluate_particle(pso, i + k);
+            move_particle(pso, i + k, k, w, chi);
+            take_value(pso, i + k, pso->row, swarmik_problem_eval(&pso->problem, pso->row));
         }
     }
     lim = limits_of(pso);

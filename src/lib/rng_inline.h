@@ -46,31 +46,39 @@ static inline swarmik_real swarmik_pcg32_to_unit(uint32_t u)
 }
 
 /*
- * count calls of swarmik_pcg32_unit at once: the same values in the same
- * order, the same final state.  The states are a linear congruence,
- * s' = a s + c, so four consecutive ones come from one by the constants of
- * 1..4 steps (s + k = a^k s + c (a^(k-1) + ... + 1)), side by side: the
- * 64-bit multiply chain, the cost of one draw after another, shrinks to one
- * link per four draws.  PSO takes its draws for a block of particles so.
+ * 2 * dim * points calls of swarmik_pcg32_unit at once (the same values in
+ * the same order, the same final state), point k's pair j (its draws 2j and
+ * 2j + 1) into r1[j * stride + k] and r2[j * stride + k].  The states are a
+ * linear congruence, s' = a s + c, so four consecutive ones come from one
+ * by the constants of 1..4 steps (s + k = a^k s + c (a^(k-1) + ... + 1)),
+ * side by side: the 64-bit multiply chain, the cost of one draw after
+ * another, shrinks to one link per four draws.  PSO takes the draws of a
+ * block of particles so.
  */
-static inline void swarmik_pcg32_fill_unit(swarmik_rng *rng, swarmik_real out[], int count)
+static inline void swarmik_pcg32_fill_pairs(swarmik_rng *rng, swarmik_real r1[], swarmik_real r2[],
+                                            int stride, int dim, int points)
 {
     const uint64_t a = SWARMIK_PCG32_MULT, c = rng->inc;
     const uint64_t m2 = a * a, m3 = m2 * a, m4 = m2 * m2;
     const uint64_t c2 = a * c + c, c3 = a * c2 + c, c4 = a * c3 + c;
     uint64_t st = rng->state;
-    int k = 0;
-    for (; k + 4 <= count; k += 4) {
-        uint64_t s1 = a * st + c, s2 = m2 * st + c2, s3 = m3 * st + c3;
-        out[k] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));
-        out[k + 1] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s1));
-        out[k + 2] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s2));
-        out[k + 3] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s3));
-        st = m4 * st + c4;
-    }
-    for (; k < count; k++) {
-        out[k] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));
-        st = a * st + c;
+    int k, j;
+    for (k = 0; k < points; k++) {
+        swarmik_real *o1 = r1 + k, *o2 = r2 + k;
+        for (j = 0; j + 2 <= dim; j += 2) {
+            uint64_t s1 = a * st + c, s2 = m2 * st + c2, s3 = m3 * st + c3;
+            o1[(long)j * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));
+            o2[(long)j * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s1));
+            o1[(long)(j + 1) * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s2));
+            o2[(long)(j + 1) * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s3));
+            st = m4 * st + c4;
+        }
+        if (j < dim) {
+            uint64_t s1 = a * st + c;
+            o1[(long)j * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(st));
+            o2[(long)j * stride] = swarmik_pcg32_to_unit(swarmik_pcg32_output(s1));
+            st = m2 * st + c2;
+        }
     }
     rng->state = st;
 }

@@ -146,16 +146,21 @@ static double batch_ns(void)
 {
     swarmik_real target[3] = {SWARMIK_R(0.3), SWARMIK_R(0.4), SWARMIK_R(0.5)};
     swarmik_real f[SWARMIK_PSO_BLOCK];
+    static swarmik_real fkt[SWARMIK_MAX_JOINTS][FK_VECTORS]; /* the hook's structure of arrays */
     swarmik_problem prob;
     swarmik_ik ik;
     double acc = 0, t;
     long i;
+    int j;
     swarmik_ik_init(&ik, &robot, target, &prob);
     if (prob.batch == NULL)
         return 0;
+    for (i = 0; i < FK_VECTORS; i++)
+        for (j = 0; j < robot.n; j++)
+            fkt[j][i] = fkq[i][j];
     t = now_s();
     for (i = 0; i < FK_CALLS; i += SWARMIK_PSO_BLOCK) {
-        prob.batch(&ik, fkq[i & (FK_VECTORS - 1)], SWARMIK_MAX_JOINTS, SWARMIK_PSO_BLOCK, robot.n, f);
+        prob.batch(&ik, &fkt[0][i & (FK_VECTORS - 1)], FK_VECTORS, SWARMIK_PSO_BLOCK, robot.n, f);
         acc += (double)f[0];
     }
     t = now_s() - t;

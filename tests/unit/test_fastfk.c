@@ -239,7 +239,7 @@ static int same_real(swarmik_real a, swarmik_real b)
     return memcmp(&a, &b, sizeof a) == 0 || (a != a && b != b);
 }
 
-static swarmik_real bq[200][SWARMIK_MAX_DIM], bf[200];
+static swarmik_real bq[200][SWARMIK_MAX_DIM], bt[SWARMIK_MAX_DIM][200], bf[200];
 
 /*
  * The batch hook gives each point the objective's own bits: random joints,
@@ -266,9 +266,12 @@ START_TEST(batch_fk_same_bits)
         bq[3 * i + 1][i % 7] = (swarmik_real)odd[i];
     bq[100][2] = (swarmik_real)NAN;
     bq[101][0] = (swarmik_real)INFINITY;
+    for (i = 0; i < 200; i++) /* the hook's structure of arrays */
+        for (j = 0; j < r.n; j++)
+            bt[j][i] = bq[i][j];
     for (start = 0, count = 1; start + count <= 200; start += count, count++) {
         memset(bf, 0, sizeof bf);
-        p.batch(p.ctx, bq[start], SWARMIK_MAX_DIM, count, r.n, &bf[start]);
+        p.batch(p.ctx, &bt[0][start], 200, count, r.n, &bf[start]);
         for (k = start; k < start + count; k++)
             ck_assert_msg(same_real(bf[k], p.objective(p.ctx, bq[k], r.n)), "point %d of %d", k - start, count);
     }
@@ -318,20 +321,25 @@ START_TEST(pso_batch_same_bits)
 }
 END_TEST
 
-/* PSO's block draws: the values and the state of one draw after another. */
+/* PSO's block draws: the values and the state of one draw after another,
+ * point by point, r1 and r2 of each coordinate. */
 START_TEST(pcg32_fill_is_the_stream)
 {
-    swarmik_real out[64];
+    swarmik_real r1[10][8], r2[10][8];
     swarmik_rng a, b;
-    int n, k;
-    for (n = 0; n <= 64; n++) {
-        swarmik_rng_seed(&a, 42u + (uint64_t)n, 54u);
-        b = a;
-        swarmik_pcg32_fill_unit(&a, out, n);
-        for (k = 0; k < n; k++)
-            ck_assert(same_real(out[k], swarmik_pcg32_unit(&b)));
-        ck_assert(a.state == b.state && a.inc == b.inc);
-    }
+    int dim, pts, k, j;
+    for (dim = 0; dim <= 9; dim++)
+        for (pts = 0; pts <= 8; pts++) {
+            swarmik_rng_seed(&a, 42u + (uint64_t)(dim * 9 + pts), 54u);
+            b = a;
+            swarmik_pcg32_fill_pairs(&a, r1[0], r2[0], 8, dim, pts);
+            for (k = 0; k < pts; k++)
+                for (j = 0; j < dim; j++) {
+                    ck_assert(same_real(r1[j][k], swarmik_pcg32_unit(&b)));
+                    ck_assert(same_real(r2[j][k], swarmik_pcg32_unit(&b)));
+                }
+            ck_assert(a.state == b.state && a.inc == b.inc);
+        }
 }
 END_TEST
 

@@ -79,8 +79,14 @@ START_TEST(never_leaves_limits)
             swarmik_status st = swarmik_pso_step(&pso);
             ck_assert(st == SWARMIK_OK || (st == SWARMIK_DONE && it == 199));
             for (i = 0; i < c.particles; i++) {
-                ck_assert(inside_box(&p, pso.x[i]));
-                ck_assert(inside_box(&p, pso.p[i]));
+                swarmik_real xi[5], pi[5]; /* the swarm is kept as structure of arrays */
+                int j;
+                for (j = 0; j < 5; j++) {
+                    xi[j] = pso.x[j][i];
+                    pi[j] = pso.p[j][i];
+                }
+                ck_assert(inside_box(&p, xi));
+                ck_assert(inside_box(&p, pi));
             }
         }
         ck_assert_int_eq(swarmik_pso_step(&pso), SWARMIK_DONE);
