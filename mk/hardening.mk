@@ -187,11 +187,17 @@ VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
 
 .PHONY: memcheck memcheck-one
 
+# MEMCHECK_REALS: the precisions to run (CI runs double only: valgrind is the
+# slowest stage, and make sanitize already runs every suite in both).
+MEMCHECK_REALS ?= double float
+
 memcheck:
 	@sh mk/deps.sh memcheck
-	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=double CFLAGS='-O1 -g' memcheck-one
-	$(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=float CFLAGS='-O1 -g' memcheck-one
-	@echo "memcheck: CLI tests, fault tests and fuzz replays clean under valgrind, double and float"
+	@for r in $(MEMCHECK_REALS); do \
+	    case $$r in double|float) ;; *) echo "memcheck: MEMCHECK_REALS: '$$r' is not double or float"; exit 2;; esac; \
+	    $(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=$$r CFLAGS='-O1 -g' memcheck-one || exit 1; \
+	done
+	@echo "memcheck: CLI tests, fault tests and fuzz replays clean under valgrind ($(MEMCHECK_REALS))"
 
 memcheck-one: $(CLI) $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@rm -rf $(BUILD)/vg && mkdir -p $(BUILD)/vg
