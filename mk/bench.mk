@@ -128,7 +128,7 @@ bench-readme: bench
 	sh mk/readme_perf.sh $(BUILD) README.md
 
 # make bench-paths (part of make bench): the issue-13 numbers on a smooth joint path of
-# BENCH_TARGETS points: cold against --follow (scripts/path_bench.sh).
+# BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
 .PHONY: bench-paths
 bench: bench-paths
 KDL_PATH := $(BUILD)/kdl_path
@@ -139,8 +139,8 @@ $(KDL_PATH): src/tools/kdl_path.cpp
 bench-paths: $(CLI)
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
 	    $(MAKE) --no-print-directory $(KDL_PATH) >/dev/null; then \
-	    SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh scripts/path_bench.sh $(BENCH_TARGETS); \
+	    SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh mk/path_bench.sh $(BENCH_TARGETS); \
 	else \
 	    echo "(the KDL warm-start row is skipped: Orocos KDL or $(CXX) not installed: sh mk/deps.sh bench)"; \
-	    SWARMIK=$(CLI) sh scripts/path_bench.sh $(BENCH_TARGETS); \
+	    SWARMIK=$(CLI) sh mk/path_bench.sh $(BENCH_TARGETS); \
 	fi

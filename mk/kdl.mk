@@ -8,7 +8,7 @@
 #               1e-12 rad.  Double precision only (a float build prints that it
 #               is skipped).  Needs g++, liborocos-kdl-dev, libkdl-parser-dev and
 #               liburdfdom-dev (mk/deps.sh kdl); skipped with a message without.
-#   make kdl-table   the README's table of worst differences (scripts/kdl_table.sh)
+#   make kdl-table   the README's table of worst differences (mk/kdl_table.sh)
 
 KDL_CHECK := $(BUILD)/kdl_check
 CXX ?= g++
@@ -33,4 +33,4 @@ kdl-test: $(CLI)
 
 kdl-table:
 	@$(MAKE) --no-print-directory REAL=double kdl-test >/dev/null
-	@sh scripts/kdl_table.sh $(BUILD)/kdl-check.txt
+	@sh mk/kdl_table.sh $(BUILD)/kdl-check.txt

@@ -7,9 +7,9 @@
 #      KDL's FK of the same URDF (kdl_parser): 1e-12 m and 1e-12 rad;
 #   3. the chain as `swarmik robot` prints it, read back as a robot file: the same;
 #   4. the preset robot file in data/robots, if the chain has one: the same, and
-#      it must be what scripts/robot_presets.sh writes today.
+#      it must be what mk/robot_presets.sh writes today.
 # SUMMARY gets one line per chain: file|base|tip|joints|worst m|worst rad
-# (the worst of 2-4), for scripts/kdl_table.sh.  Run from the top of the tree.
+# (the worst of 2-4), for mk/kdl_table.sh.  Run from the top of the tree.
 set -u
 S=${1:?usage: run.sh SWARMIK KDL_CHECK SUMMARY}
 K=${2:?usage: run.sh SWARMIK KDL_CHECK SUMMARY}
@@ -49,9 +49,9 @@ while IFS='|' read -r urdf base tip csv; do
         "$S" fk --pose --robot "$csv" "$T/q.csv" > "$T/p_preset.csv" 2> "$T/err" ||
             fail "$csv: fk --pose: $(head -1 "$T/err")"
         check "$csv" "$urdf" "$base" "$tip" "$T/p_preset.csv"
-        # the preset is today's robot output (scripts/robot_presets.sh)
+        # the preset is today's robot output (mk/robot_presets.sh)
         if sed -n '3,$p' "$csv" | cmp -s - "$T/robot.csv"; then passed=$((passed + 1)); else
-            fail "$csv is not what scripts/robot_presets.sh writes now"; fi
+            fail "$csv is not what mk/robot_presets.sh writes now"; fi
     fi
     joints=$(sed -n 's/.*vectors, \([0-9]*\) joints.*/\1/p' "$T/lines" | head -1)
     awk -v f="$urdf" -v b="$base" -v t="$tip" -v j="$joints" '

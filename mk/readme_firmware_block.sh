@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/readme_firmware_block.sh LOG [README] - the README's copy of what the firmware image
+# mk/readme_firmware_block.sh LOG [README] - the README's copy of what the firmware image
 # prints, from a real run: `make firmware-run 2>&1 | tee build/fw.log` (or a `make test` log),
 # then this script: the lines from the image's banner to its PASS/FAIL line replace the block
 # between the README's firmware-output markers.

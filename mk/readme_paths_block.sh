@@ -1,6 +1,6 @@
 #!/bin/sh
-# scripts/readme_paths_block.sh LOG [README] - the README's copy of `make bench-paths`, from a real
-# run: `make bench-paths > build/bench-paths.out && sh scripts/readme_paths_block.sh build/bench-paths.out`.
+# mk/readme_paths_block.sh LOG [README] - the README's copy of `make bench-paths`, from a real
+# run: `make bench-paths > build/bench-paths.out && sh mk/readme_paths_block.sh build/bench-paths.out`.
 set -eu
 LOG=${1:?usage: readme_paths_block.sh LOG [README]}
 README=${2:-README.md}

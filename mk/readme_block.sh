@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/readme_block.sh NAME FILE [README] - put FILE's lines, as a code block, between the
+# mk/readme_block.sh NAME FILE [README] - put FILE's lines, as a code block, between the
 # README's markers <!-- NAME --> and <!-- end NAME -->, so numbers in the README are copies of a
 # real run's output, never hand-kept.  The readme_*_block.sh scripts pick the lines to copy.
 set -eu

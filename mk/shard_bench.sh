@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/shard_bench.sh [ROWS] - GNU parallel sharding of a swarmik stream:
+# mk/shard_bench.sh [ROWS] - GNU parallel sharding of a swarmik stream:
 # `--pipe -N 25` (one process per 25 rows) against `--pipe --block 1M` (one
 # per MiB), on `fk` of ROWS sampled rows (default 100000), where the work per
 # row is small and process starts show.  Prints both wall times and their

@@ -1,6 +1,6 @@
 #!/bin/sh
-# scripts/readme_test_block.sh LOG [README] - the README's "What make test prints" block from a
-# real run: `make test 2>&1 | tee build/test.log; sh scripts/readme_test_block.sh build/test.log`.
+# mk/readme_test_block.sh LOG [README] - the README's "What make test prints" block from a
+# real run: `make test 2>&1 | tee build/test.log; sh mk/readme_test_block.sh build/test.log`.
 # Keeps the summary line of every suite (counts as printed) and replaces the block between the
 # README's make-test-summary markers; nothing else changes.
 set -eu

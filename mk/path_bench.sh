@@ -1,7 +1,7 @@
 #!/bin/sh
-# scripts/path_bench.sh - the issue-13 path numbers (make bench runs it).
+# mk/path_bench.sh - the issue-13 path numbers (make bench runs it).
 #
-#   SWARMIK=build/swarmik sh scripts/path_bench.sh [POINTS]
+#   SWARMIK=build/swarmik sh mk/path_bench.sh [POINTS]
 #
 # A smooth joint motion of POINTS rows (default 1000; q_j = c_j + 20 sin(2 pi t + j)
 # degrees, inside the paper arm's limits), its targets by `swarmik fk`, then

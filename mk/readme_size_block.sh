@@ -1,6 +1,6 @@
 #!/bin/sh
-# scripts/readme_size_block.sh LOG [README] - the README's copy of `make size`, from a real run:
-# `make size > build/size.log && sh scripts/readme_size_block.sh build/size.log`.  The lines from
+# mk/readme_size_block.sh LOG [README] - the README's copy of `make size`, from a real run:
+# `make size > build/size.log && sh mk/readme_size_block.sh build/size.log`.  The lines from
 # "swarmik sizes:" to the end of the struct table replace the block between the README's
 # size-output markers.
 set -eu

@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/pose_table.sh [BENCH_POSE_OUT] - the README's table of 6-D results, from the
+# mk/pose_table.sh [BENCH_POSE_OUT] - the README's table of 6-D results, from the
 # output of `make bench-pose` (build/bench-pose.out by default; mk/bench_pose.sh writes it).
 set -eu
 F=${1:-build/bench-pose.out}

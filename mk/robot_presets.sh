@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/robot_presets.sh SWARMIK - write data/robots/NAME.csv from each preset URDF.
+# mk/robot_presets.sh SWARMIK - write data/robots/NAME.csv from each preset URDF.
 #
 # The chains are those of tests/kdl/chains whose URDF lies in data/robots/.
 # Run from the top of the tree after a change to the URDF reader or to
@@ -11,7 +11,7 @@ while IFS='|' read -r urdf base tip csv; do
     [ -n "$csv" ] || continue
     {
         echo "# $(basename "$csv"): the chain $base -> $tip of $(basename "$urdf") (see SOURCES.md),"
-        echo "# written by scripts/robot_presets.sh: swarmik robot --robot $urdf --base $base --tip $tip"
+        echo "# written by mk/robot_presets.sh: swarmik robot --robot $urdf --base $base --tip $tip"
         "$S" robot --robot "$urdf" --base "$base" --tip "$tip"
     } > "$csv.tmp"
     mv "$csv.tmp" "$csv"

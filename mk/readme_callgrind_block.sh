@@ -1,6 +1,6 @@
 #!/bin/sh
-# scripts/readme_callgrind_block.sh LOG [README] - the README's copy of `make bench-callgrind`, from
-# a real run: `make bench-callgrind > build/callgrind.out && sh scripts/readme_callgrind_block.sh build/callgrind.out`.
+# mk/readme_callgrind_block.sh LOG [README] - the README's copy of `make bench-callgrind`, from
+# a real run: `make bench-callgrind > build/callgrind.out && sh mk/readme_callgrind_block.sh build/callgrind.out`.
 set -eu
 LOG=${1:?usage: readme_callgrind_block.sh LOG [README]}
 README=${2:-README.md}

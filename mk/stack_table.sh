@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/stack_table.sh [MAKE_STACK_OUTPUT] - the README's stack table from `make stack`
+# mk/stack_table.sh [MAKE_STACK_OUTPUT] - the README's stack table from `make stack`
 # (its output on stdin, or in the file given): the entry points a firmware caller uses.
 set -eu
 awk 'BEGIN { n = split("swarmik_solver_init swarmik_solver_step swarmik_abc_init swarmik_abc_step " \
