@@ -89,6 +89,20 @@ static int trace_row(void *ctx, const swarmik_result *r)
     return 0;
 }
 
+/*
+ * The hook when there is no trace: a signal (SIGINT, SIGTERM, SIGHUP) that
+ * came during a long row ends the process here, after an iteration, with the
+ * lines written so far handed on whole (output.c) and this row not written,
+ * instead of when the row would end.  Returning 0 changes no answer.
+ */
+static int watch_signals(void *ctx, const swarmik_result *r)
+{
+    (void)ctx;
+    (void)r;
+    cli_signal_check();
+    return 0;
+}
+
 static void write_headers(solve_run *run)
 {
     int j, n = run->robot->n;
@@ -206,7 +220,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
         set_stop(run, &ik, &cfg);
     hooks.clock = run->a->no_times ? NULL : cli_clock;
     hooks.clock_ctx = NULL;
-    hooks.trace = run->tracing ? trace_row : NULL;
+    hooks.trace = run->tracing ? trace_row : watch_signals;
     hooks.trace_ctx = run;
     if (st == SWARMIK_OK)
         st = swarmik_solver_init(&run->solver, &cfg, &problem,

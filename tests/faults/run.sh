@@ -257,6 +257,21 @@ else
     check "SIGTERM: every trace line whole" whole "$T/sig3t" $TRACE_FIELDS
     check "SIGTERM: the trace got rows" [ "$(lines "$T/sig3t")" -gt 1 ]
 
+    current="SIGTERM: solve in the middle of one long row"
+    # one row of PSO 300 x 1000000 (tens of seconds): the signal ends the
+    # process after an iteration, not when the row ends
+    started() { [ -s "$T/pid" ] && sleep 1; }
+    signal_when TERM started
+    t0=$(date +%s)
+    as_pid "$S" solve --solver pso --iters 1000000 --no-times "$T/one.csv" >"$T/sig6" 2>"$T/err"
+    rc=$?
+    t1=$(date +%s)
+    wait
+    expect_rc 143
+    check "long row: TERM acted on within 15 s, not at the row's end" [ $((t1 - t0)) -le 15 ]
+    check "long row: no partial line (the header at most)" whole "$T/sig6" $SOLVE_FIELDS
+    check "long row: the row was not written" [ "$(lines "$T/sig6")" -le 1 ]
+
     current="SIGTERM: sample blocked on a full pipe"
     # the reader holds off until the signal is sent, so sample blocks on the full pipe
     signal_when TERM pipe_full
