@@ -79,7 +79,7 @@ GEN=$(awk -F, 'NR > 2 { for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d < 0 ? -d
 
 # rows FILE: every row ok, FK of its angles on target and within the limits
 rows_ok() {
-    awk -v robot="$ARM" -f "$HERE/fk.awk" "$1" >"$T/ref" || { echo "fk.awk failed"; return; }
+    awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$1" >"$T/ref" || { echo "fk.awk failed"; return; }
     awk -F, -v pos="$POS" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
         function bad(m) { if (!msg) msg = "row " NR - 1 ": " m }
         { if ($(c["status"]) != "ok") bad("status " $(c["status"]))

@@ -1,7 +1,6 @@
 # pose.awk - the tool's pose written apart from the C code, for the CLI tests of pose targets.
 #
-# The DH table comes from a robot file (-v robot=FILE: a,alpha,d,theta,min,max, degrees),
-# standard convention T_i = Rz(q_i + theta) Tz(d) Tx(a) Rx(alpha), chained as 4x4 products.
+# awk -v robot=FILE -f dh.awk -f pose.awk: the chain (a robot file's DH table) is dh.awk's.
 # Input: CSV with a header and columns q1..qN (degrees).
 #   -v mode=target [-v axis=1]: print id,x,y,z,qx,qy,qz,qw (the quaternion by Shepperd's
 #       method, qw >= 0) or id,x,y,z,ax,ay,az (the tool's z axis) of each row's pose.
@@ -9,31 +8,9 @@
 #       id,pos_err,rot_err,inlim,error_m,rot_error_rad,status: the position error and the
 #       rotation error (geodesic angle, or the angle between the z axes) computed here.
 BEGIN {
-    FS = ","; pi = atan2(0, -1); n = 0
-    while ((getline line < robot) > 0) {
-        if (line ~ /^#/ || line ~ /^[ \t]*$/ || line ~ /^a,/) continue
-        split(line, f, ",")
-        n++; A[n] = f[1]; AL[n] = f[2] * pi / 180; D[n] = f[3]
-        TH[n] = f[4] * pi / 180; LO[n] = f[5]; HI[n] = f[6]
-    }
+    FS = ","; load_robot(robot)
     if (mode == "target") print axis ? "id,x,y,z,ax,ay,az" : "id,x,y,z,qx,qy,qz,qw"
     if (mode == "check") print "id,pos_err,rot_err,inlim,error_m,rot_error_rad,status"
-}
-function fk(   j, r, c, th, ct, st, ca, sa) {
-    for (r = 1; r <= 3; r++) for (c = 1; c <= 4; c++) T[r, c] = (r == c)
-    inlim = 1
-    for (j = 1; j <= n; j++) {
-        qd = $(col["q" j]); if (qd < LO[j] - 1e-9 || qd > HI[j] + 1e-9) inlim = 0
-        th = qd * pi / 180 + TH[j]
-        ct = cos(th); st = sin(th); ca = cos(AL[j]); sa = sin(AL[j])
-        M[1,1] = ct; M[1,2] = -st * ca; M[1,3] = st * sa;  M[1,4] = A[j] * ct
-        M[2,1] = st; M[2,2] = ct * ca;  M[2,3] = -ct * sa; M[2,4] = A[j] * st
-        M[3,1] = 0;  M[3,2] = sa;       M[3,3] = ca;       M[3,4] = D[j]
-        for (r = 1; r <= 3; r++)
-            for (c = 1; c <= 4; c++)
-                R[r, c] = T[r, 1] * M[1, c] + T[r, 2] * M[2, c] + T[r, 3] * M[3, c] + (c == 4 ? T[r, 4] : 0)
-        for (r = 1; r <= 3; r++) for (c = 1; c <= 4; c++) T[r, c] = R[r, c]
-    }
 }
 function quat(   tr, s) {
     tr = T[1,1] + T[2,2] + T[3,3]
@@ -45,13 +22,13 @@ function quat(   tr, s) {
 }
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 mode == "target" {
-    fk()
+    fk(1e-9)
     if (axis) printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", $(col["id"]), T[1,4], T[2,4], T[3,4], T[1,3], T[2,3], T[3,3]
     else { quat(); printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", $(col["id"]), T[1,4], T[2,4], T[3,4], qx, qy, qz, qw }
     next
 }
 mode == "check" {
-    fk()
+    fk(1e-9)
     dx = T[1,4] - $(col["x"]); dy = T[2,4] - $(col["y"]); dz = T[3,4] - $(col["z"])
     pe = sqrt(dx * dx + dy * dy + dz * dz)
     if ("ax" in col) {

@@ -17,14 +17,14 @@ check() { if [ "$2" = ok ]; then passed=$((passed + 1)); else failed=$((failed +
 if [ "$REAL" = float ]; then TOL=1e-5 REL=1e-4 ABS=1e-6 ECHO=1.2e-7; else TOL=1e-9 REL=1e-6 ABS=1e-9 ECHO=2.3e-16; fi
 
 "$S" sample -n 25 --seed 5 >"$T/s" || check "sample" "exit $?"
-awk -v robot="$ARM" -v mode=target -f "$HERE/pose.awk" "$T/s" >"$T/pose.csv"
-awk -v robot="$ARM" -v mode=target -v axis=1 -f "$HERE/pose.awk" "$T/s" >"$T/axis.csv"
+awk -v robot="$ARM" -v mode=target -f "$HERE/dh.awk" -f "$HERE/pose.awk" "$T/s" >"$T/pose.csv"
+awk -v robot="$ARM" -v mode=target -v axis=1 -f "$HERE/dh.awk" -f "$HERE/pose.awk" "$T/s" >"$T/axis.csv"
 sed 1d "$T/pose.csv" >"$T/pose.csv.body"
 
 # judge FILE NAME: every row within TOL of its pose (by pose.awk), within limits, status ok,
 # and the reported errors those pose.awk computes (to 1e-6 relative, plus the tolerance).
 judge() {
-    awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$1" >"$T/judged"
+    awk -v robot="$ARM" -v mode=check -f "$HERE/dh.awk" -f "$HERE/pose.awk" "$1" >"$T/judged"
     check "$2" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
         if ($2 + 0 > 1.01 * tol || $3 + 0 > 1.01 * tol) bad = "row " $1 " off: " $2 " m " $3 " rad"
         if ($4 != 1) bad = "row " $1 " outside the limits"
@@ -49,13 +49,13 @@ judge "$T/out" "5-D hybrid reaches every axis target (FK written apart)"
 # The swarm solvers (with a short budget, and with the final refinement, a local step that may
 # stay in a wrong basin) are judged honestly: ok exactly when both errors are within tolerance.
 "$S" solve --solver abc --iters 30 --refine --no-times "$T/pose.csv" >"$T/out" 2>"$T/err"
-awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$T/out" >"$T/judged"
+awk -v robot="$ARM" -v mode=check -f "$HERE/dh.awk" -f "$HERE/pose.awk" "$T/out" >"$T/judged"
 check "6-D abc --refine: status by both tolerances, most rows ok" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
     want = ($2 + 0 <= 1.01 * tol && $3 + 0 <= 1.01 * tol) ? "ok" : "not_converged"
     if ($7 != want) bad = "row " $1 ": " $2 " " $3 " says " $7; ok += $7 == "ok" }
     END { print bad ? bad : (n == 25 && ok >= 15 ? "ok" : n " rows, " ok " ok") }' "$T/judged")"
 "$S" solve --solver pso --pop 30 --iters 20 --no-times "$T/pose.csv" >"$T/out" 2>"$T/err"
-awk -v robot="$ARM" -v mode=check -f "$HERE/pose.awk" "$T/out" >"$T/judged"
+awk -v robot="$ARM" -v mode=check -f "$HERE/dh.awk" -f "$HERE/pose.awk" "$T/out" >"$T/judged"
 check "6-D pso: status by both tolerances" "$(awk -F, -v tol=$TOL 'NR > 1 { n++
     want = ($2 + 0 <= tol && $3 + 0 <= tol) ? "ok" : "not_converged"
     if ($7 != want) bad = "row " $1 ": " $2 " " $3 " says " $7 }

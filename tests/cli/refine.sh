@@ -23,7 +23,7 @@ check() { # NAME CONDITION-RESULT(ok or a message)
 
 # answers FILE SOLVER: every row ok, error_m <= TOL, FK of the angles on target, within limits.
 answers() {
-    awk -v robot="$ARM" -f "$HERE/fk.awk" "$1" >"$T/ref" || { check "$2 fk.awk" "awk failed"; return; }
+    awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$1" >"$T/ref" || { check "$2 fk.awk" "awk failed"; return; }
     check "$2 rows" "$(awk -F, -v s="$2" -v tol="$TOL" -v pos="$POS" '
         NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
         function bad(m) { if (!msg) msg = "row " n ": " m }
@@ -87,7 +87,7 @@ answers "$T/refined" abc+refine
 # from a poor swarm answer it need not reach the target; the hybrid restarts for that).
 "$S" solve --solver pso --pop 20 --iters 10 --no-times "$T/xyz" >"$T/raw" 2>/dev/null
 "$S" solve --solver pso --pop 20 --iters 10 --refine --no-times "$T/xyz" >"$T/refined" 2>/dev/null
-awk -v robot="$ARM" -f "$HERE/fk.awk" "$T/refined" >"$T/ref"
+awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$T/refined" >"$T/ref"
 check "pso+refine no worse, within limits" "$(awk -F, '
     FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     FILENAME == ARGV[1] { raw[$1] = $(c["error_m"]); next }

@@ -114,7 +114,7 @@ err_has "nonexistent.csv: cannot open"
 
 # ---- fk from arguments ---------------------------------------------------
 printf 'q1,q2,q3,q4,q5,q6,q7\n45,0,45,0,45,0,0\n0,0,0,0,0,0,0\n-30,-45,100,-60,20,-80,85\n' >"$T/poses.csv"
-awk -v robot="$ARM" -f "$FK_AWK" "$T/poses.csv" >"$T/poses.ref"
+awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$FK_AWK" "$T/poses.csv" >"$T/poses.ref"
 i=2
 for pose in "45 0 45 0 45 0 0" "0 0 0 0 0 0 0" "-30 -45 100 -60 20 -80 85"; do
     # shellcheck disable=SC2086
@@ -176,7 +176,7 @@ run "sample" 0 $NUL "$S" sample -n 20 --seed 5
 line_is 1 "id,x,y,z,q1,q2,q3,q4,q5,q6,q7"; out_lines 21; err_empty
 cp "$T/out" "$T/s5"
 ok_if "ids 1..20" "$(awk -F, 'NR > 1 && $1 != NR - 1 { bad = 1 } END { print bad ? "bad" : "ok" }' "$T/s5")"
-awk -v robot="$ARM" -f "$FK_AWK" "$T/s5" >"$T/s5.ref"
+awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$FK_AWK" "$T/s5" >"$T/s5.ref"
 ok_if "sample angles within limits" "$(awk -F, 'NR > 1 && $NF != 1 { bad++ } END { print bad ? bad " rows out" : "ok" }' "$T/s5.ref")"
 ok_if "sample x,y,z are the FK of its angles" "$(awk -F, -v t="$TOL" 'NR > 1 {
     for (k = 2; k <= 4; k++) { d = $k - $(k + 10); if (d < 0) d = -d; if (d > t) bad++ } }
@@ -210,7 +210,7 @@ ok_if "targets copied" "$(cut -d, -f1,3-5 "$T/out" | sed 1d | cmp -s - "$(sed 1d
 run "solve --no-times" 0 "$T/t5" "$S" solve --iters 30 --no-times
 line_is 1 "$HDR,status"; cp "$T/out" "$T/solved"
 # error_m is the distance between the target and the FK of the printed angles.
-cut -d, -f1,3-12 "$T/solved" | awk -v robot="$ARM" -f "$FK_AWK" >"$T/solved.ref"
+cut -d, -f1,3-12 "$T/solved" | awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$FK_AWK" >"$T/solved.ref"
 paste -d, "$T/solved.ref" "$T/solved" >"$T/both"
 ok_if "error_m = |FK(q) - target|" "$(awk -F, -v t="$TOL" 'NR > 1 {
     dx = $12 - $2; dy = $13 - $3; dz = $14 - $4; e = sqrt(dx * dx + dy * dy + dz * dz);
