@@ -63,7 +63,7 @@ bench: $(BENCH) $(CLI)
 # 6-D pose targets (issue 12): swarmik's hybrid beside KDL's LMA with all six weights,
 # on the paper's arm and each preset (mk/bench_pose.sh); part of make bench.
 KDL_POSE := $(BUILD)/kdl_pose
-$(KDL_POSE): src/tools/kdl_pose.cpp
+$(KDL_POSE): src/tools/kdl_pose.cpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
 	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_pose.cpp -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)
@@ -132,7 +132,7 @@ bench-readme: bench
 .PHONY: bench-paths
 bench: bench-paths
 KDL_PATH := $(BUILD)/kdl_path
-$(KDL_PATH): src/tools/kdl_path.cpp
+$(KDL_PATH): src/tools/kdl_path.cpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
 	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_path.cpp $$(pkg-config --libs orocos-kdl)

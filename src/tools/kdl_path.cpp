@@ -25,6 +25,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "kdl_stats.hpp"
 
 namespace {
 const double kPi = 3.14159265358979323846;
@@ -118,14 +119,8 @@ int main(int argc, char **argv) {
         prev = q;
         us.push_back(spent * 1e6);
     }
-    std::vector<double> s = us;
-    std::sort(s.begin(), s.end());
-    double mean = 0;
-    for (double v : us)
-        mean += v;
-    mean /= static_cast<double>(us.size());
-    size_t m = s.size();
-    std::printf("kdl_lma_warm,%zu,%.1f%%,%.4g,%.3g,%.3g\n", m, 100.0 * ok / static_cast<double>(m),
-                max_step, m % 2 ? s[m / 2] : 0.5 * (s[m / 2 - 1] + s[m / 2]), mean);
+    kdl_stats st = kdl_summarize(us);
+    std::printf("kdl_lma_warm,%zu,%.1f%%,%.4g,%.3g,%.3g\n", us.size(),
+                100.0 * ok / static_cast<double>(us.size()), max_step, st.median, st.mean);
     return 0;
 }

@@ -32,6 +32,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "kdl_stats.hpp"
 
 namespace {
 
@@ -192,16 +193,8 @@ int main(int argc, char **argv) {
         ok += done;
         us.push_back(spent * 1e6);
     }
-    std::vector<double> s = us;
-    std::sort(s.begin(), s.end());
-    double mean = 0;
-    for (double v : us)
-        mean += v;
-    mean /= static_cast<double>(us.size());
-    size_t m = s.size();
-    double med = m % 2 ? s[m / 2] : 0.5 * (s[m / 2 - 1] + s[m / 2]);
-    double p99 = s[std::min(m - 1, static_cast<size_t>(std::ceil(0.99 * static_cast<double>(m))) - 1)];
-    std::printf("kdl_lma_restarts_6d,%zu,%.1f%%,%.1f,%.1f,%.1f\n", m, 100.0 * ok / static_cast<double>(m),
-                med, mean, p99);
+    kdl_stats st = kdl_summarize(us);
+    std::printf("kdl_lma_restarts_6d,%zu,%.1f%%,%.1f,%.1f,%.1f\n", us.size(),
+                100.0 * ok / static_cast<double>(us.size()), st.median, st.mean, st.p99);
     return 0;
 }
