@@ -192,29 +192,43 @@ static int damped_step(int n, swarmik_real J[][3], const unsigned char freej[],
 }
 
 /*
- * The step with the active set: a joint on a limit whose step points out of
- * the box is frozen and the step recomputed without it (at most n rounds).
+ * The active set: a joint on a limit whose step points out of the box is
+ * frozen (freej[i] = 0) and the step recomputed without it.  1 when this
+ * froze a joint, so the step must be computed again.
  */
+static int freeze_blocked(const swarmik_robot *robot, const swarmik_real q[], const swarmik_real dq[],
+                          unsigned char freej[])
+{
+    int i, changed = 0;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_dh *j = &robot->joint[i];
+        if (freej[i] && !(robot->kind[i] & SWARMIK_JOINT_UNLIMITED) &&
+            ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
+            freej[i] = 0;
+            changed = 1;
+        }
+    }
+    return changed;
+}
+
+static void free_all(int n, unsigned char freej[])
+{
+    int i;
+    for (i = 0; i < n; i++)
+        freej[i] = 1;
+}
+
+/* The damped step within the limits (at most n + 1 rounds of the active set). */
 static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][3],
                         const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
 {
     unsigned char freej[SWARMIK_MAX_JOINTS];
-    int i, round, n = robot->n;
-    for (i = 0; i < n; i++)
-        freej[i] = 1;
+    int round, n = robot->n;
+    free_all(n, freej);
     for (round = 0; round <= n; round++) {
-        int changed = 0;
         if (!damped_step(n, J, freej, e, lambda, dq))
             return 0;
-        for (i = 0; i < n; i++) {
-            const swarmik_dh *j = &robot->joint[i];
-            if (freej[i] && !(robot->kind[i] & SWARMIK_JOINT_UNLIMITED) &&
-                ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
-                freej[i] = 0;
-                changed = 1;
-            }
-        }
-        if (!changed)
+        if (!freeze_blocked(robot, q, dq, freej))
             return 1;
     }
     return 1;
@@ -445,22 +459,12 @@ static int pose_bounded_step(const swarmik_robot *robot, const swarmik_real q[],
                              const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
 {
     unsigned char freej[SWARMIK_MAX_JOINTS];
-    int i, round, n = robot->n;
-    for (i = 0; i < n; i++)
-        freej[i] = 1;
+    int round, n = robot->n;
+    free_all(n, freej);
     for (round = 0; round <= n; round++) {
-        int changed = 0;
         if (!pose_damped_step(n, J, freej, e, lambda, dq))
             return 0;
-        for (i = 0; i < n; i++) {
-            const swarmik_dh *j = &robot->joint[i];
-            if (freej[i] && !(robot->kind[i] & SWARMIK_JOINT_UNLIMITED) &&
-                ((q[i] <= j->qmin && dq[i] < 0) || (q[i] >= j->qmax && dq[i] > 0))) {
-                freej[i] = 0;
-                changed = 1;
-            }
-        }
-        if (!changed)
+        if (!freeze_blocked(robot, q, dq, freej))
             return 1;
     }
     return 1;
