@@ -46,15 +46,40 @@ static int digit(char c)
     return c >= '0' && c <= '9';
 }
 
-/* Leading zero bits of w > 0 (binary search: six steps). */
+/* Leading zero bits of w > 0 (the compiler's count where it has one, else a
+ * binary search of six steps). */
 static int leading_zeros(uint64_t w)
 {
+#if defined(__GNUC__) && !defined(SHORTEST_PORTABLE)
+    return __builtin_clzll(w); /* unsigned long long: at least 64 bits, w fits */
+#else
     int n = 0, k;
     for (k = 32; k > 0; k /= 2)
         if ((w >> (64 - k)) == 0) {
             w <<= k;
             n += k;
         }
+    return n;
+#endif
+}
+
+/* Append the digits at *p to w (at most MAX_DIGITS in all, counted in *digits); the
+ * number of digit characters taken, or -1 past MAX_DIGITS.  Locals, not *w: stores
+ * through a pointer would make the compiler reload the text after each one. */
+static long take_digits(const char **p, uint64_t *w, int *digits)
+{
+    const char *s = *p;
+    uint64_t v = *w;
+    int n = *digits;
+    for (; digit(*s); s++) {
+        if (n == MAX_DIGITS)
+            return -1;
+        v = v * 10 + (uint64_t)(*s - '0');
+        n++;
+    }
+    *w = v;
+    *digits = n;
+    *p = s;
     return n;
 }
 
@@ -64,6 +89,7 @@ static int scan(const char *s, int *neg, uint64_t *w, long *q)
 {
     const char *p = s;
     int digits = 0, any = 0;
+    long before;
     *w = 0;
     *q = 0;
     while (blank(*p))
@@ -71,22 +97,22 @@ static int scan(const char *s, int *neg, uint64_t *w, long *q)
     *neg = *p == '-';
     if (*p == '+' || *p == '-')
         p++;
-    for (; digit(*p); p++, any = 1) {
-        if (*w == 0 && *p == '0')
-            continue; /* leading zeros: not significant */
-        if (digits++ == MAX_DIGITS)
+    for (; *p == '0'; p++)
+        any = 1; /* leading zeros: not significant */
+    if (take_digits(&p, w, &digits) < 0)
+        return 0;
+    any |= digits > 0;
+    if (*p == '.') {
+        const char *frac = ++p;
+        if (digits == 0)
+            for (; *p == '0'; p++)
+                --*q; /* 0.000ddd: zeros that only place the digits */
+        before = digits;
+        if (take_digits(&p, w, &digits) < 0)
             return 0;
-        *w = *w * 10 + (uint64_t)(*p - '0');
+        *q -= digits - before;
+        any |= p > frac;
     }
-    if (*p == '.')
-        for (p++; digit(*p); p++, any = 1) {
-            --*q;
-            if (*w == 0 && *p == '0')
-                continue;
-            if (digits++ == MAX_DIGITS)
-                return 0;
-            *w = *w * 10 + (uint64_t)(*p - '0');
-        }
     if (!any)
         return 0;
     if (*p == 'e' || *p == 'E') {

@@ -121,14 +121,19 @@ static int low_below(const uint64_t p[3], int r, uint64_t b)
     return p[0] < b;
 }
 
-/* Bits in c > 0 (binary search: at most six steps). */
+/* Bits in c > 0 (the compiler's count of leading zeros where it has one, else a
+ * binary search of at most six steps). */
 static int bit_length(uint64_t c)
 {
+#if defined(__GNUC__) && !defined(SHORTEST_PORTABLE)
+    return 64 - __builtin_clzll(c); /* unsigned long long: at least 64 bits, c fits */
+#else
     int n = 0, step;
     for (step = 32; step > 0; step /= 2)
         if ((c >> (n + step - 1)) > 1) /* c >= 2^(n+step) */
             n += step;
     return n + 1;
+#endif
 }
 
 static int trailing_zeros(uint64_t b)
@@ -411,6 +416,20 @@ static int reads_back(uint64_t cand, const scaled_bound *lo, const bound *blo,
     return 1;
 }
 
+/* f / 10^k and (in *r) f % 10^k, 0 <= k <= 19: the double build's k (1..4) by
+ * constants, which the compiler turns into multiplications. */
+static uint64_t div_pow10(uint64_t f, int k, uint64_t *r)
+{
+    switch (k) {
+    case 1: *r = f % 10u; return f / 10u;
+    case 2: *r = f % 100u; return f / 100u;
+    case 3: *r = f % 1000u; return f / 1000u;
+    case 4: *r = f % 10000u; return f / 10000u;
+    case 5: *r = f % 100000u; return f / 100000u;
+    default: *r = f % pow10_u64[k]; return f / pow10_u64[k];
+    }
+}
+
 /* Digits of x >= 1 (f is 18 or 19 digits long: start there). */
 static int digit_count(uint64_t x)
 {
@@ -434,43 +453,62 @@ static size_t put_exponent(char *p, int x)
     return n;
 }
 
-/* The text of "%.Pg" for the decimal q (exactly prec digits) * 10^(x - prec + 1). */
+static const char digit_pairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
+/* The n digits of v < 10^n (leading zeros included) into the n bytes before end,
+ * two at a time (32-bit divisions by a constant: multiplications). */
+static void put_digits32(char *end, uint32_t v, int n)
+{
+    for (; n >= 2; n -= 2) {
+        uint32_t r = v % 100u;
+        v /= 100u;
+        end -= 2;
+        memcpy(end, digit_pairs + 2 * r, 2);
+    }
+    if (n == 1)
+        end[-1] = (char)('0' + v);
+}
+
+/*
+ * The text of "%.Pg" for the decimal q (exactly prec digits, prec <= 17) *
+ * 10^(x - prec + 1), into out, which has CLI_REAL_TEXT_MAX - 1 bytes: the
+ * digits go by fixed-size copies (no call, no loop) that may run past the
+ * text into that room.
+ */
 static size_t put_g(char *out, uint64_t q, int prec, int x)
 {
-    char dig[20] = {0};
-    int k = prec, i;
-    size_t n = 0;
-    for (i = prec - 1; i >= 0; i--) {
-        dig[i] = (char)('0' + q % 10);
-        q /= 10;
-    }
+    char dig[24] = {0};
+    int k = prec;
+    size_t n;
+    if (prec > 8) { /* q < 10^17: the digits above the last eight fit 32 bits */
+        put_digits32(dig + prec, (uint32_t)(q % 100000000u), 8);
+        put_digits32(dig + prec - 8, (uint32_t)(q / 100000000u), prec - 8);
+    } else
+        put_digits32(dig + prec, (uint32_t)q, prec);
     while (k > 1 && dig[k - 1] == '0')
         k--; /* %g drops trailing zeros */
     if (x < -4 || x >= prec) {
-        out[n++] = dig[0];
-        if (k > 1) {
-            out[n++] = '.';
-            memcpy(out + n, dig + 1, (size_t)(k - 1));
-            n += (size_t)(k - 1);
-        }
+        out[0] = dig[0];
+        out[1] = '.';
+        memcpy(out + 2, dig + 1, 16);
+        n = k > 1 ? (size_t)k + 1 : 1;
         return n + put_exponent(out + n, x);
     }
     if (x < 0) {
-        out[n++] = '0';
-        out[n++] = '.';
-        for (i = 0; i < -x - 1; i++)
-            out[n++] = '0';
-        memcpy(out + n, dig, (size_t)k);
+        memcpy(out, "0.000", 5);
+        n = (size_t)(1 - x); /* "0." and -x - 1 zeros */
+        memcpy(out + n, dig, 17);
         return n + (size_t)k;
     }
-    for (i = 0; i <= x; i++)
-        out[n++] = (char)(i < k ? dig[i] : '0');
-    if (k > x + 1) {
-        out[n++] = '.';
-        memcpy(out + n, dig + x + 1, (size_t)(k - x - 1));
-        n += (size_t)(k - x - 1);
-    }
-    return n;
+    memcpy(out, dig, 17); /* the integer digits, dig[0..x] (x < prec: trailing zeros there are digits) */
+    if (k <= x + 1)
+        return (size_t)x + 1;
+    out[x + 1] = '.';
+    memcpy(out + x + 2, dig + x + 1, 16);
+    return (size_t)k + 1;
 }
 
 static size_t put_special(char *out, double v)
@@ -479,6 +517,104 @@ static size_t put_special(char *out, double v)
     size_t n = strlen(s);
     memcpy(out, s, n + 1);
     return n;
+}
+
+/*
+ * The double build's three floors at once (v = c * 2^q, c >= 2^52): F of v and
+ * the floors of its interval's ends b * 2^(q-2), b = 4c - 2 (4c - 1 when the
+ * step below is narrow) and 4c + 2, as cli_scaled_floor gives them when it is
+ * certain (the bits below the floor are >= b: no integer, exact = 0), by one
+ * multiplication: b * T = 4 * (c * T) -+ 2T (or T), integer identities, so the
+ * same products.  1, or 0 when any floor is uncertain or out of the usual
+ * shifts (then cli_scaled_floor decides each).
+ */
+static uint64_t take_floor(const uint64_t p[3], int r, uint64_t b, int *ok)
+{
+    int sh = r - 64; /* r in [65, 127]: the floor is within p[2]:p[1] */
+    uint64_t below = p[1] & ((UINT64_C(1) << sh) - 1);
+    if ((p[2] >> sh) != 0 || (below == 0 && p[0] < b))
+        *ok = 0;
+    return (p[2] << (64 - sh)) | (p[1] >> sh);
+}
+
+static int three_floors(uint64_t c, int q, int E, int narrow, uint64_t *f, uint64_t *flo, uint64_t *fhi)
+{
+    const struct pow10_entry *t;
+    uint64_t p[3], x[3], h1, l1, h2, l2, t0, t1, t2, borrow;
+    int r, ok = 1;
+    if (E < POW10_MIN || E > POW10_MAX || c < (UINT64_C(1) << 52))
+        return 0;
+    t = &pow10_table[E - POW10_MIN];
+    r = t->s - q;
+    if (r < 65 || r + 2 > 127)
+        return 0;
+    mul64(c, t->lo, &h1, &l1);
+    mul64(c, t->hi, &h2, &l2);
+    p[0] = l1;
+    p[1] = h1 + l2;
+    p[2] = h2 + (p[1] < l2); /* c * T < 2^181 */
+    *f = take_floor(p, r, c, &ok);
+    /* 4 * c * T, and T or 2T to take from it and add to it */
+    x[0] = p[0] << 2;
+    x[1] = (p[1] << 2) | (p[0] >> 62);
+    x[2] = (p[2] << 2) | (p[1] >> 62);
+    t0 = t->lo << 1;
+    t1 = (t->hi << 1) | (t->lo >> 63);
+    t2 = t->hi >> 63;
+    p[0] = x[0] + t0;
+    p[1] = x[1] + t1;
+    p[2] = x[2] + t2 + (p[1] < t1);
+    p[1] += p[0] < t0;
+    p[2] += p[1] == 0 && p[0] < t0; /* the carry into p[1] went on */
+    *fhi = take_floor(p, r + 2, 4 * c + 2, &ok);
+    if (narrow) {
+        t0 = t->lo;
+        t1 = t->hi;
+        t2 = 0;
+    }
+    p[0] = x[0] - t0;
+    borrow = x[0] < t0;
+    p[1] = x[1] - t1 - borrow;
+    borrow = x[1] < t1 || (x[1] == t1 && borrow);
+    p[2] = x[2] - t2 - borrow;
+    *flo = take_floor(p, r + 2, narrow ? 4 * c - 1 : 4 * c - 2, &ok);
+    return ok;
+}
+
+/*
+ * The double build's "%.Ng" from three certain floors (three_floors: none is
+ * an integer, so F's rounding at half-way goes up, and a candidate reads back
+ * exactly when flo < it <= fhi, whichever ends the interval includes).  The
+ * three candidates are computed together, without branches on their digits.
+ */
+static size_t text_double(char *out, uint64_t f, uint64_t flo, uint64_t fhi, int E)
+{
+    int d19 = f >= pow10_u64[18]; /* f in [10^17, 2 * 10^18): 18 or 19 digits */
+    uint64_t f1 = f / 10u, f2 = f / 100u, f3 = f / 1000u, f4 = f / 10000u;
+    uint64_t q17 = d19 ? f2 : f1, q16 = d19 ? f3 : f2, q15 = d19 ? f4 : f3;
+    uint64_t p17 = d19 ? 100u : 10u, p16 = p17 * 10u, p15 = p17 * 100u;
+    uint64_t c15, c16, c17;
+    int n, x = E + 17 + d19;
+    q17 += f - q17 * p17 >= p17 / 2;
+    q16 += f - q16 * p16 >= p16 / 2;
+    q15 += f - q15 * p15 >= p15 / 2;
+    c15 = q15 * p15;
+    c16 = q16 * p16;
+    c17 = q17;
+    n = 17;
+    if (c16 > flo && c16 <= fhi) {
+        n = 16;
+        c17 = q16;
+    }
+    if (c15 > flo && c15 <= fhi) {
+        n = 15;
+        c17 = q15;
+    }
+    if (c17 == pow10_u64[n]) {
+        c17 /= 10;
+        x++;
+    }
+    return put_g(out, c17, n, x);
 }
 
 size_t cli_real_text(char *out, double v, cli_readback mode)
@@ -501,23 +637,30 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
     }
     decompose(v, &c, &q, &narrow);
     E = floor_log10_pow2(bit_length(c) - 1 + q) - 17;
-    f = cli_scaled_floor(c, q, E, &exact);
+    if (mode == CLI_READBACK_DOUBLE && three_floors(c, q, E, narrow, &f, &slo.f, &shi.f)) {
+        len += text_double(out + len, f, slo.f, shi.f, E);
+        out[len] = '\0';
+        return len;
+    }
     if (mode == CLI_READBACK_FLOAT)
         float_interval(v, &blo, &bhi);
     else
         double_interval(v, &blo, &bhi);
     slo.present = blo.present;
     shi.present = bhi.present;
-    if (blo.present)
-        slo.f = cli_scaled_floor(blo.b, blo.e, E, &slo.exact);
-    if (bhi.present)
-        shi.f = cli_scaled_floor(bhi.b, bhi.e, E, &shi.exact);
+    {
+        f = cli_scaled_floor(c, q, E, &exact);
+        if (blo.present)
+            slo.f = cli_scaled_floor(blo.b, blo.e, E, &slo.exact);
+        if (bhi.present)
+            shi.f = cli_scaled_floor(bhi.b, bhi.e, E, &shi.exact);
+    }
     d = digit_count(f);
     for (n = nmin; n <= nmax; n++) {
         uint64_t pw, qd, r, half;
         if (d - n < 0 || d - n > 19)
             break; /* f has 18..20 digits and n <= 17: never (pow10_u64 has 10^0..10^19) */
-        pw = pow10_u64[d - n], qd = f / pw, r = f % pw, half = pw / 2;
+        pw = pow10_u64[d - n], qd = div_pow10(f, d - n, &r), half = pw / 2;
         int x = E + d - 1;
         if (r > half || (r == half && (!exact || (qd & 1) != 0)))
             qd++;

@@ -15,8 +15,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* Longest text written, with its NUL: "-1.2345678901234567e-308". */
-#define CLI_REAL_TEXT_MAX 32
+/* Bytes of out cli_real_text uses: the text, at most CLI_REAL_TEXT_LEN bytes
+ * ("-1.2345678901234567e-308"), its NUL, and room the digits' fixed-size
+ * copies may run into past the text. */
+#define CLI_REAL_TEXT_LEN 24
+#define CLI_REAL_TEXT_MAX 48
 
 /* How the written text is read back (the build's precision). */
 typedef enum {

@@ -76,14 +76,19 @@ static float from_bits32(uint32_t b)
 static void check_value(double v, cli_readback mode)
 {
     char got[CLI_REAL_TEXT_MAX + 8], want[64];
-    size_t n;
+    size_t n, k;
     memset(got, 'X', sizeof got);
     n = cli_real_text(got, v, mode);
     legacy_text(want, sizeof want, v, mode);
-    if (n >= CLI_REAL_TEXT_MAX || got[n] != '\0' || strlen(got) != n) {
+    if (n > CLI_REAL_TEXT_LEN || got[n] != '\0' || strlen(got) != n) {
         FAIL("%a: bad length %zu", v, n);
         return;
     }
+    for (k = CLI_REAL_TEXT_MAX; k < sizeof got; k++)
+        if (got[k] != 'X') {
+            FAIL("%a: wrote past CLI_REAL_TEXT_MAX bytes", v);
+            return;
+        }
     if (strcmp(got, want) != 0) {
         FAIL("%a (%s mode): wrote '%s', printf/strtod reference '%s'", v,
              mode == CLI_READBACK_FLOAT ? "float" : "double", got, want);
