@@ -15,7 +15,7 @@ EB_MIN, EB_MAX = -1074, 1023
 
 def floor_log10_pow2(eb):
     # the formula of shortest.c, which must equal floor(eb * log10(2))
-    return (eb * 78913) >> 18 if eb >= 0 else -((((-eb) * 78913) >> 18) + 1)
+    return ((eb * 78913 + (4096 << 18)) >> 18) - 4096
 
 
 def exact_floor_log10_pow2(eb):

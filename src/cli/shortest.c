@@ -52,12 +52,11 @@ static const uint64_t pow10_u64[20] = {
     UINT64_C(10000000000000000000)
 };
 
-/* floor(eb * log10 2) for |eb| <= 1650 (mk/gen_pow10.py checks it). */
+/* floor(eb * log10 2) for |eb| <= 1650 (mk/gen_pow10.py checks it): floor(eb * 78913 / 2^18),
+ * shifted while positive (the bias 4096 * 2^18 is whole, and keeps the sum below 2^31). */
 static int floor_log10_pow2(int eb)
 {
-    if (eb >= 0)
-        return (int)(((long)eb * 78913L) >> 18);
-    return -(int)((((long)-eb * 78913L) >> 18) + 1);
+    return (int)((((long)eb * 78913L) + (4096L << 18)) >> 18) - 4096;
 }
 
 /* 64 x 64 -> 128 bits: the compiler's 128-bit type where it has one (one
@@ -472,6 +471,16 @@ static void put_digits32(char *end, uint32_t v, int n)
         end[-1] = (char)('0' + v);
 }
 
+/* The 8 digits of v < 10^8 at p: four pairs from two halves (short dependency chains). */
+static void put_digits8(char *p, uint32_t v)
+{
+    uint32_t a = v / 10000u, b = v % 10000u;
+    memcpy(p, digit_pairs + 2 * (a / 100u), 2);
+    memcpy(p + 2, digit_pairs + 2 * (a % 100u), 2);
+    memcpy(p + 4, digit_pairs + 2 * (b / 100u), 2);
+    memcpy(p + 6, digit_pairs + 2 * (b % 100u), 2);
+}
+
 /*
  * The text of "%.Pg" for the decimal q (exactly prec digits, prec <= 17) *
  * 10^(x - prec + 1), into out, which has CLI_REAL_TEXT_MAX - 1 bytes: the
@@ -480,10 +489,18 @@ static void put_digits32(char *end, uint32_t v, int n)
  */
 static size_t put_g(char *out, uint64_t q, int prec, int x)
 {
-    char dig[24] = {0};
+    char buf[25] = {0}, *dig = buf + 1; /* buf[0]: room for a leading zero of 15 digits */
     int k = prec;
     size_t n;
-    if (prec > 8) { /* q < 10^17: the digits above the last eight fit 32 bits */
+    if (prec >= 15) { /* the double build: 8 + 8 digits, and one more for 17 */
+        uint32_t hi = (uint32_t)(q / 100000000u);
+        put_digits8(dig + prec - 8, (uint32_t)(q % 100000000u));
+        if (prec == 17) {
+            dig[0] = (char)('0' + hi / 100000000u);
+            put_digits8(dig + 1, hi % 100000000u);
+        } else
+            put_digits8(dig + prec - 16, hi); /* 15 digits: a zero into buf[0] */
+    } else if (prec > 8) { /* q < 10^17: the digits above the last eight fit 32 bits */
         put_digits32(dig + prec, (uint32_t)(q % 100000000u), 8);
         put_digits32(dig + prec - 8, (uint32_t)(q / 100000000u), prec - 8);
     } else
@@ -567,15 +584,13 @@ static int three_floors(uint64_t c, int q, int E, int narrow, uint64_t *f, uint6
     p[1] += p[0] < t0;
     p[2] += p[1] == 0 && p[0] < t0; /* the carry into p[1] went on */
     *fhi = take_floor(p, r + 2, 4 * c + 2, &ok);
-    if (narrow) {
-        t0 = t->lo;
-        t1 = t->hi;
-        t2 = 0;
-    }
+    t0 = narrow ? t->lo : t0; /* selects, not branches: narrow is data */
+    t1 = narrow ? t->hi : t1;
+    t2 = narrow ? 0 : t2;
     p[0] = x[0] - t0;
     borrow = x[0] < t0;
     p[1] = x[1] - t1 - borrow;
-    borrow = x[1] < t1 || (x[1] == t1 && borrow);
+    borrow = (uint64_t)(x[1] < t1) | ((uint64_t)(x[1] == t1) & borrow);
     p[2] = x[2] - t2 - borrow;
     *flo = take_floor(p, r + 2, narrow ? 4 * c - 1 : 4 * c - 2, &ok);
     return ok;
@@ -593,28 +608,25 @@ static size_t text_double(char *out, uint64_t f, uint64_t flo, uint64_t fhi, int
     uint64_t f1 = f / 10u, f2 = f / 100u, f3 = f / 1000u, f4 = f / 10000u;
     uint64_t q17 = d19 ? f2 : f1, q16 = d19 ? f3 : f2, q15 = d19 ? f4 : f3;
     uint64_t p17 = d19 ? 100u : 10u, p16 = p17 * 10u, p15 = p17 * 100u;
-    uint64_t c15, c16, c17;
-    int n, x = E + 17 + d19;
+    uint64_t c15, c16, m15, m16, qd;
+    int n, ok15, ok16, x = E + 17 + d19;
     q17 += f - q17 * p17 >= p17 / 2;
     q16 += f - q16 * p16 >= p16 / 2;
     q15 += f - q15 * p15 >= p15 / 2;
     c15 = q15 * p15;
     c16 = q16 * p16;
-    c17 = q17;
-    n = 17;
-    if (c16 > flo && c16 <= fhi) {
-        n = 16;
-        c17 = q16;
-    }
-    if (c15 > flo && c15 <= fhi) {
-        n = 15;
-        c17 = q15;
-    }
-    if (c17 == pow10_u64[n]) {
-        c17 /= 10;
+    ok15 = (c15 > flo) & (c15 <= fhi);
+    ok16 = (c16 > flo) & (c16 <= fhi) & !ok15;
+    /* the first that reads back: 15 digits, else 16, else 17 (masks: the outcome is data) */
+    m15 = (uint64_t)0 - (uint64_t)ok15;
+    m16 = (uint64_t)0 - (uint64_t)ok16;
+    qd = (q15 & m15) | (q16 & m16) | (q17 & ~(m15 | m16));
+    n = 17 - 2 * ok15 - ok16;
+    if (qd == pow10_u64[n]) { /* rounded up to one digit more */
+        qd /= 10;
         x++;
     }
-    return put_g(out, c17, n, x);
+    return put_g(out, qd, n, x);
 }
 
 size_t cli_real_text(char *out, double v, cli_readback mode)
