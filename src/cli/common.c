@@ -212,15 +212,34 @@ static int put_bytes(char *buf, size_t cap, size_t *pos, const char *s, size_t n
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
 {
     char tmp[CLI_REAL_TEXT_MAX];
+    size_t n;
     /* The fewest digits that read back to the same value (shortest.c), so a
-     * 1e-9 m answer survives the CSV and short values stay short. */
-    size_t n = cli_real_text(tmp, v, READBACK);
+     * 1e-9 m answer survives the CSV and short values stay short; written in
+     * place when the room it needs is there (rows have kilobytes of it). */
+    if (*pos < cap && cap - *pos > CLI_REAL_TEXT_MAX) {
+        *pos += cli_real_text(buf + *pos, v, READBACK);
+        return 0;
+    }
+    n = cli_real_text(tmp, v, READBACK);
     return put_bytes(buf, cap, pos, tmp, n);
 }
 
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)
 {
-    return put_bytes(buf, cap, pos, s, strlen(s));
+    /* Byte by byte: separators and short words, no strlen and memcpy calls. */
+    size_t p = *pos;
+    if (p >= cap)
+        return -1;
+    for (; *s != '\0'; s++) {
+        if (p + 1 >= cap) {
+            buf[*pos] = '\0';
+            return -1;
+        }
+        buf[p++] = *s;
+    }
+    buf[p] = '\0';
+    *pos = p;
+    return 0;
 }
 
 /* Decimal digits of v, no printf (these run for every field of every row). */
