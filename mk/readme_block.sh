@@ -2,7 +2,10 @@
 # mk/readme_block.sh NAME FILE [README] - put FILE's lines, as a code block, between the
 # README's markers <!-- NAME --> and <!-- end NAME -->, so numbers in the README are copies of a
 # real run's output, never hand-kept.  The readme_*_block.sh scripts pick the lines to copy.
+# With README_BLOCK_RAW=1 the lines go in as they are (a Markdown table), without the fence.
 set -eu
+FENCE='```'
+[ "${README_BLOCK_RAW:-0}" = 1 ] && FENCE=
 NAME=${1:?usage: readme_block.sh NAME FILE [README]}
 FILE=${2:?usage: readme_block.sh NAME FILE [README]}
 README=${3:-README.md}
@@ -10,8 +13,10 @@ README=${3:-README.md}
 grep -q "<!-- $NAME -->" "$README" || { echo "readme_block.sh: no <!-- $NAME --> in $README" >&2; exit 1; }
 T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
 trap 'rm -f "$T"' EXIT INT TERM
-awk -v name="$NAME" -v block="$FILE" '
-    $0 == "<!-- " name " -->" { print; print "```"; while ((getline l < block) > 0) print l; print "```"; skip = 1; next }
+awk -v name="$NAME" -v block="$FILE" -v fence="$FENCE" '
+    $0 == "<!-- " name " -->" { print; if (fence != "") print fence
+                                while ((getline l < block) > 0) print l
+                                if (fence != "") print fence; skip = 1; next }
     $0 == "<!-- end " name " -->" { skip = 0 }
     !skip { print }' "$README" > "$T"
 cat "$T" > "$README"

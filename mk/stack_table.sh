@@ -1,7 +1,16 @@
 #!/bin/sh
 # mk/stack_table.sh [MAKE_STACK_OUTPUT] - the README's stack table from `make stack`
 # (its output on stdin, or in the file given): the entry points a firmware caller uses.
+#   make stack > build/stack.out && sh mk/stack_table.sh build/stack.out --readme
+# puts it between the README's <!-- stack-table --> markers (mk/readme_block.sh).
 set -eu
+if [ "${2:-}" = --readme ]; then
+    T=$(mktemp "${TMPDIR:-/tmp}/swarmik-stack.XXXXXX")
+    trap 'rm -f "$T"' EXIT INT TERM
+    sh "$0" "$1" >"$T"
+    README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" stack-table "$T"
+    exit 0
+fi
 awk 'BEGIN { n = split("swarmik_solver_init swarmik_solver_step swarmik_abc_init swarmik_abc_step " \
                        "swarmik_pso_init swarmik_pso_step swarmik_hybrid_init swarmik_hybrid_step " \
                        "swarmik_fk_position swarmik_fk_position_fast swarmik_fk_pose swarmik_fk_frames " \

@@ -12,7 +12,8 @@
 #   static functions never called directly (so only through a pointer) and
 #   its public objectives (swarmik_ik_objective*, the benchmark functions);
 #   a caller's own objective or hook adds its own depth instead.
-# A dynamic (alloca/VLA) frame or a recursive call makes the exit status 1.
+# An unbounded dynamic (alloca/VLA) frame or a recursive call makes the exit
+# status 1 (gcc's "dynamic,bounded" frames report their bound and count as it).
 # The column heading is the first folder below -v root=DIR (the build's O=).
 # Usage: awk -v root=build/stack -f mk/stack_usage.awk public.txt build/stack/*/obj/lib/*.ci
 
@@ -39,7 +40,9 @@ FNR == 1 {
     t = field($0, "title"); lab = field($0, "label")
     if (match(lab, /[0-9]+ bytes/)) {
         own[b, t] = substr(lab, RSTART, RLENGTH) + 0
-        if (lab ~ /dynamic/) bad = 1
+        # "dynamic,bounded": gcc knows a bound and reports it (e.g. pushed call
+        # arguments); only a dynamic frame without one (alloca, a VLA) fails
+        if (lab ~ /dynamic/ && lab !~ /bounded/) bad = 1
     }
     next
 }
