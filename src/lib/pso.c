@@ -213,7 +213,7 @@ typedef struct move_consts {
  * a loop of constant length, which gcc vectorises (restrict: the lanes do
  * not overlap).  Each comparison becomes a select of its own, on every
  * lane; the clamps one after the other give swarmik_solver_clamp's values
- * as lo <= hi.
+ * as vmin <= vmax and lo <= hi.
  */
 static void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
                        const swarmik_real *restrict vi, const swarmik_real *restrict pi,
@@ -226,11 +226,15 @@ static void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
     for (k = 0; k < SWARMIK_PSO_BLOCK; k++) {
         swarmik_real x = xi[k], xc;
         swarmik_real v = chi * (w * vi[k] + c1 * r1[k] * (pi[k] - x) + c2 * r2[k] * (g - x));
-        v = v < vmin ? vmin : v;
-        v = v > vmax ? vmax : v;
+        /* the clamps in the operand order of SSE2's maxpd (a > b ? a : b)
+         * and minpd (a < b ? a : b): one instruction each, NaN as the scalar
+         * clamp (its comparisons are false: v or x stays); x's upper bound
+         * first, which gcc keeps apart from the two masks on v */
+        v = vmin > v ? vmin : v;
+        v = vmax < v ? vmax : v;
         x += v;
-        xc = x < lo ? lo : x;
-        xc = xc > hi ? hi : xc;
+        xc = hi < x ? hi : x;
+        xc = lo > xc ? lo : xc;
         v = x < lo ? 0 : v;
         v = x > hi ? 0 : v;
         xo[k] = xc;
@@ -258,6 +262,18 @@ static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real
     }
 }
 
+/* take_value for particle i, moved to lane k of xn. */
+static void take_lane(swarmik_pso *pso, int i, int k, swarmik_real f)
+{
+    swarmik_solver_offer_strided(&pso->result, &pso->xn[0][k], SWARMIK_PSO_BLOCK, f);
+    if (f < pso->pf[i]) {
+        int j;
+        pso->pf[i] = f;
+        for (j = 0; j < pso->problem.dim; j++)
+            pso->p[j][i] = pso->xn[j][k];
+    }
+}
+
 /*
  * A block of nb particles from `first` with the batch hook.  The iteration is
  * asynchronous (a particle moves towards the global best as it is after the
@@ -278,14 +294,18 @@ static void block_batched(swarmik_pso *pso, int first, int nb, swarmik_real w, s
         for (k = i; k < nb; k++) {
             long best = pso->result.best_evaluation;
             swarmik_real f = pso->fn[k];
-            for (j = 0; j < dim; j++) {
-                pso->row[j] = pso->x[j][first + k] = pso->xn[j][k];
-                pso->v[j][first + k] = pso->vn[j][k];
-            }
-            take_value(pso, first + k, pso->row, f == f ? f : R_HUGE); /* as swarmik_problem_eval */
+            take_lane(pso, first + k, k, f == f ? f : R_HUGE); /* as swarmik_problem_eval */
             if (pso->result.best_evaluation != best) {
                 k++;
                 break;
+            }
+        }
+        /* the particles taken, i..k-1, move on */
+        for (j = 0; j < dim; j++) {
+            int t;
+            for (t = i; t < k; t++) {
+                pso->x[j][first + t] = pso->xn[j][t];
+                pso->v[j][first + t] = pso->vn[j][t];
             }
         }
         i = k;

@@ -36,12 +36,18 @@ void swarmik_solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *
 
 void swarmik_solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f)
 {
+    swarmik_solver_offer_strided(res, x, 1, f);
+}
+
+void swarmik_solver_offer_strided(swarmik_result *res, const swarmik_real x[], int stride,
+                                  swarmik_real f)
+{
     int j;
     res->evaluations++;
     if (!(f < res->f) && res->best_evaluation != 0)
         return;
     for (j = 0; j < res->dim; j++)
-        res->x[j] = x[j];
+        res->x[j] = x[(long)j * stride];
     res->f = f;
     res->best_iteration = res->iterations;
     res->best_evaluation = res->evaluations;

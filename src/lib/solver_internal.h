@@ -17,6 +17,9 @@ void swarmik_solver_begin(swarmik_hooks *dst, const swarmik_hooks *src, double *
 
 /* Count one evaluation of x with value f; keep it when it beats the best. */
 void swarmik_solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_real f);
+/* The same with coordinate j at x[j * stride] (PSO's structure of arrays). */
+void swarmik_solver_offer_strided(swarmik_result *res, const swarmik_real x[], int stride,
+                                  swarmik_real f);
 
 /* Close initialisation (iteration 0): set times and any immediate stop. */
 swarmik_status swarmik_solver_after_init(swarmik_result *res, const swarmik_hooks *hooks, double t0,
