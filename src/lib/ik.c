@@ -61,13 +61,29 @@ static swarmik_real ik_full_fast(void *ctx, const swarmik_real q[], int dim, swa
     return chain_all(ik, cache);
 }
 
-/* Joints j..0 from the cached P_{j+1}, with joint j's new pair (already in scratch). */
+/*
+ * f after joint j's new pair (already in scratch): the whole chain, n-1..0,
+ * with the cached pairs elsewhere.  Above j it recomputes the cached
+ * P_{n-1}..P_{j+1} bit for bit (they were made by these same steps), so the
+ * result is that of joints j..0 from the cached P_{j+1}, but the loop runs
+ * the same n steps for every j: a loop that stops at a random j costs a
+ * mispredicted branch on most moves (measured: one per move), more than
+ * the steps it saves.
+ */
 static inline swarmik_real chain_move(const swarmik_ik *ik, const swarmik_real cache[], int j,
-                               swarmik_real scratch[])
+                                      swarmik_real scratch[])
 {
-    int n = ik->robot->n;
+    const swarmik_robot *robot = ik->robot;
+    int n = robot->n, i;
     swarmik_real (*pts)[3] = POINTS(scratch, n);
-    swarmik_chain_from(ik->robot, PAIRS(cache), j, &scratch[2 * j], CPOINTS(cache, n)[j + 1], pts);
+    swarmik_real x = 0, y = 0, z = 0;
+    for (i = n - 1; i >= 0; i--) {
+        const swarmik_real *pair = (i == j ? scratch : cache) + 2 * i; /* a select, no branch */
+        swarmik_chain_joint(robot, i, pair[0], pair[1], &x, &y, &z);
+        pts[i][0] = x;
+        pts[i][1] = y;
+        pts[i][2] = z;
+    }
     return distance_to_target(ik, pts[0]);
 }
 
