@@ -10,14 +10,11 @@
 #include "rotation.h"
 
 /*
- * The IK cache of a point q of n joints:
- *   cache[2k], cache[2k+1]     cos and sin of joint k's angle (k < n)
- *   cache[2n + 3k .. +2]       P_k, the chain state after joints n-1..k (k <= n, P_n = 0)
- * A move of joint j changes the pair j and P_0..P_j only.
+ * The IK cache of a point q of n joints: cache[2k], cache[2k+1] are cos and
+ * sin of joint k's angle (k < n).  A move of joint j changes the pair j only
+ * (chain_move: the chain is redone whole, which costs less than it saves).
  */
 #define PAIRS(c) (c)
-#define POINTS(c, n) ((swarmik_real(*)[3])((c) + 2 * (n)))
-#define CPOINTS(c, n) ((const swarmik_real(*)[3])((c) + 2 * (n)))
 
 static inline swarmik_real distance_to_target(const swarmik_ik *ik, const swarmik_real p[3])
 {
@@ -36,13 +33,27 @@ swarmik_real swarmik_ik_objective_fast(void *ctx, const swarmik_real q[], int di
     return swarmik_distance(p, ik->target);
 }
 
+/*
+ * The chain n-1..0 with the cached pairs, joint j's from scratch (j < 0:
+ * none): swarmik_fk_position_fast's steps (swarmik_chain_joint from P_n = 0),
+ * so the same bits as the objective.
+ */
+static inline swarmik_real chain_pairs(const swarmik_ik *ik, const swarmik_real cache[], int j,
+                                       const swarmik_real scratch[])
+{
+    const swarmik_robot *robot = ik->robot;
+    swarmik_real p[3] = {0, 0, 0};
+    int i;
+    for (i = robot->n - 1; i >= 0; i--) {
+        const swarmik_real *pair = (i == j ? scratch : cache) + 2 * i; /* a select, no branch */
+        swarmik_chain_joint(robot, i, pair[0], pair[1], &p[0], &p[1], &p[2]);
+    }
+    return distance_to_target(ik, p);
+}
+
 static swarmik_real chain_all(const swarmik_ik *ik, swarmik_real cache[])
 {
-    int n = ik->robot->n;
-    swarmik_real (*pts)[3] = POINTS(cache, n);
-    pts[n][0] = pts[n][1] = pts[n][2] = 0;
-    swarmik_fk_chain(ik->robot, PAIRS(cache), n - 1, NULL, pts[n], pts);
-    return distance_to_target(ik, pts[0]);
+    return chain_pairs(ik, PAIRS(cache), -1, NULL);
 }
 
 static swarmik_real ik_full(void *ctx, const swarmik_real q[], int dim, swarmik_real cache[])
@@ -62,29 +73,15 @@ static swarmik_real ik_full_fast(void *ctx, const swarmik_real q[], int dim, swa
 }
 
 /*
- * f after joint j's new pair (already in scratch): the whole chain, n-1..0,
- * with the cached pairs elsewhere.  Above j it recomputes the cached
- * P_{n-1}..P_{j+1} bit for bit (they were made by these same steps), so the
- * result is that of joints j..0 from the cached P_{j+1}, but the loop runs
- * the same n steps for every j: a loop that stops at a random j costs a
- * mispredicted branch on most moves (measured: one per move), more than
- * the steps it saves.
+ * f after joint j's new pair (already in scratch): the whole chain with the
+ * cached pairs elsewhere.  Joints j..0 from a cached P_{j+1} would be fewer
+ * steps, but a loop that stops at a random j mispredicts its exit on most
+ * moves (cachegrind: about one per move), which costs more than the steps.
  */
 static inline swarmik_real chain_move(const swarmik_ik *ik, const swarmik_real cache[], int j,
-                                      swarmik_real scratch[])
+                                      const swarmik_real scratch[])
 {
-    const swarmik_robot *robot = ik->robot;
-    int n = robot->n, i;
-    swarmik_real (*pts)[3] = POINTS(scratch, n);
-    swarmik_real x = 0, y = 0, z = 0;
-    for (i = n - 1; i >= 0; i--) {
-        const swarmik_real *pair = (i == j ? scratch : cache) + 2 * i; /* a select, no branch */
-        swarmik_chain_joint(robot, i, pair[0], pair[1], &x, &y, &z);
-        pts[i][0] = x;
-        pts[i][1] = y;
-        pts[i][2] = z;
-    }
-    return distance_to_target(ik, pts[0]);
+    return chain_pairs(ik, PAIRS(cache), j, scratch);
 }
 
 static swarmik_real ik_move(void *ctx, const swarmik_real q[], int dim, const swarmik_real cache[],
@@ -110,13 +107,10 @@ static swarmik_real ik_move_fast(void *ctx, const swarmik_real q[], int dim,
 
 static void ik_accept(void *ctx, int dim, int j, const swarmik_real scratch[], swarmik_real cache[])
 {
-    const swarmik_ik *ik = (const swarmik_ik *)ctx;
-    int n = ik->robot->n, k;
+    (void)ctx;
     (void)dim;
     cache[2 * j] = scratch[2 * j];
     cache[2 * j + 1] = scratch[2 * j + 1];
-    for (k = 2 * n; k < 2 * n + 3 * (j + 1); k++)
-        cache[k] = scratch[k];
 }
 
 static const swarmik_incremental ik_incremental = {ik_full, ik_move, ik_accept};
