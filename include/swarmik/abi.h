@@ -113,6 +113,7 @@
 #define swarmik_solver_init SWARMIK_ABI(swarmik_solver_init)
 #define swarmik_solver_name SWARMIK_ABI(swarmik_solver_name)
 #define swarmik_solver_offer SWARMIK_ABI(swarmik_solver_offer)
+#define swarmik_solver_offer_strided SWARMIK_ABI(swarmik_solver_offer_strided)
 #define swarmik_solver_result SWARMIK_ABI(swarmik_solver_result)
 #define swarmik_solver_run SWARMIK_ABI(swarmik_solver_run)
 #define swarmik_solver_step SWARMIK_ABI(swarmik_solver_step)
