@@ -49,7 +49,7 @@ typedef struct swarmik_hybrid_config {
                                             (a swarm's best is far and wants refine.lambda0's
                                             damping; a start near the answer takes nearly
                                             Gauss-Newton steps, and a failing step raises the
-                                            damping 4x as always); default 1e-6 */
+                                            damping 4x as always); default 1e-4 */
 } swarmik_hybrid_config;
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg);

@@ -27,9 +27,11 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->prefer = SWARMIK_PREFER_NONE;
     cfg->max_step = 0;
     cfg->step_retries = 8;
-    /* Measured on make bench-paths' path: 5 FK passes per point instead of 6 (the
-     * damping of 1e-3 bounds LM's error reduction to ~1/300 per step there). */
-    cfg->warm_lambda0 = SWARMIK_R(1e-6);
+    /* Measured (FK passes per row, --prefer none): on make bench-paths' path 5.0
+     * instead of 6.0 with 1e-3 (that damping bounds LM's error reduction to about
+     * 1/300 a step there); from a far start (--init 0,...,0 to 1000 sampled
+     * targets) 16.9 instead of 14.6, as failing steps raise it (1e-6: 19.3). */
+    cfg->warm_lambda0 = SWARMIK_R(1e-4);
 }
 
 /* The path fields: a start, a preference, a step bound. */
@@ -120,7 +122,8 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
         return SWARMIK_EINVAL;
     if (cfg->has_start && !swarmik_problem_within_bounds(problem, cfg->start))
         return SWARMIK_EBOUNDS;
-    h->cfg = *cfg;
+    if (cfg != &h->cfg) /* swarmik_solver_init merges the config in place */
+        h->cfg = *cfg;
     h->cfg.swarm.start = NULL; /* its start is has_start/start (attempt 1), not the swarm's */
     h->problem = *problem;
     h->seed = seed;
