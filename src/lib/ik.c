@@ -8,6 +8,7 @@
 #include "chain.h"
 #include "fasttrig.h"
 #include "rotation.h"
+#include "simd.h"
 
 /*
  * The IK cache of a point q of n joints: cache[2k], cache[2k+1] are cos and
@@ -135,7 +136,7 @@ static const swarmik_incremental ik_incremental_fast = {ik_full_fast, ik_move_fa
 /* The reduction and polynomials of swarmik_sincos_fast, lane by lane; bad[k]
  * becomes nonzero for a lane with an angle outside the fast range (or NaN),
  * whose values here are then meaningless (ik_batch_lanes redoes it). */
-static void reduce_lanes(const swarmik_real t[IK_LANES], swarmik_real shifted[IK_LANES],
+SWARMIK_LANES_INLINE void reduce_lanes(const swarmik_real t[IK_LANES], swarmik_real shifted[IK_LANES],
                          swarmik_real sr[IK_LANES], swarmik_real cm1[IK_LANES],
                          swarmik_real bad[IK_LANES])
 {
@@ -166,7 +167,7 @@ typedef uint32_t ik_bits;
 #else
 typedef uint64_t ik_bits;
 #endif
-static void table_lanes(const swarmik_real shifted[IK_LANES], swarmik_real ts[IK_LANES],
+SWARMIK_LANES_INLINE void table_lanes(const swarmik_real shifted[IK_LANES], swarmik_real ts[IK_LANES],
                         swarmik_real tc[IK_LANES])
 {
     int k;
@@ -183,7 +184,7 @@ static void table_lanes(const swarmik_real shifted[IK_LANES], swarmik_real ts[IK
 }
 
 /* swarmik_sincos_fast's last step and swarmik_chain_joint on every lane. */
-static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real ts[IK_LANES],
+SWARMIK_LANES_INLINE void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real ts[IK_LANES],
                         const swarmik_real tc[IK_LANES], const swarmik_real sr[IK_LANES],
                         const swarmik_real cm1[IK_LANES], swarmik_real x[IK_LANES],
                         swarmik_real y[IK_LANES], swarmik_real z[IK_LANES])
@@ -205,7 +206,7 @@ static void joint_lanes(const swarmik_robot *robot, int i, const swarmik_real ts
 
 /* Points 0..m-1 (m <= IK_LANES) of the batch at q: value j of point k at
  * q[j * stride + k]. */
-static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stride, int m,
+SWARMIK_LANES_INLINE void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stride, int m,
                            swarmik_real f[])
 {
     const swarmik_robot *robot = ik->robot;
@@ -245,14 +246,36 @@ static void ik_batch_lanes(const swarmik_ik *ik, const swarmik_real *q, int stri
     }
 }
 
+/* All points of the batch, IK_LANES at a time. */
+SWARMIK_LANES_INLINE void ik_batch_all(const swarmik_ik *ik, const swarmik_real *x, int stride,
+                                       int count, swarmik_real f[])
+{
+    int b;
+    for (b = 0; b < count; b += IK_LANES)
+        ik_batch_lanes(ik, x + b, stride, count - b < IK_LANES ? count - b : IK_LANES, f + b);
+}
+
+#if SWARMIK_DISPATCH_AVX2
+/* The same loops for AVX2 (simd.h). */
+SWARMIK_TARGET_AVX2 static void ik_batch_avx2(const swarmik_ik *ik, const swarmik_real *x,
+                                              int stride, int count, swarmik_real f[])
+{
+    ik_batch_all(ik, x, stride, count, f);
+}
+#endif
+
 static void ik_batch_fast(void *ctx, const swarmik_real *x, int stride, int count, int dim,
                           swarmik_real f[])
 {
     const swarmik_ik *ik = (const swarmik_ik *)ctx;
-    int b;
     (void)dim;
-    for (b = 0; b < count; b += IK_LANES)
-        ik_batch_lanes(ik, x + b, stride, count - b < IK_LANES ? count - b : IK_LANES, f + b);
+#if SWARMIK_DISPATCH_AVX2
+    if (swarmik_cpu_avx2()) {
+        ik_batch_avx2(ik, x, stride, count, f);
+        return;
+    }
+#endif
+    ik_batch_all(ik, x, stride, count, f);
 }
 
 swarmik_real swarmik_ik_objective(void *ctx, const swarmik_real q[], int dim)

@@ -4,6 +4,7 @@
 #include "solver_internal.h"
 #include "rng_inline.h"
 #include "rmath.h"
+#include "simd.h"
 
 void swarmik_pso_config_default(swarmik_pso_config *cfg)
 {
@@ -215,7 +216,7 @@ typedef struct move_consts {
  * lane; the clamps one after the other give swarmik_solver_clamp's values
  * as vmin <= vmax and lo <= hi.
  */
-static void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
+SWARMIK_LANES_INLINE void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
                        const swarmik_real *restrict vi, const swarmik_real *restrict pi,
                        const swarmik_real *restrict r1, const swarmik_real *restrict r2,
                        swarmik_real *restrict xo, swarmik_real *restrict vo)
@@ -243,7 +244,8 @@ static void move_lanes(const move_consts *m, const swarmik_real *restrict xi,
 }
 
 /* Every lane of the block at `first` moved into xn, vn. */
-static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real chi)
+SWARMIK_LANES_INLINE void move_block_all(swarmik_pso *pso, int first, swarmik_real w,
+                                         swarmik_real chi)
 {
     move_consts m;
     int j;
@@ -260,6 +262,26 @@ static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real
         move_lanes(&m, &pso->x[j][first], &pso->v[j][first], &pso->p[j][first], pso->draws[0][j],
                    pso->draws[1][j], pso->xn[j], pso->vn[j]);
     }
+}
+
+#if SWARMIK_DISPATCH_AVX2
+/* The same loops for AVX2 (simd.h). */
+SWARMIK_TARGET_AVX2 static void move_block_avx2(swarmik_pso *pso, int first, swarmik_real w,
+                                                swarmik_real chi)
+{
+    move_block_all(pso, first, w, chi);
+}
+#endif
+
+static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real chi)
+{
+#if SWARMIK_DISPATCH_AVX2
+    if (swarmik_cpu_avx2()) {
+        move_block_avx2(pso, first, w, chi);
+        return;
+    }
+#endif
+    move_block_all(pso, first, w, chi);
 }
 
 /* take_value for particle i, moved to lane k of xn. */
