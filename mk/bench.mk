@@ -25,6 +25,12 @@ DEPFILES += $(BUILD)/obj/tools/bench.d
 $(BENCH): $(BUILD)/obj/tools/bench.o $(LIB)
 	$(LINK) -o $@ $^ $(LINK_LIBS)
 
+# mk/bench_cli.sh's timer of whole processes (src/tools/walltime.c)
+WALLTIME := $(BUILD)/walltime
+DEPFILES += $(BUILD)/obj/tools/walltime.d
+$(WALLTIME): $(BUILD)/obj/tools/walltime.o
+	$(LINK) -o $@ $^
+
 $(KDL_PEER): src/tools/kdl_peer.cpp
 	@mkdir -p $(@D)
 	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
@@ -39,7 +45,7 @@ $(BASELINE): $(BASELINE_SRC)
 	@mkdir -p $(@D)
 	$(BASELINE_CC) -O2 -std=c99 -D_DEFAULT_SOURCE $(BASELINE_SRC) -o $@ -lm
 
-bench: $(BENCH) $(CLI)
+bench: $(BENCH) $(CLI) $(WALLTIME)
 	@mkdir -p $(BUILD) && echo "make bench: $$(date -u '+%Y-%m-%d %H:%M UTC'), $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), $$($(CC) --version | head -1), CFLAGS $(CFLAGS), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)" | tee $(BUILD)/bench-env.out
 	@if [ -f $(BASELINE_SRC) ]; then $(MAKE) --no-print-directory $(BASELINE) >/dev/null; fi
 	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
@@ -47,7 +53,7 @@ bench: $(BENCH) $(CLI)
 	    $$([ -f $(BASELINE_SRC) ] && echo --baseline $(BASELINE)) | tee $(BUILD)/bench.out
 	@[ -f $(BASELINE_SRC) ] || { echo; echo "== baseline: skipped: $(BASELINE_SRC) is not here"; }
 	@echo; echo "== cli: rows per second through $(CLI) (files in and out, median of 3), beside the library alone"
-	@sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out | tee $(BUILD)/bench-cli.out
+	@WALLTIME=$(WALLTIME) sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out | tee $(BUILD)/bench-cli.out
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
 	    $(MAKE) --no-print-directory $(KDL_PEER) >/dev/null && \
 	    echo && echo "== peer: Orocos KDL ChainIkSolverPos_LMA, position-only weights, random restarts, same targets" && \
@@ -108,13 +114,13 @@ bench-callgrind: $(BENCH)
 # only for the library-rate columns.
 REF ?= HEAD
 .PHONY: bench-cli-ref
-bench-cli-ref: $(CLI)
+bench-cli-ref: $(CLI) $(WALLTIME)
 	rm -rf $(O)/ref && mkdir -p $(O)/ref
 	git archive $(REF) | tar -x -C $(O)/ref
 	$(MAKE) --no-print-directory -C $(O)/ref cli >/dev/null
 	@touch $(BUILD)/bench.out
-	@sh mk/bench_cli.sh $(O)/ref/build/swarmik $(BUILD)/bench.out > $(BUILD)/bench-cli-ref.out
-	@sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out > $(BUILD)/bench-cli-new.out
+	@WALLTIME=$(WALLTIME) sh mk/bench_cli.sh $(O)/ref/build/swarmik $(BUILD)/bench.out > $(BUILD)/bench-cli-ref.out
+	@WALLTIME=$(WALLTIME) sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out > $(BUILD)/bench-cli-new.out
 	@echo "== cli vs $(REF) ($$(git rev-parse --short $(REF))): rows per second, each a median of 3 runs"
 	@awk -F, 'NR == FNR { if (FNR > 1) ref[$$1] = $$4; next } FNR > 1 && ($$1 in ref) { \
 	    printf "%s,%s,%s,%.2f\n", $$1, ref[$$1], $$4, $$4 / ref[$$1] }' \
