@@ -472,7 +472,7 @@ static void put_digits32(char *end, uint32_t v, int n)
 }
 
 /* The 8 digits of v < 10^8 at p: four pairs from two halves (short dependency chains). */
-static void put_digits8(char *p, uint32_t v)
+static inline void put_digits8(char *p, uint32_t v)
 {
     uint32_t a = v / 10000u, b = v % 10000u;
     memcpy(p, digit_pairs + 2 * (a / 100u), 2);
@@ -545,19 +545,18 @@ static size_t put_special(char *out, double v)
  * same products.  1, or 0 when any floor is uncertain or out of the usual
  * shifts (then cli_scaled_floor decides each).
  */
-static uint64_t take_floor(const uint64_t p[3], int r, uint64_t b, int *ok)
+static uint64_t take_floor(uint64_t p2, uint64_t p1, uint64_t p0, int r, uint64_t b, int *ok)
 {
-    int sh = r - 64; /* r in [65, 127]: the floor is within p[2]:p[1] */
-    uint64_t below = p[1] & ((UINT64_C(1) << sh) - 1);
-    if ((p[2] >> sh) != 0 || (below == 0 && p[0] < b))
-        *ok = 0;
-    return (p[2] << (64 - sh)) | (p[1] >> sh);
+    int sh = r - 64; /* r in [65, 127]: the floor is within p2:p1 */
+    uint64_t below = p1 & ((UINT64_C(1) << sh) - 1);
+    *ok &= (p2 >> sh) == 0 && (below != 0 || p0 >= b);
+    return (p2 << (64 - sh)) | (p1 >> sh);
 }
 
 static int three_floors(uint64_t c, int q, int E, int narrow, uint64_t *f, uint64_t *flo, uint64_t *fhi)
 {
     const struct pow10_entry *t;
-    uint64_t p[3], x[3], h1, l1, h2, l2, t0, t1, t2, borrow;
+    uint64_t p0, p1, p2, x0, x1, x2, h1, l1, h2, l2, t0, t1, t2, s0, s1, s2, borrow;
     int r, ok = 1;
     if (E < POW10_MIN || E > POW10_MAX || c < (UINT64_C(1) << 52))
         return 0;
@@ -567,32 +566,32 @@ static int three_floors(uint64_t c, int q, int E, int narrow, uint64_t *f, uint6
         return 0;
     mul64(c, t->lo, &h1, &l1);
     mul64(c, t->hi, &h2, &l2);
-    p[0] = l1;
-    p[1] = h1 + l2;
-    p[2] = h2 + (p[1] < l2); /* c * T < 2^181 */
-    *f = take_floor(p, r, c, &ok);
+    p0 = l1;
+    p1 = h1 + l2;
+    p2 = h2 + (p1 < l2); /* c * T < 2^181 */
+    *f = take_floor(p2, p1, p0, r, c, &ok);
     /* 4 * c * T, and T or 2T to take from it and add to it */
-    x[0] = p[0] << 2;
-    x[1] = (p[1] << 2) | (p[0] >> 62);
-    x[2] = (p[2] << 2) | (p[1] >> 62);
+    x0 = p0 << 2;
+    x1 = (p1 << 2) | (p0 >> 62);
+    x2 = (p2 << 2) | (p1 >> 62);
     t0 = t->lo << 1;
     t1 = (t->hi << 1) | (t->lo >> 63);
     t2 = t->hi >> 63;
-    p[0] = x[0] + t0;
-    p[1] = x[1] + t1;
-    p[2] = x[2] + t2 + (p[1] < t1);
-    p[1] += p[0] < t0;
-    p[2] += p[1] == 0 && p[0] < t0; /* the carry into p[1] went on */
-    *fhi = take_floor(p, r + 2, 4 * c + 2, &ok);
+    s0 = x0 + t0;
+    s1 = x1 + t1;
+    s2 = x2 + t2 + (s1 < t1);
+    s1 += s0 < t0;
+    s2 += s1 == 0 && s0 < t0; /* the carry into s1 went on */
+    *fhi = take_floor(s2, s1, s0, r + 2, 4 * c + 2, &ok);
     t0 = narrow ? t->lo : t0; /* selects, not branches: narrow is data */
     t1 = narrow ? t->hi : t1;
     t2 = narrow ? 0 : t2;
-    p[0] = x[0] - t0;
-    borrow = x[0] < t0;
-    p[1] = x[1] - t1 - borrow;
-    borrow = (uint64_t)(x[1] < t1) | ((uint64_t)(x[1] == t1) & borrow);
-    p[2] = x[2] - t2 - borrow;
-    *flo = take_floor(p, r + 2, narrow ? 4 * c - 1 : 4 * c - 2, &ok);
+    s0 = x0 - t0;
+    borrow = x0 < t0;
+    s1 = x1 - t1 - borrow;
+    borrow = (uint64_t)(x1 < t1) | ((uint64_t)(x1 == t1) & borrow);
+    s2 = x2 - t2 - borrow;
+    *flo = take_floor(s2, s1, s0, r + 2, narrow ? 4 * c - 1 : 4 * c - 2, &ok);
     return ok;
 }
 
