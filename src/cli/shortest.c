@@ -515,7 +515,8 @@ static size_t put_g(char *out, uint64_t q, int prec, int x)
         return n + put_exponent(out + n, x);
     }
     if (x < 0) {
-        memcpy(out, "0.000", 5);
+        static const char lead[5] = {'0', '.', '0', '0', '0'}; /* not a string: no NUL */
+        memcpy(out, lead, sizeof lead);
         n = (size_t)(1 - x); /* "0." and -x - 1 zeros */
         memcpy(out + n, dig, 17);
         return n + (size_t)k;
@@ -615,7 +616,7 @@ static size_t text_double(char *out, uint64_t f, uint64_t flo, uint64_t fhi, int
     c15 = q15 * p15;
     c16 = q16 * p16;
     ok15 = (c15 > flo) & (c15 <= fhi);
-    ok16 = (c16 > flo) & (c16 <= fhi) & !ok15;
+    ok16 = (c16 > flo) & (c16 <= fhi) & (ok15 ^ 1);
     /* the first that reads back: 15 digits, else 16, else 17 (masks: the outcome is data) */
     m15 = (uint64_t)0 - (uint64_t)ok15;
     m16 = (uint64_t)0 - (uint64_t)ok16;
