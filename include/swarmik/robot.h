@@ -145,12 +145,15 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
  * *radius of center.  For the paper's kind of chain (general == 0) center
  * is on the first joint's axis at height d1 and
  * radius = |a1| + sum over the other joints of sqrt(a^2 + d^2);
- * otherwise center is the base origin and radius the sum of the lengths of
- * every translation along the chain: each P_i's, each joint's (a, d; a
- * prismatic joint at its longest) and the tool's (rotations keep lengths;
- * joint limits are otherwise ignored, so this is an outer bound, widened by
- * a few ulps per term so that rounding never shrinks it).  A target beyond
- * it is unreachable (ik.h: swarmik_ik_judge).
+ * otherwise center is where B P_1 put joint 1's frame, moved along joint
+ * 1's axis by the part of the fixed translation after its rotation (its own
+ * a, d and P_2's) that lies along that axis (for a revolute joint 1), and
+ * radius the sum of the lengths of every later translation: the rest of
+ * that one, each later P_i's, each joint's (a, d; a prismatic joint at its
+ * longest) and the tool's (rotations keep lengths; joint limits are
+ * otherwise ignored, so this is an outer bound, widened by a few ulps per
+ * term so that rounding never shrinks it).  A target beyond it is
+ * unreachable (ik.h: swarmik_ik_judge).
  */
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
 

@@ -307,28 +307,92 @@ static swarmik_real norm3(swarmik_real x, swarmik_real y, swarmik_real z)
     return r_sqrt(x * x + y * y + z * z);
 }
 
-/* The general bound of swarmik_robot_reach: each rigid step moves the point by at most its translation. */
+/* p <- T p for a rigid transform T (12 reals, robot.h). */
+static void transform_point(const swarmik_real T[12], swarmik_real p[3])
+{
+    swarmik_real x = p[0], y = p[1], z = p[2];
+    p[0] = T[0] * x + T[1] * y + T[2] * z + T[3];
+    p[1] = T[4] * x + T[5] * y + T[6] * z + T[7];
+    p[2] = T[8] * x + T[9] * y + T[10] * z + T[11];
+}
+
+/* The largest translation joint i's own A_i makes: sqrt(a^2 + d^2), a prismatic d at its longest. */
+static swarmik_real joint_length(const swarmik_robot *robot, int i)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    swarmik_real d = r_fabs(j->d);
+    if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
+        swarmik_real lo = r_fabs(j->d + j->qmin), hi = r_fabs(j->d + j->qmax);
+        d = lo > hi ? lo : hi;
+    }
+    return r_sqrt(j->a * j->a + d * d);
+}
+
+/*
+ * The general bound of swarmik_robot_reach.  B and P_1 are fixed, so the
+ * center is where they put joint 1's frame; when joint 1 is revolute, the
+ * fixed translation t between its rotation and joint 2 (its own a, d, and
+ * P_2's) keeps its component along the rotation axis: that moves the
+ * center, and only the rest of t counts.  Every later rigid step moves the
+ * end point by at most its translation (rotations keep lengths).
+ */
 static void general_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
 {
+    const swarmik_dh *j0 = &robot->joint[0];
+    swarmik_real c[3] = {0, 0, 0}, t[3] = {0, 0, 0}, fixed = 0;
     swarmik_real r = norm3(robot->tool[3], robot->tool[7], robot->tool[11]);
-    int i;
-    for (i = 0; i < robot->n; i++) {
-        const swarmik_dh *j = &robot->joint[i];
-        swarmik_real d = r_fabs(j->d);
-        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
-            swarmik_real lo = r_fabs(j->d + j->qmin), hi = r_fabs(j->d + j->qmax);
-            d = lo > hi ? lo : hi;
+    int i, first = 0, modified = (robot->kind[0] & SWARMIK_JOINT_MODIFIED) != 0;
+    if (!(robot->kind[0] & SWARMIK_JOINT_PRISMATIC)) {
+        if (robot->n > 1 && (robot->kind[1] & SWARMIK_JOINT_PRE)) {
+            t[0] = robot->pre[1][3];
+            t[1] = robot->pre[1][7];
+            t[2] = robot->pre[1][11];
         }
-        r += r_sqrt(j->a * j->a + d * d);
-        r += norm3(robot->pre[i][3], robot->pre[i][7], robot->pre[i][11]);
+        if (modified) { /* Rx(alpha) Tx(a) are before Rz(theta): into the center; Tz(d) after it */
+            t[2] += j0->d;
+        } else { /* Rz(theta) Tz(d) Tx(a) Rx(alpha) P_2: t = (a, 0, d) + Rx(alpha) t_P2 */
+            swarmik_real ty = robot->cos_alpha[0] * t[1] - robot->sin_alpha[0] * t[2];
+            swarmik_real tz = robot->sin_alpha[0] * t[1] + robot->cos_alpha[0] * t[2];
+            t[0] += j0->a;
+            t[1] = ty;
+            t[2] = tz + j0->d;
+        }
+        c[2] = t[2];
+        fixed = r_fabs(t[2]);
+        r += r_sqrt(t[0] * t[0] + t[1] * t[1]);
+        if (modified) { /* c <- Rx(alpha) (c + (a, 0, 0)) */
+            fixed += r_fabs(j0->a);
+            c[0] = j0->a;
+            c[1] = -robot->sin_alpha[0] * t[2];
+            c[2] = robot->cos_alpha[0] * t[2];
+        }
+        first = 1;
+    } else {
+        r += joint_length(robot, 0);
     }
-    center[0] = robot->base[3];
-    center[1] = robot->base[7];
-    center[2] = robot->base[11];
-    /* 2n + 1 terms, each within a few ulps; and each of the n + 2 rotations may
-     * stretch a length by up to ROT_TOL (what swarmik_robot_build accepts) */
+    for (i = first; i < robot->n; i++) {
+        if (i > 0)
+            r += joint_length(robot, i);
+        if (i > first && (robot->kind[i] & SWARMIK_JOINT_PRE))
+            r += norm3(robot->pre[i][3], robot->pre[i][7], robot->pre[i][11]);
+    }
+    if (robot->kind[0] & SWARMIK_JOINT_PRE) {
+        fixed += norm3(robot->pre[0][3], robot->pre[0][7], robot->pre[0][11]);
+        transform_point(robot->pre[0], c);
+    }
+    if (robot->has_base) {
+        fixed += norm3(robot->base[3], robot->base[7], robot->base[11]);
+        transform_point(robot->base, c);
+    }
+    center[0] = c[0];
+    center[1] = c[1];
+    center[2] = c[2];
+    /* 2n + 1 terms, each within a few ulps, and each of the n + 2 rotations may
+     * stretch a length by up to ROT_TOL (what swarmik_robot_build accepts); the
+     * center's own rounding and stretch, from the lengths it was made of */
     *radius = r * (SWARMIK_R(1) + SWARMIK_R(8 * robot->n + 8) * SWARMIK_REAL_EPSILON +
-                   SWARMIK_R(robot->n + 2) * ROT_TOL);
+                   SWARMIK_R(robot->n + 2) * ROT_TOL) +
+              fixed * (SWARMIK_R(16) * SWARMIK_REAL_EPSILON + SWARMIK_R(4) * ROT_TOL);
 }
 
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)

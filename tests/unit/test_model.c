@@ -227,6 +227,80 @@ START_TEST(general_chain_matches_matrix_products)
 }
 END_TEST
 
+/* The largest distance from c of the reference FK over random joint vectors within the limits. */
+static double sampled_reach(const swarmik_robot_def *def, const swarmik_robot *r, const swarmik_real c[3])
+{
+    swarmik_rng rng;
+    double q[SWARMIK_MAX_JOINTS], far = 0;
+    int k, i;
+    swarmik_rng_seed(&rng, 17, 3);
+    for (k = 0; k < 5000; k++) {
+        m4 T;
+        double dx, dy, dz;
+        for (i = 0; i < def->n; i++)
+            q[i] = k == 0 ? 0 : (double)swarmik_rng_range(&rng, r->joint[i].qmin, r->joint[i].qmax);
+        reference(def, q, T);
+        dx = T[0][3] - (double)c[0], dy = T[1][3] - (double)c[1], dz = T[2][3] - (double)c[2];
+        far = fmax(far, sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    return far;
+}
+
+/*
+ * swarmik_robot_reach on general chains: sound (no sampled end point beyond
+ * it) whatever joint 1 is, and on a chain worked by hand exactly the
+ * stretched arm: base (1, 2, 3), joint 1 revolute with d 0.5 and a 0.2, P_2
+ * a translation of 0.3 along joint 1's axis, joint 2 with a 0.4, a tool
+ * 0.1 along x: center (1, 2, 3.8), radius 0.2 + 0.4 + 0.1.
+ */
+START_TEST(reach_of_general_chains)
+{
+    static swarmik_robot_def def;
+    static swarmik_robot r;
+    swarmik_real c[3], radius;
+    m4 m;
+    int v;
+    for (v = 0; v < 3; v++) {
+        mixed_def(&def);
+        if (v == 1) { /* joint 1 modified, with a P_1 of its own */
+            def.joint[0].kind = SWARMIK_JOINT_MODIFIED | SWARMIK_JOINT_PRE;
+            m_id(m);
+            rpy(m, 0.2, 0.1, -0.3, 0.5, 0.2, -0.7);
+            to12(m, def.joint[0].pre);
+        }
+        if (v == 2) /* joint 1 prismatic: nothing of its translation is fixed */
+            def.joint[0].kind = SWARMIK_JOINT_PRISMATIC;
+        ck_assert_int_eq(swarmik_robot_build(&r, &def), SWARMIK_OK);
+        swarmik_robot_reach(&r, c, &radius);
+        ck_assert_msg(sampled_reach(&def, &r, c) <= (double)radius, "variant %d: beyond %g", v,
+                      (double)radius);
+    }
+    memset(&def, 0, sizeof def);
+    def.n = 2;
+    def.has_base = def.has_tool = 1;
+    m_id(m);
+    trans(m, 1, 2, 3);
+    to12(m, def.base);
+    m_id(m);
+    trans(m, 0.1, 0, 0);
+    to12(m, def.tool);
+    set_row(&def.joint[0], 0.2, 0, 0.5, 0, -3, 3, 0);
+    set_row(&def.joint[1], 0.4, 0, 0, 0, -3, 3, SWARMIK_JOINT_PRE);
+    m_id(m);
+    trans(m, 0, 0, 0.3);
+    to12(m, def.joint[1].pre);
+    ck_assert_int_eq(swarmik_robot_build(&r, &def), SWARMIK_OK);
+    swarmik_robot_reach(&r, c, &radius);
+    ck_near(c[0], 1, TOL_POS);
+    ck_near(c[1], 2, TOL_POS);
+    ck_near(c[2], 3.8, TOL_POS);
+    /* the slack: a few ulps a term, and in float the 1e-5 rotations may stretch by */
+    ck_near(radius, 0.7, (double)SWARMIK_REAL_EPSILON > 1e-10 ? 5e-4 : 1e-6);
+    ck_assert((double)radius >= 0.7 * (1 - 1e-12));
+    ck_near(sampled_reach(&def, &r, c), 0.7, 1e-6); /* q = 0 stretches it */
+}
+END_TEST
+
 START_TEST(refine_on_general_chain)
 {
     static swarmik_robot_def def;
@@ -373,6 +447,7 @@ Suite *model_suite(void)
     TCase *tc = tcase_create("general");
     tcase_add_test(tc, general_chain_matches_matrix_products);
     tcase_add_test(tc, refine_on_general_chain);
+    tcase_add_test(tc, reach_of_general_chains);
     tcase_add_test(tc, build_rejects_bad_parts);
     tcase_add_test(tc, identity_parts_are_dropped);
     tcase_add_test(tc, twist_snaps_only_exact_multiples);
