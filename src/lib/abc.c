@@ -204,14 +204,21 @@ static void move_source(swarmik_abc *abc, int i)
     v = abc->x[i][j] + phi * (abc->x[i][j] - abc->x[k][j]);
     if (abc->cfg.variant == SWARMIK_ABC_GBEST)
         v += swarmik_rng_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
-    v = swarmik_solver_clamp(v, abc->problem.lo[j], abc->problem.hi[j]);
+    /* swarmik_solver_clamp's value (lo <= hi, NaN stays), written in the
+     * operand order of maxsd and minsd: no branch, which mispredicted on
+     * sources at a limit */
+    v = abc->problem.lo[j] > v ? abc->problem.lo[j] : v;
+    v = abc->problem.hi[j] < v ? abc->problem.hi[j] : v;
     /* The candidate is source i with x_ij = v: built in place (no copy of the
      * other D-1 parameters) and undone when greedy selection rejects it. */
     old = abc->x[i][j];
     abc->x[i][j] = v;
     f = evaluate_move(abc, i, j);
     swarmik_solver_offer(&abc->result, abc->x[i], f);
-    if (fitness(f) > abc->fit[i]) {
+    /* fitness() never increases with f (in rounded arithmetic too) and fit[i]
+     * is fitness(f[i]): f >= f[i] cannot win, and most moves are rejected so
+     * without the division (f is never NaN: the evaluations map it). */
+    if (f < abc->f[i] && fitness(f) > abc->fit[i]) {
         accept_cache(abc, i, j);
         abc->f[i] = f;
         abc->fit[i] = fitness(f);
