@@ -28,7 +28,7 @@ registry-test:
 
 # --- once per make test --------------------------------------------------------
 test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
-test: simd-test            # mk/simd.mk: the SSE2 copy of the lane loops against tests/golden
+test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------

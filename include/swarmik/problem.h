@@ -21,7 +21,7 @@
  */
 typedef swarmik_real (*swarmik_objective_fn)(void *ctx, const swarmik_real x[], int dim);
 
-/* Most reals one point's incremental cache may need (IK uses 2n). */
+/* Most reals one point's incremental cache may need (IK needs 2n + 3(n + 1)). */
 #define SWARMIK_INC_CACHE(dim) (5 * (dim) + 3)
 
 /*

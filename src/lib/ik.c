@@ -11,11 +11,16 @@
 #include "simd.h"
 
 /*
- * The IK cache of a point q of n joints: cache[2k], cache[2k+1] are cos and
- * sin of joint k's angle (k < n).  A move of joint j changes the pair j only
- * (chain_move: the chain is redone whole, which costs less than it saves).
+ * The IK cache of a point q of n joints:
+ *   cache[2k], cache[2k+1]     cos and sin of joint k's angle (k < n)
+ *   cache[2n + 3k .. +2]       P_k, the chain state after joints n-1..k (k <= n,
+ *                              P_n = 0); kept only where a move starts from it
+ *                              (!SWARMIK_BIG_CORE, chain_move)
+ * A move of joint j changes the pair j and P_0..P_j only.
  */
 #define PAIRS(c) (c)
+#define POINTS(c, n) ((swarmik_real(*)[3])((c) + 2 * (n)))
+#define CPOINTS(c, n) ((const swarmik_real(*)[3])((c) + 2 * (n)))
 
 static inline swarmik_real distance_to_target(const swarmik_ik *ik, const swarmik_real p[3])
 {
@@ -34,10 +39,10 @@ swarmik_real swarmik_ik_objective_fast(void *ctx, const swarmik_real q[], int di
     return swarmik_distance(p, ik->target);
 }
 
+#if SWARMIK_BIG_CORE
 /*
  * The chain n-1..0 with the cached pairs, joint j's from scratch (j < 0:
- * none): swarmik_fk_position_fast's steps (swarmik_chain_joint from P_n = 0),
- * so the same bits as the objective.
+ * none): swarmik_fk_position_fast's steps from P_n = 0, the objective's bits.
  */
 static inline swarmik_real chain_pairs(const swarmik_ik *ik, const swarmik_real cache[], int j,
                                        const swarmik_real scratch[])
@@ -56,6 +61,16 @@ static swarmik_real chain_all(const swarmik_ik *ik, swarmik_real cache[])
 {
     return chain_pairs(ik, PAIRS(cache), -1, NULL);
 }
+#else
+static swarmik_real chain_all(const swarmik_ik *ik, swarmik_real cache[])
+{
+    int n = ik->robot->n;
+    swarmik_real (*pts)[3] = POINTS(cache, n);
+    pts[n][0] = pts[n][1] = pts[n][2] = 0;
+    swarmik_fk_chain(ik->robot, PAIRS(cache), n - 1, NULL, pts[n], pts);
+    return distance_to_target(ik, pts[0]);
+}
+#endif
 
 static swarmik_real ik_full(void *ctx, const swarmik_real q[], int dim, swarmik_real cache[])
 {
@@ -74,15 +89,26 @@ static swarmik_real ik_full_fast(void *ctx, const swarmik_real q[], int dim, swa
 }
 
 /*
- * f after joint j's new pair (already in scratch): the whole chain with the
- * cached pairs elsewhere.  Joints j..0 from a cached P_{j+1} would be fewer
- * steps, but a loop that stops at a random j mispredicts its exit on most
- * moves (cachegrind: about one per move), which costs more than the steps.
+ * f after joint j's new pair (already in scratch).  Joints j..0 from the
+ * cached P_{j+1} are the fewest steps (P_0..P_j into scratch), but on a core
+ * that predicts branches (SWARMIK_BIG_CORE, simd.h) their loop, stopping at
+ * a random j, mispredicts its exit on most moves (cachegrind: about one a
+ * move), which costs more than the steps saved: there the whole chain runs,
+ * n steps for every j, with the cached pairs elsewhere, and no P is kept.
+ * Above j it redoes P_{n-1}..P_{j+1} bit for bit (the same steps on the
+ * same pairs made them), so f is the same bits either way.
  */
 static inline swarmik_real chain_move(const swarmik_ik *ik, const swarmik_real cache[], int j,
-                                      const swarmik_real scratch[])
+                                      swarmik_real scratch[])
 {
+#if SWARMIK_BIG_CORE
     return chain_pairs(ik, PAIRS(cache), j, scratch);
+#else
+    int n = ik->robot->n;
+    swarmik_real (*pts)[3] = POINTS(scratch, n);
+    swarmik_chain_from(ik->robot, PAIRS(cache), j, &scratch[2 * j], CPOINTS(cache, n)[j + 1], pts);
+    return distance_to_target(ik, pts[0]);
+#endif
 }
 
 static swarmik_real ik_move(void *ctx, const swarmik_real q[], int dim, const swarmik_real cache[],
@@ -108,10 +134,19 @@ static swarmik_real ik_move_fast(void *ctx, const swarmik_real q[], int dim,
 
 static void ik_accept(void *ctx, int dim, int j, const swarmik_real scratch[], swarmik_real cache[])
 {
-    (void)ctx;
     (void)dim;
     cache[2 * j] = scratch[2 * j];
     cache[2 * j + 1] = scratch[2 * j + 1];
+#if SWARMIK_BIG_CORE
+    (void)ctx;
+#else
+    {
+        const swarmik_ik *ik = (const swarmik_ik *)ctx;
+        int n = ik->robot->n, k;
+        for (k = 2 * n; k < 2 * n + 3 * (j + 1); k++)
+            cache[k] = scratch[k];
+    }
+#endif
 }
 
 static const swarmik_incremental ik_incremental = {ik_full, ik_move, ik_accept};

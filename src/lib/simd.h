@@ -1,5 +1,5 @@
 /*
- * simd.h - AVX2 copies of the lane loops, chosen at run time (private).
+ * simd.h - what the lane loops and chains may assume of the core (private).
  *
  * The default x86-64 build assumes SSE2 only.  The lane loops (ik.c's batch
  * FK, pso.c's block moves) are also compiled a second time for AVX2 (4
@@ -7,9 +7,9 @@
  * (__builtin_cpu_supports, which also checks that the OS saves the AVX
  * registers).  The same C, the same IEEE operations lane by lane, no FMA
  * (target "avx2" does not enable it, and C99 mode contracts nothing): the
- * same bits either way; tests/unit compares both copies with the scalar
- * path.  -DSWARMIK_NO_DISPATCH builds the SSE2 copy only; a build for AVX2
- * itself (-mavx2, -march=...) needs no second copy.
+ * same bits either way; make test's simd-test checks the SSE2 copy against
+ * tests/golden.  -DSWARMIK_NO_DISPATCH builds the SSE2 copy only; a build
+ * for AVX2 itself (-mavx2, -march=...) needs no second copy.
  */
 #ifndef SWARMIK_SIMD_H
 #define SWARMIK_SIMD_H
@@ -27,6 +27,20 @@ static inline int swarmik_cpu_avx2(void)
 #else
 #define SWARMIK_DISPATCH_AVX2 0
 #define SWARMIK_LANES_INLINE static inline
+#endif
+
+/*
+ * A core that predicts branches and runs ahead (x86-64, AArch64): there a
+ * branch that goes one way or the other at random costs more than a few
+ * arithmetic steps done always.  On a microcontroller (Cortex-M) the fewest
+ * instructions are the fastest.  -DSWARMIK_BIG_CORE=0 or 1 overrides.
+ */
+#ifndef SWARMIK_BIG_CORE
+#if defined(__x86_64__) || defined(__aarch64__)
+#define SWARMIK_BIG_CORE 1
+#else
+#define SWARMIK_BIG_CORE 0
+#endif
 #endif
 
 #endif
