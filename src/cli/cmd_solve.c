@@ -49,7 +49,8 @@ typedef struct solve_run {
     int have_prev;
     swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
     char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
-    double flushed;           /* cli_clock when the rows were last handed on */
+    double flushed;           /* cli_clock when the rows were last handed on (--no-times) */
+    double unflushed_s;       /* solving time since then */
     swarmik_solver solver;    /* the current row's solve */
 } solve_run;
 
@@ -189,17 +190,26 @@ static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_
 }
 
 /*
- * Rows reach a pipeline as they come: written at most CLI_FLUSH_S after they
- * are done (and before the reader waits for more input: cli_reader_direct),
- * but not with a write(2) per row, which costs as much as a fast row's solve.
+ * Rows reach a pipeline as they come: written once CLI_FLUSH_S of solving has
+ * passed since they were last handed on (the rows' own compute_time_s added
+ * up; the clock itself with --no-times), and before the reader waits for more
+ * input (cli_reader_direct), but not with a write(2) per row, which costs as
+ * much as a fast row's solve.
  */
-static void hand_on(solve_run *run)
+static void hand_on(solve_run *run, const swarmik_result *r)
 {
-    double now = cli_clock(NULL);
-    if (now - run->flushed < CLI_FLUSH_S)
+    if (r->compute_time_s >= 0) {
+        run->unflushed_s += r->compute_time_s;
+    } else {
+        double now = cli_clock(NULL);
+        run->unflushed_s = now - run->flushed;
+        if (run->unflushed_s >= CLI_FLUSH_S)
+            run->flushed = now;
+    }
+    if (run->unflushed_s < CLI_FLUSH_S)
         return;
     (void)cli_out_flush(&run->out);
-    run->flushed = now;
+    run->unflushed_s = 0;
 }
 
 /* Solve the current row's target and write its output row. */
@@ -274,7 +284,7 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
         return -1;
     }
     (void)cli_out_write(&run->out, row, pos);
-    hand_on(run);
+    hand_on(run, r);
     if (run->a->follow) {
         for (k = 0; k < run->robot->n; k++)
             run->prev[k] = r->x[k];

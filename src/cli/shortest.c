@@ -471,14 +471,25 @@ static void put_digits32(char *end, uint32_t v, int n)
         end[-1] = (char)('0' + v);
 }
 
-/* The 8 digits of v < 10^8 at p: four pairs from two halves (short dependency chains). */
+/*
+ * The 8 digits of v < 10^8 at p, two at a time without divisions: y = v * M / 2^47
+ * with M = ceil(2^47 / 10^6) is v / 10^6 in fixed point, off by less than
+ * v * 0.65 / 2^47 < 5e-7, below the 1e-6 that separates the fractions of v / 10^6:
+ * the integer part is the first pair, and each step keeps the fraction exactly
+ * and multiplies it by 100 (the error too: 100^3 * 5e-7 < 1 at the last pair).
+ * Checked against printf for all 10^8 values.
+ */
 static inline void put_digits8(char *p, uint32_t v)
 {
-    uint32_t a = v / 10000u, b = v % 10000u;
-    memcpy(p, digit_pairs + 2 * (a / 100u), 2);
-    memcpy(p + 2, digit_pairs + 2 * (a % 100u), 2);
-    memcpy(p + 4, digit_pairs + 2 * (b / 100u), 2);
-    memcpy(p + 6, digit_pairs + 2 * (b % 100u), 2);
+    const uint64_t mask = (UINT64_C(1) << 47) - 1;
+    uint64_t y = (uint64_t)v * UINT64_C(140737489);
+    memcpy(p, digit_pairs + 2 * (y >> 47), 2);
+    y = (y & mask) * 100u;
+    memcpy(p + 2, digit_pairs + 2 * (y >> 47), 2);
+    y = (y & mask) * 100u;
+    memcpy(p + 4, digit_pairs + 2 * (y >> 47), 2);
+    y = (y & mask) * 100u;
+    memcpy(p + 6, digit_pairs + 2 * (y >> 47), 2);
 }
 
 /*
@@ -549,8 +560,9 @@ static size_t put_special(char *out, double v)
 static uint64_t take_floor(uint64_t p2, uint64_t p1, uint64_t p0, int r, uint64_t b, int *ok)
 {
     int sh = r - 64; /* r in [65, 127]: the floor is within p2:p1 */
-    uint64_t below = p1 & ((UINT64_C(1) << sh) - 1);
-    *ok &= (p2 >> sh) == 0 && (below != 0 || p0 >= b);
+    uint64_t mask = (UINT64_C(1) << sh) - 1;
+    /* fits (p2 < 2^sh), and the bits below are >= b */
+    *ok &= (p2 <= mask) & (((p1 & mask) != 0) | (p0 >= b));
     return (p2 << (64 - sh)) | (p1 >> sh);
 }
 
