@@ -159,23 +159,26 @@ cli_num cli_parse_long(const char *s, long min, long max, long *out)
 
 cli_num cli_parse_u64(const char *s, uint64_t *out)
 {
-    char *end;
-    unsigned long long v;
     const char *p = s;
+    uint64_t v = 0;
+    int over = 0;
     if (s == NULL || only_blanks(s))
         return CLI_NUM_EMPTY;
     while (blank(*p))
         p++;
-    /* strtoull would quietly negate "-1" into a huge id. */
+    /* digits only (no sign: "-1" is no id), every one read, then only blanks */
     if (*p < '0' || *p > '9')
         return CLI_NUM_SYNTAX;
-    errno = 0;
-    v = strtoull(p, &end, 10);
-    if (end == p || !only_blanks(end))
+    for (; *p >= '0' && *p <= '9'; p++) {
+        unsigned d = (unsigned)(*p - '0');
+        over |= v > (UINT64_MAX - d) / 10;
+        v = v * 10 + d;
+    }
+    if (!only_blanks(p))
         return CLI_NUM_SYNTAX;
-    if (errno == ERANGE || v > UINT64_MAX)
+    if (over)
         return CLI_NUM_RANGE;
-    *out = (uint64_t)v;
+    *out = v;
     return CLI_NUM_OK;
 }
 

@@ -64,21 +64,20 @@ static int leading_zeros(uint64_t w)
 }
 
 /* Append the digits at *p to w (at most MAX_DIGITS in all, counted in *digits); the
- * number of digit characters taken, or -1 past MAX_DIGITS.  Locals, not *w: stores
+ * digits so far, or -1 past MAX_DIGITS.  Locals, not *w: stores
  * through a pointer would make the compiler reload the text after each one. */
 static long take_digits(const char **p, uint64_t *w, int *digits)
 {
     const char *s = *p;
     uint64_t v = *w;
-    int n = *digits;
-    for (; digit(*s); s++) {
-        if (n == MAX_DIGITS)
-            return -1;
-        v = v * 10 + (uint64_t)(*s - '0');
-        n++;
-    }
+    long n;
+    for (; digit(*s); s++)
+        v = v * 10 + (uint64_t)(*s - '0'); /* past 19 digits it wraps: declined below */
+    n = *digits + (long)(s - *p);
+    if (n > MAX_DIGITS)
+        return -1;
     *w = v;
-    *digits = n;
+    *digits = (int)n;
     *p = s;
     return n;
 }
