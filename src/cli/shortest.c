@@ -641,6 +641,30 @@ static size_t text_double(char *out, uint64_t f, uint64_t flo, uint64_t fhi, int
     return put_g(out, qd, n, x);
 }
 
+/* The double build's common case, a normal value with certain floors, first and
+ * alone (no frame for the general path's bounds): 1 with the length, or 0. */
+static int text_fast(char *out, double v, size_t *len)
+{
+    const uint64_t m52 = (UINT64_C(1) << 52) - 1;
+    uint64_t bits, f, flo, fhi;
+    int be, q, E;
+    size_t n = 0;
+    memcpy(&bits, &v, sizeof bits);
+    be = (int)((bits >> 52) & 0x7ffu);
+    if (be == 0 || be == 0x7ff)
+        return 0; /* zero, subnormal, inf, nan */
+    q = be - 1075;
+    E = floor_log10_pow2(52 + q) - 17; /* c has 53 bits */
+    if (!three_floors((bits & m52) | (m52 + 1), q, E, (bits & m52) == 0 && be > 1, &f, &flo, &fhi))
+        return 0;
+    if ((bits >> 63) != 0)
+        out[n++] = '-';
+    n += text_double(out + n, f, flo, fhi, E);
+    out[n] = '\0';
+    *len = n;
+    return 1;
+}
+
 size_t cli_real_text(char *out, double v, cli_readback mode)
 {
     int nmin = mode == CLI_READBACK_FLOAT ? 6 : 15, nmax = mode == CLI_READBACK_FLOAT ? 9 : 17;
@@ -649,6 +673,8 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
     size_t len = 0;
     bound blo, bhi;
     scaled_bound slo, shi;
+    if (mode == CLI_READBACK_DOUBLE && text_fast(out, v, &len))
+        return len;
     if (!isfinite(v))
         return put_special(out, v);
     if (v == 0.0) {
@@ -661,11 +687,6 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
     }
     decompose(v, &c, &q, &narrow);
     E = floor_log10_pow2(bit_length(c) - 1 + q) - 17;
-    if (mode == CLI_READBACK_DOUBLE && three_floors(c, q, E, narrow, &f, &slo.f, &shi.f)) {
-        len += text_double(out + len, f, slo.f, shi.f, E);
-        out[len] = '\0';
-        return len;
-    }
     if (mode == CLI_READBACK_FLOAT)
         float_interval(v, &blo, &bhi);
     else
