@@ -500,7 +500,9 @@ static inline void put_digits8(char *p, uint32_t v)
  */
 static size_t put_g(char *out, uint64_t q, int prec, int x)
 {
-    char buf[25] = {0}, *dig = buf + 1; /* buf[0]: room for a leading zero of 15 digits */
+    /* buf[0]: room for the leading zero of 15 digits; the 16-byte copies below read up to
+     * dig[31] (the fraction of "d.ddd" starts at most at dig[16]) */
+    char buf[48] = {0}, *dig = buf + 1;
     int k = prec;
     size_t n;
     if (prec >= 15) { /* the double build: 8 + 8 digits, and one more for 17 */
