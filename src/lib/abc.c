@@ -3,6 +3,7 @@
 #include "swarmik/abc.h"
 #include "solver_internal.h"
 #include "rmath.h"
+#include "rng_inline.h"
 
 /* Cyclic onlooker scans give up after this many passes over the sources;
  * with every p_i >= 0.1 a pass places an onlooker with probability
@@ -191,19 +192,33 @@ static void accept_cache(swarmik_abc *abc, int i, int j)
 #endif
 }
 
-/* Eq. 8 (plus the gbest term of the variant) on one parameter of source i, then greedy selection. */
-static void move_source(swarmik_abc *abc, int i)
+/* The two bounds of every move's draws with their swarmik_mod_magic: once a cycle. */
+typedef struct move_bounds {
+    uint32_t dim, others;
+    uint64_t dim_c, others_c;
+} move_bounds;
+
+static void bounds_of(const swarmik_abc *abc, move_bounds *b)
 {
-    const int dim = abc->problem.dim;
-    int j = (int)swarmik_rng_below(&abc->rng, (uint32_t)dim);
-    int k = (int)swarmik_rng_below(&abc->rng, (uint32_t)(abc->foods - 1));
+    b->dim = (uint32_t)abc->problem.dim;
+    b->others = (uint32_t)(abc->foods - 1);
+    b->dim_c = swarmik_mod_magic(b->dim);
+    b->others_c = swarmik_mod_magic(b->others);
+}
+
+/* Eq. 8 (plus the gbest term of the variant) on one parameter of source i, then greedy selection. */
+static void move_source(swarmik_abc *abc, const move_bounds *b, int i)
+{
+    /* swarmik_rng_below's draws, without its divisions (two a move) */
+    int j = (int)swarmik_rng_below_magic(&abc->rng, b->dim, b->dim_c);
+    int k = (int)swarmik_rng_below_magic(&abc->rng, b->others, b->others_c);
     swarmik_real phi, v, f, old;
     if (k >= i)
         k++;
-    phi = (swarmik_rng_unit(&abc->rng) - SWARMIK_R(0.5)) * SWARMIK_R(2);
+    phi = (swarmik_pcg32_unit(&abc->rng) - SWARMIK_R(0.5)) * SWARMIK_R(2);
     v = abc->x[i][j] + phi * (abc->x[i][j] - abc->x[k][j]);
     if (abc->cfg.variant == SWARMIK_ABC_GBEST)
-        v += swarmik_rng_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
+        v += swarmik_pcg32_unit(&abc->rng) * abc->cfg.gbest_c * (abc->result.x[j] - abc->x[i][j]);
     /* swarmik_solver_clamp's value (lo <= hi, NaN stays), written in the
      * operand order of maxsd and minsd: no branch, which mispredicted on
      * sources at a limit */
@@ -229,15 +244,15 @@ static void move_source(swarmik_abc *abc, int i)
     }
 }
 
-static void employed_phase(swarmik_abc *abc)
+static void employed_phase(swarmik_abc *abc, const move_bounds *b)
 {
     int i;
     for (i = 0; i < abc->foods; i++)
-        move_source(abc, i);
+        move_source(abc, b, i);
 }
 
 /* Karaboga: p_i = 0.9 fit_i / max fit + 0.1, onlookers placed by a cyclic scan. */
-static void onlookers_karaboga(swarmik_abc *abc)
+static void onlookers_karaboga(swarmik_abc *abc, const move_bounds *b)
 {
     swarmik_real maxfit = abc->fit[0];
     int i, placed = 0;
@@ -250,8 +265,8 @@ static void onlookers_karaboga(swarmik_abc *abc)
         /* Every source infinitely bad (fit 0): all equally likely, not 0/0. */
         swarmik_real p = maxfit > 0 ? SWARMIK_R(0.9) * abc->fit[i] / maxfit + SWARMIK_R(0.1)
                                     : SWARMIK_R(1);
-        if (swarmik_rng_unit(&abc->rng) < p) {
-            move_source(abc, i);
+        if (swarmik_pcg32_unit(&abc->rng) < p) {
+            move_source(abc, b, i);
             placed++;
         }
         if (++i == abc->foods)
@@ -260,7 +275,7 @@ static void onlookers_karaboga(swarmik_abc *abc)
 }
 
 /* The paper's Eq. 10: each onlooker picks source i with probability fit_i / sum fit. */
-static void onlookers_roulette(swarmik_abc *abc)
+static void onlookers_roulette(swarmik_abc *abc, const move_bounds *b)
 {
     int t;
     for (t = 0; t < abc->foods; t++) {
@@ -269,16 +284,16 @@ static void onlookers_roulette(swarmik_abc *abc)
         for (i = 0; i < abc->foods; i++)
             sum += abc->fit[i];
         if (!(sum > 0)) { /* every source infinitely bad: pick one uniformly */
-            move_source(abc, (int)swarmik_rng_below(&abc->rng, (uint32_t)abc->foods));
+            move_source(abc, b, (int)swarmik_rng_below(&abc->rng, (uint32_t)abc->foods));
             continue;
         }
-        r = swarmik_rng_unit(&abc->rng) * sum;
+        r = swarmik_pcg32_unit(&abc->rng) * sum;
         for (i = 0; i < abc->foods - 1; i++) {
             acc += abc->fit[i];
             if (r < acc)
                 break;
         }
-        move_source(abc, i);
+        move_source(abc, b, i);
     }
 }
 
@@ -296,16 +311,18 @@ static void scout_phase(swarmik_abc *abc)
 swarmik_status swarmik_abc_step(swarmik_abc *abc)
 {
     swarmik_solver_limits lim;
+    move_bounds b;
     if (abc == NULL || abc->foods < 2)
         return SWARMIK_EINVAL;
     if (abc->result.stop != SWARMIK_STOP_NONE)
         return SWARMIK_DONE;
     swarmik_solver_next_iteration(&abc->result);
-    employed_phase(abc);
+    bounds_of(abc, &b);
+    employed_phase(abc, &b);
     if (abc->cfg.selection == SWARMIK_ABC_SELECT_ROULETTE)
-        onlookers_roulette(abc);
+        onlookers_roulette(abc, &b);
     else
-        onlookers_karaboga(abc);
+        onlookers_karaboga(abc, &b);
     scout_phase(abc);
     lim = limits_of(abc);
     return swarmik_solver_after_iteration(&abc->result, &abc->hooks, abc->t0, &lim);

@@ -46,6 +46,43 @@ static inline swarmik_real swarmik_pcg32_to_unit(uint32_t u)
 }
 
 /*
+ * r % d for every 32-bit r by two multiplies, given c = swarmik_mod_magic(d)
+ * (Lemire, Kaser, Kurz 2019, "Faster remainder by direct computation": with
+ * c = ceil(2^64 / d), r mod d = ((c r mod 2^64) d) >> 64 for all r < 2^32).
+ * The high word of the 96-bit product is put together from 32-bit halves.
+ */
+static inline uint64_t swarmik_mod_magic(uint32_t d)
+{
+    return UINT64_MAX / d + 1u; /* d = 1: wraps to 0, and every r mod 1 is 0 */
+}
+
+static inline uint32_t swarmik_mod_fast(uint32_t r, uint32_t d, uint64_t c)
+{
+    uint64_t low = c * r;
+    return (uint32_t)(((low >> 32) * d + (((low & 0xffffffffu) * d) >> 32)) >> 32);
+}
+
+/* swarmik_rng_below (rng.c) with its bound's swarmik_mod_magic: the same
+ * draws, the same values, no division but in the rare rejection test. */
+static inline uint32_t swarmik_rng_below_magic(swarmik_rng *rng, uint32_t bound, uint64_t c)
+{
+    uint32_t threshold = 0u, r = 0u;
+    int tries;
+    if (bound == 0u)
+        return 0u;
+    for (tries = 0; tries < 64; tries++) {
+        r = swarmik_pcg32_next(rng);
+        if (r >= bound)
+            return swarmik_mod_fast(r, bound, c);
+        if (threshold == 0u)
+            threshold = (uint32_t)(-bound) % bound;
+        if (r >= threshold)
+            return swarmik_mod_fast(r, bound, c);
+    }
+    return swarmik_mod_fast(r, bound, c);
+}
+
+/*
  * 2 * dim * points calls of swarmik_pcg32_unit at once (the same values in
  * the same order, the same final state), point k's pair j (its draws 2j and
  * 2j + 1) into r1[j * stride + k] and r2[j * stride + k].  The states are a

@@ -321,6 +321,39 @@ START_TEST(pso_batch_same_bits)
 }
 END_TEST
 
+/* ABC's bounded draws: the remainder by multiplies is r % d for every r
+ * tried (edges and random), and the draws are swarmik_rng_below's. */
+START_TEST(mod_fast_is_the_remainder)
+{
+    static const uint32_t ds[] = {1u, 2u, 3u, 6u, 7u, 49u, 64u, 99u, 1000003u, 0x7fffffffu,
+                                  0x80000000u, 0x80000001u, 0xfffffffeu, 0xffffffffu};
+    swarmik_rng rng, a, b;
+    size_t n;
+    int t;
+    swarmik_rng_seed(&rng, 5u, 9u);
+    for (n = 0; n < sizeof ds / sizeof ds[0] + 200; n++) {
+        uint32_t d = n < sizeof ds / sizeof ds[0] ? ds[n] : swarmik_rng_u32(&rng) >> (n % 32);
+        uint64_t c;
+        if (d == 0u)
+            d = 1u;
+        c = swarmik_mod_magic(d);
+        ck_assert_uint_eq(swarmik_mod_fast(0u, d, c), 0u);
+        ck_assert_uint_eq(swarmik_mod_fast(d - 1u, d, c), (d - 1u) % d);
+        ck_assert_uint_eq(swarmik_mod_fast(d, d, c), 0u);
+        ck_assert_uint_eq(swarmik_mod_fast(0xffffffffu, d, c), 0xffffffffu % d);
+        for (t = 0; t < 2000; t++) {
+            uint32_t r = swarmik_rng_u32(&rng);
+            ck_assert_uint_eq(swarmik_mod_fast(r, d, c), r % d);
+        }
+        swarmik_rng_seed(&a, 40u + n, 54u);
+        b = a;
+        for (t = 0; t < 50; t++)
+            ck_assert_uint_eq(swarmik_rng_below_magic(&a, d, c), swarmik_rng_below(&b, d));
+        ck_assert(a.state == b.state);
+    }
+}
+END_TEST
+
 /* PSO's block draws: the values and the state of one draw after another,
  * point by point, r1 and r2 of each coordinate. */
 START_TEST(pcg32_fill_is_the_stream)
@@ -388,6 +421,7 @@ Suite *fastfk_suite(void)
     tcase_add_test(tc, batch_fk_same_bits);
     tcase_add_test(tc, pso_batch_same_bits);
     tcase_add_test(tc, pcg32_fill_is_the_stream);
+    tcase_add_test(tc, mod_fast_is_the_remainder);
     suite_add_tcase(s, tc);
     return s;
 }
