@@ -51,7 +51,7 @@ typedef struct swarmik_pso_config {
 /*
  * Solver state, caller-owned.  Size: about 3 * SWARMIK_PSO_POP_PAD *
  * SWARMIK_MAX_DIM + 4 * SWARMIK_PSO_BLOCK * SWARMIK_MAX_DIM reals (272 KiB in
- * double with the defaults; 31 KiB in float for -DSWARMIK_MAX_DIM=7
+ * double with the defaults; 32 KiB in float for -DSWARMIK_MAX_DIM=7
  * -DSWARMIK_MAX_POP=300).  sizeof tells exactly.  The swarm is kept as
  * structure of arrays, coordinate j of particle i at x[j][i], so that the
  * moves of a block are loops over particles that the compiler vectorises.

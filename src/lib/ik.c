@@ -246,26 +246,23 @@ SWARMIK_LANES_INLINE void ik_batch_lanes(const swarmik_ik *ik, const swarmik_rea
 {
     const swarmik_robot *robot = ik->robot;
     const int n = robot->n;
-    swarmik_real th[SWARMIK_MAX_JOINTS][IK_LANES], sh[SWARMIK_MAX_JOINTS][IK_LANES];
-    swarmik_real sr[SWARMIK_MAX_JOINTS][IK_LANES], cm1[SWARMIK_MAX_JOINTS][IK_LANES];
-    swarmik_real ts[IK_LANES], tc[IK_LANES], x[IK_LANES], y[IK_LANES], z[IK_LANES], bad[IK_LANES];
+    /* one joint at a time, last to first: a few lanes' worth of stack */
+    swarmik_real th[IK_LANES], sh[IK_LANES], sr[IK_LANES], cm1[IK_LANES], ts[IK_LANES], tc[IK_LANES];
+    swarmik_real x[IK_LANES], y[IK_LANES], z[IK_LANES], bad[IK_LANES];
     int i, k;
-    for (i = 0; i < n; i++) {
+    for (k = 0; k < IK_LANES; k++)
+        x[k] = y[k] = z[k] = bad[k] = 0;
+    for (i = n - 1; i >= 0; i--) {
         const swarmik_real off = robot->joint[i].theta_offset, *qi = q + (long)i * stride;
         if (m == IK_LANES)
             for (k = 0; k < IK_LANES; k++)
-                th[i][k] = qi[k] + off;
+                th[k] = qi[k] + off;
         else
             for (k = 0; k < IK_LANES; k++)
-                th[i][k] = qi[k < m ? k : 0] + off; /* idle lanes redo the first point */
-    }
-    for (k = 0; k < IK_LANES; k++)
-        x[k] = y[k] = z[k] = bad[k] = 0;
-    for (i = 0; i < n; i++)
-        reduce_lanes(th[i], sh[i], sr[i], cm1[i], bad);
-    for (i = n - 1; i >= 0; i--) {
-        table_lanes(sh[i], ts, tc);
-        joint_lanes(robot, i, ts, tc, sr[i], cm1[i], x, y, z);
+                th[k] = qi[k < m ? k : 0] + off; /* idle lanes redo the first point */
+        reduce_lanes(th, sh, sr, cm1, bad);
+        table_lanes(sh, ts, tc);
+        joint_lanes(robot, i, ts, tc, sr, cm1, x, y, z);
     }
     for (k = 0; k < m; k++) {
         if (bad[k] != 0) {
