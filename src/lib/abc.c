@@ -229,7 +229,7 @@ static void move_source(swarmik_abc *abc, const move_bounds *b, int i)
     old = abc->x[i][j];
     abc->x[i][j] = v;
     f = evaluate_move(abc, i, j);
-    swarmik_solver_offer(&abc->result, abc->x[i], f);
+    swarmik_solver_offer_inline(&abc->result, abc->x[i], 1, f);
     /* fitness() never increases with f (in rounded arithmetic too) and fit[i]
      * is fitness(f[i]): f >= f[i] cannot win, and most moves are rejected so
      * without the division (f is never NaN: the evaluations map it). */

@@ -287,7 +287,7 @@ static void move_block(swarmik_pso *pso, int first, swarmik_real w, swarmik_real
 /* take_value for particle i, moved to lane k of xn. */
 static void take_lane(swarmik_pso *pso, int i, int k, swarmik_real f)
 {
-    swarmik_solver_offer_strided(&pso->result, &pso->xn[0][k], SWARMIK_PSO_BLOCK, f);
+    swarmik_solver_offer_inline(&pso->result, &pso->xn[0][k], SWARMIK_PSO_BLOCK, f);
     if (f < pso->pf[i]) {
         int j;
         pso->pf[i] = f;

@@ -21,6 +21,18 @@ void swarmik_solver_offer(swarmik_result *res, const swarmik_real x[], swarmik_r
 void swarmik_solver_offer_strided(swarmik_result *res, const swarmik_real x[], int stride,
                                   swarmik_real f);
 
+/* swarmik_solver_offer(_strided) with its common case inline: f does not
+ * beat the best, so it is only counted (no call, the same result). */
+static inline void swarmik_solver_offer_inline(swarmik_result *res, const swarmik_real x[],
+                                               int stride, swarmik_real f)
+{
+    if (!(f < res->f) && res->best_evaluation != 0) {
+        res->evaluations++;
+        return;
+    }
+    swarmik_solver_offer_strided(res, x, stride, f);
+}
+
 /* Close initialisation (iteration 0): set times and any immediate stop. */
 swarmik_status swarmik_solver_after_init(swarmik_result *res, const swarmik_hooks *hooks, double t0,
                                  const swarmik_solver_limits *lim);
