@@ -29,7 +29,7 @@
 #include <stdio.h>
 #include <sys/types.h>
 
-#define CLI_OUT_BUF 16384 /* bytes buffered; a row is at most 8 KiB */
+#define CLI_OUT_BUF 65536 /* bytes buffered (64 KiB: a write(2) per ~200 solve rows); a row is at most 8 KiB */
 
 typedef struct cli_out {
     int fd;
