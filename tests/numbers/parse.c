@@ -210,7 +210,7 @@ static void check_near_halfway(long count)
     char s[64];
     long i;
     for (i = 0; i < count; i++) {
-        double v = from_bits(next64() >> 1), w = nextafter(v, INFINITY);
+        double v = from_bits(next64() >> 1), w = nextafter(v, HUGE_VAL);
         long double mid = ((long double)v + (long double)w) / 2;
         char *e;
         if (!isfinite(w))
