@@ -1,8 +1,17 @@
 #!/bin/sh
 # mk/pose_table.sh [BENCH_POSE_OUT] - the README's table of 6-D results, from the
 # output of `make bench-pose` (build/bench-pose.out by default; mk/bench_pose.sh writes it).
+#   sh mk/pose_table.sh build/bench-pose.out --readme
+# puts it between the README's <!-- pose-table --> markers (mk/readme_block.sh).
 set -eu
 F=${1:-build/bench-pose.out}
+if [ "${2:-}" = --readme ]; then
+    T=$(mktemp "${TMPDIR:-/tmp}/swarmik-pose.XXXXXX")
+    trap 'rm -f "$T"' EXIT INT TERM
+    sh "$0" "$F" >"$T"
+    README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" pose-table "$T"
+    exit 0
+fi
 awk -F, '
     NR == 1 { next }
     $2 == "swarmik_hybrid" { arm[++n] = $1; t[$1] = $3; ok[$1] = $4; med[$1] = $5; mean[$1] = $6; p99[$1] = $7 }
