@@ -26,6 +26,7 @@ pso_b=$(field "$O" baseline pso_300x500 2) pso_s=$(field "$O" baseline pso_300x5
 pso_x=$(field "$O" baseline pso_300x500 4)
 abc_b=$(field "$O" baseline abc_np100_500 2) abc_s=$(field "$O" baseline abc_np100_500 3)
 abc_x=$(field "$O" baseline abc_np100_500 4)
+pso_xm=$(field "$O" baseline pso_300x500 7) abc_xm=$(field "$O" baseline abc_np100_500 7)
 T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
 trap 'rm -f "$T" "$T.new"' EXIT INT TERM
 {
@@ -36,8 +37,8 @@ trap 'rm -f "$T" "$T.new"' EXIT INT TERM
     echo "| --- | --- | --- | --- |"
     echo "| position FK, fast sin/cos: one call / the batch hook PSO uses, per point / ABC's one-joint move / libm reference | $fk_fast / **$fk_batch** / $fk_move / $fk_ref ns | | |"
     if [ -n "$pso_x" ]; then
-        echo "| PSO 300 x 500 beside ../shared/baseline/baseline.c (means, same run) | $pso_s ms vs $pso_b ms: **${pso_x}x** | >= 6x | $(yes_no "$pso_x" 6) |"
-        echo "| ABC NP=100 x 500 beside the baseline | $abc_s ms vs $abc_b ms: **${abc_x}x** | >= 6x | $(yes_no "$abc_x" 6) |"
+        echo "| PSO 300 x 500 beside ../shared/baseline/baseline.c (same run; the least time of each side: 15 solves, 10 baseline processes; the means' ratio in brackets) | $pso_s ms vs $pso_b ms: **${pso_x}x** (${pso_xm}x) | >= 6x | $(yes_no "$pso_x" 6) |"
+        echo "| ABC NP=100 x 500 beside the baseline (the same way) | $abc_s ms vs $abc_b ms: **${abc_x}x** (${abc_xm}x) | >= 6x | $(yes_no "$abc_x" 6) |"
     else
         echo "| PSO and ABC beside ../shared/baseline/baseline.c | not measured: the baseline was not there | >= 6x | - |"
     fi

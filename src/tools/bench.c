@@ -256,42 +256,57 @@ static double mean_of(const double *v, int n)
     return n > 0 ? s / n : 0.0;
 }
 
-/* Prints the row; returns the mean in ms (the baseline reports means). */
-static double paper_row(const char *name, double t[], double f[], int reps)
+/* Prints the row; returns the least time in ms (the least disturbed run, as for the baseline). */
+static double paper_row(const char *name, double t[], double f[], int reps, double *mean_ms)
 {
-    double mean = mean_of(t, reps), m = median(t, reps);
+    double m = median(t, reps);
+    *mean_ms = 1e3 * mean_of(t, reps);
     printf("%s,%.3f,%.3f,%.3g\n", name, 1e3 * m, 1e3 * minimum(t, reps), median(f, reps));
-    return 1e3 * mean;
+    return 1e3 * minimum(t, reps);
 }
 
 /*
  * ../shared/baseline/baseline.c (a plain C port of the paper: naive 4x4 FK,
  * ABC and PSO at the paper's settings), run right after our own paper runs
- * so that both see the same machine: its means beside ours.
+ * so that both see the same machine: `runs` processes of one solve each
+ * (it reports the mean of its runs), and for both sides the least time (the
+ * run least disturbed by other load: the ratio that varies least) beside
+ * the means.
  */
-static void bench_baseline(const char *program, int runs, double abc_ms, double pso_ms)
+static void bench_baseline(const char *program, int runs, double abc_min, double pso_min,
+                           double abc_mean, double pso_mean)
 {
     char cmd[1024], line[512];
-    double babc = 0, bpso = 0;
-    FILE *fp;
-    snprintf(cmd, sizeof cmd, "'%s' %d 100 500", program, runs);
-    /* The baseline is a program of the user's checkout, run on purpose (a benchmark tool). */
-    fp = popen(cmd, "r"); /* NOLINT(cert-env33-c) */
-    if (fp == NULL) {
-        printf("\n== baseline: skipped: cannot run %s\n", program);
-        return;
+    double babc_min = 0, bpso_min = 0, babc_sum = 0, bpso_sum = 0;
+    int k;
+    snprintf(cmd, sizeof cmd, "'%s' 1 100 500", program);
+    for (k = 0; k < runs; k++) {
+        double babc = 0, bpso = 0;
+        /* The baseline is a program of the user's checkout, run on purpose (a benchmark tool). */
+        FILE *fp = popen(cmd, "r"); /* NOLINT(cert-env33-c) */
+        if (fp == NULL) {
+            printf("\n== baseline: skipped: cannot run %s\n", program);
+            return;
+        }
+        while (fgets(line, sizeof line, fp) != NULL)
+            (void)sscanf(line, "abc mean time %lf ms, pso %lf ms", &babc, &bpso); /* NOLINT(cert-err34-c): 0 = no line */
+        if (pclose(fp) != 0 || babc <= 0 || bpso <= 0) {
+            printf("\n== baseline: skipped: %s gave no 'abc mean time' line\n", program);
+            return;
+        }
+        babc_min = k == 0 || babc < babc_min ? babc : babc_min;
+        bpso_min = k == 0 || bpso < bpso_min ? bpso : bpso_min;
+        babc_sum += babc;
+        bpso_sum += bpso;
     }
-    while (fgets(line, sizeof line, fp) != NULL)
-        (void)sscanf(line, "abc mean time %lf ms, pso %lf ms", &babc, &bpso); /* NOLINT(cert-err34-c): 0 = no line */
-    if (pclose(fp) != 0 || babc <= 0 || bpso <= 0) {
-        printf("\n== baseline: skipped: %s gave no 'abc mean time' line\n", program);
-        return;
-    }
-    printf("\n== baseline: the plain C port (../shared/baseline/baseline.c, naive 4x4 FK), %d runs\n", runs);
-    printf("== right after the paper runs above; speedup = baseline mean / swarmik mean (targets: >= 6x)\n");
-    printf("solver,baseline_mean_ms,swarmik_mean_ms,speedup\n");
-    printf("abc_np100_500,%.3f,%.3f,%.2f\n", babc, abc_ms, babc / abc_ms);
-    printf("pso_300x500,%.3f,%.3f,%.2f\n", bpso, pso_ms, bpso / pso_ms);
+    printf("\n== baseline: the plain C port (../shared/baseline/baseline.c, naive 4x4 FK), %d processes\n", runs);
+    printf("== of one solve each, right after the paper runs above; speedup = baseline / swarmik by the\n");
+    printf("== least time of each side (targets: >= 6x), and by the means\n");
+    printf("solver,baseline_min_ms,swarmik_min_ms,speedup,baseline_mean_ms,swarmik_mean_ms,speedup_of_means\n");
+    printf("abc_np100_500,%.3f,%.3f,%.2f,%.3f,%.3f,%.2f\n", babc_min, abc_min, babc_min / abc_min,
+           babc_sum / runs, abc_mean, babc_sum / runs / abc_mean);
+    printf("pso_300x500,%.3f,%.3f,%.2f,%.3f,%.3f,%.2f\n", bpso_min, pso_min, bpso_min / pso_min,
+           bpso_sum / runs, pso_mean, bpso_sum / runs / pso_mean);
 }
 
 static const char *baseline_program; /* --baseline PROGRAM, or NULL */
@@ -301,7 +316,7 @@ static void bench_paper(int reps, uint64_t seed)
     double t[MAX_SAMPLES], f[MAX_SAMPLES], fi[MAX_SAMPLES] = {0}, fs[MAX_SAMPLES];
     swarmik_real target[3];
     int r, same = 1;
-    double abc_ms, pso_ms;
+    double abc_ms, pso_ms, abc_mean, pso_mean, unused;
     paper_target(target);
     printf("\n== paper: one solve at the paper's settings, manual target 45,0,45,0,45,0,0 deg\n");
     printf("== (%d seeds; targets: ABC <= 2.5 ms, PSO <= 10 ms; min = least disturbed by other load)\n", reps);
@@ -309,28 +324,28 @@ static void bench_paper(int reps, uint64_t seed)
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 1, seed + (uint64_t)r, &fi[r]);
     memcpy(fs, fi, (size_t)reps * sizeof fs[0]);
-    abc_ms = paper_row("abc_np100_500", t, fs, reps); /* median() sorts: keep fi in seed order */
+    abc_ms = paper_row("abc_np100_500", t, fs, reps, &abc_mean); /* median() sorts: keep fi in seed order */
     for (r = 0; r < reps; r++) {
         t[r] = abc_solve(target, SWARMIK_ABC_STANDARD, 0, seed + (uint64_t)r, &f[r]);
         if (f[r] != fi[r])
             same = 0;
     }
-    paper_row("abc_np100_500_no_incremental", t, f, reps);
+    paper_row("abc_np100_500_no_incremental", t, f, reps, &unused);
     for (r = 0; r < reps; r++)
         t[r] = abc_solve_with(target, SWARMIK_ABC_STANDARD, 1, 1, seed + (uint64_t)r, &f[r]);
-    paper_row("abc_np100_500_libm", t, f, reps);
+    paper_row("abc_np100_500_libm", t, f, reps, &unused);
     for (r = 0; r < reps; r++)
         t[r] = abc_solve(target, SWARMIK_ABC_GBEST, 1, seed + (uint64_t)r, &f[r]);
-    paper_row("gbest_abc_np100_500", t, f, reps);
+    paper_row("gbest_abc_np100_500", t, f, reps, &unused);
     for (r = 0; r < reps; r++)
         t[r] = pso_solve(target, 0, seed + (uint64_t)r, &f[r]);
-    pso_ms = paper_row("pso_300x500", t, f, reps);
+    pso_ms = paper_row("pso_300x500", t, f, reps, &pso_mean);
     for (r = 0; r < reps; r++)
         t[r] = pso_solve(target, 1, seed + (uint64_t)r, &f[r]);
-    paper_row("pso_300x500_libm", t, f, reps);
+    paper_row("pso_300x500_libm", t, f, reps, &unused);
     printf("abc_incremental_same_results,%s\n", same ? "yes" : "NO");
     if (baseline_program != NULL)
-        bench_baseline(baseline_program, 10, abc_ms, pso_ms);
+        bench_baseline(baseline_program, 10, abc_ms, pso_ms, abc_mean, pso_mean);
 }
 
 /* Uniform joints within limits, FK: reachable targets, seeded. */
