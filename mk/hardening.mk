@@ -148,13 +148,18 @@ $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 
+# FUZZ_REALS: the precisions to fuzz (CI fuzzes double only; make test and make
+# sanitize replay every corpus in both).
+FUZZ_REALS ?= double float
+
 fuzz:
 	@sh mk/deps.sh fuzz
-	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=double CC=clang \
-	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
-	$(MAKE) --no-print-directory O=$(FUZZ_O) REAL=float CC=clang \
-	    CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins
-	@for r in double float; do \
+	@for r in $(FUZZ_REALS); do \
+	    case $$r in double|float) ;; *) echo "fuzz: FUZZ_REALS: '$$r' is not double or float"; exit 2;; esac; \
+	    $(MAKE) --no-print-directory O=$(FUZZ_O) REAL=$$r CC=clang \
+	        CFLAGS='-O1 -g $(FUZZ_SAN) -fsanitize=fuzzer-no-link' fuzz-bins || exit 1; \
+	done
+	@for r in $(FUZZ_REALS); do \
 	  b=$(FUZZ_O); [ $$r = float ] && b=$(FUZZ_O)/float; \
 	  for t in $(FUZZ_NAMES); do \
 	    mkdir -p $$b/corpus/$$t; \
