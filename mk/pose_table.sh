@@ -6,10 +6,7 @@
 set -eu
 F=${1:-build/bench-pose.out}
 if [ "${2:-}" = --readme ]; then
-    T=$(mktemp "${TMPDIR:-/tmp}/swarmik-pose.XXXXXX")
-    trap 'rm -f "$T"' EXIT INT TERM
-    sh "$0" "$F" >"$T"
-    README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" pose-table "$T"
+    sh "$0" "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" pose-table -
     exit 0
 fi
 awk -F, '

@@ -4,7 +4,4 @@
 set -eu
 LOG=${1:?usage: readme_callgrind_block.sh LOG [README]}
 README=${2:-README.md}
-T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
-trap 'rm -f "$T"' EXIT INT TERM
-awk '/^solve,instructions/ { on = 1 } on && /^[a-z]/ { print }' "$LOG" > "$T"
-sh "$(dirname "$0")/readme_block.sh" bench-callgrind "$T" "$README"
+awk '/^solve,instructions/ { on = 1 } on && /^[a-z]/ { print }' "$LOG" | sh "$(dirname "$0")/readme_block.sh" bench-callgrind - "$README"

@@ -4,7 +4,4 @@
 set -eu
 LOG=${1:?usage: readme_paths_block.sh LOG [README]}
 README=${2:-README.md}
-T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
-trap 'rm -f "$T"' EXIT INT TERM
-awk '/^== paths/ { on = 1 } on { print }' "$LOG" > "$T"
-sh "$(dirname "$0")/readme_block.sh" bench-paths "$T" "$README"
+awk '/^== paths/ { on = 1 } on { print }' "$LOG" | sh "$(dirname "$0")/readme_block.sh" bench-paths - "$README"

@@ -5,10 +5,7 @@
 # puts it between the README's <!-- stack-table --> markers (mk/readme_block.sh).
 set -eu
 if [ "${2:-}" = --readme ]; then
-    T=$(mktemp "${TMPDIR:-/tmp}/swarmik-stack.XXXXXX")
-    trap 'rm -f "$T"' EXIT INT TERM
-    sh "$0" "$1" >"$T"
-    README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" stack-table "$T"
+    sh "$0" "$1" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" stack-table -
     exit 0
 fi
 awk 'BEGIN { n = split("swarmik_solver_init swarmik_solver_step swarmik_abc_init swarmik_abc_step " \
