@@ -81,6 +81,7 @@ typedef struct swarmik_robot {
     swarmik_real sin_theta[SWARMIK_MAX_JOINTS];
     swarmik_real pre[SWARMIK_MAX_JOINTS][12];
     swarmik_real base[12], tool[12];      /* identity when unused */
+    swarmik_real reach_center[3], reach_radius; /* swarmik_robot_reach's bound */
 } swarmik_robot;
 
 /*
@@ -153,7 +154,8 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
  * longest) and the tool's (rotations keep lengths; joint limits are
  * otherwise ignored, so this is an outer bound, widened by a few ulps per
  * term so that rounding never shrinks it).  A target beyond it is
- * unreachable (ik.h: swarmik_ik_judge).
+ * unreachable (ik.h: swarmik_ik_judge).  Computed once, when the robot is
+ * built: this returns the stored bound.
  */
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
 

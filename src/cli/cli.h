@@ -85,6 +85,20 @@ int cli_parse_seed(const char *arg, uint64_t *seed, char *err, size_t errlen);
  */
 int cli_put_real(char *buf, size_t cap, size_t *pos, double v);
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s);
+
+/* One byte, as cli_put_str would append it: a row's separators, inline (a
+ * row has a score of them, and a call cost a third of a short field). */
+static inline int cli_put_char(char *buf, size_t cap, size_t *pos, char c)
+{
+    if (*pos >= cap || cap - *pos < 2) {
+        if (*pos < cap)
+            buf[*pos] = '\0';
+        return -1;
+    }
+    buf[*pos] = c;
+    buf[++*pos] = '\0';
+    return 0;
+}
 int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
 

@@ -172,11 +172,11 @@ static int write_position(cli_out *out, const swarmik_robot *robot, const swarmi
     for (f = 0; f < nf; f++) {
         if (id != NULL) {
             bad |= cli_put_str(row, sizeof row, &pos, id);
-            bad |= cli_put_str(row, sizeof row, &pos, ",");
+            bad |= cli_put_char(row, sizeof row, &pos, ',');
         }
         if (frames) {
             bad |= cli_put_long(row, sizeof row, &pos, f);
-            bad |= cli_put_str(row, sizeof row, &pos, ",");
+            bad |= cli_put_char(row, sizeof row, &pos, ',');
         }
         bad |= put_pose(row, sizeof row, &pos, F[f], pose);
     }

@@ -130,7 +130,7 @@ static int put_orientation(char *row, size_t cap, size_t *pos, const swarmik_rob
     else
         v[0] = P[2], v[1] = P[6], v[2] = P[10];
     for (k = 0; k < n; k++) {
-        bad |= cli_put_str(row, cap, pos, ",");
+        bad |= cli_put_char(row, cap, pos, ',');
         bad |= cli_put_real(row, cap, pos, (double)v[k]);
     }
     return bad;
@@ -152,16 +152,16 @@ static int sample_row(cli_out *out, const swarmik_robot *robot, uint64_t seed, u
     swarmik_fk_position(robot, q, p);
     bad |= cli_put_u64(row, sizeof row, &pos, id);
     for (j = 0; j < 3; j++) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, (double)p[j]);
     }
     if (orient)
         bad |= put_orientation(row, sizeof row, &pos, robot, q, orient);
     for (j = 0; j < robot->n; j++) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_str(row, sizeof row, &pos, text[j]);
     }
-    bad |= cli_put_str(row, sizeof row, &pos, "\n");
+    bad |= cli_put_char(row, sizeof row, &pos, '\n');
     if (bad)
         return -1;
     (void)cli_out_write(out, row, pos);

@@ -60,7 +60,7 @@ static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarm
 {
     int j;
     for (j = 0; j < robot->n; j++) {
-        *bad |= cli_put_str(buf, cap, pos, ",");
+        *bad |= cli_put_char(buf, cap, pos, ',');
         *bad |= cli_put_real(buf, cap, pos, cli_joint_to_user(robot, j, x[j]));
     }
 }
@@ -73,18 +73,18 @@ static int trace_row(void *ctx, const swarmik_result *r)
     size_t pos = 0;
     int bad = 0;
     bad |= cli_put_u64(row, sizeof row, &pos, run->id);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(run->a->config.kind));
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_real(row, sizeof row, &pos, (double)r->f);
     put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
     if (!run->a->no_times) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
     }
-    bad |= cli_put_str(row, sizeof row, &pos, "\n");
+    bad |= cli_put_char(row, sizeof row, &pos, '\n');
     if (!bad)
         (void)cli_out_write(&run->trace, row, pos);
     return 0;
@@ -139,11 +139,11 @@ static void put_path_fields(const solve_run *run, const swarmik_solver_config *c
         shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->x[j]) -
                                  cli_joint_to_user(run->robot, j, cfg->start[j])));
     if (run->with_dq) {
-        *bad |= cli_put_str(row, cap, pos, ",");
+        *bad |= cli_put_char(row, cap, pos, ',');
         if (cfg->has_start)
             *bad |= cli_put_real(row, cap, pos, shown);
     }
-    *bad |= cli_put_str(row, cap, pos, ",");
+    *bad |= cli_put_char(row, cap, pos, ',');
     if (v == SWARMIK_IK_OK && cfg->has_start && cfg->kind == SWARMIK_SOLVER_HYBRID &&
         cfg->u.hybrid.max_step > 0 && dq > cfg->u.hybrid.max_step)
         *bad |= cli_put_str(row, cap, pos, "jump");
@@ -246,39 +246,39 @@ static int solve_target(solve_run *run, const swarmik_real target[3], const swar
     verdict = swarmik_ik_assess(&ik, r->x, r->f, (swarmik_real)run->a->tol, (swarmik_real)run->a->tol_rot,
                                 &pos_err, &rot_err);
     bad |= cli_put_u64(row, sizeof row, &pos, run->id);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(cfg.kind));
     if (cfg.refine)
         bad |= cli_put_str(row, sizeof row, &pos, "+refine");
     for (k = 0; k < 3; k++) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, (double)target[k]);
     }
     for (k = 0; k < (run->mode == SWARMIK_IK_POSE ? 4 : run->mode == SWARMIK_IK_AXIS ? 3 : 0); k++) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, (double)orient[k]);
     }
     put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_real(row, sizeof row, &pos, (double)pos_err);
     if (run->mode != SWARMIK_IK_POSITION) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, (double)rot_err);
     }
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_long(row, sizeof row, &pos, r->best_iteration);
-    bad |= cli_put_str(row, sizeof row, &pos, ",");
+    bad |= cli_put_char(row, sizeof row, &pos, ',');
     bad |= cli_put_long(row, sizeof row, &pos, r->evaluations);
     if (!run->a->no_times) {
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, r->solution_time_s);
-        bad |= cli_put_str(row, sizeof row, &pos, ",");
+        bad |= cli_put_char(row, sizeof row, &pos, ',');
         bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
     }
     put_path_fields(run, &cfg, r, verdict, row, sizeof row, &pos, &bad);
-    bad |= cli_put_str(row, sizeof row, &pos, "\n");
+    bad |= cli_put_char(row, sizeof row, &pos, '\n');
     if (bad) {
         cli_reader_report(&run->t.in, run->t.in.line, "output row too long");
         return -1;

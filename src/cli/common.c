@@ -245,35 +245,53 @@ int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)
     return 0;
 }
 
-/* Decimal digits of v, no printf (these run for every field of every row). */
+/* Decimal digits of v into out, no printf (these run for every field of every
+ * row): the count first, then the digits from the last, in place. */
 static size_t u64_text(char out[24], uint64_t v)
 {
-    char rev[24];
-    size_t n = 0, k;
-    do {
-        rev[n++] = (char)('0' + v % 10);
+    uint64_t rest = v;
+    size_t n = 1, k;
+    while (n < 20 && rest >= 10) {
+        rest /= 10;
+        n++;
+    }
+    for (k = n; k > 0; k--) {
+        out[k - 1] = (char)('0' + v % 10);
         v /= 10;
-    } while (v != 0);
-    for (k = 0; k < n; k++)
-        out[k] = rev[n - 1 - k];
+    }
     return n;
+}
+
+/* An integer's text: in place when the room is there (as cli_put_real). */
+static int put_integer(char *buf, size_t cap, size_t *pos, int negative, uint64_t m)
+{
+    char tmp[24];
+    size_t n = 0;
+    if (*pos < cap && cap - *pos > sizeof tmp) {
+        char *p = buf + *pos;
+        if (negative)
+            p[n++] = '-';
+        n += u64_text(p + n, m);
+        p[n] = '\0';
+        *pos += n;
+        return 0;
+    }
+    if (negative)
+        tmp[n++] = '-';
+    n += u64_text(tmp + n, m);
+    return put_bytes(buf, cap, pos, tmp, n);
 }
 
 int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v)
 {
-    char tmp[24];
-    return put_bytes(buf, cap, pos, tmp, u64_text(tmp, v));
+    return put_integer(buf, cap, pos, 0, v);
 }
 
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v)
 {
-    char tmp[24];
     /* The magnitude as unsigned: -LONG_MIN does not fit a long. */
     unsigned long m = v < 0 ? (unsigned long)(-(v + 1)) + 1u : (unsigned long)v;
-    size_t n = 0;
-    if (v < 0)
-        tmp[n++] = '-';
-    return put_bytes(buf, cap, pos, tmp, n + u64_text(tmp + n, (uint64_t)m));
+    return put_integer(buf, cap, pos, v < 0, (uint64_t)m);
 }
 
 /* An input that is also standard output or error: refused, it would read what it writes. */

@@ -103,9 +103,9 @@ swarmik_status swarmik_problem_check(const swarmik_problem *problem)
     if (problem->dim > SWARMIK_MAX_DIM)
         return SWARMIK_ETOOBIG;
     for (j = 0; j < problem->dim; j++) {
-        /* The width too: solvers scale by hi - lo, which must not overflow. */
-        if (!r_finite(problem->lo[j]) || !r_finite(problem->hi[j]) ||
-            !r_finite(problem->hi[j] - problem->lo[j]))
+        /* The width, which solvers scale by, must not overflow; a finite width
+         * also means finite ends (an infinity or a NaN in either makes it one). */
+        if (!r_finite(problem->hi[j] - problem->lo[j]))
             return SWARMIK_ENOTFINITE;
         if (problem->lo[j] > problem->hi[j])
             return SWARMIK_EBOUNDS;

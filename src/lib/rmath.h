@@ -27,10 +27,11 @@
 
 #define R_PI SWARMIK_R(3.14159265358979323846)
 
-/* Finite without isfinite's double promotion warnings in float builds. */
+/* Finite without isfinite's double promotion warnings in float builds: v - v
+ * is 0 for every finite v and NaN for an infinity or a NaN. */
 static inline int r_finite(swarmik_real v)
 {
-    return v == v && v - v == SWARMIK_R(0);
+    return v - v == SWARMIK_R(0);
 }
 
 #endif

@@ -175,6 +175,8 @@ static int is_identity(const swarmik_real T[12])
     return 1;
 }
 
+static void cache_reach(swarmik_robot *robot);
+
 static void copy_transform(swarmik_real D[12], const swarmik_real S[12])
 {
     int r;
@@ -261,6 +263,7 @@ swarmik_status swarmik_robot_build(swarmik_robot *robot, const swarmik_robot_def
         set_joint(robot, i, &j->dh, kind, j->pre);
     }
     robot->n = def->n;
+    cache_reach(robot);
     return SWARMIK_OK;
 }
 
@@ -285,6 +288,7 @@ swarmik_status swarmik_robot_init(swarmik_robot *robot, int n, const swarmik_dh 
     for (i = 0; i < n; i++)
         set_joint(robot, i, &table[i], 0, identity);
     robot->n = n;
+    cache_reach(robot);
     return SWARMIK_OK;
 }
 
@@ -395,7 +399,7 @@ static void general_reach(const swarmik_robot *robot, swarmik_real center[3], sw
               fixed * (SWARMIK_R(16) * SWARMIK_REAL_EPSILON + SWARMIK_R(4) * ROT_TOL);
 }
 
-void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
+static void compute_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
 {
     swarmik_real r = r_fabs(robot->joint[0].a);
     int i;
@@ -412,4 +416,19 @@ void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swa
     center[2] = robot->joint[0].d;
     /* Each of the n roundings above is within half an ulp: outwards by n + 1 ulps. */
     *radius = r * (SWARMIK_R(1) + SWARMIK_R(robot->n + 1) * SWARMIK_REAL_EPSILON);
+}
+
+/* Computed once by the constructors: every solved row's verdict reads it
+ * (six square roots for the paper's arm, more for a URDF chain). */
+static void cache_reach(swarmik_robot *robot)
+{
+    compute_reach(robot, robot->reach_center, &robot->reach_radius);
+}
+
+void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius)
+{
+    int i;
+    for (i = 0; i < 3; i++)
+        center[i] = robot->reach_center[i];
+    *radius = robot->reach_radius;
 }

@@ -106,6 +106,21 @@ static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_confi
     return SWARMIK_OK;
 }
 
+/*
+ * How much of cfg->start the preference step reads: the problem's dimension
+ * (all of it without a valid problem, which init refuses anyway), none
+ * without a start.  A cold row through the CLI spends ~10k instructions
+ * outside its solve; copying all SWARMIK_MAX_DIM entries was 1.5 % of them.
+ */
+static int start_length(const swarmik_solver_config *cfg, const swarmik_problem *problem)
+{
+    if (!cfg->has_start)
+        return 0;
+    if (problem == NULL || problem->dim < 1 || problem->dim > SWARMIK_MAX_DIM)
+        return SWARMIK_MAX_DIM;
+    return problem->dim;
+}
+
 /* The hybrid's config with the solver config's start and preference set into it. */
 static void merge_hybrid(const swarmik_solver_config *cfg, swarmik_hybrid_config *h)
 {
@@ -218,7 +233,7 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
                                    const swarmik_hooks *hooks)
 {
     swarmik_status st;
-    int k;
+    int k, len;
     if (s == NULL)
         return SWARMIK_EINVAL;
     s->phase = 0; /* unusable until init succeeds */
@@ -234,7 +249,8 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
     s->refine_cfg = cfg->refine_cfg;
     s->has_start = cfg->has_start;
     s->prefer = cfg->prefer;
-    for (k = 0; k < SWARMIK_MAX_DIM; k++)
+    len = start_length(cfg, problem);
+    for (k = 0; k < len; k++)
         s->start[k] = cfg->start[k];
     st = init_kind(s, cfg, problem, seed, hooks);
     if (st == SWARMIK_OK)
