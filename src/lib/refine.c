@@ -647,6 +647,7 @@ swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_r
     }
     res.evaluations = 0;
     res.iterations = 0;
+    res.error = 0; /* the first round sets it (bound < 0 there); clang-tidy cannot see that */
     for (round = 0; round < SWARMIK_REFINE_TOWARD_ROUNDS; round++)
         if (!toward_round(robot, target, q, ref, scale, cfg, &bound, &res))
             break;
