@@ -37,12 +37,10 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 /* The path fields: a start, a preference, a step bound. */
 static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_config_fault *fault)
 {
-    int i;
     if (cfg->has_start != 0 && cfg->has_start != 1)
         return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
-    for (i = 0; i < SWARMIK_MAX_DIM && cfg->has_start; i++)
-        if (!r_finite(cfg->start[i]))
-            return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    if (cfg->has_start && !r_all_finite(cfg->start, SWARMIK_MAX_DIM))
+        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
     if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
         cfg->prefer != SWARMIK_PREFER_CENTER)
         return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);

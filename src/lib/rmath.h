@@ -34,4 +34,15 @@ static inline int r_finite(swarmik_real v)
     return v - v == SWARMIK_R(0);
 }
 
+/* Every v[0..n-1] finite: the same test summed (zeros, or a NaN that stays)
+ * without a branch per entry (a warm solve checks a SWARMIK_MAX_DIM start twice). */
+static inline int r_all_finite(const swarmik_real v[], int n)
+{
+    swarmik_real zero = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        zero += v[i] - v[i];
+    return zero == SWARMIK_R(0);
+}
+
 #endif

@@ -87,12 +87,10 @@ void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_ki
 /* The start and the preference: what every kind shares. */
 static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
 {
-    int k;
     if (cfg->has_start != 0 && cfg->has_start != 1)
         return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
-    for (k = 0; k < SWARMIK_MAX_DIM && cfg->has_start; k++)
-        if (!r_finite(cfg->start[k]))
-            return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    if (cfg->has_start && !r_all_finite(cfg->start, SWARMIK_MAX_DIM))
+        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
     if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
         cfg->prefer != SWARMIK_PREFER_CENTER)
         return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
