@@ -159,24 +159,27 @@ cli_num cli_parse_long(const char *s, long min, long max, long *out)
 
 cli_num cli_parse_u64(const char *s, uint64_t *out)
 {
-    const char *p = s;
+    const char *p = s, *first;
     uint64_t v = 0;
-    int over = 0;
-    if (s == NULL || only_blanks(s))
+    size_t n;
+    if (s == NULL)
         return CLI_NUM_EMPTY;
     while (blank(*p))
         p++;
+    if (*p == '\0')
+        return CLI_NUM_EMPTY;
     /* digits only (no sign: "-1" is no id), every one read, then only blanks */
     if (*p < '0' || *p > '9')
         return CLI_NUM_SYNTAX;
-    for (; *p >= '0' && *p <= '9'; p++) {
-        unsigned d = (unsigned)(*p - '0');
-        over |= v > (UINT64_MAX - d) / 10;
-        v = v * 10 + d;
-    }
+    while (*p == '0')
+        p++;
+    /* Past 20 digits v wraps: the count tells, and the text of 2^64-1 decides 20 of them. */
+    for (first = p; *p >= '0' && *p <= '9'; p++)
+        v = v * 10 + (unsigned)(*p - '0');
+    n = (size_t)(p - first);
     if (!only_blanks(p))
         return CLI_NUM_SYNTAX;
-    if (over)
+    if (n > 20 || (n == 20 && memcmp(first, "18446744073709551615", 20) > 0))
         return CLI_NUM_RANGE;
     *out = v;
     return CLI_NUM_OK;

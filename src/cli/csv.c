@@ -268,7 +268,9 @@ cli_line cli_reader_next_data(cli_reader *r)
 {
     for (;;) {
         cli_line st = cli_reader_next(r);
-        if (st != CLI_LINE_OK || !cli_line_is_skippable(r->buf))
+        if (st == CLI_LINE_OK && !cli_line_is_skippable(r->buf))
+            return st; /* the common case: nothing to check */
+        if (st != CLI_LINE_OK)
             return cli_reader_check(r, st);
     }
 }
@@ -303,12 +305,13 @@ static int take_quoted(char **p, char **field)
     return 0;
 }
 
-/* One plain field: blanks trimmed, ends at ',' or the end. */
-static void take_plain(char **p, char **field)
+/* One plain field: blanks trimmed, ends at the next ',' before end or at end
+ * (memchr: the line's length is known, and a field has no NUL before it). */
+static void take_plain(char **p, char *end, char **field)
 {
-    char *s = *p, *e;
-    while (*s != ',' && *s != '\0')
-        s++;
+    char *s = memchr(*p, ',', (size_t)(end - *p)), *e;
+    if (s == NULL)
+        s = end;
     e = s;
     while (e > *p && blank(e[-1]))
         e--;
@@ -319,9 +322,9 @@ static void take_plain(char **p, char **field)
         *e = '\0';
 }
 
-int cli_csv_split(char *line, char *fields[], int max)
+int cli_csv_split_len(char *line, size_t len, char *fields[], int max)
 {
-    char *p = line;
+    char *p = line, *end = line + len;
     int n = 0;
     for (;;) {
         char *field;
@@ -332,7 +335,7 @@ int cli_csv_split(char *line, char *fields[], int max)
             if (take_quoted(&p, &field) != 0)
                 return -1;
         } else {
-            take_plain(&p, &field);
+            take_plain(&p, end, &field);
         }
         sep = *p;
         if (sep == ',')
@@ -343,4 +346,9 @@ int cli_csv_split(char *line, char *fields[], int max)
         if (sep != ',')
             return n;
     }
+}
+
+int cli_csv_split(char *line, char *fields[], int max)
+{
+    return cli_csv_split_len(line, strlen(line), fields, max);
 }

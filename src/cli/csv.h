@@ -102,4 +102,8 @@ int cli_line_is_skippable(const char *line);
  */
 int cli_csv_split(char *line, char *fields[], int max);
 
+/* The same for a line of len bytes with no NUL before line[len] (which is one):
+ * a line cli_reader_next returned as CLI_LINE_OK, with r->len. */
+int cli_csv_split_len(char *line, size_t len, char *fields[], int max);
+
 #endif

@@ -23,6 +23,7 @@
  */
 #include "decimal.h"
 
+#include <float.h>
 #include <stdint.h>
 #include <string.h>
 #include "shortest.h"
@@ -41,9 +42,22 @@ static int blank(char c)
     return c == ' ' || c == '\t';
 }
 
-static int digit(char c)
+/* c - '0' as unsigned: below 10 for a digit and far above for anything else,
+ * so one comparison tests and the same value is added. */
+static unsigned digit_value(char c)
 {
-    return c >= '0' && c <= '9';
+    return (unsigned)(unsigned char)c - '0';
+}
+
+/* The run of digits at p appended to *v (in a local: see scan); returns its end. */
+static const char *take_digits(const char *p, uint64_t *v)
+{
+    uint64_t w = *v;
+    unsigned d;
+    for (; (d = digit_value(*p)) < 10; p++)
+        w = w * 10 + d;
+    *v = w;
+    return p;
 }
 
 /* Leading zero bits of w > 0 (the compiler's count where it has one, else a
@@ -63,74 +77,71 @@ static int leading_zeros(uint64_t w)
 #endif
 }
 
-/* Append the digits at *p to w (at most MAX_DIGITS in all, counted in *digits); the
- * digits so far, or -1 past MAX_DIGITS.  Locals, not *w: stores
- * through a pointer would make the compiler reload the text after each one. */
-static long take_digits(const char **p, uint64_t *w, int *digits)
+/* The exponent after an 'e' at *p, added to *q: 1, or 0 when no digit follows (strtod
+ * then stops before the 'e': junk, declined). */
+static int take_exponent(const char **p, long *q)
 {
-    const char *s = *p;
-    uint64_t v = *w;
-    long n;
-    for (; digit(*s); s++)
-        v = v * 10 + (uint64_t)(*s - '0'); /* past 19 digits it wraps: declined below */
-    n = *digits + (long)(s - *p);
-    if (n > MAX_DIGITS)
-        return -1;
-    *w = v;
-    *digits = (int)n;
-    *p = s;
-    return n;
+    const char *x = *p + 1;
+    long e = 0;
+    unsigned d;
+    int eneg = *x == '-';
+    if (*x == '+' || *x == '-')
+        x++;
+    if (digit_value(*x) >= 10)
+        return 0;
+    for (; (d = digit_value(*x)) < 10; x++)
+        if (e < 100000) /* beyond the range anyway: declined below */
+            e = e * 10 + (long)d;
+    *q += eneg ? -e : e;
+    *p = x;
+    return 1;
 }
 
-/* The digits and exponent of s: 1 when s is a plain decimal number of at
- * most MAX_DIGITS significant digits (blanks around it), else 0. */
+/*
+ * The digits and exponent of s: 1 when s is a plain decimal number of at most
+ * MAX_DIGITS significant digits (blanks around it), else 0.  One pass, in
+ * locals (stores through the out pointers would make the compiler reload the
+ * text after each one); past MAX_DIGITS the digits wrap w, and the count
+ * declines them after the run.
+ */
 static int scan(const char *s, int *neg, uint64_t *w, long *q)
 {
-    const char *p = s;
-    int digits = 0, any = 0;
-    long before;
-    *w = 0;
-    *q = 0;
+    const char *p = s, *first, *start;
+    uint64_t v = 0;
+    long nd, e = 0;
     while (blank(*p))
         p++;
     *neg = *p == '-';
     if (*p == '+' || *p == '-')
         p++;
-    for (; *p == '0'; p++)
-        any = 1; /* leading zeros: not significant */
-    if (take_digits(&p, w, &digits) < 0)
-        return 0;
-    any |= digits > 0;
+    start = p;
+    while (*p == '0')
+        p++; /* leading zeros: not significant */
+    first = p;
+    p = take_digits(p, &v);
+    nd = (long)(p - first);
     if (*p == '.') {
         const char *frac = ++p;
-        if (digits == 0)
-            for (; *p == '0'; p++)
-                --*q; /* 0.000ddd: zeros that only place the digits */
-        before = digits;
-        if (take_digits(&p, w, &digits) < 0)
-            return 0;
-        *q -= digits - before;
-        any |= p > frac;
-    }
-    if (!any)
+        if (nd == 0)
+            while (*p == '0')
+                p++; /* 0.000ddd: zeros that only place the digits */
+        e = (long)(frac - p);
+        first = p;
+        p = take_digits(p, &v);
+        e -= (long)(p - first);
+        nd += (long)(p - first);
+        if (p == start + 1)
+            return 0; /* a point and no digit */
+    } else if (p == start)
+        return 0; /* no digit */
+    if (nd > MAX_DIGITS)
         return 0;
-    if (*p == 'e' || *p == 'E') {
-        /* strtod takes the exponent only with a digit; else "1e" is junk (declined). */
-        const char *x = p + 1;
-        long e = 0;
-        int eneg = *x == '-';
-        if (*x == '+' || *x == '-')
-            x++;
-        if (!digit(*x))
-            return 0;
-        for (; digit(*x); x++)
-            if (e < 100000) /* beyond the range anyway: declined below */
-                e = e * 10 + (*x - '0');
-        *q += eneg ? -e : e;
-        p = x;
-    }
+    if ((*p == 'e' || *p == 'E') && !take_exponent(&p, &e))
+        return 0;
     while (blank(*p))
         p++;
+    *w = v;
+    *q = e;
     return *p == '\0';
 }
 
@@ -168,13 +179,45 @@ static int convert(uint64_t w, long q, uint64_t *bits)
     return 1;
 }
 
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+/* w <= 2^53 and 10^|q| for |q| <= 22 are doubles exactly, so one IEEE multiplication or
+ * division rounds w * 10^q correctly, as strtod does (Clinger's fast path); only where
+ * double arithmetic is done in double (FLT_EVAL_METHOD 0: no extended registers). */
+#define EXACT_POW10_MAX 22
+static const double exact_pow10[EXACT_POW10_MAX + 1] = {
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
+};
+
+static int exact_product(uint64_t w, long q, double *v)
+{
+    if (w > (UINT64_C(1) << 53) || q < -EXACT_POW10_MAX || q > EXACT_POW10_MAX)
+        return 0;
+    *v = q < 0 ? (double)w / exact_pow10[-q] : (double)w * exact_pow10[q];
+    return 1;
+}
+#else
+static int exact_product(uint64_t w, long q, double *v)
+{
+    (void)w;
+    (void)q;
+    (void)v;
+    return 0;
+}
+#endif
+
 int cli_decimal_fast(const char *s, double *v)
 {
     uint64_t w, bits = 0;
     long q;
     int neg;
+    double x;
     if (!scan(s, &neg, &w, &q))
         return 0;
+    if (w != 0 && exact_product(w, q, &x)) {
+        *v = neg ? -x : x;
+        return 1;
+    }
     if (w != 0) {
         if (q < Q_MIN || q > Q_MAX || !convert(w, q, &bits))
             return 0;

@@ -116,7 +116,7 @@ int cli_table_next(cli_table *t)
     }
     if (st != CLI_LINE_OK)
         return -1;
-    n = cli_csv_split(t->in.buf, t->fields, CLI_MAX_FIELDS);
+    n = cli_csv_split_len(t->in.buf, t->in.len, t->fields, CLI_MAX_FIELDS);
     if (n < 0) {
         cli_reader_report(&t->in, t->in.line, "unterminated quoted field");
         return -1;
