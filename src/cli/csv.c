@@ -15,7 +15,7 @@ void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)
     r->fd = -1;
     r->may_block = 0;
     r->eof = 0;
-    r->at = r->end = 0;
+    r->at = r->end = r->nul_at = 0;
     r->name = name;
     r->msg = msg;
     r->line = 0;
@@ -69,7 +69,8 @@ void cli_reader_direct(cli_reader *r)
 static long fill(cli_reader *r)
 {
     long n;
-    r->at = r->end = 0;
+    const char *z;
+    r->at = r->end = r->nul_at = 0;
     if (r->err != 0)
         return -1;
     if (r->eof)
@@ -104,7 +105,24 @@ static long fill(cli_reader *r)
     cli_signal_check();
     r->eof = n == 0;
     r->end = (size_t)n;
+    z = memchr(r->in, '\0', r->end);
+    r->nul_at = z != NULL ? (size_t)(z - r->in) : r->end;
     return n;
+}
+
+/*
+ * 1 when in[from..from+len) holds a NUL byte.  The block is searched once when
+ * it is read, not a line at a time: in[from..nul_at) holds none as long as
+ * nul_at >= from (the search started at or before from, and from only grows
+ * until the next fill); once the reading has passed it, the next is searched.
+ */
+static int has_nul(cli_reader *r, size_t from, size_t len)
+{
+    if (r->nul_at < from) {
+        const char *z = memchr(r->in + from, '\0', r->end - from);
+        r->nul_at = z != NULL ? (size_t)(z - r->in) : r->end;
+    }
+    return r->nul_at < from + len;
 }
 
 /* Drop the rest of an over-long line: 0, or -1 when no line end comes within CLI_SKIP_MAX. */
@@ -189,12 +207,12 @@ cli_line cli_reader_next(cli_reader *r)
             if ((n > CLI_LINE_MAX ? r->buf[CLI_LINE_MAX] : p[CLI_LINE_MAX - n]) == '\r')
                 k++;
             if (n + take > k) {
-                nul |= memchr(p, '\0', k - n) != NULL;
+                nul |= has_nul(r, r->at, k - n);
                 r->at += k - n + 1; /* that byte goes with the rest of the line */
                 return too_long(r, nul);
             }
         }
-        nul |= memchr(p, '\0', take) != NULL;
+        nul |= has_nul(r, r->at, take);
         memcpy(r->buf + n, p, take);
         n += take;
         r->at += take;

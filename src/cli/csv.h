@@ -43,6 +43,8 @@ typedef struct cli_reader {
     int may_block;              /* fd is not a regular file: a read may wait */
     int eof;                    /* the input has ended */
     size_t at, end;             /* the bytes read and not yet taken: in[at..end) */
+    size_t nul_at;              /* the first NUL byte of in at or after where it was
+                                 * searched from (end: none); see has_nul in csv.c */
     const char *name;           /* for messages: a path or "<stdin>" */
     FILE *msg;                  /* where they go (cli_report); NULL: nowhere */
     long line;                  /* number of the line last read, from 1 */

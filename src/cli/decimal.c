@@ -189,19 +189,21 @@ static const double exact_pow10[EXACT_POW10_MAX + 1] = {
     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22
 };
 
-static int exact_product(uint64_t w, long q, double *v)
+static int exact_product(uint64_t w, long q, uint64_t *bits)
 {
+    double x;
     if (w > (UINT64_C(1) << 53) || q < -EXACT_POW10_MAX || q > EXACT_POW10_MAX)
         return 0;
-    *v = q < 0 ? (double)w / exact_pow10[-q] : (double)w * exact_pow10[q];
+    x = q < 0 ? (double)w / exact_pow10[-q] : (double)w * exact_pow10[q];
+    memcpy(bits, &x, sizeof x);
     return 1;
 }
 #else
-static int exact_product(uint64_t w, long q, double *v)
+static int exact_product(uint64_t w, long q, uint64_t *bits)
 {
     (void)w;
     (void)q;
-    (void)v;
+    (void)bits;
     return 0;
 }
 #endif
@@ -211,17 +213,11 @@ int cli_decimal_fast(const char *s, double *v)
     uint64_t w, bits = 0;
     long q;
     int neg;
-    double x;
     if (!scan(s, &neg, &w, &q))
         return 0;
-    if (w != 0 && exact_product(w, q, &x)) {
-        *v = neg ? -x : x;
-        return 1;
-    }
-    if (w != 0) {
-        if (q < Q_MIN || q > Q_MAX || !convert(w, q, &bits))
-            return 0;
-    }
+    if (w != 0 && !exact_product(w, q, &bits) && (q < Q_MIN || q > Q_MAX || !convert(w, q, &bits)))
+        return 0;
+    /* the sign as a bit, not a branch: it is as often one way as the other */
     bits |= (uint64_t)neg << 63;
     memcpy(v, &bits, sizeof *v);
     return 1;
