@@ -426,6 +426,29 @@ err_has "<stdin>:2: unterminated quoted field"; out_lines 2
 printf 'x,y,z\n0.3,0.2,0.6\n0.1,\0,0.5\n' >"$T/nul.csv"
 run "NUL byte" 65 "$T/nul.csv" "$S" solve --iters 3 --no-times
 err_has "<stdin>:3: line holds a NUL byte"; out_lines 2
+# NUL bytes in two lines of one block, good lines between and after: each one found.
+printf 'x,y,z\n0.3,0.2,0.6\n0.1,\0,0.5\n0.3,0.2,0.5\n\0\0,0.2,0.5\n0.3,0.1,0.6\n' >"$T/nul2.csv"
+run "NUL bytes in two lines" 65 "$T/nul2.csv" "$S" solve --iters 3 --no-times
+err_has "<stdin>:3: line holds a NUL byte"; err_has "<stdin>:5: line holds a NUL byte"; out_lines 4
+# Blanks (spaces, tabs) around fields are dropped, plain or quoted: the same answers as
+# the clean rows; a field of blanks only is empty; junk after a closing quote, or a
+# trailing comma, is a bad row.
+printf 'id,x,y,z\n1,0.3,0.2,0.6\n2,-0.1,0.4,0.5\n' >"$T/clean.csv"
+printf 'id,x,y,z\n\t1 , 0.3\t,\t"0.2"  ,0.6 \n 2,"-0.1"\t,0.4,  0.5\t\t\n' >"$T/blanks.csv"
+"$S" solve --iters 3 --no-times <"$T/clean.csv" >"$T/clean.out" 2>/dev/null
+run "blanks and tabs around fields" 0 "$T/blanks.csv" "$S" solve --iters 3 --no-times
+err_empty; same "$T/out" "$T/clean.out" "answers of the blank-padded and the clean rows"
+printf 'id,x,y,z\n1, \t ,0.2,0.6\n2,"0.3" x,0.2,0.6\n3,0.3,0.2,0.6,\n4,0.3,0.2,0.6\n' >"$T/blankbad.csv"
+run "blank field, junk after a quote, trailing comma" 65 "$T/blankbad.csv" "$S" solve --iters 3 --no-times
+err_has "<stdin>:2: x: '' is empty"; err_has "<stdin>:3: unterminated quoted field"
+err_has "<stdin>:4: too many fields: 5, the header has 4"; out_lines 2; out_has "4,"
+# Ids: every digit read, leading zeros and blanks allowed, 2^64-1 the largest.
+printf 'id,x,y,z\n18446744073709551615,0.3,0.2,0.6\n18446744073709551616,0.3,0.2,0.6\n000000000000000000000042 ,0.3,0.2,0.6\n99999999999999999999,0.3,0.2,0.6\n+5,0.3,0.2,0.6\n' >"$T/ids.csv"
+run "ids at the ends of the range" 65 "$T/ids.csv" "$S" solve --iters 3 --no-times
+err_has "<stdin>:3: id '18446744073709551616' is not a non-negative integer"
+err_has "<stdin>:5: id '99999999999999999999' is not a non-negative integer"
+err_has "<stdin>:6: id '+5' is not a non-negative integer"
+ok_if "ids 2^64-1 and 42 solved" "$( [ "$(cut -d, -f1 "$T/out" | sed 1d | tr '\n' ' ')" = "18446744073709551615 42 " ] && echo ok || echo "$(cut -d, -f1 "$T/out" | tr '\n' ' ')")"
 
 # ---- robot files -----------------------------------------------------------
 run "robot" 0 $NUL "$S" robot

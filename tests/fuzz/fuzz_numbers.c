@@ -7,8 +7,11 @@
  * never writes past the buffer and never reports success for a cut value.
  */
 #define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <float.h>
+#include <limits.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "fuzz.h"
 #include "cli.h"
@@ -71,6 +74,34 @@ static void check_real_verdict(const char *text, cli_num r, double v)
         fuzz_check(r == CLI_NUM_OK);
 }
 
+/*
+ * The id parser's verdict against strtoull: accepted exactly when the text is
+ * blanks, digits and blanks whose value fits 64 bits, with strtoull's value; out of
+ * range exactly for such digits that do not fit; else empty (blanks only) or not a
+ * number.
+ */
+static void check_u64_verdict(const char *text)
+{
+    uint64_t v = 0;
+    cli_num r = cli_parse_u64(text, &v);
+    size_t b = strspn(text, " \t"), nd = strspn(text + b, "0123456789");
+    unsigned long long ref;
+    if (nd == 0 || text[b + nd + strspn(text + b + nd, " \t")] != '\0') {
+        fuzz_check(r == (text[b] == '\0' ? CLI_NUM_EMPTY : CLI_NUM_SYNTAX));
+        return;
+    }
+    errno = 0;
+    ref = strtoull(text + b, NULL, 10);
+#if ULLONG_MAX == UINT64_MAX
+    if (errno == ERANGE)
+        fuzz_check(r == CLI_NUM_RANGE);
+    else
+        fuzz_check(r == CLI_NUM_OK && v == ref);
+#else
+    (void)ref;
+#endif
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char text[TEXT_MAX + 1];
@@ -98,6 +129,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         lv = 0;
     if (cli_parse_u64(text, &uv) == CLI_NUM_OK)
         fuzz_check(text[strspn(text, " \t")] >= '0' && text[strspn(text, " \t")] <= '9');
+    check_u64_verdict(text);
     check_put(v, lv, uv, 1 + (size > 0 ? data[0] % 64 : 0));
     return 0;
 }
