@@ -10,6 +10,10 @@
 #                       the fast path and by strtod, to the same bits
 #   make numbers-long   the same with NUMBERS_LONG_COUNT values (a few minutes)
 #   make parse-long     the reading with PARSE_LONG_COUNT x ~9 strings (a few minutes)
+#   make bench-numbers  ns per number of cli_real_text on a `solve --solver hybrid`
+#                       output's reals, random bit patterns and the CLI's range,
+#                       beside the same function at NUMBERS_REF (tests/numbers/bench.c;
+#                       the reference is left out where git cannot give it); part of make bench
 #   mk/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
 
 NUMBERS := $(BUILD)/check_numbers
@@ -55,3 +59,31 @@ $(PARSE)-portable: tests/numbers/parse.c src/cli/decimal.c src/cli/decimal.h src
 	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/parse.c src/cli/decimal.c src/cli/shortest.c $(LINK_LIBS)
 parse-long: $(PARSE)
 	$(PARSE) $(PARSE_LONG_COUNT)
+
+# tests/numbers/bench.c: ns per number, this tree's cli_real_text beside NUMBERS_REF's
+# (default: the last commit before the formatting was made faster), whose shortest.c
+# is compiled with every public name prefixed "ref_" so both link into one program.
+NUMBERS_REF ?= 72663e05ff0c40f83652afdffd67a37ed09bb0a8
+NUMBERS_REF_DIR = $(BUILD)/numbers-ref/$(NUMBERS_REF)
+NUMBERS_REF_NAMES = cli_real_text cli_scaled_floor cli_scaled_floor_slow cli_pow10_min \
+    cli_pow10_max cli_pow10_entry cli_mul64
+BENCH_NUMBERS := $(BUILD)/bench_numbers
+.PHONY: bench-numbers
+$(NUMBERS_REF_DIR)/shortest.o:
+	@rm -rf $(@D) && mkdir -p $(@D)
+	@if git archive $(NUMBERS_REF) src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h 2>/dev/null | \
+	    tar -x -C $(@D); then \
+	    $(CC) $(ALL_CFLAGS) $(foreach f,$(NUMBERS_REF_NAMES),-D$(f)=ref_$(f)) \
+	        -c $(@D)/src/cli/shortest.c -o $@; \
+	else echo "bench-numbers: no reference: git cannot give $(NUMBERS_REF)"; fi
+$(BENCH_NUMBERS): tests/numbers/bench.c src/cli/shortest.h $(BUILD)/obj/cli/shortest.o $(NUMBERS_REF_DIR)/shortest.o
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Isrc/cli $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
+	    -o $@ tests/numbers/bench.c $(BUILD)/obj/cli/shortest.o $(wildcard $(NUMBERS_REF_DIR)/shortest.o) $(LINK_LIBS)
+bench-numbers: $(BENCH_NUMBERS) $(CLI)
+	@$(CLI) sample -n 2000 --seed 11 | cut -d, -f1-4 | $(CLI) solve --solver hybrid --seed 5 -q \
+	    > $(BUILD)/bench-numbers-solve.csv
+	@echo "== numbers: ns per number of cli_real_text, fastest of $(BENCH_NUMBERS_REPS) passes; speedup: the median ratio over the passes, vs $(NUMBERS_REF)"
+	@$(BENCH_NUMBERS) -r $(BENCH_NUMBERS_REPS) $(BUILD)/bench-numbers-solve.csv | tee $(BUILD)/bench-numbers.out
+BENCH_NUMBERS_REPS ?= 11
+bench: bench-numbers

@@ -25,6 +25,16 @@
 #include <math.h>
 #include <string.h>
 
+/* Where the compiler takes them: the fast path in one function (no calls, a
+ * small frame), the general path apart from it. */
+#if defined(__GNUC__)
+#define SHORTEST_INLINE __attribute__((always_inline)) inline
+#define SHORTEST_NOINLINE __attribute__((noinline))
+#else
+#define SHORTEST_INLINE inline
+#define SHORTEST_NOINLINE
+#endif
+
 struct pow10_entry {
     uint64_t hi, lo;
     int s;
@@ -438,108 +448,144 @@ static int digit_count(uint64_t x)
     return n;
 }
 
-static size_t put_exponent(char *p, int x)
-{
-    size_t n = 0;
-    p[n++] = 'e';
-    p[n++] = x < 0 ? '-' : '+';
-    if (x < 0)
-        x = -x;
-    if (x >= 100)
-        p[n++] = (char)('0' + x / 100);
-    p[n++] = (char)('0' + x / 10 % 10);
-    p[n++] = (char)('0' + x % 10);
-    return n;
-}
-
 static const char digit_pairs[] =
     "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/* The n digits of v < 10^n (leading zeros included) into the n bytes before end,
- * two at a time (32-bit divisions by a constant: multiplications). */
-static void put_digits32(char *end, uint32_t v, int n)
+static size_t put_exponent(char *p, int x)
 {
-    for (; n >= 2; n -= 2) {
-        uint32_t r = v % 100u;
-        v /= 100u;
-        end -= 2;
-        memcpy(end, digit_pairs + 2 * r, 2);
+    unsigned e = (unsigned)(x < 0 ? -x : x); /* |x| <= 324 */
+    p[0] = 'e';
+    p[1] = x < 0 ? '-' : '+';
+    if (e >= 100) {
+        p[2] = (char)('0' + e / 100);
+        memcpy(p + 3, digit_pairs + 2 * (e % 100), 2);
+        return 5;
     }
-    if (n == 1)
-        end[-1] = (char)('0' + v);
+    memcpy(p + 2, digit_pairs + 2 * e, 2);
+    return 4;
 }
 
 /*
- * The 8 digits of v < 10^8 at p, two at a time without divisions: y = v * M / 2^47
- * with M = ceil(2^47 / 10^6) is v / 10^6 in fixed point, off by less than
- * v * 0.65 / 2^47 < 5e-7, below the 1e-6 that separates the fractions of v / 10^6:
- * the integer part is the first pair, and each step keeps the fraction exactly
- * and multiplies it by 100 (the error too: 100^3 * 5e-7 < 1 at the last pair).
- * Checked against printf for all 10^8 values.
+ * The 8 decimal digits of v < 10^8 (leading zeros included) as the values 0..9
+ * of the bytes of a word, the LAST digit in the lowest byte, by splitting lanes
+ * in place: v into two 4-digit halves (32-bit lanes), each into two pairs
+ * (16-bit lanes), each pair into two digits (8-bit lanes).  A lane n becomes
+ * n mod m + (n / m) * 2^b as n + (n / m) * (2^b - m); the quotients come from a
+ * multiplication by a reciprocal and a shift: n * 10486 >> 20 is n / 100 for
+ * n < 10^4 (the error, n * 2.3e-7, stays below the 0.01 between the
+ * quotient's steps) and n * 103 >> 10 is n / 10 for n < 100; the products stay
+ * inside their lanes, and the mask drops the bits a higher lane shifts into a
+ * lower one.  The word lets the caller count trailing zero digits at once (its
+ * low zero bytes).
  */
-static inline void put_digits8(char *p, uint32_t v)
+static SHORTEST_INLINE uint64_t digits8(uint32_t v)
 {
-    const uint64_t mask = (UINT64_C(1) << 47) - 1;
-    uint64_t y = (uint64_t)v * UINT64_C(140737489);
-    memcpy(p, digit_pairs + 2 * (y >> 47), 2);
-    y = (y & mask) * 100u;
-    memcpy(p + 2, digit_pairs + 2 * (y >> 47), 2);
-    y = (y & mask) * 100u;
-    memcpy(p + 4, digit_pairs + 2 * (y >> 47), 2);
-    y = (y & mask) * 100u;
-    memcpy(p + 6, digit_pairs + 2 * (y >> 47), 2);
+    uint64_t x = v + (uint64_t)(v / 10000u) * ((UINT64_C(1) << 32) - 10000u);
+    uint64_t y = x + (((x * 10486u) >> 20) & UINT64_C(0x0000007f0000007f)) * ((1u << 16) - 100u);
+    return y + (((y * 103u) >> 10) & UINT64_C(0x000f000f000f000f)) * ((1u << 8) - 10u);
+}
+
+/* The bytes of w in the other order (digits8's last digit becomes the highest byte). */
+static SHORTEST_INLINE uint64_t byte_swap(uint64_t w)
+{
+#if defined(__GNUC__) && !defined(SHORTEST_PORTABLE)
+    return __builtin_bswap64(w);
+#else
+    uint64_t r = 0;
+    int i;
+    for (i = 0; i < 8; i++)
+        r |= ((w >> (8 * i)) & 0xffu) << (56 - 8 * i);
+    return r;
+#endif
+}
+
+/* Zero bytes below the lowest nonzero byte of w != 0. */
+static int low_zero_bytes(uint64_t w)
+{
+#if defined(__GNUC__) && !defined(SHORTEST_PORTABLE)
+    return __builtin_ctzll(w) / 8; /* unsigned long long: at least 64 bits, w fits */
+#else
+    return trailing_zeros(w) / 8;
+#endif
+}
+
+/* The 8 bytes of w at p, its lowest byte first (one store where bytes are
+ * little-endian; the portable build tests the other way). */
+static void store8(char *p, uint64_t w)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__ && !defined(SHORTEST_PORTABLE)
+    memcpy(p, &w, 8);
+#else
+    int i;
+    for (i = 0; i < 8; i++)
+        p[i] = (char)(w >> (8 * i));
+#endif
+}
+
+/* w with the byte '.' inserted at byte s / 8 (s = 0, 8, .., 56): the bytes
+ * from there up move one byte higher, the highest drops out. */
+static uint64_t insert_point(uint64_t w, int s)
+{
+    uint64_t below = (UINT64_C(1) << s) - 1;
+    return (w & below) | ((uint64_t)'.' << s) | ((w << 8) & (~below << 8));
 }
 
 /*
- * The text of "%.Pg" for the decimal q (exactly prec digits, prec <= 17) *
- * 10^(x - prec + 1), into out, which has CLI_REAL_TEXT_MAX - 1 bytes: the
- * digits go by fixed-size copies (no call, no loop) that may run past the
- * text into that room.
+ * The text of "%.Pg" for the 17-digit decimal q * 10^(x - 16), q in
+ * [10^16, 10^17): P digits (P <= 17) with the rest zeros, so that every
+ * precision shares one layout (no offsets, no branch on P).  The digits are
+ * built in registers and stored at their final places, a few fixed-size stores
+ * that may run past the text (out has CLI_REAL_TEXT_MAX - 1 bytes); nothing is
+ * read back from memory.
  */
-static size_t put_g(char *out, uint64_t q, int prec, int x)
+static SHORTEST_INLINE size_t put_g(char *out, uint64_t q, int prec, int x)
 {
-    /* buf[0]: room for the leading zero of 15 digits; the 16-byte copies below read up to
-     * dig[31] (the fraction of "d.ddd" starts at most at dig[16]) */
-    char buf[48] = {0}, *dig = buf + 1;
-    int k = prec;
+    const uint64_t ascii = UINT64_C(0x3030303030303030);
+    uint64_t hi = q / 100000000u; /* < 10^9 */
+    uint32_t d0 = (uint32_t)(q / UINT64_C(10000000000000000)); /* from q: in parallel with hi */
+    uint64_t w1 = digits8((uint32_t)(hi - (uint64_t)d0 * 100000000u));
+    uint64_t w2 = digits8((uint32_t)(q - hi * 100000000u));
+    /* %g drops trailing zeros: digits 1..8 are w1's bytes, 9..16 w2's, the last
+     * ones lowest; d0 != 0 */
+    int k = 17 - (w2 != 0 ? low_zero_bytes(w2) : w1 != 0 ? 8 + low_zero_bytes(w1) : 16);
     size_t n;
-    if (prec >= 15) { /* the double build: 8 + 8 digits, and one more for 17 */
-        uint32_t hi = (uint32_t)(q / 100000000u);
-        put_digits8(dig + prec - 8, (uint32_t)(q % 100000000u));
-        if (prec == 17) {
-            dig[0] = (char)('0' + hi / 100000000u);
-            put_digits8(dig + 1, hi % 100000000u);
-        } else
-            put_digits8(dig + prec - 16, hi); /* 15 digits: a zero into buf[0] */
-    } else if (prec > 8) { /* q < 10^17: the digits above the last eight fit 32 bits */
-        put_digits32(dig + prec, (uint32_t)(q % 100000000u), 8);
-        put_digits32(dig + prec - 8, (uint32_t)(q / 100000000u), prec - 8);
-    } else
-        put_digits32(dig + prec, (uint32_t)q, prec);
-    while (k > 1 && dig[k - 1] == '0')
-        k--; /* %g drops trailing zeros */
+    w1 = byte_swap(w1) + ascii; /* the first digit lowest: the order of the text */
+    w2 = byte_swap(w2) + ascii;
     if (x < -4 || x >= prec) {
-        out[0] = dig[0];
+        out[0] = (char)('0' + d0);
         out[1] = '.';
-        memcpy(out + 2, dig + 1, 16);
+        store8(out + 2, w1);
+        store8(out + 10, w2);
         n = k > 1 ? (size_t)k + 1 : 1;
         return n + put_exponent(out + n, x);
     }
     if (x < 0) {
         static const char lead[5] = {'0', '.', '0', '0', '0'}; /* not a string: no NUL */
-        memcpy(out, lead, sizeof lead);
         n = (size_t)(1 - x); /* "0." and -x - 1 zeros */
-        memcpy(out + n, dig, 17);
+        memcpy(out, lead, sizeof lead);
+        out[n] = (char)('0' + d0);
+        store8(out + n + 1, w1);
+        store8(out + n + 9, w2);
         return n + (size_t)k;
     }
-    memcpy(out, dig, 17); /* the integer digits, dig[0..x] (x < prec: trailing zeros there are digits) */
-    if (k <= x + 1)
-        return (size_t)x + 1;
-    out[x + 1] = '.';
-    memcpy(out + x + 2, dig + x + 1, 16);
-    return (size_t)k + 1;
+    if (x == 16) { /* 17 integer digits (prec 17), no point */
+        out[0] = (char)('0' + d0);
+        store8(out + 1, w1);
+        store8(out + 9, w2);
+        return 17;
+    }
+    {
+        /* x in [0, 16): the point goes after digit x, byte x of w1:w2 */
+        int low = x < 8;
+        uint64_t p = insert_point(low ? w1 : w2, 8 * (x & 7));
+        out[0] = (char)('0' + d0);
+        store8(out + 1, low ? p : w1);
+        store8(out + 9, low ? (w2 << 8) | (w1 >> 56) : p);
+        out[17] = (char)(w2 >> 56);
+        return k <= x + 1 ? (size_t)x + 1 : (size_t)k + 1;
+    }
 }
 
 static size_t put_special(char *out, double v)
@@ -551,123 +597,97 @@ static size_t put_special(char *out, double v)
 }
 
 /*
- * The double build's three floors at once (v = c * 2^q, c >= 2^52): F of v and
- * the floors of its interval's ends b * 2^(q-2), b = 4c - 2 (4c - 1 when the
- * step below is narrow) and 4c + 2, as cli_scaled_floor gives them when it is
- * certain (the bits below the floor are >= b: no integer, exact = 0), by one
- * multiplication: b * T = 4 * (c * T) -+ 2T (or T), integer identities, so the
- * same products.  1, or 0 when any floor is uncertain or out of the usual
- * shifts (then cli_scaled_floor decides each).
+ * The double build's common case, a normal v = c * 2^q (c >= 2^52), settled by
+ * one product.  With T = ceil(10^-E * 2^s) and k = 128 - s + q (3..11: c * 2^k
+ * fits 64 bits), the 192-bit P = (c * 2^k) * T is v * 10^-E * 2^128 plus less
+ * than c * 2^k < 2^64, so W = floor(P / 2^64) is X = v * 10^-E in 64.64 fixed
+ * point within 1 unit: its high word is F, no shift needed.  The half-steps to
+ * the neighbours, 10^-E * 2^s * 2^(k-65) at that scale (half of it below a
+ * power of two, where the step below is narrow), are T.hi * 2^(k-1) (2^(k-2))
+ * within 2^10 units.  So X and the ends of the interval of reals that read back
+ * to v are W, W + D and W - D within 2^11 units: when each one's fraction word
+ * stays 2^12 units from an integer, its floor is its high word, certain, and it
+ * is no integer (the ends then need no inclusive or exclusive rule, F no
+ * rounding tie).  Otherwise (about 2^-50 of the values) 0: the general path
+ * decides.  k is 4..10 for every normal double.
  */
-static uint64_t take_floor(uint64_t p2, uint64_t p1, uint64_t p0, int r, uint64_t b, int *ok)
+static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint64_t *flo, uint64_t *fhi)
 {
-    int sh = r - 64; /* r in [65, 127]: the floor is within p2:p1 */
-    uint64_t mask = (UINT64_C(1) << sh) - 1;
-    /* fits (p2 < 2^sh), and the bits below are >= b */
-    *ok &= (p2 <= mask) & (((p1 & mask) != 0) | (p0 >= b));
-    return (p2 << (64 - sh)) | (p1 >> sh);
-}
-
-static int three_floors(uint64_t c, int q, int E, int narrow, uint64_t *f, uint64_t *flo, uint64_t *fhi)
-{
+    const uint64_t m52 = (UINT64_C(1) << 52) - 1, edge = UINT64_C(1) << 12;
     const struct pow10_entry *t;
-    uint64_t p0, p1, p2, x0, x1, x2, h1, l1, h2, l2, t0, t1, t2, s0, s1, s2, borrow;
-    int r, ok = 1;
-    if (E < POW10_MIN || E > POW10_MAX || c < (UINT64_C(1) << 52))
-        return 0;
-    t = &pow10_table[E - POW10_MIN];
-    r = t->s - q;
-    if (r < 65 || r + 2 > 127)
-        return 0;
-    mul64(c, t->lo, &h1, &l1);
-    mul64(c, t->hi, &h2, &l2);
-    p0 = l1;
-    p1 = h1 + l2;
-    p2 = h2 + (p1 < l2); /* c * T < 2^181 */
-    *f = take_floor(p2, p1, p0, r, c, &ok);
-    /* 4 * c * T, and T or 2T to take from it and add to it */
-    x0 = p0 << 2;
-    x1 = (p1 << 2) | (p0 >> 62);
-    x2 = (p2 << 2) | (p1 >> 62);
-    t0 = t->lo << 1;
-    t1 = (t->hi << 1) | (t->lo >> 63);
-    t2 = t->hi >> 63;
-    s0 = x0 + t0;
-    s1 = x1 + t1;
-    s2 = x2 + t2 + (s1 < t1);
-    s1 += s0 < t0;
-    s2 += s1 == 0 && s0 < t0; /* the carry into s1 went on */
-    *fhi = take_floor(s2, s1, s0, r + 2, 4 * c + 2, &ok);
-    t0 = narrow ? t->lo : t0; /* selects, not branches: narrow is data */
-    t1 = narrow ? t->hi : t1;
-    t2 = narrow ? 0 : t2;
-    s0 = x0 - t0;
-    borrow = x0 < t0;
-    s1 = x1 - t1 - borrow;
-    borrow = (uint64_t)(x1 < t1) | ((uint64_t)(x1 == t1) & borrow);
-    s2 = x2 - t2 - borrow;
-    *flo = take_floor(s2, s1, s0, r + 2, narrow ? 4 * c - 1 : 4 * c - 2, &ok);
-    return ok;
-}
-
-/*
- * The double build's "%.Ng" from three certain floors (three_floors: none is
- * an integer, so F's rounding at half-way goes up, and a candidate reads back
- * exactly when flo < it <= fhi, whichever ends the interval includes).  The
- * three candidates are computed together, without branches on their digits.
- */
-static size_t text_double(char *out, uint64_t f, uint64_t flo, uint64_t fhi, int E)
-{
-    int d19 = f >= pow10_u64[18]; /* f in [10^17, 2 * 10^18): 18 or 19 digits */
-    uint64_t f1 = f / 10u, f2 = f / 100u, f3 = f / 1000u, f4 = f / 10000u;
-    uint64_t q17 = d19 ? f2 : f1, q16 = d19 ? f3 : f2, q15 = d19 ? f4 : f3;
-    uint64_t p17 = d19 ? 100u : 10u, p16 = p17 * 10u, p15 = p17 * 100u;
-    uint64_t c15, c16, m15, m16, qd;
-    int n, ok15, ok16, x = E + 17 + d19;
-    q17 += f - q17 * p17 >= p17 / 2;
-    q16 += f - q16 * p16 >= p16 / 2;
-    q15 += f - q15 * p15 >= p15 / 2;
-    c15 = q15 * p15;
-    c16 = q16 * p16;
-    ok15 = (c15 > flo) & (c15 <= fhi);
-    ok16 = (c16 > flo) & (c16 <= fhi) & (ok15 ^ 1);
-    /* the first that reads back: 15 digits, else 16, else 17 (masks: the outcome is data) */
-    m15 = (uint64_t)0 - (uint64_t)ok15;
-    m16 = (uint64_t)0 - (uint64_t)ok16;
-    qd = (q15 & m15) | (q16 & m16) | (q17 & ~(m15 | m16));
-    n = 17 - 2 * ok15 - ok16;
-    if (qd == pow10_u64[n]) { /* rounded up to one digit more */
-        qd /= 10;
-        x++;
-    }
-    return put_g(out, qd, n, x);
-}
-
-/* The double build's common case, a normal value with certain floors, first and
- * alone (no frame for the general path's bounds): 1 with the length, or 0. */
-static int text_fast(char *out, double v, size_t *len)
-{
-    const uint64_t m52 = (UINT64_C(1) << 52) - 1;
-    uint64_t bits, f, flo, fhi;
-    int be, q, E;
-    size_t n = 0;
-    memcpy(&bits, &v, sizeof bits);
-    be = (int)((bits >> 52) & 0x7ffu);
+    uint64_t c, h1, l1, h2, l2, fr, hl, ll, dl;
+    int be = (int)((bits >> 52) & 0x7ffu), q = be - 1075, e, k, narrow;
     if (be == 0 || be == 0x7ff)
         return 0; /* zero, subnormal, inf, nan */
-    q = be - 1075;
-    E = floor_log10_pow2(52 + q) - 17; /* c has 53 bits */
-    if (!three_floors((bits & m52) | (m52 + 1), q, E, (bits & m52) == 0 && be > 1, &f, &flo, &fhi))
+    e = floor_log10_pow2(52 + q) - 17; /* c has 53 bits */
+    if (e < POW10_MIN || e > POW10_MAX)
+        return 0; /* never for a normal double (E is -325..290) */
+    t = &pow10_table[e - POW10_MIN];
+    k = 128 - t->s + q;
+    if (k < 3 || k > 11)
         return 0;
-    if ((bits >> 63) != 0)
-        out[n++] = '-';
-    n += text_double(out + n, f, flo, fhi, E);
-    out[n] = '\0';
-    *len = n;
+    c = ((bits & m52) | (m52 + 1)) << k;
+    mul64(c, t->lo, &h1, &l1);
+    mul64(c, t->hi, &h2, &l2);
+    fr = l2 + h1;
+    *f = h2 + (fr < h1);
+    hl = fr + (t->hi << (k - 1));
+    *fhi = *f + (t->hi >> (65 - k)) + (hl < fr);
+    narrow = (bits & m52) == 0 && be > 1;
+    dl = t->hi << (k - 1 - narrow);
+    ll = fr - dl;
+    *flo = *f - (t->hi >> (65 - k + narrow)) - (fr < dl);
+    /* each fraction in [2^12, 2^64 - 2^12] (unsigned: one comparison each) */
+    if ((fr - edge > (uint64_t)0 - 2 * edge) | (hl - edge > (uint64_t)0 - 2 * edge) |
+        (ll - edge > (uint64_t)0 - 2 * edge))
+        return 0;
+    *E = e;
     return 1;
 }
 
-size_t cli_real_text(char *out, double v, cli_readback mode)
+/*
+ * The double build's "%.Ng" from certain floors (floors_fast): the first of 15,
+ * 16, 17 digits whose rounding of v lies in (flo, fhi].  F has 18 or 19 digits;
+ * G, the first 18, rounds as F does (half up: v is no integer at this scale, and
+ * F's digits below G's cannot reach a half of 10, 100 or 1000 units of G), so
+ * rounding to 17, 16, 15 digits is (G + 5) / 10, (G + 50) / 100, (G + 500) / 1000.
+ * The candidates are computed together, without branches on their digits.
+ */
+static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
+{
+    uint64_t bits, f, flo, fhi, m19, g, unit, q17, q16, q15, width, m15, m16, qd, up;
+    int E;
+    size_t sign;
+    memcpy(&bits, &v, sizeof bits);
+    if (!floors_fast(bits, &E, &f, &flo, &fhi))
+        return 0;
+    /* masks, not branches: which length wins is data (the compiler turns
+     * conditional expressions here into jumps that mispredict) */
+    m19 = (uint64_t)0 - (uint64_t)(f >= pow10_u64[18]);
+    g = (f / 10u & m19) | (f & ~m19);
+    unit = 10u + (90u & m19); /* F's units in a unit of the 17th digit */
+    /* as 17 digits, the shorter candidates with zeros appended (put_g) */
+    q17 = (g + 5u) / 10u;
+    q16 = (g + 50u) / 100u * 10u;
+    q15 = (g + 500u) / 1000u * 100u;
+    width = fhi - flo; /* flo < c <= fhi: c - flo - 1 < width, unsigned */
+    m15 = (uint64_t)0 - (uint64_t)(q15 * unit - flo - 1 < width);
+    m16 = ((uint64_t)0 - (uint64_t)(q16 * unit - flo - 1 < width)) & ~m15;
+    qd = (q15 & m15) | (q16 & m16) | (q17 & ~(m15 | m16));
+    up = (uint64_t)0 - (uint64_t)(qd == pow10_u64[17]); /* rounded up to one digit more */
+    qd = (pow10_u64[16] & up) | (qd & ~up);
+    out[0] = '-'; /* kept or written over: the sign is data, no branch */
+    sign = (size_t)(bits >> 63);
+    *len = sign + put_g(out + sign, qd, 17 - (int)(m15 & 2) - (int)(m16 & 1),
+                        E + 17 + (int)(m19 & 1) + (int)(up & 1));
+    out[*len] = '\0';
+    return 1;
+}
+
+/* Every other value and the float build: each end's floor by cli_scaled_floor,
+ * each length in turn.  Kept out of line, so that the fast path's frame stays
+ * small. */
+static SHORTEST_NOINLINE size_t text_general(char *out, double v, cli_readback mode)
 {
     int nmin = mode == CLI_READBACK_FLOAT ? 6 : 15, nmax = mode == CLI_READBACK_FLOAT ? 9 : 17;
     uint64_t c, f;
@@ -675,8 +695,6 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
     size_t len = 0;
     bound blo, bhi;
     scaled_bound slo, shi;
-    if (mode == CLI_READBACK_DOUBLE && text_fast(out, v, &len))
-        return len;
     if (!isfinite(v))
         return put_special(out, v);
     if (v == 0.0) {
@@ -716,10 +734,18 @@ size_t cli_real_text(char *out, double v, cli_readback mode)
                 qd /= 10;
                 x++;
             }
-            len += put_g(out + len, qd, n, x);
+            len += put_g(out + len, qd * pow10_u64[17 - n], n, x);
             break;
         }
     }
     out[len] = '\0';
     return len;
+}
+
+size_t cli_real_text(char *out, double v, cli_readback mode)
+{
+    size_t len;
+    if (mode == CLI_READBACK_DOUBLE && text_fast(out, v, &len))
+        return len;
+    return text_general(out, v, mode);
 }
