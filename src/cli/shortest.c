@@ -615,15 +615,18 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
 {
     const uint64_t m52 = (UINT64_C(1) << 52) - 1, edge = UINT64_C(1) << 12;
     const struct pow10_entry *t;
-    uint64_t c, h1, l1, h2, l2, fr, hl, ll, dl;
-    int be = (int)((bits >> 52) & 0x7ffu), q = be - 1075, e, k, narrow;
-    if (be == 0 || be == 0x7ff)
+    uint64_t c, h1, l1, h2, l2, fr, xh, xl, dh, dl, nh, nl, hl, ll;
+    unsigned be = (unsigned)(bits >> 52) & 0x7ffu, idx;
+    int k;
+    if (be - 1u >= 0x7feu)
         return 0; /* zero, subnormal, inf, nan */
-    e = floor_log10_pow2(52 + q) - 17; /* c has 53 bits */
-    if (e < POW10_MIN || e > POW10_MAX)
+    /* E - POW10_MIN = floor_log10_pow2(be - 1023) - 17 - POW10_MIN, folded into one
+     * positive sum (be >= 1): no sign extension before the table's address */
+    idx = (be * 78913u + 4206657u) >> 18;
+    if (idx > (unsigned)(POW10_MAX - POW10_MIN))
         return 0; /* never for a normal double (E is -325..290) */
-    t = &pow10_table[e - POW10_MIN];
-    k = 128 - t->s + q;
+    t = &pow10_table[idx];
+    k = 128 - t->s + (int)be - 1075;
     if (k < 3 || k > 11)
         return 0;
     c = ((bits & m52) | (m52 + 1)) << k;
@@ -631,17 +634,26 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
     mul64(c, t->hi, &h2, &l2);
     fr = l2 + h1;
     *f = h2 + (fr < h1);
-    hl = fr + (t->hi << (k - 1));
-    *fhi = *f + (t->hi >> (65 - k)) + (hl < fr);
-    narrow = (bits & m52) == 0 && be > 1;
-    dl = t->hi << (k - 1 - narrow);
-    ll = fr - dl;
-    *flo = *f - (t->hi >> (65 - k + narrow)) - (fr < dl);
-    /* each fraction in [2^12, 2^64 - 2^12] (unsigned: one comparison each) */
-    if ((fr - edge > (uint64_t)0 - 2 * edge) | (hl - edge > (uint64_t)0 - 2 * edge) |
-        (ll - edge > (uint64_t)0 - 2 * edge))
+    /* T.hi * 2^k, 128 bits; the half-step is half of it, a quarter below a power of two */
+    xl = t->hi << k;
+    xh = t->hi >> (64 - k);
+    dl = (xl >> 1) | (xh << 63);
+    dh = xh >> 1;
+    hl = fr + dl;
+    *fhi = *f + dh + (hl < dl);
+    if ((bits & m52) == 0 && be > 1) { /* rare: a power of two */
+        nl = (xl >> 2) | (xh << 62);
+        nh = xh >> 2;
+    } else {
+        nl = dl;
+        nh = dh;
+    }
+    ll = fr - nl;
+    *flo = *f - nh - (fr < nl);
+    /* each fraction 2^12 units or more from an integer */
+    if (fr + edge < 2 * edge || hl + edge < 2 * edge || ll + edge < 2 * edge)
         return 0;
-    *E = e;
+    *E = (int)idx + POW10_MIN;
     return 1;
 }
 
@@ -655,8 +667,8 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
  */
 static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
 {
-    uint64_t bits, f, flo, fhi, m19, g, unit, q17, q16, q15, width, m15, m16, qd, up;
-    int E;
+    uint64_t bits, f, flo, fhi, m19, g, unit, q17, q16, q15, width, m15, m16, qd;
+    int E, x;
     size_t sign;
     memcpy(&bits, &v, sizeof bits);
     if (!floors_fast(bits, &E, &f, &flo, &fhi))
@@ -674,12 +686,14 @@ static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
     m15 = (uint64_t)0 - (uint64_t)(q15 * unit - flo - 1 < width);
     m16 = ((uint64_t)0 - (uint64_t)(q16 * unit - flo - 1 < width)) & ~m15;
     qd = (q15 & m15) | (q16 & m16) | (q17 & ~(m15 | m16));
-    up = (uint64_t)0 - (uint64_t)(qd == pow10_u64[17]); /* rounded up to one digit more */
-    qd = (pow10_u64[16] & up) | (qd & ~up);
+    x = E + 17 + (int)(m19 & 1);
+    if (qd == pow10_u64[17]) { /* rare: rounded up to one digit more */
+        qd = pow10_u64[16];
+        x++;
+    }
     out[0] = '-'; /* kept or written over: the sign is data, no branch */
     sign = (size_t)(bits >> 63);
-    *len = sign + put_g(out + sign, qd, 17 - (int)(m15 & 2) - (int)(m16 & 1),
-                        E + 17 + (int)(m19 & 1) + (int)(up & 1));
+    *len = sign + put_g(out + sign, qd, 17 - (int)(m15 & 2) - (int)(m16 & 1), x);
     out[*len] = '\0';
     return 1;
 }
