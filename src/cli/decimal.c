@@ -49,13 +49,21 @@ static unsigned digit_value(char c)
     return (unsigned)(unsigned char)c - '0';
 }
 
-/* The run of digits at p appended to *v (in a local: see scan); returns its end. */
+/* The run of digits at p appended to *v (in a local: see scan); returns its end.
+ * Two a step: p[1] may be read once p[0] is a digit (the string goes on to its NUL
+ * at least), and half the steps are half the loop's own work. */
 static const char *take_digits(const char *p, uint64_t *v)
 {
     uint64_t w = *v;
-    unsigned d;
-    for (; (d = digit_value(*p)) < 10; p++)
-        w = w * 10 + d;
+    unsigned d0, d1;
+    while ((d0 = digit_value(p[0])) < 10) {
+        if ((d1 = digit_value(p[1])) >= 10) {
+            *v = w * 10 + d0;
+            return p + 1;
+        }
+        w = (w * 10 + d0) * 10 + d1;
+        p += 2;
+    }
     *v = w;
     return p;
 }
