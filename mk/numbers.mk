@@ -8,7 +8,8 @@
 #                       tests/numbers/parse.c: PARSE_COUNT x ~9 strings (digit
 #                       strings, printed doubles, half-way points, edges) read by
 #                       the fast path and by strtod, to the same bits
-#   make numbers-long   the same with NUMBERS_LONG_COUNT values (a few minutes)
+#   make numbers-long   the same with NUMBERS_LONG_COUNT values, and every 8-digit
+#                       group of the digit code (a few minutes)
 #   make parse-long     the reading with PARSE_LONG_COUNT x ~9 strings (a few minutes)
 #   make bench-numbers  ns per number of cli_real_text on a `solve --solver hybrid`
 #                       output's reals, random bit patterns and the CLI's range,

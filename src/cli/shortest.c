@@ -667,25 +667,32 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
  */
 static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
 {
-    uint64_t bits, f, flo, fhi, m19, g, unit, q17, q16, q15, width, m15, m16, qd;
+    uint64_t bits, f, flo, fhi, m19, a1, a2, a3, a4, q17, q16, q15, c16, c15, width, m15, m16, qd;
     int E, x;
     size_t sign;
     memcpy(&bits, &v, sizeof bits);
     if (!floors_fast(bits, &E, &f, &flo, &fhi))
         return 0;
     /* masks, not branches: which length wins is data (the compiler turns
-     * conditional expressions here into jumps that mispredict) */
+     * conditional expressions here into jumps that mispredict).  F's roundings
+     * to 17, 16, 15 digits are a1, a2, a3 (18 digits) or a2, a3, a4 (19), all
+     * from F at once (none waits for the digit count) */
     m19 = (uint64_t)0 - (uint64_t)(f >= pow10_u64[18]);
-    g = (f / 10u & m19) | (f & ~m19);
-    unit = 10u + (90u & m19); /* F's units in a unit of the 17th digit */
-    /* as 17 digits, the shorter candidates with zeros appended (put_g) */
-    q17 = (g + 5u) / 10u;
-    q16 = (g + 50u) / 100u * 10u;
-    q15 = (g + 500u) / 1000u * 100u;
+    a1 = (f + 5u) / 10u;
+    a2 = (f + 50u) / 100u;
+    a3 = (f + 500u) / 1000u;
+    a4 = (f + 5000u) / 10000u;
+    q17 = (a2 & m19) | (a1 & ~m19);
+    q16 = (a3 & m19) | (a2 & ~m19);
+    q15 = (a4 & m19) | (a3 & ~m19);
+    /* their values in F's units */
+    c16 = (a3 * 1000u & m19) | (a2 * 100u & ~m19);
+    c15 = (a4 * 10000u & m19) | (a3 * 1000u & ~m19);
     width = fhi - flo; /* flo < c <= fhi: c - flo - 1 < width, unsigned */
-    m15 = (uint64_t)0 - (uint64_t)(q15 * unit - flo - 1 < width);
-    m16 = ((uint64_t)0 - (uint64_t)(q16 * unit - flo - 1 < width)) & ~m15;
-    qd = (q15 & m15) | (q16 & m16) | (q17 & ~(m15 | m16));
+    m15 = (uint64_t)0 - (uint64_t)(c15 - flo - 1 < width);
+    m16 = ((uint64_t)0 - (uint64_t)(c16 - flo - 1 < width)) & ~m15;
+    /* as 17 digits, the shorter candidates with zeros appended (put_g) */
+    qd = (q15 * 100u & m15) | (q16 * 10u & m16) | (q17 & ~(m15 | m16));
     x = E + 17 + (int)(m19 & 1);
     if (qd == pow10_u64[17]) { /* rare: rounded up to one digit more */
         qd = pow10_u64[16];

@@ -409,6 +409,36 @@ static void check_roundtrip(long count)
     }
 }
 
+/*
+ * Every 8-digit group the digit code can meet (make numbers-long): the integers
+ * 10^15 + i and 10^8 i + 12345678 (exact doubles, 16 digits, written whole) for
+ * i < 10^8 and 10^7 <= i < 9 * 10^7, their digits compared with digits
+ * written here by division.
+ */
+static void check_digit_group(uint64_t n)
+{
+    char t[CLI_REAL_TEXT_MAX], want[17];
+    uint64_t m = n;
+    int k;
+    for (k = 15; k >= 0; k--) {
+        want[k] = (char)('0' + m % 10);
+        m /= 10;
+    }
+    want[16] = '\0';
+    if (cli_real_text(t, (double)n, CLI_READBACK_DOUBLE) != 16 || memcmp(t, want, 17) != 0)
+        FAIL("%s: wrote '%s'", want, t);
+}
+
+static void check_digit_groups(void)
+{
+    uint64_t i;
+    for (i = 0; i < 100000000u && failures == 0; i++) {
+        check_digit_group(UINT64_C(1000000000000000) + i);
+        if (i >= 10000000u && i < 90000000u)
+            check_digit_group(i * 100000000u + 12345678u);
+    }
+}
+
 int main(int argc, char **argv)
 {
     long count = argc > 1 ? strtol(argv[1], NULL, 10) : 100000;
@@ -417,12 +447,14 @@ int main(int argc, char **argv)
     check_edges();
     check_random(count);
     check_roundtrip(5 * count);
+    if (count >= 10000000L)
+        check_digit_groups();
     if (failures != 0) {
         fprintf(stderr, "check_numbers: %ld failures\n", failures);
         return 1;
     }
     printf("check_numbers: table, %ld scalings, edge cases, %ld x 8 random values with the same "
-           "bytes as printf/strtod, %ld x 2 random bit patterns read back\n", count / 4 + 1000, count,
-           5 * count);
+           "bytes as printf/strtod, %ld x 2 random bit patterns read back%s\n", count / 4 + 1000, count,
+           5 * count, count >= 10000000L ? ", every 8-digit group" : "");
     return 0;
 }
