@@ -667,8 +667,8 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
  */
 static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
 {
-    uint64_t bits, f, flo, fhi, m19, a1, a2, a3, a4, q17, q16, q15, c16, c15, width, m15, m16, qd;
-    int E, x;
+    uint64_t bits, f, flo, fhi, m19, a1, a2, a3, a4, q17, q16, q15, p16, width, qd;
+    int E, x, ok15, ok16, n;
     size_t sign;
     memcpy(&bits, &v, sizeof bits);
     if (!floors_fast(bits, &E, &f, &flo, &fhi))
@@ -682,17 +682,18 @@ static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
     a2 = (f + 50u) / 100u;
     a3 = (f + 500u) / 1000u;
     a4 = (f + 5000u) / 10000u;
-    q17 = (a2 & m19) | (a1 & ~m19);
-    q16 = (a3 & m19) | (a2 & ~m19);
-    q15 = (a4 & m19) | (a3 & ~m19);
-    /* their values in F's units */
-    c16 = (a3 * 1000u & m19) | (a2 * 100u & ~m19);
-    c15 = (a4 * 10000u & m19) | (a3 * 1000u & ~m19);
+    q17 = a1 ^ ((a1 ^ a2) & m19);
+    q16 = a2 ^ ((a2 ^ a3) & m19);
+    q15 = a3 ^ ((a3 ^ a4) & m19);
+    p16 = 100u + (900u & m19); /* F's units in a unit of the 16th digit */
     width = fhi - flo; /* flo < c <= fhi: c - flo - 1 < width, unsigned */
-    m15 = (uint64_t)0 - (uint64_t)(c15 - flo - 1 < width);
-    m16 = ((uint64_t)0 - (uint64_t)(c16 - flo - 1 < width)) & ~m15;
-    /* as 17 digits, the shorter candidates with zeros appended (put_g) */
-    qd = (q15 * 100u & m15) | (q16 * 10u & m16) | (q17 & ~(m15 | m16));
+    ok15 = q15 * p16 * 10u - flo - 1 < width;
+    ok16 = q16 * p16 - flo - 1 < width;
+    /* as 17 digits, the shorter candidates with zeros appended (put_g); 15
+     * digits win over 16 */
+    qd = q17 ^ ((q17 ^ q16 * 10u) & ((uint64_t)0 - (uint64_t)ok16));
+    qd = qd ^ ((qd ^ q15 * 100u) & ((uint64_t)0 - (uint64_t)ok15));
+    n = 17 - (ok15 | ok16) - ok15;
     x = E + 17 + (int)(m19 & 1);
     if (qd == pow10_u64[17]) { /* rare: rounded up to one digit more */
         qd = pow10_u64[16];
@@ -700,7 +701,7 @@ static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
     }
     out[0] = '-'; /* kept or written over: the sign is data, no branch */
     sign = (size_t)(bits >> 63);
-    *len = sign + put_g(out + sign, qd, 17 - (int)(m15 & 2) - (int)(m16 & 1), x);
+    *len = sign + put_g(out + sign, qd, n, x);
     out[*len] = '\0';
     return 1;
 }
