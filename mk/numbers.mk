@@ -4,7 +4,8 @@
 #   numbers-test        (in make test, both precisions) tests/numbers/numbers.c:
 #                       the 128-bit table, the exact scaling, edge cases and
 #                       NUMBERS_COUNT x 8 random values, byte for byte against the
-#                       former printf/strtod code, every text read back
+#                       former printf/strtod code, every text read back, the digit
+#                       code on all 10^8 8-digit groups
 #                       tests/numbers/parse.c: PARSE_COUNT x ~9 strings (digit
 #                       strings, printed doubles, half-way points, edges) read by
 #                       the fast path and by strtod, to the same bits

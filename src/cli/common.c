@@ -215,19 +215,29 @@ static int put_bytes(char *buf, size_t cap, size_t *pos, const char *s, size_t n
     return 0;
 }
 
-int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
+/* Near the end of buf: through a buffer of its own, then only if it fits.  Out
+ * of line, so that cli_put_real's common case needs no frame for it. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int put_real_near_end(char *buf, size_t cap, size_t *pos, double v)
 {
     char tmp[CLI_REAL_TEXT_MAX];
-    size_t n;
+    size_t n = cli_real_text(tmp, v, READBACK);
+    return put_bytes(buf, cap, pos, tmp, n);
+}
+
+int cli_put_real(char *buf, size_t cap, size_t *pos, double v)
+{
+    size_t p = *pos;
     /* The fewest digits that read back to the same value (shortest.c), so a
      * 1e-9 m answer survives the CSV and short values stay short; written in
      * place when the room it needs is there (rows have kilobytes of it). */
-    if (*pos < cap && cap - *pos > CLI_REAL_TEXT_MAX) {
-        *pos += cli_real_text(buf + *pos, v, READBACK);
+    if (p < cap && cap - p > CLI_REAL_TEXT_MAX) {
+        *pos = p + cli_real_text(buf + p, v, READBACK);
         return 0;
     }
-    n = cli_real_text(tmp, v, READBACK);
-    return put_bytes(buf, cap, pos, tmp, n);
+    return put_real_near_end(buf, cap, pos, v);
 }
 
 int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)

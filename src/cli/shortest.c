@@ -487,6 +487,11 @@ static SHORTEST_INLINE uint64_t digits8(uint32_t v)
     return y + (((y * 103u) >> 10) & UINT64_C(0x000f000f000f000f)) * ((1u << 8) - 10u);
 }
 
+uint64_t cli_digits8(uint32_t v)
+{
+    return digits8(v);
+}
+
 /* The bytes of w in the other order (digits8's last digit becomes the highest byte). */
 static SHORTEST_INLINE uint64_t byte_swap(uint64_t w)
 {

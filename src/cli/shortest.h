@@ -48,6 +48,10 @@ int cli_pow10_max(void);
 /* The table entry for 10^-E: ceil(10^-E * 2^s) = hi * 2^64 + lo. */
 void cli_pow10_entry(int E, uint64_t *hi, uint64_t *lo, int *s);
 
+/* The 8 decimal digits of v < 10^8 as the bytes of a word (values 0..9), the
+ * last digit in the lowest byte: the digit code of the fast path, for the tests. */
+uint64_t cli_digits8(uint32_t v);
+
 /* a * b = hi * 2^64 + lo (decimal.c shares the table and this product). */
 void cli_mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo);
 

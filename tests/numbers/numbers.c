@@ -409,33 +409,24 @@ static void check_roundtrip(long count)
     }
 }
 
-/*
- * Every 8-digit group the digit code can meet (make numbers-long): the integers
- * 10^15 + i and 10^8 i + 12345678 (exact doubles, 16 digits, written whole) for
- * i < 10^8 and 10^7 <= i < 9 * 10^7, their digits compared with digits
- * written here by division.
- */
-static void check_digit_group(uint64_t n)
+/* The digit code on every value it takes (10^8 of them, well under a second),
+ * against digits by division. */
+static void check_digits8(void)
 {
-    char t[CLI_REAL_TEXT_MAX], want[17];
-    uint64_t m = n;
-    int k;
-    for (k = 15; k >= 0; k--) {
-        want[k] = (char)('0' + m % 10);
-        m /= 10;
-    }
-    want[16] = '\0';
-    if (cli_real_text(t, (double)n, CLI_READBACK_DOUBLE) != 16 || memcmp(t, want, 17) != 0)
-        FAIL("%s: wrote '%s'", want, t);
-}
-
-static void check_digit_groups(void)
-{
-    uint64_t i;
-    for (i = 0; i < 100000000u && failures == 0; i++) {
-        check_digit_group(UINT64_C(1000000000000000) + i);
-        if (i >= 10000000u && i < 90000000u)
-            check_digit_group(i * 100000000u + 12345678u);
+    uint32_t v;
+    for (v = 0; v < 100000000u; v++) {
+        uint64_t w = cli_digits8(v), want = 0;
+        uint32_t m = v;
+        int k;
+        for (k = 0; k < 8; k++) {
+            want |= (uint64_t)(m % 10) << (8 * k);
+            m /= 10;
+        }
+        if (w != want) {
+            FAIL("digits of %lu: %016llx, want %016llx", (unsigned long)v, (unsigned long long)w,
+                 (unsigned long long)want);
+            return;
+        }
     }
 }
 
@@ -447,14 +438,13 @@ int main(int argc, char **argv)
     check_edges();
     check_random(count);
     check_roundtrip(5 * count);
-    if (count >= 10000000L)
-        check_digit_groups();
+    check_digits8();
     if (failures != 0) {
         fprintf(stderr, "check_numbers: %ld failures\n", failures);
         return 1;
     }
     printf("check_numbers: table, %ld scalings, edge cases, %ld x 8 random values with the same "
-           "bytes as printf/strtod, %ld x 2 random bit patterns read back%s\n", count / 4 + 1000, count,
-           5 * count, count >= 10000000L ? ", every 8-digit group" : "");
+           "bytes as printf/strtod, %ld x 2 random bit patterns read back, all 10^8 8-digit groups\n",
+           count / 4 + 1000, count, 5 * count);
     return 0;
 }
