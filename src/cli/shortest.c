@@ -558,8 +558,14 @@ static SHORTEST_INLINE size_t put_g(char *out, uint64_t q, int prec, int x)
     size_t n;
     w1 = byte_swap(w1) + ascii; /* the first digit lowest: the order of the text */
     w2 = byte_swap(w2) + ascii;
+    out[0] = (char)('0' + d0);
+    if ((unsigned)x < 8u && x < prec) { /* the commonest: the point within w1 */
+        store8(out + 1, insert_point(w1, 8 * x));
+        store8(out + 9, (w2 << 8) | (w1 >> 56));
+        out[17] = (char)(w2 >> 56);
+        return k <= x + 1 ? (size_t)x + 1 : (size_t)k + 1;
+    }
     if (x < -4 || x >= prec) {
-        out[0] = (char)('0' + d0);
         out[1] = '.';
         store8(out + 2, w1);
         store8(out + 10, w2);
@@ -569,23 +575,22 @@ static SHORTEST_INLINE size_t put_g(char *out, uint64_t q, int prec, int x)
     if (x < 0) {
         static const char lead[5] = {'0', '.', '0', '0', '0'}; /* not a string: no NUL */
         n = (size_t)(1 - x); /* "0." and -x - 1 zeros */
-        memcpy(out, lead, sizeof lead);
+        memcpy(out, lead, sizeof lead); /* over out[0] */
         out[n] = (char)('0' + d0);
         store8(out + n + 1, w1);
         store8(out + n + 9, w2);
         return n + (size_t)k;
     }
     if (x == 16) { /* 17 integer digits (prec 17), no point */
-        out[0] = (char)('0' + d0);
         store8(out + 1, w1);
         store8(out + 9, w2);
         return 17;
     }
     {
-        /* x in [0, 16): the point goes after digit x, byte x of w1:w2 */
+        /* x in [8, 16) here (or [0, 8) for a short prec): the point goes
+         * after digit x, byte x of w1:w2 */
         int low = x < 8;
         uint64_t p = insert_point(low ? w1 : w2, 8 * (x & 7));
-        out[0] = (char)('0' + d0);
         store8(out + 1, low ? p : w1);
         store8(out + 9, low ? (w2 << 8) | (w1 >> 56) : p);
         out[17] = (char)(w2 >> 56);
@@ -614,7 +619,7 @@ static size_t put_special(char *out, double v)
  * stays 2^12 units from an integer, its floor is its high word, certain, and it
  * is no integer (the ends then need no inclusive or exclusive rule, F no
  * rounding tie).  Otherwise (about 2^-50 of the values) 0: the general path
- * decides.  k is 4..10 for every normal double.
+ * decides.  k is 5..8 for every normal double (the table's s and E by be).
  */
 static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint64_t *flo, uint64_t *fhi)
 {
@@ -664,11 +669,10 @@ static SHORTEST_INLINE int floors_fast(uint64_t bits, int *E, uint64_t *f, uint6
 
 /*
  * The double build's "%.Ng" from certain floors (floors_fast): the first of 15,
- * 16, 17 digits whose rounding of v lies in (flo, fhi].  F has 18 or 19 digits;
- * G, the first 18, rounds as F does (half up: v is no integer at this scale, and
- * F's digits below G's cannot reach a half of 10, 100 or 1000 units of G), so
- * rounding to 17, 16, 15 digits is (G + 5) / 10, (G + 50) / 100, (G + 500) / 1000.
- * The candidates are computed together, without branches on their digits.
+ * 16, 17 digits whose rounding of v lies in (flo, fhi].  F has 18 or 19 digits
+ * and v is no integer at this scale (no ties), so rounding to the first m of
+ * them is (F + 5 * 10^j) / 10^(j+1) with j = digits - m - 1, half up.  The
+ * candidates are computed together, without branches on their digits.
  */
 static SHORTEST_INLINE int text_fast(char *out, double v, size_t *len)
 {
