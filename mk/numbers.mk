@@ -69,7 +69,7 @@ NUMBERS_REF ?= 72663e05ff0c40f83652afdffd67a37ed09bb0a8
 NUMBERS_REF_DIR = $(BUILD)/numbers-ref/$(NUMBERS_REF)
 NUMBERS_REF_NAMES = cli_real_text cli_scaled_floor cli_scaled_floor_slow cli_pow10_min \
     cli_pow10_max cli_pow10_entry cli_mul64
-BENCH_NUMBERS := $(BUILD)/bench_numbers
+BENCH_NUMBERS = $(NUMBERS_REF_DIR)/bench_numbers
 .PHONY: bench-numbers
 $(NUMBERS_REF_DIR)/shortest.o:
 	@rm -rf $(@D) && mkdir -p $(@D)
