@@ -258,9 +258,9 @@ int cli_put_str(char *buf, size_t cap, size_t *pos, const char *s)
     return 0;
 }
 
-/* Decimal digits of v into out, no printf (these run for every field of every
- * row): the count first, then the digits from the last, in place. */
-static size_t u64_text(char out[24], uint64_t v)
+/* Decimal digits of v into out (room for 20), no printf (these run for every
+ * field of every row): the count first, then the digits from the last, in place. */
+static size_t u64_text(char *out, uint64_t v)
 {
     uint64_t rest = v;
     size_t n = 1, k;

@@ -384,6 +384,7 @@ static void float_interval(double v, bound *lo, bound *hi)
     uint32_t bits, nb;
     int odd;
     lo->present = hi->present = 0;
+    lo->inclusive = hi->inclusive = 0; /* read only when present; -O3's flow analysis cannot see that */
     if (f == 0.0f)
         return; /* every positive decimal of v's digits reads back to 0 */
     memcpy(&bits, &f, sizeof bits);
