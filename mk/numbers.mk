@@ -38,7 +38,7 @@ $(NUMBERS): $(BUILD)/obj/numbers/numbers.o $(BUILD)/obj/cli/shortest.o
 	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 # the same tests on the 32-bit-product path of compilers without a 128-bit type
-$(NUMBERS)-portable: tests/numbers/numbers.c src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+$(NUMBERS)-portable: tests/numbers/numbers.c tests/numbers/splitmix64.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
 
@@ -56,7 +56,7 @@ numbers-long: $(NUMBERS)
 DEPFILES += $(BUILD)/obj/numbers/parse.d
 $(PARSE): $(BUILD)/obj/numbers/parse.o $(BUILD)/obj/cli/decimal.o $(BUILD)/obj/cli/shortest.o
 	$(LINK) -o $@ $^ $(LINK_LIBS)
-$(PARSE)-portable: tests/numbers/parse.c src/cli/decimal.c src/cli/decimal.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+$(PARSE)-portable: tests/numbers/parse.c tests/numbers/splitmix64.h src/cli/decimal.c src/cli/decimal.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/parse.c src/cli/decimal.c src/cli/shortest.c $(LINK_LIBS)
 parse-long: $(PARSE)
@@ -78,7 +78,7 @@ $(NUMBERS_REF_DIR)/shortest.o:
 	    $(CC) $(ALL_CFLAGS) $(foreach f,$(NUMBERS_REF_NAMES),-D$(f)=ref_$(f)) \
 	        -c $(@D)/src/cli/shortest.c -o $@; \
 	else echo "bench-numbers: no reference: git cannot give $(NUMBERS_REF)"; fi
-$(BENCH_NUMBERS): tests/numbers/bench.c src/cli/shortest.h $(BUILD)/obj/cli/shortest.o $(NUMBERS_REF_DIR)/shortest.o
+$(BENCH_NUMBERS): tests/numbers/bench.c tests/numbers/splitmix64.h src/cli/shortest.h $(BUILD)/obj/cli/shortest.o $(NUMBERS_REF_DIR)/shortest.o
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -Isrc/cli $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
 	    -o $@ tests/numbers/bench.c $(BUILD)/obj/cli/shortest.o $(wildcard $(NUMBERS_REF_DIR)/shortest.o) $(LINK_LIBS)

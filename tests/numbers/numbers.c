@@ -48,15 +48,9 @@ static void legacy_text(char *out, size_t cap, double v, cli_readback mode)
     snprintf(out, cap, "%.*g", digits, v);
 }
 
-/* ---- splitmix64: the test's own stream ---- */
-static uint64_t rng_state = UINT64_C(0x9e3779b97f4a7c15);
-static uint64_t next64(void)
-{
-    uint64_t z = (rng_state += UINT64_C(0x9e3779b97f4a7c15));
-    z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-    z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
-    return z ^ (z >> 31);
-}
+/* ---- the test's own stream ---- */
+#define SPLITMIX64_SEED UINT64_C(0x9e3779b97f4a7c15)
+#include "splitmix64.h"
 
 static double from_bits(uint64_t b)
 {

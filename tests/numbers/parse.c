@@ -35,15 +35,7 @@ static long failures, checked, taken;
         }                                                                      \
     } while (0)
 
-/* splitmix64: the test's own stream */
-static uint64_t rng_state = UINT64_C(0x2545f4914f6cdd1d);
-static uint64_t next64(void)
-{
-    uint64_t z = (rng_state += UINT64_C(0x9e3779b97f4a7c15));
-    z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
-    z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
-    return z ^ (z >> 31);
-}
+#include "splitmix64.h" /* the test's own stream */
 
 static uint64_t bits_of(double v)
 {
