@@ -26,15 +26,41 @@ static void on_signal(int sig)
     caught = sig;
 }
 
-/* write(2) until all n bytes are out (a short write is continued, EINTR retried). */
+/*
+ * After a failed write of a chunk that began a line: the done bytes that
+ * went out end in part of a line (a full disk or a file-size limit took the
+ * first bytes only).  A regular file is cut back to its last whole line, so
+ * a reader never sees half a row; a pipe cannot be, but a pipe takes a
+ * write whole or fails before any byte.
+ */
+static void cut_partial_line(const cli_out *o, const char *s, size_t done)
+{
+    struct stat st;
+    off_t end;
+    size_t keep = done;
+    while (keep > 0 && s[keep - 1] != '\n')
+        keep--;
+    if (keep == done || fstat(o->fd, &st) != 0 || !S_ISREG(st.st_mode))
+        return;
+    end = lseek(o->fd, 0, SEEK_CUR);
+    if (end >= (off_t)(done - keep) && ftruncate(o->fd, end - (off_t)(done - keep)) != 0)
+        return; /* nothing better to do: the write error is reported anyway */
+}
+
+/*
+ * write(2) until all n bytes are out (a short write is continued, EINTR
+ * retried); on failure, no partial line is left in a regular file.
+ */
 static int write_all(cli_out *o, const char *p, size_t n)
 {
+    const char *start = p;
     while (n > 0) {
         ssize_t w = write(o->fd, p, n);
         if (w < 0 && errno == EINTR)
             continue;
         if (w <= 0) {
             o->err = w < 0 ? errno : EIO;
+            cut_partial_line(o, start, (size_t)(p - start));
             return -1;
         }
         p += w;
@@ -275,6 +301,9 @@ void cli_signals_install(void)
     sigemptyset(&sa.sa_mask);
     /* No SA_RESTART: a read blocked on a pipe or terminal returns and the reader acts. */
     sa.sa_flags = SA_RESETHAND;
+    /* Past a file-size limit, write(2) fails with EFBIG instead of the
+     * process dying mid-line: the output is then cut back to whole lines. */
+    (void)signal(SIGXFSZ, SIG_IGN);
     for (i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
         /* A signal the parent ignores (nohup, background jobs) stays ignored. */
         if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_IGN)

@@ -15,7 +15,9 @@
  * iteration - writes the whole lines of every open cli_out and then ends the
  * process by the same signal (so the shell sees 128 + the signal number).
  * The handler resets itself: a second signal ends the process at once, even
- * when the first one waits on a full pipe.
+ * when the first one waits on a full pipe.  SIGXFSZ is ignored: a write past
+ * a file-size limit fails like one on a full disk, and a failed write that
+ * went out in part is cut back to the file's last whole line.
  *
  * Descriptors: cli_std_fds (main, first thing) puts /dev/null where 0, 1 or
  * 2 is closed, opened the wrong way round, so no file the program opens

@@ -167,6 +167,37 @@ rc=$?
 expect_rc 74
 err_has "error writing /dev/full: No space left on device"
 
+# ---- 4b. a file-size limit: the short write of a full disk ----------------------
+# Under ulimit -f the write that reaches the limit goes out in part and the
+# next one fails (EFBIG): the file must still end in a whole line, whether
+# SIGXFSZ comes in ignored (as a full disk gives no signal) or not.
+short_write() {
+    name=$1 file=$2 fields=$3
+    shift 3
+    for xfsz in ignored default; do
+        current="short write ($xfsz SIGXFSZ): $name"
+        rm -f "$file"
+        if [ $xfsz = ignored ]; then
+            ( trap '' XFSZ; ulimit -f 64; exec "$@" ) 2>"$T/err"
+        else
+            ( ulimit -f 64; exec "$@" ) 2>"$T/err"
+        fi
+        rc=$?
+        expect_rc 74
+        err_has "File too large"
+        check "$name ($xfsz SIGXFSZ): $(wc -c <"$file") bytes, not ending in a whole line" \
+            whole "$file" "$fields"
+        check "$name: some rows written" [ "$(lines "$file")" -gt 10 ]
+    done
+}
+short_write "solve > FILE" "$T/sw1" $SOLVE_FIELDS \
+    sh -c 'exec "$0" solve --iters 1 --pop 4 --no-times "$1" >"$2"' "$S" "$T/s2000.csv" "$T/sw1"
+short_write "fk > FILE" "$T/sw2" 4 sh -c 'exec "$0" fk "$1" >"$2"' "$S" "$T/s2000.csv" "$T/sw2"
+short_write "fk >> FILE" "$T/sw3" 4 sh -c 'exec "$0" fk "$1" >>"$2"' "$S" "$T/s2000.csv" "$T/sw3"
+short_write "solve --trace FILE" "$T/sw4" $TRACE_FIELDS \
+    sh -c 'exec "$0" solve --iters 3 --pop 4 --no-times --trace "$2" "$1" >/dev/null' \
+    "$S" "$T/s2000.csv" "$T/sw4"
+
 # ---- 8. fk stops at the first failed write -----------------------------------
 # fk reads stdin from a file whose offset it shares with cat: what cat prints
 # afterwards is what fk left unread.  All read means fk ran every row.
