@@ -1,8 +1,10 @@
 /* robotfile.c - read a robot from a robot file or a URDF (see robotfile.h). */
+#include <errno.h>
 #include <math.h>
 #include <string.h>
 #include "cli.h"
 #include "csv.h"
+#include "output.h"
 #include "robotfile.h"
 #include "urdf.h"
 
@@ -411,24 +413,33 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
 
 /*
  * A URDF starts with '<' after blanks and maybe a UTF-8 byte order mark; a
- * robot file cannot.  What was read to tell is kept in prefix (*len bytes),
- * so either reader sees the file whole.
+ * robot file cannot.  The first cap bytes read to tell are kept in prefix
+ * (*len bytes), so either reader sees the file whole; blanks past them are
+ * skipped (as many as there are), their line ends counted in *more_lines.
  */
-static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len)
+static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len, long *more_lines)
 {
     int c;
     *len = 0;
-    while (*len < cap) {
+    *more_lines = 0;
+    for (;;) {
         c = getc(fp);
         if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == 0xEF || c == 0xBB || c == 0xBF) {
-            prefix[(*len)++] = (char)c;
+            if (*len < cap)
+                prefix[(*len)++] = (char)c;
+            else
+                *more_lines += c == '\n';
+            continue;
+        }
+        if (c == EOF && ferror(fp) && errno == EINTR) {
+            clearerr(fp); /* a signal: it acts now, else reading goes on */
+            cli_signal_check();
             continue;
         }
         if (c != EOF)
             ungetc(c, fp);
         return c == '<';
     }
-    return 0;
 }
 
 int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
@@ -436,9 +447,9 @@ int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, 
 {
     char prefix[256];
     size_t len, k;
-    long lines = 0;
-    if (looks_like_xml(fp, prefix, sizeof prefix, &len))
-        return cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot);
+    long lines;
+    if (looks_like_xml(fp, prefix, sizeof prefix, &len, &lines))
+        return cli_urdf_read(fp, name, msg, prefix, len, lines, base, tip, robot);
     robot->n = 0;
     if (base != NULL || tip != NULL) {
         cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");

@@ -1,8 +1,10 @@
 /* urdf.c - a URDF's kinematic chain as a swarmik robot (see urdf.h). */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
+#include "output.h"
 #include "urdf.h"
 
 #if !defined(SWARMIK_URDF) || SWARMIK_URDF
@@ -37,6 +39,7 @@ typedef struct u_doc {
     FILE *msg;
     int depth, robot_seen, bad, oom;
     long robot_line;
+    long line0; /* lines skipped before the bytes the parser sees */
     int in_joint; /* index of the <joint> being read, or -1 */
     u_link *links;
     u_joint *joints;
@@ -54,7 +57,7 @@ static char *dup_str(const char *s)
 
 static long cur_line(const u_doc *doc)
 {
-    return (long)XML_GetCurrentLineNumber(doc->parser);
+    return doc->line0 + (long)XML_GetCurrentLineNumber(doc->parser);
 }
 
 /* Report at the current line and stop the parser: the first error is the one. */
@@ -276,7 +279,12 @@ static void XMLCALL on_end(void *ud, const XML_Char *el)
     doc->depth--;
 }
 
-/* Parse the whole stream; 0, or -1 after a message. */
+/*
+ * Parse the whole stream; 0, or -1 after a message.  A read cut short by a
+ * signal (the handlers do not restart reads) lets the signal end the
+ * process, as a signal does in every other phase; so does one caught while
+ * a long file is parsed.
+ */
 static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
 {
     char buf[8192];
@@ -284,17 +292,30 @@ static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
     if (len > 0 && XML_Parse(doc->parser, prefix, (int)len, 0) == XML_STATUS_ERROR)
         final = -1;
     while (final == 0) {
-        size_t n = fread(buf, 1, sizeof buf, fp);
+        size_t n;
+        errno = 0;
+        n = fread(buf, 1, sizeof buf, fp);
         if (ferror(fp)) {
-            cli_report(doc->msg, doc->name, 0, "read error");
-            return -1;
+            if (errno != EINTR) {
+                cli_report(doc->msg, doc->name, 0, "read error%s%s", errno != 0 ? ": " : "",
+                           errno != 0 ? strerror(errno) : "");
+                return -1;
+            }
+            clearerr(fp);
         }
+        cli_signal_check();
         final = feof(fp) ? 1 : 0;
         if (XML_Parse(doc->parser, buf, (int)n, final) == XML_STATUS_ERROR)
             final = -1;
     }
     if (doc->bad)
         return -1;
+    if (final < 0 && XML_GetErrorCode(doc->parser) == XML_ERROR_NO_MEMORY) {
+        /* expat's allocations failed: the file may well be fine, this machine is short. */
+        doc->oom = 1;
+        cli_report(doc->msg, doc->name, cur_line(doc), "out of memory while reading the XML");
+        return -1;
+    }
     if (final < 0) {
         cli_report(doc->msg, doc->name, cur_line(doc), "not well-formed XML: %s",
                    XML_ErrorString(XML_GetErrorCode(doc->parser)));
@@ -425,7 +446,7 @@ static int link_named(const u_doc *doc, const char *name)
     return -1;
 }
 
-/* 1 when link l lies below (or is) link base. */
+/* 1 when link l lies below (or is) link base (one walk up: for a single link). */
 static int below(const u_doc *doc, int l, int base)
 {
     int steps;
@@ -465,12 +486,65 @@ static int choose_base(const u_doc *doc, const char *base)
     return -1;
 }
 
+/*
+ * Whether each link lies below (or is) base, into mark[] (1 below, 2 not),
+ * each link's walk up stopping at the first link already marked: linear in
+ * the links, however deep and bushy the tree.  0, or -1 out of memory.
+ */
+static int mark_below(const u_doc *doc, int base, unsigned char mark[])
+{
+    int i;
+    memset(mark, 0, (size_t)doc->nlinks);
+    mark[base] = 1;
+    for (i = 0; i < doc->nlinks; i++) {
+        int l = i, steps, m;
+        for (steps = 0; steps <= doc->nlinks && mark[l] == 0; steps++) {
+            if (doc->links[l].parent < 0)
+                break;
+            l = doc->joints[doc->links[l].parent].parent_link;
+        }
+        m = mark[l] == 1 ? 1 : 2;
+        for (l = i, steps = 0; steps <= doc->nlinks && mark[l] == 0; steps++) {
+            mark[l] = (unsigned char)m;
+            if (doc->links[l].parent < 0)
+                break;
+            l = doc->joints[doc->links[l].parent].parent_link;
+        }
+        if ((i & 4095) == 0)
+            cli_signal_check();
+    }
+    return 0;
+}
+
+/* The leaves below base, listed (the first few) for the message: their number, the last in *leaf. */
+static int list_leaves(const u_doc *doc, int base, const unsigned char mark[], char list[], size_t cap,
+                       int *leaf)
+{
+    size_t pos = 0;
+    int i, nleaves = 0, cut = 0;
+    list[0] = '\0';
+    for (i = 0; i < doc->nlinks; i++) {
+        if (doc->links[i].nchildren != 0 || i == base || mark[i] != 1)
+            continue;
+        nleaves++;
+        *leaf = i;
+        if (pos < cap - 80) {
+            int w = snprintf(list + pos, cap - pos, "%s'%.60s'", pos ? ", " : "", doc->links[i].name);
+            pos += w > 0 ? (size_t)w : 0;
+        } else if (!cut) {
+            cut = 1;
+            (void)snprintf(list + pos, cap - pos, ", ...");
+        }
+    }
+    return nleaves;
+}
+
 /* The tip link: --tip (below the base), or the only leaf below the base. */
-static int choose_tip(const u_doc *doc, int base, const char *tip)
+static int choose_tip(u_doc *doc, int base, const char *tip)
 {
     char list[512];
-    size_t pos = 0;
-    int i, leaf = -1, nleaves = 0;
+    unsigned char *mark;
+    int leaf = -1, nleaves;
     if (tip != NULL) {
         int l = link_named(doc, tip);
         if (l < 0) {
@@ -484,19 +558,15 @@ static int choose_tip(const u_doc *doc, int base, const char *tip)
         }
         return l;
     }
-    list[0] = '\0';
-    for (i = 0; i < doc->nlinks; i++)
-        if (doc->links[i].nchildren == 0 && i != base && below(doc, i, base)) {
-            nleaves++;
-            leaf = i;
-            if (pos < sizeof list - 80) {
-                int w = snprintf(list + pos, sizeof list - pos, "%s'%.60s'", pos ? ", " : "",
-                                 doc->links[i].name);
-                pos += w > 0 ? (size_t)w : 0;
-            } else if (pos < sizeof list - 5) {
-                pos += (size_t)snprintf(list + pos, sizeof list - pos, ", ...");
-            }
-        }
+    mark = malloc((size_t)doc->nlinks + 1);
+    if (mark == NULL) {
+        doc->oom = 1;
+        cli_report(doc->msg, doc->name, 0, "out of memory");
+        return -1;
+    }
+    (void)mark_below(doc, base, mark);
+    nleaves = list_leaves(doc, base, mark, list, sizeof list, &leaf);
+    free(mark);
     if (nleaves == 1)
         return leaf;
     if (nleaves == 0)
@@ -551,11 +621,38 @@ static void transform_transpose_rot(swarmik_real D[12], const swarmik_real R[12]
     }
 }
 
+/*
+ * The joint's axis as a unit vector: any finite nonzero direction is kept
+ * (a tiny one, whose squares underflow, is scaled by its largest entry
+ * first).  0, or -1 after a message when it is 0.
+ */
+static int unit_axis(const u_doc *doc, const u_joint *j, double u[3])
+{
+    double len = sqrt(j->axis[0] * j->axis[0] + j->axis[1] * j->axis[1] + j->axis[2] * j->axis[2]);
+    double a[3], m = 0;
+    int k;
+    for (k = 0; k < 3; k++) {
+        a[k] = j->axis[k];
+        m = fabs(a[k]) > m ? fabs(a[k]) : m;
+    }
+    if (!(m > 0)) {
+        cli_report(doc->msg, doc->name, j->axis_line > 0 ? j->axis_line : j->line,
+                   "joint '%s': the axis has length 0", j->name);
+        return -1;
+    }
+    if (!(len >= 1e-100)) {
+        for (k = 0; k < 3; k++)
+            a[k] /= m;
+        len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    }
+    for (k = 0; k < 3; k++)
+        u[k] = a[k] / len;
+    return 0;
+}
+
 /* A moving joint of the chain, checked: 0, or -1 after a message. */
 static int check_moving(const u_doc *doc, const u_joint *j, double u[3])
 {
-    double len = sqrt(j->axis[0] * j->axis[0] + j->axis[1] * j->axis[1] + j->axis[2] * j->axis[2]);
-    int k;
     if (j->mimic) {
         cli_report(doc->msg, doc->name, j->line, "joint '%s' mimics another joint: not supported in a chain",
                    j->name);
@@ -577,14 +674,7 @@ static int check_moving(const u_doc *doc, const u_joint *j, double u[3])
                    j->name, j->lower, j->upper);
         return -1;
     }
-    if (!(len > 1e-12)) {
-        cli_report(doc->msg, doc->name, j->axis_line > 0 ? j->axis_line : j->line,
-                   "joint '%s': the axis has length 0", j->name);
-        return -1;
-    }
-    for (k = 0; k < 3; k++)
-        u[k] = j->axis[k] / len;
-    return 0;
+    return unit_axis(doc, j, u);
 }
 
 /* The chain's joints from base to tip into path[]; their number, or -1 after a message. */
@@ -603,7 +693,7 @@ static int chain_path(const u_doc *doc, int base, int tip, int path[])
     }
     for (k = 0; k < n; k++) {
         const u_joint *j = &doc->joints[path[k]];
-        if (j->type != J_FIXED || j->mimic)
+        if (j->type != J_FIXED)
             moving++;
         if (moving > SWARMIK_MAX_JOINTS && j->type != J_FIXED) {
             cli_report(doc->msg, doc->name, j->line,
@@ -638,7 +728,7 @@ static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def 
         }
         swarmik_transform_rpy(O, xyz, rpy);
         swarmik_transform_mul(acc, acc, O);
-        if (j->type == J_FIXED && !j->mimic)
+        if (j->type == J_FIXED) /* a leftover <mimic> cannot move it */
             continue;
         if (check_moving(doc, j, u) != 0)
             return -1;
@@ -717,7 +807,7 @@ static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_rob
 }
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot)
+                  long line0, const char *base, const char *tip, swarmik_robot *robot)
 {
     u_doc doc;
     int rc;
@@ -725,6 +815,7 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
     doc.name = name;
     doc.msg = msg;
     doc.in_joint = -1;
+    doc.line0 = line0;
     robot->n = 0;
     doc.parser = XML_ParserCreate(NULL);
     if (doc.parser == NULL) {
@@ -746,9 +837,10 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
 #else /* URDF=0: built without expat */
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot)
+                  long line0, const char *base, const char *tip, swarmik_robot *robot)
 {
     (void)fp;
+    (void)line0;
     (void)prefix;
     (void)len;
     (void)base;

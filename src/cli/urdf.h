@@ -22,9 +22,11 @@
  * Refused, each with FILE:LINE: not XML or truncated, no <robot>, a joint
  * naming a link that is not there, a link with two parents, a loop, no such
  * --base or --tip, a tip not below the base, floating, planar or mimic
- * joints in the chain, a revolute or prismatic joint without <limit>, lower
- * above upper, NaN, infinite or huge (beyond 1e6) numbers, an axis of length
- * 0, more moving joints than SWARMIK_MAX_JOINTS.  Side branches off the
+ * joints in the chain (a fixed joint with a leftover <mimic> is fixed), a
+ * revolute or prismatic joint without <limit>, lower above upper, NaN,
+ * infinite or huge (beyond 1e6) numbers, an axis of length 0 (any other
+ * finite axis is normalised, however small), more moving joints than
+ * SWARMIK_MAX_JOINTS.  Side branches off the
  * chain, <visual>, <collision>, <inertial>, <gazebo>, <transmission> and
  * xacro leftovers are ignored.
  */
@@ -36,11 +38,12 @@
 
 /*
  * Read a URDF from fp, whose first len bytes (blanks) were already read into
- * prefix.  base and tip may be NULL (the defaults).  Returns 0, or
- * CLI_EXIT_DATAERR after a message (robot->n is then 0), or CLI_EXIT_OSERR.
+ * prefix, after line0 more lines of blanks (skipped: messages count them).
+ * base and tip may be NULL (the defaults).  Returns 0, or CLI_EXIT_DATAERR
+ * after a message (robot->n is then 0), or CLI_EXIT_OSERR (out of memory).
  * Built with URDF=0 (no expat): always CLI_EXIT_DATAERR with a message.
  */
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot);
+                  long line0, const char *base, const char *tip, swarmik_robot *robot);
 
 #endif

@@ -331,6 +331,99 @@ else
     err_has "Broken pipe"
 fi
 
+# ---- 12. URDFs: signals while reading, big trees, memory, blank lines, axes -------
+# A plain binary (not a valgrind wrapper script) can be held to CPU and memory
+# limits; ASan's shadow memory cannot live under ulimit -v.
+plain_binary=1
+case $(head -c 2 "$S") in '#!') plain_binary=0 ;; esac
+asan=0
+if grep -q __asan_init "$S" 2>/dev/null; then asan=1; fi
+urdf_ok=1
+printf '<robot name="r"><link name="a"/></robot>\n' >"$T/tiny.urdf"
+"$S" robot --robot "$T/tiny.urdf" >/dev/null 2>"$T/err" || ! grep -q "built without URDF" "$T/err" || urdf_ok=0
+if [ $urdf_ok = 0 ]; then
+    echo "faults: URDF checks skipped (this swarmik was built with URDF=0)"
+else
+    if [ "${FAULTS_NO_SIGNALS:-0}" != 1 ]; then
+        for sig in TERM INT; do
+            current="SIG$sig while a URDF is read from a pipe"
+            signal_when $sig started
+            { printf '<robot name="r">\n<link name="a"/>\n'; while [ ! -f "$T/sent" ]; do sleep 0.1; done; } |
+                as_pid "$S" robot --robot - >"$T/out" 2>"$T/err"
+            rc=$?
+            wait
+            if [ $sig = TERM ]; then expect_rc 143; else expect_rc 130; fi
+            err_lacks "read error"
+        done
+    fi
+    # A spine of 50,000 links with a leaf on each, no --tip: the leaves are
+    # found in one pass (a walk to the root per leaf took seconds of CPU).
+    awk 'BEGIN { n = 49999; print "<robot name=\"tree\">"
+        for (i = 0; i <= n; i++) print "<link name=\"s" i "\"/>"
+        for (i = 0; i < 50000; i++) print "<link name=\"l" i "\"/>"
+        for (i = 0; i < n; i++) printf "<joint name=\"js%d\" type=\"revolute\"><parent link=\"s%d\"/><child link=\"s%d\"/><limit lower=\"-1\" upper=\"1\"/></joint>\n", i, i, i + 1
+        for (i = 0; i < 50000; i++) printf "<joint name=\"jl%d\" type=\"fixed\"><parent link=\"s%d\"/><child link=\"l%d\"/></joint>\n", i, (i < n ? i : n - 1), i
+        print "</robot>" }' >"$T/leaves.urdf"
+    current="50,000 leaves and no --tip"
+    if [ $plain_binary = 1 ]; then
+        ( ulimit -t 5; exec "$S" robot --robot "$T/leaves.urdf" ) >"$T/out" 2>"$T/err"
+    else
+        timeout 300 "$S" robot --robot "$T/leaves.urdf" >"$T/out" 2>"$T/err"
+    fi
+    rc=$?
+    expect_rc 65
+    err_has "50001 leaf links below 's0': give --tip ('s49999', 'l0', 'l1'"
+    check "the list of leaves ends in one ', ...' ($(grep -o ', \.\.\.' "$T/err" | wc -l))" \
+        [ "$(grep -o ', \.\.\.' "$T/err" | wc -l)" -eq 1 ]
+    run "50,000 leaves, --tip given" 0 $NUL "$S" robot --robot "$T/leaves.urdf" --tip l7
+    out_has "# 7 joints"
+    if [ $plain_binary = 1 ] && [ $asan = 0 ]; then
+        # expat's buffer for a 16 MB attribute does not fit in 40 MB of address space
+        awk 'BEGIN { printf "<robot name=\"big\"><link name=\"a\" x=\""
+            for (i = 0; i < 262144; i++) printf "0123456789012345678901234567890123456789012345678901234567890123"
+            print "\"/>"; print "<link name=\"b\"/></robot>" }' >"$T/bigattr.urdf"
+        current="out of memory while parsing a URDF"
+        ( ulimit -v 40000; exec "$S" robot --robot "$T/bigattr.urdf" ) >"$T/out" 2>"$T/err"
+        rc=$?
+        expect_rc 71
+        err_has "bigattr.urdf:1: out of memory while reading the XML"
+        err_lacks "not well-formed"
+    fi
+    # The first non-blank byte decides, however many blank lines come first.
+    sed 1d "$ROOT/data/robots/panda.urdf" >"$T/nodecl.urdf"
+    { awk 'BEGIN { for (i = 0; i < 300; i++) print "" }'; cat "$T/nodecl.urdf"; } >"$T/blank300.urdf"
+    run "a URDF (no declaration)" 0 $NUL "$S" robot --robot "$T/nodecl.urdf" --tip panda_link8
+    cp "$T/out" "$T/nodecl.out"
+    run "a URDF after 300 blank lines" 0 $NUL "$S" robot --robot "$T/blank300.urdf" --tip panda_link8
+    check "300 blank lines: the same robot" cmp -s "$T/out" "$T/nodecl.out"
+    { awk 'BEGIN { for (i = 0; i < 300; i++) print "" }'; printf '<robot name="r">\n<link name="a"/>\n<oops\n</robot>\n'; } >"$T/blankbad.urdf"
+    run "a bad URDF after 300 blank lines" 65 $NUL "$S" robot --robot "$T/blankbad.urdf"
+    err_has "blankbad.urdf:304: not well-formed XML"
+    # Any finite nonzero axis is a direction (KDL normalises it too); a
+    # fixed joint with a leftover <mimic> stays fixed.
+    axis_urdf() {
+        printf '<robot name="r"><link name="a"/><link name="b"/><link name="c"/>\n'
+        printf '<joint name="j" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.3"/>'
+        printf '<axis xyz="%s"/><limit lower="-1" upper="1"/></joint>\n' "$1"
+        printf '<joint name="f" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0.2 0 0"/>%s</joint>\n' "$2"
+        printf '</robot>\n'
+    }
+    axis_urdf "1 0 0" "" >"$T/axis1.urdf"
+    run "axis 1 0 0" 0 $NUL "$S" robot --exact --robot "$T/axis1.urdf"
+    cp "$T/out" "$T/axis1.out"
+    for a in "1e-13 0 0" "1e-300 0 0" "4e-320 0 0"; do
+        axis_urdf "$a" "" >"$T/axis.urdf"
+        run "axis $a" 0 $NUL "$S" robot --exact --robot "$T/axis.urdf"
+        check "axis $a: the robot of axis 1 0 0" cmp -s "$T/out" "$T/axis1.out"
+    done
+    axis_urdf "0 0 0" "" >"$T/axis.urdf"
+    run "axis 0 0 0 is refused" 65 $NUL "$S" robot --robot "$T/axis.urdf"
+    err_has "axis.urdf:2: joint 'j': the axis has length 0"
+    axis_urdf "1 0 0" '<mimic joint="j"/>' >"$T/mimic.urdf"
+    run "a fixed joint with a <mimic>" 0 $NUL "$S" robot --exact --robot "$T/mimic.urdf"
+    check "a fixed joint with a <mimic>: the robot without it" cmp -s "$T/out" "$T/axis1.out"
+fi
+
 # ---- 7. an input that is also an output is refused ---------------------------
 # (timeout: reading what it appends, the unguarded tool never ends)
 cp "$T/bad.csv" "$T/keep.csv"
