@@ -71,8 +71,12 @@ CLI_LIBS := $(if $(filter 1,$(URDF)),$(or $(shell pkg-config --libs expat 2>/dev
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(BUILD)/obj/lib/%.o)
 LIB := $(BUILD)/libswarmik.a
-CLI_SRC := $(sort $(wildcard src/cli/*.c))
-CLI_OBJ := $(CLI_SRC:src/cli/%.c=$(BUILD)/obj/cli/%.o)
+# The command line in three rooms: text and files (src/io), robot description
+# readers (src/robotdesc, on src/io), the commands (src/cli, on both).
+CLI_DIRS := io robotdesc cli
+CLI_INC := $(CLI_DIRS:%=-Isrc/%)
+CLI_SRC := $(sort $(foreach d,$(CLI_DIRS),$(wildcard src/$(d)/*.c)))
+CLI_OBJ := $(CLI_SRC:src/%.c=$(BUILD)/obj/%.o)
 CLI := $(BUILD)/swarmik
 HEADERS := include/swarmik.h $(wildcard include/swarmik/*.h)
 # The configuration of this build, as config.h resolves it from REAL and
@@ -113,9 +117,12 @@ $(LIB): $(LIB_OBJ)
 	rm -f $@
 	$(AR) $(ARFLAGS) $@ $^
 
-$(BUILD)/obj/cli/%.o: src/cli/%.c $(BUILD)/obj/cli/%.d $(BUILD_CONFIG)
-	@mkdir -p $(@D)
-	$(COMPILE) $(CLI_CPPFLAGS) -c $< -o $@
+define CLI_OBJ_RULE
+$$(BUILD)/obj/$(1)/%.o: src/$(1)/%.c $$(BUILD)/obj/$(1)/%.d $$(BUILD_CONFIG)
+	@mkdir -p $$(@D)
+	$$(COMPILE) $$(CLI_INC) $$(CLI_CPPFLAGS) -c $$< -o $$@
+endef
+$(foreach d,$(CLI_DIRS),$(eval $(call CLI_OBJ_RULE,$(d))))
 
 $(CLI): $(CLI_OBJ) $(LIB)
 	$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Writes src/cli/pow10_table.h: 10^-E as 128-bit fixed point for src/cli/shortest.c.
+"""Writes src/io/pow10_table.h: 10^-E as 128-bit fixed point for src/io/shortest.c.
 
 For every decimal exponent E in [POW10_MIN, POW10_MAX] (the range shortest.c scales
 by: E = floor(log10 2^eb) - 17 for the binary exponents eb of every double):
     s(E) = 127 - floor(log2(10^-E)),  T(E) = ceil(10^-E * 2^s(E)),  2^127 <= T < 2^128.
-Exact integer arithmetic (Python ints).  Run: python3 mk/gen_pow10.py > src/cli/pow10_table.h
+Exact integer arithmetic (Python ints).  Run: python3 mk/gen_pow10.py > src/io/pow10_table.h
 It also checks the integer formula shortest.c uses for floor(eb * log10 2).
 """
 from fractions import Fraction

@@ -41,8 +41,8 @@ sanitize: deps-test
 # --- static analysis ------------------------------------------------------
 # Shipped code and the fuzz targets; the unit tests too for cppcheck (its
 # suppressions file says which false positives Check's macros cause).
-ANALYZE_SRC = $(wildcard src/lib/*.c src/cli/*.c src/tools/*.c tests/fuzz/*.c tests/limits/*.c)
-ANALYZE_INC := -Iinclude -Isrc/lib -Isrc/cli
+ANALYZE_SRC = $(wildcard src/lib/*.c src/cli/*.c src/io/*.c src/robotdesc/*.c src/tools/*.c tests/fuzz/*.c tests/limits/*.c)
+ANALYZE_INC := -Iinclude -Isrc/lib $(CLI_INC)
 CPPCHECK_FLAGS := --enable=warning,style,performance,portability --std=c99 \
     --inline-suppr --suppressions-list=mk/cppcheck-suppressions.txt \
     --error-exitcode=1 --quiet
@@ -131,7 +131,7 @@ $(BUILD)/fuzz/libcli.a: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
 DEPFILES += $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz/%.d) $(BUILD)/obj/fuzz/replay.d
 $(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -Isrc/cli -c $< -o $@
+	$(COMPILE) $(CLI_INC) -c $< -o $@
 
 $(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)

@@ -1,5 +1,5 @@
-# mk/numbers.mk - the CLI's number text (src/cli/shortest.c) against printf/strtod,
-# and its number reading (src/cli/decimal.c) against strtod.
+# mk/numbers.mk - the CLI's number text (src/io/shortest.c) against printf/strtod,
+# and its number reading (src/io/decimal.c) against strtod.
 #
 #   numbers-test        (in make test, both precisions) tests/numbers/numbers.c:
 #                       the 128-bit table, the exact scaling, edge cases and
@@ -16,7 +16,7 @@
 #                       output's reals, random bit patterns and the CLI's range,
 #                       beside the same function at NUMBERS_REF (tests/numbers/bench.c;
 #                       the reference is left out where git cannot give it); part of make bench
-#   mk/gen_pow10.py regenerates src/cli/pow10_table.h (python3; not needed to build)
+#   mk/gen_pow10.py regenerates src/io/pow10_table.h (python3; not needed to build)
 
 NUMBERS := $(BUILD)/check_numbers
 NUMBERS_COUNT ?= 150000
@@ -31,16 +31,16 @@ PARSE_LONG_COUNT ?= 10000000
 DEPFILES += $(BUILD)/obj/numbers/numbers.d
 $(BUILD)/obj/numbers/%.o: tests/numbers/%.c $(BUILD)/obj/numbers/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -Isrc/cli -c $< -o $@
+	$(COMPILE) $(CLI_INC) -c $< -o $@
 
 # shortest.o is the CLI's own object.
-$(NUMBERS): $(BUILD)/obj/numbers/numbers.o $(BUILD)/obj/cli/shortest.o
+$(NUMBERS): $(BUILD)/obj/numbers/numbers.o $(BUILD)/obj/io/shortest.o
 	$(LINK) -o $@ $^ $(LINK_LIBS)
 
 # the same tests on the 32-bit-product path of compilers without a 128-bit type
-$(NUMBERS)-portable: tests/numbers/numbers.c tests/numbers/splitmix64.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+$(NUMBERS)-portable: tests/numbers/numbers.c tests/numbers/splitmix64.h src/io/shortest.c src/io/shortest.h src/io/pow10_table.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/numbers.c src/cli/shortest.c $(LINK_LIBS)
+	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/numbers.c src/io/shortest.c $(LINK_LIBS)
 
 numbers-test: $(NUMBERS) $(NUMBERS)-portable $(PARSE) $(PARSE)-portable
 	$(NUMBERS) $(NUMBERS_COUNT)
@@ -51,14 +51,14 @@ numbers-test: $(NUMBERS) $(NUMBERS)-portable $(PARSE) $(PARSE)-portable
 numbers-long: $(NUMBERS)
 	$(NUMBERS) $(NUMBERS_LONG_COUNT)
 
-# tests/numbers/parse.c: the CLI's number reading (src/cli/decimal.c) against strtod
+# tests/numbers/parse.c: the CLI's number reading (src/io/decimal.c) against strtod
 .PHONY: parse-long
 DEPFILES += $(BUILD)/obj/numbers/parse.d
-$(PARSE): $(BUILD)/obj/numbers/parse.o $(BUILD)/obj/cli/decimal.o $(BUILD)/obj/cli/shortest.o
+$(PARSE): $(BUILD)/obj/numbers/parse.o $(BUILD)/obj/io/decimal.o $(BUILD)/obj/io/shortest.o
 	$(LINK) -o $@ $^ $(LINK_LIBS)
-$(PARSE)-portable: tests/numbers/parse.c tests/numbers/splitmix64.h src/cli/decimal.c src/cli/decimal.h src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h
+$(PARSE)-portable: tests/numbers/parse.c tests/numbers/splitmix64.h src/io/decimal.c src/io/decimal.h src/io/shortest.c src/io/shortest.h src/io/pow10_table.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE -Isrc/cli $(LDFLAGS) -o $@ tests/numbers/parse.c src/cli/decimal.c src/cli/shortest.c $(LINK_LIBS)
+	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/parse.c src/io/decimal.c src/io/shortest.c $(LINK_LIBS)
 parse-long: $(PARSE)
 	$(PARSE) $(PARSE_LONG_COUNT)
 
@@ -73,15 +73,16 @@ BENCH_NUMBERS = $(NUMBERS_REF_DIR)/bench_numbers
 .PHONY: bench-numbers
 $(NUMBERS_REF_DIR)/shortest.o:
 	@rm -rf $(@D) && mkdir -p $(@D)
-	@if git archive $(NUMBERS_REF) src/cli/shortest.c src/cli/shortest.h src/cli/pow10_table.h 2>/dev/null | \
-	    tar -x -C $(@D); then \
-	    $(CC) $(ALL_CFLAGS) $(foreach f,$(NUMBERS_REF_NAMES),-D$(f)=ref_$(f)) \
-	        -c $(@D)/src/cli/shortest.c -o $@; \
-	else echo "bench-numbers: no reference: git cannot give $(NUMBERS_REF)"; fi
-$(BENCH_NUMBERS): tests/numbers/bench.c tests/numbers/splitmix64.h src/cli/shortest.h $(BUILD)/obj/cli/shortest.o $(NUMBERS_REF_DIR)/shortest.o
+	@for d in src/io src/cli; do \
+	    if git archive $(NUMBERS_REF) $$d/shortest.c $$d/shortest.h $$d/pow10_table.h 2>/dev/null | \
+	        tar -x -C $(@D); then \
+	        $(CC) $(ALL_CFLAGS) $(foreach f,$(NUMBERS_REF_NAMES),-D$(f)=ref_$(f)) \
+	            -c $(@D)/$$d/shortest.c -o $@; break; fi; \
+	done; test -e $@ || echo "bench-numbers: no reference: git cannot give $(NUMBERS_REF)"
+$(BENCH_NUMBERS): tests/numbers/bench.c tests/numbers/splitmix64.h src/io/shortest.h $(BUILD)/obj/io/shortest.o $(NUMBERS_REF_DIR)/shortest.o
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Isrc/cli $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
-	    -o $@ tests/numbers/bench.c $(BUILD)/obj/cli/shortest.o $(wildcard $(NUMBERS_REF_DIR)/shortest.o) $(LINK_LIBS)
+	$(CC) $(ALL_CFLAGS) $(CLI_INC) $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
+	    -o $@ tests/numbers/bench.c $(BUILD)/obj/io/shortest.o $(wildcard $(NUMBERS_REF_DIR)/shortest.o) $(LINK_LIBS)
 bench-numbers: $(BENCH_NUMBERS) $(CLI)
 	@$(CLI) sample -n 2000 --seed 11 | cut -d, -f1-4 | $(CLI) solve --solver hybrid --seed 5 -q \
 	    > $(BUILD)/bench-numbers-solve.csv

@@ -1,5 +1,5 @@
 /*
- * fuzz_numbers.c - the number parsers and printers of src/cli/common.c,
+ * fuzz_numbers.c - the number parsers and printers of src/io/numtext.c,
  * which every value on the command line and in every CSV field goes through.
  *
  * Any string: a parser accepts it only with a finite value that fits the

@@ -1,5 +1,5 @@
 /*
- * fuzz_robot.c - the robot file reader (--robot FILE), src/cli/robotfile.c.
+ * fuzz_robot.c - the robot file reader (--robot FILE), src/robotdesc/robotfile.c.
  *
  * Any bytes: cli_robot_read must return without a crash.  When it accepts
  * the file, the robot must be usable: forward kinematics at three poses is

@@ -1,6 +1,6 @@
 /*
- * fuzz_table.c - the CSV reader under `solve` and `fk FILE`: src/cli/csv.c
- * (bounded lines, quoted fields) and src/cli/table.c (header, rows).
+ * fuzz_table.c - the CSV reader under `solve` and `fk FILE`: src/io/csv.c
+ * (bounded lines, quoted fields) and src/io/table.c (header, rows).
  *
  * Any bytes: the reader must return, each call consume input, every row
  * have exactly the header's field count, and each numeric field parse to a

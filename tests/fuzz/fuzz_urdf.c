@@ -1,5 +1,5 @@
 /*
- * fuzz_urdf.c - the URDF reader (--robot FILE.urdf), src/cli/urdf.c, and the
+ * fuzz_urdf.c - the URDF reader (--robot FILE.urdf), src/robotdesc/urdf.c, and the
  * content test that sends a file to it or to the robot-file reader.
  *
  * Any bytes: cli_robot_read_any must return without a crash or a leak,

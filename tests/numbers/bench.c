@@ -1,5 +1,5 @@
 /*
- * bench.c - ns per number of cli_real_text (src/cli/shortest.c), beside a
+ * bench.c - ns per number of cli_real_text (src/io/shortest.c), beside a
  * reference build of the same function from an earlier commit when there is
  * one (make bench-numbers).
  *

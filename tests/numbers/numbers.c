@@ -1,5 +1,5 @@
 /*
- * numbers.c - src/cli/shortest.c against independent references.
+ * numbers.c - src/io/shortest.c against independent references.
  *
  *   check_numbers [COUNT]     COUNT random values per family (default 100000)
  *

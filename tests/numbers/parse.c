@@ -1,5 +1,5 @@
 /*
- * parse.c - src/cli/decimal.c (the CLI's number reading) against strtod.
+ * parse.c - src/io/decimal.c (the CLI's number reading) against strtod.
  *
  *   check_parse [COUNT]     COUNT strings per family (default 100000)
  *

@@ -1,6 +1,6 @@
 /* table.c - CSV input with a header (see table.h). */
 #include <string.h>
-#include "cli.h"
+#include "report.h"
 #include "table.h"
 
 /* Like cli_reader_next_data, but keeps the last '#' comment line (a header commented out?). */

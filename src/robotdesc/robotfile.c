@@ -1,7 +1,9 @@
 /* robotfile.c - read a robot from a robot file or a URDF (see robotfile.h). */
 #include <math.h>
 #include <string.h>
-#include "cli.h"
+#include "input.h"
+#include "numtext.h"
+#include "report.h"
 #include "csv.h"
 #include "robotfile.h"
 #include "urdf.h"

@@ -7,7 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include "cli.h"
+#include "report.h"
 #include "output.h"
 
 #define CLI_OUT_LIVE 4
@@ -302,4 +302,16 @@ void cli_signal_check(void)
     (void)sigaction(sig, &dfl, NULL);
     (void)raise(sig);
     _exit(128 + sig);
+}
+
+int cli_finish_output(FILE *msg)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        if (errno == EBADF)
+            cli_error(msg, "cannot write the output: it is closed or not open for writing");
+        else
+            cli_error(msg, "error writing the output: %s", strerror(errno));
+        return CLI_EXIT_IOERR;
+    }
+    return CLI_EXIT_OK;
 }

@@ -6,7 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include "csv.h"
-#include "cli.h"
+#include "report.h"
 #include "output.h"
 
 void cli_reader_init(cli_reader *r, FILE *fp, const char *name, FILE *msg)

@@ -2,7 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
+#include "report.h"
 #include "urdf.h"
 
 #if !defined(SWARMIK_URDF) || SWARMIK_URDF

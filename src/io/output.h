@@ -110,4 +110,7 @@ int cli_signal_pending(void);
 /* If a signal is pending: whole lines out, then end by that signal. */
 void cli_signal_check(void);
 
+/* Flush stdout and report a write error on msg: returns 0 or CLI_EXIT_IOERR. */
+int cli_finish_output(FILE *msg);
+
 #endif

@@ -2,7 +2,7 @@
  * decimal.h - decimal text to double, correctly rounded, without strtod for
  * the common case.
  *
- * The CLI reads numbers with strtod (common.c: cli_parse_real).  This is its
+ * The CLI reads numbers with strtod (numtext.c: cli_parse_real).  This is its
  * fast path: a plain decimal number - blanks, an optional sign, at most 19
  * significant digits with an optional point, an optional exponent, blanks -
  * whose last digit's place is 10^-290 or above (so every number above 1e-271)
