@@ -3,8 +3,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "cli.h"
 #include "output.h"
+#include "report.h"
 #include "urdf.h"
 
 #if !defined(SWARMIK_URDF) || SWARMIK_URDF

@@ -2,7 +2,9 @@
 #include <errno.h>
 #include <math.h>
 #include <string.h>
-#include "cli.h"
+#include "input.h"
+#include "numtext.h"
+#include "report.h"
 #include "csv.h"
 #include "output.h"
 #include "robotfile.h"
