@@ -192,12 +192,31 @@ static void print_c_reals(const swarmik_real *v, int n)
     printf("}");
 }
 
+/*
+ * A file name inside a C comment: printable ASCII as it is, other bytes as
+ * \xNN, a backslash as \x5c, and a slash next to a star as \x2f, so no name
+ * can end the comment (a crafted path would otherwise put code into the
+ * output) or open one inside it (-Wcomment).
+ */
+static void print_c_comment_text(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    for (; *p != '\0'; p++) {
+        int star = (p > (const unsigned char *)s && p[-1] == '*') || p[1] == '*';
+        if (*p >= 0x20 && *p < 0x7f && *p != '\\' && !(*p == '/' && star))
+            putchar(*p);
+        else
+            printf("\\x%02x", *p);
+    }
+}
+
 /* The robot as `static const swarmik_robot_def swarmik_robot_file = {...};`. */
 static void print_c(const swarmik_robot *robot, const char *source)
 {
     int i;
-    printf("/* swarmik robot --format c: %s.  Build with swarmik_robot_build(). */\n",
-           source != NULL ? source : "the paper's arm");
+    printf("/* swarmik robot --format c: ");
+    print_c_comment_text(source != NULL ? source : "the paper's arm");
+    printf(".  Build with swarmik_robot_build(). */\n");
     printf("#include \"swarmik.h\"\n\n");
     printf("#if SWARMIK_MAX_JOINTS < %d\n#error \"this robot has %d joints\"\n#endif\n\n", robot->n,
            robot->n);

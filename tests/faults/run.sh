@@ -424,6 +424,25 @@ else
     check "a fixed joint with a <mimic>: the robot without it" cmp -s "$T/out" "$T/axis1.out"
 fi
 
+# ---- 13. robot --format c: a file name cannot end or open the comment ------------
+evil="x */ int injected = 1; /* \\"
+mkdir -p "$T/$evil"
+cp "$ROOT/data/paper_arm.csv" "$T/$evil/r.csv"
+run "robot --format c, a path with */" 0 $NUL "$S" robot --format c --robot "$T/$evil/r.csv"
+check "the path's comment opens once and closes once, at the end of line 1" \
+    [ "$(head -1 "$T/out" | grep -o '/\*\|\*/' | tr '\n' ' ')" = "/* */ " ]
+if command -v "${CC:-cc}" >/dev/null 2>&1; then
+    cp "$T/out" "$T/robot.c"
+    echo 'const void *swarmik_robot_use = &swarmik_robot_file;' >>"$T/robot.c"
+    current="robot --format c with a crafted path compiles clean, without the injected code"
+    if "${CC:-cc}" -std=c99 -Wall -Wextra -Werror -I"$ROOT/include" -c "$T/robot.c" -o "$T/robot.o" 2>"$T/err"; then
+        ok
+        check "no symbol 'injected'" sh -c "! nm '$T/robot.o' | grep -q injected"
+    else
+        fail "does not compile"
+    fi
+fi
+
 # ---- 7. an input that is also an output is refused ---------------------------
 # (timeout: reading what it appends, the unguarded tool never ends)
 cp "$T/bad.csv" "$T/keep.csv"
