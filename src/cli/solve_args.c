@@ -11,6 +11,8 @@
  * config check then has the last word, and its verdict names the field,
  * which the table turns back into the option.
  */
+#include <float.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
@@ -202,7 +204,39 @@ static int parse_count(const char *word, const char *arg, long min, long *out, c
     return 0;
 }
 
-/* A real option: finite, >= 0. */
+/* The least normal number of the build's real. */
+#ifdef SWARMIK_REAL_FLOAT
+#define REAL_MIN_NORMAL FLT_MIN
+#else
+#define REAL_MIN_NORMAL DBL_MIN
+#endif
+
+/* 1 when the text of a number has a nonzero digit before its exponent. */
+static int text_nonzero(const char *s)
+{
+    for (; *s != '\0' && *s != 'e' && *s != 'E'; s++)
+        if (*s >= '1' && *s <= '9')
+            return 1;
+    return 0;
+}
+
+/*
+ * A nonzero value v (from text) that this build's real cannot hold as a
+ * normal number: it would read as 0 - for a tolerance or a bound, "no
+ * criterion", the opposite of what was asked - or lose its precision.
+ * 0, or -1 with the reason naming word.
+ */
+static int check_underflow(const char *word, const char *text, double v, char *err, size_t errlen)
+{
+    double r = (double)(swarmik_real)v;
+    if (v == 0 ? !text_nonzero(text) : fabs(r) >= (double)REAL_MIN_NORMAL)
+        return 0;
+    snprintf(err, errlen, "%.30s '%.40s': too small for this build's %s (below %g, it would read as %s)",
+             word, text, SWARMIK_REAL_NAME, (double)REAL_MIN_NORMAL, r == 0 ? "0" : "a denormal");
+    return -1;
+}
+
+/* A real option: finite, >= 0, and nonzero values a normal number of the build's real. */
 static int parse_nonneg(const char *word, const char *arg, swarmik_real *out, char *err, size_t errlen)
 {
     double v;
@@ -210,6 +244,8 @@ static int parse_nonneg(const char *word, const char *arg, swarmik_real *out, ch
         snprintf(err, errlen, "%.30s '%.40s': expected a finite number >= 0", word, arg);
         return -1;
     }
+    if (check_underflow(word, arg, v, err, errlen) != 0)
+        return -1;
     *out = (swarmik_real)v;
     return 0;
 }
@@ -406,7 +442,10 @@ static int apply_tuning(cli_solve_args *a, const char *const value[], char *err,
 /* A tolerance or weight: finite, >= 0 (> 0 when positive is set). */
 static int parse_setting(const cli_opts *s, int positive, double *out, char *err, size_t errlen)
 {
-    if (cli_parse_real(s->arg, out) != CLI_NUM_OK || *out < 0 || (positive && !(*out > 0))) {
+    int num = cli_parse_real(s->arg, out) == CLI_NUM_OK;
+    if (num && *out >= 0 && check_underflow(s->word, s->arg, *out, err, errlen) != 0)
+        return -1;
+    if (!num || *out < 0 || (positive && !(*out > 0))) {
         snprintf(err, errlen, "%.30s '%.40s': expected a finite number %s 0", s->word, s->arg,
                  positive ? ">" : ">=");
         return -1;
@@ -520,6 +559,16 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         snprintf(err, errlen, "--row-starts and --follow both choose each row's start: give one");
         return -1;
     }
+    if (a->row_starts && a->init != NULL) {
+        snprintf(err, errlen, "--init does nothing with --row-starts: each row starts at its own "
+                 "q1..qN columns (give one)");
+        return -1;
+    }
+    if (a->stop_at_tol && hybrid) {
+        snprintf(err, errlen, "--stop-at-tol does nothing under --solver hybrid: the hybrid always "
+                 "stops at the tolerance");
+        return -1;
+    }
     if (a->prefer != NULL && parse_prefer(a->prefer, &p, err, errlen) != 0)
         return -1;
     if (p != SWARMIK_PREFER_NONE && !refines) {
@@ -541,6 +590,10 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
             snprintf(err, errlen, "--max-step '%.40s': expected a number of degrees > 0", a->max_step);
             return -1;
         }
+        /* the bound is kept in radians: it is that which must not underflow */
+        if (check_underflow("--max-step", a->max_step, (double)swarmik_deg2rad((swarmik_real)step), err,
+                            errlen) != 0)
+            return -1;
         if (!hybrid) {
             snprintf(err, errlen, "--max-step needs --solver hybrid (its retries from the start)");
             return -1;

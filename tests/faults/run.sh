@@ -562,6 +562,28 @@ err_has "--chi does nothing under --pso-variant inertia"
 run "--w-start under inertia is taken" 0 "$T/one.csv" "$S" solve --solver pso --pso-variant inertia --w-start 0.8 --iters 2
 run "--chi under constriction is taken" 0 "$T/one.csv" "$S" solve --solver pso --chi 0.7 --iters 2
 
+run "--row-starts with --init" 2 "$T/one.csv" "$S" solve --solver hybrid --row-starts --init 0,0,0,0,0,0,0
+err_has "--init does nothing with --row-starts"
+run "--stop-at-tol under the hybrid" 2 "$T/one.csv" "$S" solve --solver hybrid --stop-at-tol
+err_has "--stop-at-tol does nothing under --solver hybrid"
+run "--stop-at-tol under abc is taken" 0 "$T/one.csv" "$S" solve --stop-at-tol --iters 2
+
+# ---- 9b. values that do not survive conversion to the build's real ---------------
+# (read as 0 they would switch a criterion off: rows far from the target 'ok')
+if [ "$REAL" = float ]; then TINY=1e-50; else TINY=1e-400; fi
+for o in "tol|--tol $TINY" "tol-rot|--tol-rot $TINY" "rot-weight|--rot-weight $TINY" \
+         "chi|--solver pso --chi $TINY" "max-step|--solver hybrid --init 0,0,0,0,0,0,0 --max-step 1e-322"; do
+    name=${o%%|*} args=${o#*|}
+    # shellcheck disable=SC2086
+    run "$args is refused" 2 "$T/one.csv" "$S" solve $args --iters 1 --pop 4
+    err_has "--$name '"
+    err_has "too small for this build's $REAL"
+done
+run "--tol 0 is still no criterion" 0 "$T/one.csv" "$S" solve --tol 0 --iters 1 --pop 4
+run "--tol 0e-999 is 0" 0 "$T/one.csv" "$S" solve --tol 0e-999 --iters 1 --pop 4
+run "--tol 1e-30 is taken" 0 "$T/one.csv" "$S" solve --tol 1e-30 --iters 1 --pop 4 --no-times
+check "--tol 1e-30: a row 0.6 m away is not ok" [ "$(sed -n 2p "$T/out" | awk -F, '{ print $NF }')" = not_converged ]
+
 # ---- 11. CFLAGS reach the link line ---------------------------------------------
 if command -v make >/dev/null 2>&1; then
     current="CFLAGS on the link line"
