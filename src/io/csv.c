@@ -298,14 +298,15 @@ static int blank(char c)
     return c == ' ' || c == '\t';
 }
 
-/* One quoted field starting at *p (on the quote): unescape in place. */
+/* One quoted field starting at *p (on the quote): unescape in place;
+ * CLI_CSV_UNCLOSED or CLI_CSV_AFTER_QUOTE when it cannot be read. */
 static int take_quoted(char **p, char **field)
 {
     char *in = *p + 1, *out = *p + 1;
     *field = out;
     for (;;) {
         if (*in == '\0')
-            return -1;
+            return CLI_CSV_UNCLOSED;
         if (*in == '"') {
             if (in[1] != '"')
                 break;
@@ -318,7 +319,7 @@ static int take_quoted(char **p, char **field)
     while (blank(*in))
         in++;
     if (*in != ',' && *in != '\0')
-        return -1;
+        return CLI_CSV_AFTER_QUOTE;
     *p = in;
     return 0;
 }
@@ -350,8 +351,9 @@ int cli_csv_split_len(char *line, size_t len, char *fields[], int max)
         while (blank(*p))
             p++;
         if (*p == '"') {
-            if (take_quoted(&p, &field) != 0)
-                return -1;
+            int q = take_quoted(&p, &field);
+            if (q != 0)
+                return q;
         } else {
             take_plain(&p, end, &field);
         }
@@ -364,6 +366,14 @@ int cli_csv_split_len(char *line, size_t len, char *fields[], int max)
         if (sep != ',')
             return n;
     }
+}
+
+const char *cli_csv_split_error(int code)
+{
+    return code == CLI_CSV_AFTER_QUOTE
+               ? "text after a quoted field's closing quote"
+               : "unterminated quoted field: a line break inside quotes (RFC 4180 section 2.6) "
+                 "is not read, each record is one line";
 }
 
 int cli_csv_split(char *line, char *fields[], int max)

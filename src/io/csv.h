@@ -97,12 +97,20 @@ void cli_reader_summary(cli_reader *r);
 /* 1 when the line is empty, all blanks, or a '#' comment. */
 int cli_line_is_skippable(const char *line);
 
+/* cli_csv_split's failures (negative). */
+#define CLI_CSV_UNCLOSED (-1)    /* a quoted field not closed on its line */
+#define CLI_CSV_AFTER_QUOTE (-2) /* text after a quoted field's closing quote */
+
 /*
  * Split line in place into fields (at most max of them are stored).
- * Returns the number of fields in the line, which may exceed max, or -1
- * for a quoted field that is not closed or is followed by junk.
+ * Returns the number of fields in the line, which may exceed max, or
+ * CLI_CSV_UNCLOSED or CLI_CSV_AFTER_QUOTE.  A record is one line: RFC 4180's
+ * line breaks inside quotes (section 2.6) are the one part of it not read.
  */
 int cli_csv_split(char *line, char *fields[], int max);
+
+/* What a negative result of cli_csv_split means, for a message. */
+const char *cli_csv_split_error(int code);
 
 /* The same for a line of len bytes with no NUL before line[len] (which is one):
  * a line cli_reader_next returned as CLI_LINE_OK, with r->len. */

@@ -72,7 +72,7 @@ int cli_table_begin(cli_table *t, FILE *fp, const char *name, FILE *msg)
     memcpy(t->header, t->in.buf, t->in.len + 1);
     n = cli_csv_split(t->header, t->names, CLI_MAX_FIELDS);
     if (n < 0) {
-        cli_report(msg, name, t->in.line, "header: unterminated quoted field");
+        cli_report(msg, name, t->in.line, "header: %s", cli_csv_split_error(n));
         return CLI_EXIT_DATAERR;
     }
     if (n > CLI_MAX_FIELDS) {
@@ -118,7 +118,7 @@ int cli_table_next(cli_table *t)
         return -1;
     n = cli_csv_split_len(t->in.buf, t->in.len, t->fields, CLI_MAX_FIELDS);
     if (n < 0) {
-        cli_reader_report(&t->in, t->in.line, "unterminated quoted field");
+        cli_reader_report(&t->in, t->in.line, "%s", cli_csv_split_error(n));
         return -1;
     }
     if (n != t->ncols) {

@@ -340,7 +340,7 @@ static void read_line(robot_reader *rr)
         return;
     nf = cli_csv_split(rr->in.buf, fields, CLI_MAX_FIELDS);
     if (nf < 0) {
-        cli_reader_report(&rr->in, rr->in.line, "unterminated quoted field");
+        cli_reader_report(&rr->in, rr->in.line, "%s", cli_csv_split_error(nf));
         rr->bad = 1;
         return;
     }

@@ -440,7 +440,7 @@ run "blanks and tabs around fields" 0 "$T/blanks.csv" "$S" solve --iters 3 --no-
 err_empty; same "$T/out" "$T/clean.out" "answers of the blank-padded and the clean rows"
 printf 'id,x,y,z\n1, \t ,0.2,0.6\n2,"0.3" x,0.2,0.6\n3,0.3,0.2,0.6,\n4,0.3,0.2,0.6\n' >"$T/blankbad.csv"
 run "blank field, junk after a quote, trailing comma" 65 "$T/blankbad.csv" "$S" solve --iters 3 --no-times
-err_has "<stdin>:2: x: '' is empty"; err_has "<stdin>:3: unterminated quoted field"
+err_has "<stdin>:2: x: '' is empty"; err_has "<stdin>:3: text after a quoted field's closing quote"
 err_has "<stdin>:4: too many fields: 5, the header has 4"; out_lines 2; out_has "4,"
 # Ids: every digit read, leading zeros and blanks allowed, 2^64-1 the largest.
 printf 'id,x,y,z\n18446744073709551615,0.3,0.2,0.6\n18446744073709551616,0.3,0.2,0.6\n000000000000000000000042 ,0.3,0.2,0.6\n99999999999999999999,0.3,0.2,0.6\n+5,0.3,0.2,0.6\n' >"$T/ids.csv"

@@ -636,6 +636,12 @@ err_lacks "skipped"
 run "--trace into a missing folder says why" 2 "$T/one.csv" "$S" solve --trace "$T/no/such/t.csv"
 err_has "cannot open for writing: No such file or directory"
 
+# RFC 4180 accepted except line breaks inside quotes (section 2.6), refused by name
+printf 'id,x,y,z,note\n1,0.3,0.2,0.6,"a ""b"", c"\n2,0.3,0.2,0.6,"two\nlines"\n3,0.1,-0.4,0.5,x\n' >"$T/rfc.csv"
+run "a line break inside quotes" 65 "$T/rfc.csv" "$S" solve --iters 2 --no-times
+err_has "<stdin>:3: unterminated quoted field: a line break inside quotes (RFC 4180 section 2.6) is not read"
+check "the rows around it solved (ids 1 and 3)" [ "$(cut -d, -f1 "$T/out" | tr '\n' ' ')" = "id 1 3 " ]
+
 # ---- newcomer friction ----------------------------------------------------------
 # fk --frames prints the tip with the bits of fk (and --pose those of fk --pose).
 "$S" sample -n 300 --seed 4 >"$T/s300.csv" 2>/dev/null
