@@ -4,12 +4,18 @@
 #   make REAL=float      the same in single precision, under build/float/
 #   make test            Check unit suites (and the other suites) in both precisions
 #   make install         PREFIX=/usr/local DESTDIR= : library, headers, tool
+#   make V=1             show the compile and link lines (quiet by default)
 #   make O=/tmp/out      build somewhere else than build/ (every output goes
 #                        under O, and make clean removes O: give it its own folder)
 #
 # CC, CFLAGS, CPPFLAGS, LDFLAGS, LDLIBS, CROSS_COMPILE, PREFIX and DESTDIR are
 # yours; the flags swarmik needs live in SWARMIK_* variables and are always
 # added.  CFLAGS reach the link lines too (-fsanitize=..., -flto, -m32).
+
+# V=1 shows every compile and link line; by default they are quiet (errors
+# and warnings still show).
+V ?= 0
+Q := $(if $(filter 1,$(V)),,@)
 
 REAL ?= double
 ifeq ($(filter $(REAL),double float),)
@@ -110,12 +116,12 @@ FORCE:
 
 $(BUILD)/obj/lib/%.o: src/lib/%.c $(BUILD)/obj/lib/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -c $< -o $@
+	$(Q)$(COMPILE) -c $< -o $@
 
 $(LIB): $(LIB_OBJ)
 	@mkdir -p $(@D)
-	rm -f $@
-	$(AR) $(ARFLAGS) $@ $^
+	$(Q)rm -f $@
+	$(Q)$(AR) $(ARFLAGS) $@ $^
 
 define CLI_OBJ_RULE
 $$(BUILD)/obj/$(1)/%.o: src/$(1)/%.c $$(BUILD)/obj/$(1)/%.d $$(BUILD_CONFIG)
@@ -125,19 +131,19 @@ endef
 $(foreach d,$(CLI_DIRS),$(eval $(call CLI_OBJ_RULE,$(d))))
 
 $(CLI): $(CLI_OBJ) $(LIB)
-	$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)
 
 $(BUILD)/obj/unit/%.o: tests/unit/%.c $(BUILD)/obj/unit/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -Wno-missing-prototypes -Wno-double-promotion $(CHECK_CFLAGS) -c $< -o $@
+	$(Q)$(COMPILE) -Wno-missing-prototypes -Wno-double-promotion $(CHECK_CFLAGS) -c $< -o $@
 
 $(UNIT): $(UNIT_OBJ) $(LIB)
-	$(LINK) -o $@ $(UNIT_OBJ) $(LIB) $(CHECK_LIBS) $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $(UNIT_OBJ) $(LIB) $(CHECK_LIBS) $(LINK_LIBS)
 
 # src/tools/*.c: one program each (bench, validate; mk/bench.mk, mk/demo.mk).
 $(BUILD)/obj/tools/%.o: src/tools/%.c $(BUILD)/obj/tools/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -c $< -o $@
+	$(Q)$(COMPILE) -c $< -o $@
 
 # make test, check and check-one: mk/test.mk, which lists every suite.
 

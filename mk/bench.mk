@@ -23,17 +23,17 @@ KDL_CXXFLAGS ?= -O2
 
 DEPFILES += $(BUILD)/obj/tools/bench.d
 $(BENCH): $(BUILD)/obj/tools/bench.o $(LIB)
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 
 # mk/bench_cli.sh's timer of whole processes (src/tools/walltime.c)
 WALLTIME := $(BUILD)/walltime
 DEPFILES += $(BUILD)/obj/tools/walltime.d
 $(WALLTIME): $(BUILD)/obj/tools/walltime.o
-	$(LINK) -o $@ $^
+	$(Q)$(LINK) -o $@ $^
 
 $(KDL_PEER): src/tools/kdl_peer.cpp
 	@mkdir -p $(@D)
-	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
+	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_peer.cpp $$(pkg-config --libs orocos-kdl)
 
 # The yardstick of issue 15's speed ratios: a plain C port of the paper outside the
@@ -71,7 +71,7 @@ bench: $(BENCH) $(CLI) $(WALLTIME)
 KDL_POSE := $(BUILD)/kdl_pose
 $(KDL_POSE): src/tools/kdl_pose.cpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
-	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
+	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_pose.cpp -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)
 
 .PHONY: bench-pose
@@ -140,7 +140,7 @@ bench: bench-paths
 KDL_PATH := $(BUILD)/kdl_path
 $(KDL_PATH): src/tools/kdl_path.cpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
-	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
+	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_path.cpp $$(pkg-config --libs orocos-kdl)
 bench-paths: $(CLI)
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \

@@ -18,7 +18,7 @@ DEMO_ENV ?=
 
 DEPFILES += $(BUILD)/obj/tools/validate.d
 $(VALIDATE): $(BUILD)/obj/tools/validate.o $(LIB)
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 
 validate: $(VALIDATE)
 	$(VALIDATE) $(VALIDATE_ARGS)

@@ -2,6 +2,8 @@
 # mk/deps.sh GROUP - install the Debian packages a make target needs.
 #
 #   test      check pkg-config libexpat1-dev (make test; required)
+#   urdf      pkg-config libexpat1-dev (URDF reading in the CLI: make demo
+#                                    installs it, or builds without URDF)
 #   plots     gnuplot-nox            (make demo/plots; optional)
 #   firmware  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 #                                    (make firmware, firmware-run; optional)
@@ -19,37 +21,78 @@
 # packages) and its progress shows on stderr.
 # Installs with apt-get as root, or through sudo when it needs no password.
 # Where it can do neither it prints the one command to run and exits 1.
+#
+#   mk/deps.sh plan GROUP...   says first, one line per group, what each
+#                              needs, why, and whether it is there or will be
+#                              installed (make test and make demo start so).
 set -u
-group=${1:-test}
 
-case $group in
-test)     pkgs="check pkg-config libexpat1-dev"; probe='pkg-config --exists check && pkg-config --exists expat' ;;
-plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
-riscv)    pkgs="gcc-riscv64-unknown-elf"; probe='command -v riscv64-unknown-elf-gcc' ;;
-parallel) pkgs="parallel";                probe='parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
-firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
-          probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
-fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
-bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
-kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
-          probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
-analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
-memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
-esac
+# info GROUP: sets pkgs, probe and why for GROUP; 1 for an unknown group.
+info() {
+    case $1 in
+    test)     pkgs="check pkg-config libexpat1-dev"; why="the unit tests (Check) and URDF reading (expat)"
+              probe='pkg-config --exists check && pkg-config --exists expat' ;;
+    urdf)     pkgs="pkg-config libexpat1-dev"; why="URDF reading in the command line (expat)"
+              probe='pkg-config --exists expat' ;;
+    plots)    pkgs="gnuplot-nox"; why="the figures"; probe='command -v gnuplot' ;;
+    riscv)    pkgs="gcc-riscv64-unknown-elf"; why="the RISC-V build of the firmware check"
+              probe='command -v riscv64-unknown-elf-gcc' ;;
+    parallel) pkgs="parallel"; why="GNU parallel, for the sharding check"
+              probe='parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
+    firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
+              why="the Cortex-M4F image and its QEMU run"
+              probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
+    fuzz)     pkgs="clang libclang-rt-14-dev"; why="the sanitizer and fuzzer builds (clang)"
+              probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
+    bench)    pkgs="liborocos-kdl-dev g++"; why="the Orocos KDL peer in the benchmarks"
+              probe='pkg-config --exists orocos-kdl' ;;
+    kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
+              why="the check of URDF chains against Orocos KDL (optional; pulls in ROS libraries, boost and cmake)"
+              probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
+    analyze)  pkgs="cppcheck clang-tidy"; why="the static analysis"; probe='command -v cppcheck && command -v clang-tidy' ;;
+    memcheck) pkgs="valgrind"; why="the valgrind run"; probe='command -v valgrind' ;;
+    *) return 1 ;;
+    esac
+}
+
+# can_install: sets sudo; 1 when this user cannot run apt-get as root.
+can_install() {
+    if [ "$(id -u)" = 0 ]; then
+        sudo=""
+    elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+        sudo="sudo -n"
+    else
+        return 1
+    fi
+    command -v apt-get >/dev/null 2>&1
+}
+
+group=${1:-test}
+if [ "$group" = plan ]; then
+    shift
+    for g in "$@"; do
+        info "$g" || { echo "deps.sh: unknown group '$g'" >&2; exit 2; }
+        if sh -c "$probe" >/dev/null 2>&1; then
+            state="installed"
+        elif can_install; then
+            state="missing: will be installed with apt-get"
+        else
+            state="missing (cannot install here: sudo apt-get install $pkgs)"
+        fi
+        echo "deps: $g - $why: $pkgs: $state"
+    done
+    exit 0
+fi
+info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2; }
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0
 
-if [ "$(id -u)" = 0 ]; then
-    sudo=""
-elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
-    sudo="sudo -n"
-else
-    echo "deps.sh: $group needs: $pkgs. Run: sudo apt-get install -y --no-install-recommends $pkgs" >&2
-    exit 1
-fi
 if ! command -v apt-get >/dev/null 2>&1; then
     echo "deps.sh: $group needs: $pkgs, and this system has no apt-get; install them with its package manager" >&2
+    exit 1
+fi
+if ! can_install; then
+    echo "deps.sh: $group needs: $pkgs. Run: sudo apt-get install -y --no-install-recommends $pkgs" >&2
     exit 1
 fi
 

@@ -111,10 +111,10 @@ endif
 DEPFILES += $(FW_OBJ:.o=.d)
 $(FW_APP)/obj/fw/%.o: $(FW_DIR)/%.c $(FW_APP)/obj/fw/%.d | $(FW_LIB)
 	@mkdir -p $(@D)
-	$(FW_CC) -MMD -MP $(FW_ALL_CFLAGS) -c $< -o $@
+	$(Q)$(FW_CC) -MMD -MP $(FW_ALL_CFLAGS) -c $< -o $@
 
 $(FW_IMAGE): $(FW_OBJ) $(FW_LIB) $(FW_DIR)/mps2-an386.ld
-	$(FW_CC) $(FW_LDFLAGS) -o $@ $(FW_OBJ) $(FW_LIB) -lm -lc_nano -lgcc
+	$(Q)$(FW_CC) $(FW_LDFLAGS) -o $@ $(FW_OBJ) $(FW_LIB) -lm -lc_nano -lgcc
 	@$(FW_CROSS)size $@
 
 # QEMU writes the semihosting console to its stderr: folded into stdout here.

@@ -125,17 +125,17 @@ CLI_PARTS = $(BUILD)/fuzz/libcli.a
 
 $(BUILD)/fuzz/libcli.a: $(filter-out $(BUILD)/obj/cli/main.o,$(CLI_OBJ))
 	@mkdir -p $(@D)
-	rm -f $@
-	$(AR) $(ARFLAGS) $@ $^
+	$(Q)rm -f $@
+	$(Q)$(AR) $(ARFLAGS) $@ $^
 
 DEPFILES += $(FUZZ_NAMES:%=$(BUILD)/obj/fuzz/%.d) $(BUILD)/obj/fuzz/replay.d
 $(BUILD)/obj/fuzz/%.o: tests/fuzz/%.c $(BUILD)/obj/fuzz/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) $(CLI_INC) -c $< -o $@
+	$(Q)$(COMPILE) $(CLI_INC) -c $< -o $@
 
 $(BUILD)/fuzz/replay/%: $(BUILD)/obj/fuzz/%.o $(BUILD)/obj/fuzz/replay.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 	@for t in $(FUZZ_NAMES); do \
@@ -144,7 +144,7 @@ fuzz-replay: $(FUZZ_NAMES:%=$(BUILD)/fuzz/replay/%)
 
 $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 	@mkdir -p $(@D)
-	$(LINK) -fsanitize=fuzzer -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
+	$(Q)$(LINK) -fsanitize=fuzzer -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 
@@ -234,8 +234,8 @@ determinism-test: $(CLI)
 DEPFILES += $(BUILD)/obj/limits/limits.d
 $(BUILD)/obj/limits/%.o: tests/limits/%.c $(BUILD)/obj/limits/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) -c $< -o $@
+	$(Q)$(COMPILE) -c $< -o $@
 $(BUILD)/limits: $(BUILD)/obj/limits/limits.o $(LIB)
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 limits-test: $(BUILD)/limits
 	@$(BUILD)/limits

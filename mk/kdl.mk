@@ -19,13 +19,13 @@ KDL_LIBS = -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)
 
 $(KDL_CHECK): src/tools/kdl_check.cpp
 	@mkdir -p $(@D)
-	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
+	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_check.cpp $(KDL_LIBS)
 
 kdl-test: $(CLI)
 	@if [ "$(REAL)" != double ] || [ "$(URDF)" != 1 ]; then \
 	    echo "kdl-test ($(REAL)): skipped: the 1e-12 check is for the double build with URDF=1"; \
-	elif sh mk/deps.sh kdl >/dev/null 2>&1; then \
+	elif sh mk/deps.sh kdl >/dev/null; then \
 	    $(MAKE) --no-print-directory -s $(KDL_CHECK) && sh tests/kdl/run.sh $(CLI) $(KDL_CHECK) $(BUILD)/kdl-check.txt; \
 	else \
 	    echo "kdl-test: skipped: Orocos KDL, kdl_parser, urdfdom or g++ is not installed (sh mk/deps.sh kdl)"; \

@@ -31,16 +31,16 @@ PARSE_LONG_COUNT ?= 10000000
 DEPFILES += $(BUILD)/obj/numbers/numbers.d
 $(BUILD)/obj/numbers/%.o: tests/numbers/%.c $(BUILD)/obj/numbers/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)
-	$(COMPILE) $(CLI_INC) -c $< -o $@
+	$(Q)$(COMPILE) $(CLI_INC) -c $< -o $@
 
 # shortest.o is the CLI's own object.
 $(NUMBERS): $(BUILD)/obj/numbers/numbers.o $(BUILD)/obj/io/shortest.o
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 
 # the same tests on the 32-bit-product path of compilers without a 128-bit type
 $(NUMBERS)-portable: tests/numbers/numbers.c tests/numbers/splitmix64.h src/io/shortest.c src/io/shortest.h src/io/pow10_table.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/numbers.c src/io/shortest.c $(LINK_LIBS)
+	$(Q)$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/numbers.c src/io/shortest.c $(LINK_LIBS)
 
 numbers-test: $(NUMBERS) $(NUMBERS)-portable $(PARSE) $(PARSE)-portable
 	$(NUMBERS) $(NUMBERS_COUNT)
@@ -55,10 +55,10 @@ numbers-long: $(NUMBERS)
 .PHONY: parse-long
 DEPFILES += $(BUILD)/obj/numbers/parse.d
 $(PARSE): $(BUILD)/obj/numbers/parse.o $(BUILD)/obj/io/decimal.o $(BUILD)/obj/io/shortest.o
-	$(LINK) -o $@ $^ $(LINK_LIBS)
+	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 $(PARSE)-portable: tests/numbers/parse.c tests/numbers/splitmix64.h src/io/decimal.c src/io/decimal.h src/io/shortest.c src/io/shortest.h src/io/pow10_table.h
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/parse.c src/io/decimal.c src/io/shortest.c $(LINK_LIBS)
+	$(Q)$(CC) $(ALL_CFLAGS) -DSHORTEST_PORTABLE $(CLI_INC) $(LDFLAGS) -o $@ tests/numbers/parse.c src/io/decimal.c src/io/shortest.c $(LINK_LIBS)
 parse-long: $(PARSE)
 	$(PARSE) $(PARSE_LONG_COUNT)
 
@@ -81,7 +81,7 @@ $(NUMBERS_REF_DIR)/shortest.o:
 	done; test -e $@ || echo "bench-numbers: no reference: git cannot give $(NUMBERS_REF)"
 $(BENCH_NUMBERS): tests/numbers/bench.c tests/numbers/splitmix64.h src/io/shortest.h $(BUILD)/obj/io/shortest.o $(NUMBERS_REF_DIR)/shortest.o
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CLI_INC) $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
+	$(Q)$(CC) $(ALL_CFLAGS) $(CLI_INC) $(if $(wildcard $(NUMBERS_REF_DIR)/shortest.o),-DBENCH_REF) $(LDFLAGS) \
 	    -o $@ tests/numbers/bench.c $(BUILD)/obj/io/shortest.o $(wildcard $(NUMBERS_REF_DIR)/shortest.o) $(LINK_LIBS)
 bench-numbers: $(BENCH_NUMBERS) $(CLI)
 	@$(CLI) sample -n 2000 --seed 11 | cut -d, -f1-4 | $(CLI) solve --solver hybrid --seed 5 -q \

@@ -10,25 +10,46 @@
 # prints "skipped" and why.  No suite measures time (make bench does).  Each
 # suite's rule sits with its area (mk/cli.mk, ...); new suites: one line here.
 
-.PHONY: test check check-one deps-test registry-test unit-test abi-test install-test
+.PHONY: test check check-one test-all deps-test registry-test unit-test abi-test install-test
 
-test: deps-test registry-test
-	$(MAKE) --no-print-directory REAL=double check-one
-	$(MAKE) --no-print-directory REAL=float check-one
-	$(MAKE) --no-print-directory install-test
+# test runs test-all with its output also in $(TEST_LOG), then prints one
+# line from the suites' own summary lines there (mk/test_summary.sh):
+# "make test: N suites, M checks, 0 failed".
+TEST_LOG = $(O)/make-test.log
+test:
+	@mkdir -p $(O); rm -f $(TEST_LOG).rc
+	@{ $(MAKE) --no-print-directory test-all; echo $$? >$(TEST_LOG).rc; } 2>&1 | tee $(TEST_LOG)
+	@sh mk/test_summary.sh $(TEST_LOG) "$$(cat $(TEST_LOG).rc)"
 check: test
 
+test-all: deps-test registry-test
+	@$(MAKE) --no-print-directory REAL=double check-one
+	@$(MAKE) --no-print-directory REAL=float check-one
+	@$(MAKE) --no-print-directory install-test
+
+# First what make test needs and may install, one line per group, then the
+# required group (the optional ones install or skip in their own suites).
 deps-test:
+	@sh mk/deps.sh plan test kdl
 	@sh mk/deps.sh test
 
-# Keeps this file the one list: a suite registered elsewhere fails make test.
+# Keeps this file the one list: a suite registered elsewhere fails make test;
+# and every shell suite uses the one harness, tests/lib.sh.
+SHELL_SUITES = tests/cli/run.sh tests/cli/urdf.sh tests/cli/paths.sh tests/cli/pose.sh \
+    tests/cli/refine.sh tests/demo/test_demo.sh tests/determinism/run.sh tests/faults/run.sh \
+    tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh
 registry-test:
-	@if grep -n '^\(check-one\|test\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
+	@if grep -n '^\(check-one\|test\|test-all\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
 	    echo "registry-test: FAIL: register the suites above in mk/test.mk instead" >&2; exit 1; fi
+	@for f in $(SHELL_SUITES); do \
+	    grep -q '^\. .*lib\.sh' $$f && grep -q '^t_begin ' $$f && grep -q '^t_end' $$f && \
+	    ! grep -q '^\(passed\|failed\)=' $$f || \
+	    { echo "registry-test: FAIL: $$f does not use tests/lib.sh (t_begin ... t_end)" >&2; exit 1; }; \
+	done
 
 # --- once per make test --------------------------------------------------------
-test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
-test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
+test-all: firmware-test    # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
+test-all: simd-test        # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------
@@ -48,7 +69,7 @@ check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs print
 check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
 
 unit-test: $(UNIT) $(CLI)
-	$(UNIT)
+	@$(UNIT)
 
 # Every function the library exports ends in this build's configuration tag
 # (include/swarmik/abi.h); the tag is what SWARMIK_ABI appends here.

@@ -14,28 +14,16 @@ case $S in /*) ;; *) S=$(pwd)/$S ;; esac
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-paths.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
+. "$ROOT/tests/lib.sh"
+t_begin "paths tests ($REAL)" paths
 # POS: FK of the printed angles against the target (m); DQ: degrees of slack
 if [ "$REAL" = float ]; then POS=1e-4 DQ=1e-3; else POS=2e-9 DQ=1e-7; fi
-passed=0 failed=0 current=""
-
-fail() {
-    failed=$((failed + 1))
-    echo "FAIL: $current: $*" >&2
-    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -3 >&2; fi
-}
-pass() { passed=$((passed + 1)); }
 run() { # NAME WANT_RC CMD... (stdin from /dev/null unless redirected by the caller)
     current=$1 want=$2
     shift 2
     "$@" >"$T/out" 2>"$T/err"
     rc=$?
     if [ "$rc" -eq "$want" ]; then pass; else fail "exit $rc, expected $want"; fi
-}
-err_has() { if grep -qF -- "$1" "$T/err"; then pass; else fail "stderr lacks '$1'"; fi; }
-check() { # TEXT RESULT: RESULT "ok", else a failure
-    if [ "$2" = ok ]; then pass; else fail "$1: $2"; fi
 }
 
 # ---- bad input: usage errors, exit 2, with the reason ------------------------
@@ -97,11 +85,11 @@ steps() {
 
 run "follow the path" 0 "$S" solve $H --no-times --follow --init "$INIT" "$T/path.csv"
 cp "$T/out" "$T/followed"
-check "followed rows" "$(rows_ok "$T/followed")"
-check "followed: row-to-row change at most 3x the generating motion's ($GEN deg)" \
+ok_if "followed rows" "$(rows_ok "$T/followed")"
+ok_if "followed: row-to-row change at most 3x the generating motion's ($GEN deg)" \
     "$(awk -v s="$(steps "$T/followed")" -v g="$GEN" 'BEGIN { print (s <= 3 * g ? "ok" : s " deg") }')"
 # dq_deg is the largest change from the row's start: the previous answer (the first: --init)
-check "followed: dq_deg from the previous answer" "$(awk -F, -v init="$INIT" -v tol="$DQ" '
+ok_if "followed: dq_deg from the previous answer" "$(awk -F, -v init="$INIT" -v tol="$DQ" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split(init, p, ","); next }
     { m = 0; for (j = 1; j <= 7; j++) { v = $(c["q" j]); d = v - p[j]; d = d < 0 ? -d : d
           if (d > m) m = d; p[j] = v }
@@ -111,21 +99,21 @@ current="followed: header"
 if head -1 "$T/followed" | grep -q ',evaluations,dq_deg,status$'; then pass; else fail "$(head -1 "$T/followed")"; fi
 # the same targets cold: the arm jumps (what --follow is for; the test can tell)
 run "the path cold" 0 "$S" solve $H --no-times "$T/path.csv"
-check "cold rows" "$(rows_ok "$T/out")"
-check "cold: jumps of more than 30 deg" \
+ok_if "cold rows" "$(rows_ok "$T/out")"
+ok_if "cold: jumps of more than 30 deg" \
     "$(awk -v s="$(steps "$T/out")" 'BEGIN { print (s > 30 ? "ok" : "only " s " deg") }')"
 current="cold: no dq_deg column"
 if head -1 "$T/out" | grep -q ',evaluations,status$'; then pass; else fail "$(head -1 "$T/out")"; fi
 # fewer evaluations warm than cold
-check "followed: fewer evaluations than cold" "$(awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; f++; next }
+ok_if "followed: fewer evaluations than cold" "$(awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; f++; next }
     { e[f] += $(c["evaluations"]) } END { print e[1] < e[2] ? "ok" : e[1] " vs " e[2] }' "$T/followed" "$T/out")"
 
 # ---- starts from the rows' own q columns ---------------------------------------------
 # sample writes id,x,y,z and the generating angles: started there, nothing moves
 "$S" sample -n 20 --seed 5 >"$T/s20"
 run "row-starts at the answers" 0 "$S" solve $H --no-times --row-starts "$T/s20"
-check "row-starts rows" "$(rows_ok "$T/out")"
-check "row-starts: dq_deg 0, one attempt" "$(awk -F, -v tol="$DQ" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+ok_if "row-starts rows" "$(rows_ok "$T/out")"
+ok_if "row-starts: dq_deg 0, one attempt" "$(awk -F, -v tol="$DQ" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     $(c["dq_deg"]) + 0 > tol + 0 || $(c["iterations"]) != 1 { if (!msg) msg = "row " NR - 1 ": " $0 }
     END { print msg ? msg : "ok" }' "$T/out")"
 # without --row-starts the q columns mean nothing (the demo's targets100.csv has them)
@@ -139,14 +127,14 @@ err_has "missing column 'q1' (--row-starts reads q1..q7)"
 { head -2 "$T/s20"; sed -n 3p "$T/s20" | awk -F, 'BEGIN { OFS = "," } { $5 = "400"; print }'; sed -n 4p "$T/s20"; } >"$T/badq.csv"
 run "row-starts: a start outside the limits" 65 "$S" solve $H --no-times --row-starts "$T/badq.csv"
 err_has "badq.csv:3: start q1 = 400 is outside the joint's limits"
-check "the good rows still solved" "$( [ "$(wc -l <"$T/out")" -eq 3 ] && echo ok || echo "$(wc -l <"$T/out") lines")"
+ok_if "the good rows still solved" "$( [ "$(wc -l <"$T/out")" -eq 3 ] && echo ok || echo "$(wc -l <"$T/out") lines")"
 
 # ---- preferences: never less accurate, and they do what they say -------------------
 printf 'id,x,y,z\n' >"$T/few.csv"; sed -n '2,11p' "$T/path.csv" | awk -F, 'BEGIN { OFS = "," } { print $1, $2, $3, $4 }' >>"$T/few.csv"
 Z=0,0,0,0,0,0,0
 for p in nearest none center; do
     "$S" solve $H --no-times --init "$Z" --prefer $p "$T/few.csv" >"$T/p_$p" 2>"$T/err" || fail "--prefer $p"
-    current="--prefer $p rows"; check "rows" "$(rows_ok "$T/p_$p")"
+    current="--prefer $p rows"; ok_if "rows" "$(rows_ok "$T/p_$p")"
 done
 # cost COLUMN-FILE REF SCALE: per row, sum ((q - ref) / scale)^2
 cost() {
@@ -155,30 +143,30 @@ cost() {
 }
 ONES=1,1,1,1,1,1,1 MID=0,-30,15,0,0,0,30 RANGE=360,120,210,180,180,180,120
 cost "$T/p_nearest" "$Z" "$ONES" >"$T/hn"; cost "$T/p_none" "$Z" "$ONES" >"$T/h0"
-check "nearest: no farther from the start than none, nearer on some row" "$(paste -d, "$T/hn" "$T/h0" |
+ok_if "nearest: no farther from the start than none, nearer on some row" "$(paste -d, "$T/hn" "$T/h0" |
     awk -F, '$1 > $2 * (1 + 1e-9) + 1e-12 { bad = NR } $1 < $2 * 0.999 { better++ }
         END { print bad ? "row " bad " farther" : (better ? "ok" : "never nearer") }')"
 cost "$T/p_center" "$MID" "$RANGE" >"$T/hc"; cost "$T/p_none" "$MID" "$RANGE" >"$T/h0"
-check "center: no farther from the middle than none, nearer on some row" "$(paste -d, "$T/hc" "$T/h0" |
+ok_if "center: no farther from the middle than none, nearer on some row" "$(paste -d, "$T/hc" "$T/h0" |
     awk -F, '$1 > $2 * (1 + 1e-9) + 1e-12 { bad = NR } $1 < $2 * 0.999 { better++ }
         END { print bad ? "row " bad " farther" : (better ? "ok" : "never nearer") }')"
 
 # ---- --max-step: retries, then status jump ---------------------------------------------------
 # From all zeros the nearest answer to these targets is tens of degrees away.
 run "max-step 2 from zeros" 0 "$S" solve $H --no-times --init "$Z" --max-step 2 "$T/few.csv"
-check "jump rows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+ok_if "jump rows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     $(c["status"]) != "jump" || $(c["dq_deg"]) + 0 <= 2 || $(c["error_m"]) + 0 > 1e-5 { if (!msg) msg = "row " NR - 1 ": " $(c["status"]) " " $(c["dq_deg"]) }
     END { print msg ? msg : "ok" }' "$T/out")"
-check "jump rows keep their answer (FK on target)" "$(awk -F, 'BEGIN { OFS = "," } { sub(/,jump$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
+ok_if "jump rows keep their answer (FK on target)" "$(awk -F, 'BEGIN { OFS = "," } { sub(/,jump$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
 run "max-step 90 from zeros" 0 "$S" solve $H --no-times --init "$Z" --max-step 90 "$T/few.csv"
-check "within 90: ok" "$(rows_ok "$T/out")"
+ok_if "within 90: ok" "$(rows_ok "$T/out")"
 run "followed with max-step 3" 0 "$S" solve $H --no-times --follow --init "$INIT" --max-step 3 "$T/path.csv"
-check "followed with max-step: every row ok" "$(rows_ok "$T/out")"
+ok_if "followed with max-step: every row ok" "$(rows_ok "$T/out")"
 
 # ---- a path column: each path its own chain; shards of whole paths -------------------------
 { echo "path,id,x,y,z"; sed -n '2,6p' "$T/path.csv" | sed 's/^/a,/'; sed -n '101,105p' "$T/path.csv" | sed 's/^/b,/'; } >"$T/two.csv"
 run "two paths" 0 "$S" solve $H --no-times --follow "$T/two.csv"
-check "each path starts cold (empty dq_deg), then follows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+ok_if "each path starts cold (empty dq_deg), then follows" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { e = $(c["dq_deg"]) == ""; want = (NR == 2 || NR == 7); if (e != want && !msg) msg = "row " NR - 1 " dq_deg \"" $(c["dq_deg"]) "\"" }
     END { print msg ? msg : "ok" }' "$T/out")"
 cp "$T/out" "$T/whole"
@@ -190,7 +178,6 @@ if cmp -s "$T/shards" "$T/whole"; then pass; else fail "answers differ"; fi
 
 # ---- other solvers: a warm start seeds one member ----------------------------------------------
 run "abc --refine from the answers" 0 "$S" solve --solver abc --iters 5 --refine --no-times --row-starts "$T/s20"
-check "abc+refine rows from the answers" "$(awk -F, '{ sub(/,not_converged$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
+ok_if "abc+refine rows from the answers" "$(awk -F, '{ sub(/,not_converged$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
 
-echo "paths tests ($REAL): $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

@@ -12,19 +12,14 @@ REAL=${2:-double}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-refine.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
+. "$ROOT/tests/lib.sh"
+t_begin "refine-cli ($REAL)" refine
 if [ "$REAL" = float ]; then TOL=2e-5 POS=1e-4; else TOL=1e-9 POS=2e-9; fi
-passed=0 failed=0
-
-check() { # NAME CONDITION-RESULT(ok or a message)
-    if [ "$2" = ok ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $1: $2" >&2; fi
-}
 
 # answers FILE SOLVER: every row ok, error_m <= TOL, FK of the angles on target, within limits.
 answers() {
-    awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$1" >"$T/ref" || { check "$2 fk.awk" "awk failed"; return; }
-    check "$2 rows" "$(awk -F, -v s="$2" -v tol="$TOL" -v pos="$POS" '
+    awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$1" >"$T/ref" || { ok_if "$2 fk.awk" "awk failed"; return; }
+    ok_if "$2 rows" "$(awk -F, -v s="$2" -v tol="$TOL" -v pos="$POS" '
         NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
         function bad(m) { if (!msg) msg = "row " n ": " m }
         { n++
@@ -35,18 +30,18 @@ answers() {
           if (sqrt(dx * dx + dy * dy + dz * dz) > pos + 0) bad("FK of the angles is off target")
           if ($(c["inlim"]) != 1) bad("outside the limits") }
         END { print msg ? msg : (n ? "ok" : "no rows") }' "$T/ref")"
-    check "$2 row count" "$( [ "$(($(wc -l <"$1") - 1))" -eq 25 ] && echo ok || echo "$(wc -l <"$1") lines")"
+    ok_if "$2 row count" "$( [ "$(($(wc -l <"$1") - 1))" -eq 25 ] && echo ok || echo "$(wc -l <"$1") lines")"
 }
 
-"$S" sample -n 25 --seed 3 >"$T/targets" || check "sample" "exit $?"
+"$S" sample -n 25 --seed 3 >"$T/targets" || ok_if "sample" "exit $?"
 cut -d, -f1-4 "$T/targets" >"$T/xyz"
 
 "$S" solve --solver hybrid --no-times "$T/xyz" >"$T/hybrid" 2>"$T/err"
-check "hybrid exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
+ok_if "hybrid exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
 answers "$T/hybrid" hybrid
 
 "$S" solve --solver hybrid --no-times "$T/xyz" >"$T/hybrid2" 2>/dev/null
-check "hybrid same seed same bytes" "$(cmp -s "$T/hybrid" "$T/hybrid2" && echo ok || echo differ)"
+ok_if "hybrid same seed same bytes" "$(cmp -s "$T/hybrid" "$T/hybrid2" && echo ok || echo differ)"
 "$S" solve --solver hybrid --no-times --seed 9 --pop 20 --iters 50 "$T/xyz" >"$T/hybrid3" 2>/dev/null
 answers "$T/hybrid3" hybrid
 
@@ -57,8 +52,8 @@ answers "$T/hybrid3" hybrid
 # not_converged (issue 12); --tol 0 asks for no criterion, and then every row says ok.
 if [ "$REAL" = float ]; then HTOL=9.99999974737875e-06; else HTOL=1e-9; fi
 "$S" solve --solver hybrid --iters 1 --no-times "$T/xyz" >"$T/hybrid1" 2>"$T/err"
-check "hybrid --iters 1 exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
-check "hybrid --iters 1 status by its tolerance" "$(awk -F, -v tol="$HTOL" '
+ok_if "hybrid --iters 1 exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
+ok_if "hybrid --iters 1 status by its tolerance" "$(awk -F, -v tol="$HTOL" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { n++; e = $(c["error_m"]) + 0; st = $(c["status"])
       if (e > tol + 0 && (st != "not_converged" || $(c["iterations"]) != 1)) bad = "row " n ": " e " " st
@@ -67,20 +62,20 @@ check "hybrid --iters 1 status by its tolerance" "$(awk -F, -v tol="$HTOL" '
     END { print bad ? bad : (n == 25 && ok > 0 && nc > 0 ? "ok" : "n=" n " ok=" ok " not_converged=" nc) }' \
     "$T/hybrid1")"
 "$S" solve --solver abc --iters 1 --pop 4 --no-times "$T/xyz" >"$T/abc1" 2>/dev/null
-check "abc: not_converged above the default --tol" "$(awk -F, -v tol="$HTOL" '
+ok_if "abc: not_converged above the default --tol" "$(awk -F, -v tol="$HTOL" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { n++; e = $(c["error_m"]) + 0; st = $(c["status"])
       if ((e > tol + 0 && st != "not_converged") || (e <= tol + 0 && st != "ok")) bad = "row " n " " e " " st
       if (e > 1e-3) far++ }
     END { print bad ? bad : (n == 25 && far > 0 ? "ok" : "n=" n " far=" far) }' "$T/abc1")"
 "$S" solve --solver abc --iters 1 --pop 4 --tol 0 --no-times "$T/xyz" >"$T/abc0" 2>/dev/null
-check "abc --tol 0: no criterion, always ok" "$(awk -F, '
+ok_if "abc --tol 0: no criterion, always ok" "$(awk -F, '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { n++; if ($(c["status"]) != "ok") bad = "row " n " " $(c["status"]) }
     END { print bad ? bad : (n == 25 ? "ok" : "n=" n) }' "$T/abc0")"
 
 "$S" solve --solver abc --iters 30 --refine --no-times "$T/xyz" >"$T/refined" 2>"$T/err"
-check "refine exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
+ok_if "refine exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
 answers "$T/refined" abc+refine
 
 # --refine never makes an answer worse, and keeps it within the limits (a local method:
@@ -88,7 +83,7 @@ answers "$T/refined" abc+refine
 "$S" solve --solver pso --pop 20 --iters 10 --no-times "$T/xyz" >"$T/raw" 2>/dev/null
 "$S" solve --solver pso --pop 20 --iters 10 --refine --no-times "$T/xyz" >"$T/refined" 2>/dev/null
 awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$T/refined" >"$T/ref"
-check "pso+refine no worse, within limits" "$(awk -F, '
+ok_if "pso+refine no worse, within limits" "$(awk -F, '
     FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     FILENAME == ARGV[1] { raw[$1] = $(c["error_m"]); next }
     { n++; if ($(c["error_m"]) + 0 > raw[$1] + 0) bad = "row " n " worse"
@@ -97,11 +92,10 @@ check "pso+refine no worse, within limits" "$(awk -F, '
     END { print bad ? bad : (n == 25 && better > 0 ? "ok" : "n=" n " better=" better) }' "$T/raw" "$T/ref")"
 
 "$S" solve --solver hybrid --limit 3 "$T/xyz" >/dev/null 2>"$T/err"
-check "hybrid --limit refused" "$( [ $? -eq 2 ] && grep -q 'limit' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+ok_if "hybrid --limit refused" "$( [ $? -eq 2 ] && grep -q 'limit' "$T/err" && echo ok || echo "$(cat "$T/err")")"
 "$S" solve --solver hybrid --pop 5 "$T/xyz" >/dev/null 2>"$T/err"
-check "hybrid odd --pop refused" "$( [ $? -eq 2 ] && grep -q 'even' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+ok_if "hybrid odd --pop refused" "$( [ $? -eq 2 ] && grep -q 'even' "$T/err" && echo ok || echo "$(cat "$T/err")")"
 "$S" solve --help >"$T/help" 2>&1
-check "help lists hybrid and --refine" "$(grep -q hybrid "$T/help" && grep -q -- --refine "$T/help" && echo ok || echo missing)"
+ok_if "help lists hybrid and --refine" "$(grep -q hybrid "$T/help" && grep -q -- --refine "$T/help" && echo ok || echo missing)"
 
-echo "refine-cli ($REAL): $passed checks, $failed failures"
-[ "$failed" -eq 0 ]
+t_end

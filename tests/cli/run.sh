@@ -14,19 +14,9 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
 FK_AWK=$HERE/fk.awk
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-cli.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
+. "$ROOT/tests/lib.sh"
+t_begin "cli tests ($REAL)" cli
 if [ "$REAL" = float ]; then TOL=2e-5; else TOL=1e-8; fi
-
-passed=0
-failed=0
-current=""
-
-fail() {
-    failed=$((failed + 1))
-    echo "FAIL: $current: $*" >&2
-    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -5 >&2; fi
-}
 
 # run NAME WANT_RC STDIN CMD... : run CMD (stdin from the file STDIN) into $T/out, $T/err.
 run() {
@@ -37,15 +27,8 @@ run() {
     if [ "$rc" -eq "$want" ]; then passed=$((passed + 1)); else fail "exit $rc, expected $want"; fi
 }
 
-# err_has TEXT : stderr contains TEXT (a fixed string).
-err_has() {
-    if grep -qF -- "$1" "$T/err"; then passed=$((passed + 1)); else fail "stderr lacks '$1'"; fi
-}
 err_empty() {
     if [ -s "$T/err" ]; then fail "stderr not empty"; else passed=$((passed + 1)); fi
-}
-out_has() {
-    if grep -qF -- "$1" "$T/out"; then passed=$((passed + 1)); else fail "stdout lacks '$1'"; fi
 }
 out_empty() {
     if [ -s "$T/out" ]; then fail "stdout not empty"; else passed=$((passed + 1)); fi
@@ -529,5 +512,4 @@ for c in solve fk sample robot; do
     done
 done
 
-echo "cli tests ($REAL): $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

@@ -15,22 +15,15 @@ case $S in /*) ;; *) S=$(pwd)/$S ;; esac
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-urdf.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
+. "$ROOT/tests/lib.sh"
+t_begin "urdf cli tests ($REAL)" urdf
 if [ "$REAL" = float ]; then TOL=2e-5; SOLVE_TOL=1e-5; else TOL=1e-12; SOLVE_TOL=1e-9; fi
-passed=0 failed=0 current=""
-fail() {
-    failed=$((failed + 1)); echo "FAIL: $current: $*" >&2
-    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -3 >&2; fi
-}
 run() {
     current=$1 want=$2; shift 2
     "$@" </dev/null >"$T/out" 2>"$T/err"
     rc=$?
     if [ "$rc" -eq "$want" ]; then passed=$((passed + 1)); else fail "exit $rc, expected $want"; fi
 }
-err_has() { if grep -qF -- "$1" "$T/err"; then passed=$((passed + 1)); else fail "stderr lacks '$1'"; fi; }
-ok_if() { if [ "$2" = ok ]; then passed=$((passed + 1)); else fail "$1 ($2)"; fi; }
 # close FILE_A FILE_B TOL : same shape, every numeric field within TOL (absolute)
 close() {
     awk -F, -v t="$3" 'NR == FNR { a[FNR] = $0; n = FNR; next }
@@ -188,5 +181,4 @@ while IFS='|' read -r urdf base tip csv; do
         END { print bad ? bad " off" : "ok" }' "$T/targets.csv" "$T/reached.csv")"
 done <"$ROOT/tests/kdl/chains"
 
-echo "urdf cli tests ($REAL): $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

@@ -20,10 +20,8 @@ REAL=${REAL:-double}
 WORK=${WORK:-build/demo-test}
 TARGETS=data/targets100.csv
 export LC_ALL=C
-fails=0
-checks=0
-ok() { checks=$((checks + 1)); }
-fail() { checks=$((checks + 1)); fails=$((fails + 1)); echo "demo-test: FAIL: $*"; }
+. tests/lib.sh
+t_begin "demo-test ($REAL)" demo
 
 rm -rf "$WORK"
 mkdir -p "$WORK"
@@ -107,5 +105,4 @@ else
     echo "demo-test: validate checks skipped: no VALIDATE binary given"
 fi
 
-echo "demo-test ($REAL): $checks checks, $fails failures"
-[ "$fails" -eq 0 ]
+t_end

@@ -18,12 +18,8 @@ set -u
 S=${1:?usage: run.sh SWARMIK [double|float]}
 REAL=${2:-double}
 case $S in /*) ;; *) S=$(pwd)/$S ;; esac
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-determinism.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
-
-passed=0 failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*" >&2; }
+. "$(cd "$(dirname "$0")/.." && pwd)/lib.sh"
+t_begin "determinism ($REAL)" determinism
 
 # same NAME A B: files A and B are byte-identical and not empty.
 same() {
@@ -125,5 +121,4 @@ cut -d, -f1,5- "$T/targets.csv" > "$T/angles.csv"
 "$S" fk < "$T/angles.csv" > "$T/fk.2" 2>/dev/null
 same "fk repeat" "$T/fk.1" "$T/fk.2"
 
-echo "determinism ($REAL): $passed passed, $failed failed (solvers:$solvers)"
-[ "$failed" -eq 0 ]
+t_end "(solvers:$solvers)"

@@ -16,19 +16,8 @@ REAL=${2:-double}
 case $S in /*) ;; *) S=$(pwd)/$S ;; esac
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-faults.XXXXXX")
-trap 'rm -rf "$T"' EXIT
-
-passed=0
-failed=0
-current=""
-
-fail() {
-    failed=$((failed + 1))
-    echo "FAIL: $current: $*" >&2
-    if [ -s "$T/err" ]; then sed 's/^/    stderr: /' "$T/err" | head -5 >&2; fi
-}
-ok() { passed=$((passed + 1)); }
+. "$ROOT/tests/lib.sh"
+t_begin "fault tests ($REAL)" faults
 
 # run NAME WANT_RC STDIN CMD... : CMD with stdin from STDIN, into $T/out and $T/err.
 run() {
@@ -42,21 +31,6 @@ run() {
 expect_rc() {
     if [ "$rc" -eq "$1" ]; then ok; else fail "exit $rc, expected $1"; fi
 }
-err_has() {
-    if grep -qF -- "$1" "$T/err"; then ok; else fail "stderr lacks '$1'"; fi
-}
-err_lacks() {
-    if grep -qF -- "$1" "$T/err"; then fail "stderr has '$1'"; else ok; fi
-}
-out_has() {
-    if grep -qF -- "$1" "$T/out"; then ok; else fail "stdout lacks '$1'"; fi
-}
-# check TEXT COMMAND... : COMMAND succeeds, else a failure saying TEXT.
-check() {
-    text=$1
-    shift
-    if "$@"; then ok; else fail "$text"; fi
-}
 # whole FILE FIELDS : every line of FILE ends with a newline and has FIELDS fields
 # (the first line may be a header with the same count).
 whole() {
@@ -66,6 +40,9 @@ whole() {
 # lines FILE : its number of lines.
 lines() { wc -l <"$1" | tr -d ' '; }
 
+current="the suite itself"
+check "every file this suite writes is under a size limit (ulimit -f: $(ulimit -f))" \
+    [ "$(ulimit -f)" != unlimited ]
 NUL=/dev/null
 J=7
 SOLVE_FIELDS=$((5 + J + 5))           # with --no-times
@@ -216,9 +193,21 @@ check "fk read on after the failed write (left $(lines "$T/rest") of 60001 lines
 # background sends the signal once the command is mid-stream (its output has
 # rows, or it has filled a pipe), however slowly a loaded machine gets there:
 # no fixed delay that load could make too short.  After 60 s of waiting it
-# sends KILL instead (exit 137, a failure), so a hung run still ends.
+# sends KILL instead (exit 137, a failure), and so it does when the command
+# outlives the signal by 30 s, so a hung run still ends.  The command gets
+# the default action of INT, TERM and HUP whatever this script inherited (a
+# job started as `(cmd &)` ignores INT: the command would keep it ignored
+# and never stop), where env can reset them; streams write at most 64 MiB.
+if env --default-signal=INT true 2>/dev/null; then
+    DEFAULT_SIGNALS="env --default-signal=INT,TERM,HUP"
+else
+    DEFAULT_SIGNALS=""
+fi
 # as_pid CMD...: CMD in this process, its pid written to $T/pid first.
-as_pid() { sh -c 'echo $$ >"$0"; exec "$@"' "$T/pid" "$@"; }
+as_pid() {
+    # shellcheck disable=SC2086
+    (ulimit -f 131072; exec sh -c 'echo $$ >"$0"; exec "$@"' "$T/pid" $DEFAULT_SIGNALS "$@")
+}
 # signal_when SIG TEST...: the watcher; touches $T/sent when it has signalled.
 signal_when() {
     sig=$1
@@ -228,8 +217,18 @@ signal_when() {
         start=$(date +%s)
         while [ $(($(date +%s) - start)) -lt 60 ]; do
             if [ -s "$T/pid" ] && "$@"; then
-                kill -s "$sig" "$(cat "$T/pid")"
+                pid=$(cat "$T/pid")
+                kill -s "$sig" "$pid"
                 touch "$T/sent"
+                start=$(date +%s)
+                while kill -0 "$pid" 2>/dev/null; do
+                    if [ $(($(date +%s) - start)) -ge 30 ]; then
+                        kill -s KILL "$pid"
+                        touch "$T/killed"
+                        break
+                    fi
+                    sleep 0.1
+                done
                 exit 0
             fi
             sleep 0.1
@@ -654,5 +653,4 @@ for p in "" --pose; do
         cmp -s "$T/plain.csv" "$T/tips.csv"
 done
 
-echo "fault tests ($REAL): $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

@@ -12,14 +12,13 @@ REAL=${2:?usage: run.sh SWARMIK double|float [--update]}
 UPDATE=${3:-}
 D=$(cd "$(dirname "$0")" && pwd)
 G=$D/$REAL
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-golden.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
+. "$D/../lib.sh"
+t_begin "golden ($REAL)" golden
 mkdir -p "$G"
-passed=0 failed=0
 compare() { # NAME FILE EXPECTED
-    if [ "$UPDATE" = --update ]; then cp "$2" "$3"; passed=$((passed + 1)); return; fi
-    if [ -s "$3" ] && cmp -s "$2" "$3"; then passed=$((passed + 1)); else
-        failed=$((failed + 1)); echo "FAIL: golden $1: output differs from ${3#$D/}" >&2
+    if [ "$UPDATE" = --update ]; then cp "$2" "$3"; pass; return; fi
+    if [ -s "$3" ] && cmp -s "$2" "$3"; then pass; else
+        fail "golden $1: output differs from ${3#$D/}"
         diff "$3" "$2" | head -6 >&2
     fi
 }
@@ -31,14 +30,13 @@ while IFS='|' read -r name args; do
     # shellcheck disable=SC2086 # args is a word list on purpose
     "$S" solve $args --no-times -q "$D/targets.csv" > "$T/$name.csv"
     rc=$?
-    [ $rc -eq 0 ] || { failed=$((failed + 1)); echo "FAIL: golden $name: exit $rc" >&2; }
+    [ $rc -eq 0 ] || fail "golden $name: exit $rc"
     compare "$name" "$T/$name.csv" "$G/$name.csv"
     [ -f "$T/$name.trace" ] && compare "$name trace" "$T/$name.trace" "$G/$name.trace"
 done < "$D/cases"
 # sample and fk: the numbers they write (the shortest digits that read back).
-"$S" sample -n 40 --seed 3 > "$T/sample.csv" || { failed=$((failed + 1)); echo "FAIL: golden sample: exit" >&2; }
+"$S" sample -n 40 --seed 3 > "$T/sample.csv" || fail "golden sample: exit $?"
 compare sample "$T/sample.csv" "$G/sample.csv"
-"$S" fk --frames "$T/sample.csv" > "$T/fk-frames.csv" || { failed=$((failed + 1)); echo "FAIL: golden fk: exit" >&2; }
+"$S" fk --frames "$T/sample.csv" > "$T/fk-frames.csv" || fail "golden fk: exit $?"
 compare fk-frames "$T/fk-frames.csv" "$G/fk-frames.csv"
-echo "golden ($REAL): $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

@@ -14,13 +14,12 @@
 set -u
 R=${1:?usage: run.sh ROOT PREFIX CC} P=${2:?} CC=${3:?}
 case $R in /*) ;; *) R=$(pwd)/$R ;; esac
+. "$(cd "$(dirname "$0")/.." && pwd)/lib.sh"
+t_begin "install-test" install
+rm -rf "$T"
 T=$R/work
 mkdir -p "$T"
 SRC=$(dirname "$0")/prog.c
-
-passed=0 failed=0
-ok() { passed=$((passed + 1)); }
-bad() { failed=$((failed + 1)); echo "FAIL: $*" >&2; }
 
 # pc REAL: the flags pkg-config gives for that install (sysroot = its DESTDIR)
 pc() {
@@ -86,5 +85,4 @@ else bad "-DSWARMIK_MAX_POP=2200: failed without the overflow #error: $(head -2 
 $CC -std=c99 -fsyntax-only -I"$inc" -DSWARMIK_MAX_POP=2100 "$SRC" 2>"$T/big.err" && ok ||
     bad "-DSWARMIK_MAX_POP=2100 (2101 x 1000001 < 2^31) refused: $(head -2 "$T/big.err")"
 
-echo "install-test: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+t_end

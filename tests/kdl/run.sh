@@ -15,15 +15,14 @@ S=${1:?usage: run.sh SWARMIK KDL_CHECK SUMMARY}
 K=${2:?usage: run.sh SWARMIK KDL_CHECK SUMMARY}
 SUM=${3:?usage: run.sh SWARMIK KDL_CHECK SUMMARY}
 N=${KDL_VECTORS:-1000}
-T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-kdl.XXXXXX")
-trap 'rm -rf "$T"' EXIT INT TERM
-passed=0 failed=0
+. "$(cd "$(dirname "$0")/.." && pwd)/lib.sh"
+t_begin "kdl tests" kdl
+current=kdl
 : > "$SUM.tmp"
-fail() { failed=$((failed + 1)); echo "FAIL: kdl $*" >&2; }
-# check NAME URDF BASE TIP POSES : KDL_CHECK on $T/q.csv and POSES; its line in $T/lines
-check() {
+# kdl_check NAME URDF BASE TIP POSES : KDL_CHECK on $T/q.csv and POSES; its line in $T/lines
+kdl_check() {
     if "$K" "$2" "$3" "$4" "$T/q.csv" "$5" > "$T/line" 2> "$T/err"; then
-        passed=$((passed + 1))
+        pass
     else
         fail "$1: $(cat "$T/line" "$T/err" | head -3)"
     fi
@@ -39,18 +38,18 @@ while IFS='|' read -r urdf base tip csv; do
     fi
     # shellcheck disable=SC2086
     "$S" fk --pose $chain "$T/q.csv" > "$T/p_urdf.csv" 2> "$T/err" || fail "$urdf: fk --pose: $(head -1 "$T/err")"
-    check "$urdf fk --pose" "$urdf" "$base" "$tip" "$T/p_urdf.csv"
+    kdl_check "$urdf fk --pose" "$urdf" "$base" "$tip" "$T/p_urdf.csv"
     # shellcheck disable=SC2086
     "$S" robot $chain > "$T/robot.csv" 2> "$T/err" || fail "$urdf: robot: $(head -1 "$T/err")"
     "$S" fk --pose --robot "$T/robot.csv" "$T/q.csv" > "$T/p_file.csv" 2> "$T/err" ||
         fail "$urdf: fk --pose of its robot output: $(head -1 "$T/err")"
-    check "$urdf as printed by robot" "$urdf" "$base" "$tip" "$T/p_file.csv"
+    kdl_check "$urdf as printed by robot" "$urdf" "$base" "$tip" "$T/p_file.csv"
     if [ -n "$csv" ]; then
         "$S" fk --pose --robot "$csv" "$T/q.csv" > "$T/p_preset.csv" 2> "$T/err" ||
             fail "$csv: fk --pose: $(head -1 "$T/err")"
-        check "$csv" "$urdf" "$base" "$tip" "$T/p_preset.csv"
+        kdl_check "$csv" "$urdf" "$base" "$tip" "$T/p_preset.csv"
         # the preset is today's robot output (mk/robot_presets.sh)
-        if sed -n '3,$p' "$csv" | cmp -s - "$T/robot.csv"; then passed=$((passed + 1)); else
+        if sed -n '3,$p' "$csv" | cmp -s - "$T/robot.csv"; then pass; else
             fail "$csv is not what mk/robot_presets.sh writes now"; fi
     fi
     joints=$(sed -n 's/.*vectors, \([0-9]*\) joints.*/\1/p' "$T/lines" | head -1)
@@ -60,5 +59,4 @@ while IFS='|' read -r urdf base tip csv; do
     echo "kdl: $urdf ($base -> $tip): $(cut -d: -f2 "$T/lines" | tr '\n' ';' | sed 's/;$//')"
 done < tests/kdl/chains
 mv "$SUM.tmp" "$SUM"
-echo "kdl tests: $passed passed, $failed failed ($N joint vectors per chain, tolerance 1e-12 m and 1e-12 rad)"
-[ "$failed" -eq 0 ]
+t_end "($N joint vectors per chain, tolerance 1e-12 m and 1e-12 rad)"
