@@ -1,7 +1,7 @@
 # mk/bench.mk - make bench: speed and precision on this machine, beside Orocos KDL.
 #
 #   make bench                  everything in one run (about 25 s): FK ns, paper-setting
-#                               solves and the baseline (../shared/baseline/baseline.c, when
+#                               solves and the baseline (BASELINE_SRC=FILE, when
 #                               there) beside them, the 100-point study, refined/hybrid on
 #                               1000 targets, rows/s through the CLI beside the library alone
 #                               (mk/bench_cli.sh), then the KDL peer on the same targets
@@ -36,9 +36,9 @@ $(KDL_PEER): src/tools/kdl_peer.cpp
 	$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_peer.cpp $$(pkg-config --libs orocos-kdl)
 
-# The yardstick of issue 15's speed ratios: a plain C port of the paper outside the
-# project (../shared/baseline/baseline.c, built with the line of its first comment).
-BASELINE_SRC ?= ../shared/baseline/baseline.c
+# The yardstick of the speed ratios: a plain C port of the paper kept outside the
+# project (naive 4x4 FK, Karaboga's ABC, standard PSO), given as BASELINE_SRC=FILE.
+BASELINE_SRC ?=
 BASELINE := $(BUILD)/baseline
 BASELINE_CC ?= gcc
 $(BASELINE): $(BASELINE_SRC)
@@ -47,11 +47,11 @@ $(BASELINE): $(BASELINE_SRC)
 
 bench: $(BENCH) $(CLI) $(WALLTIME)
 	@mkdir -p $(BUILD) && echo "make bench: $$(date -u '+%Y-%m-%d %H:%M UTC'), $$(uname -m), $$(nproc) cores, $$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'), $$($(CC) --version | head -1), CFLAGS $(CFLAGS), load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null)" | tee $(BUILD)/bench-env.out
-	@if [ -f $(BASELINE_SRC) ]; then $(MAKE) --no-print-directory $(BASELINE) >/dev/null; fi
+	@if [ -f "$(BASELINE_SRC)" ]; then $(MAKE) --no-print-directory $(BASELINE) >/dev/null; fi
 	$(BENCH) --reps $(BENCH_REPS) --targets $(BENCH_TARGETS) --seed $(BENCH_SEED) \
 	    --targets-out $(BUILD)/bench-targets.csv \
-	    $$([ -f $(BASELINE_SRC) ] && echo --baseline $(BASELINE)) | tee $(BUILD)/bench.out
-	@[ -f $(BASELINE_SRC) ] || { echo; echo "== baseline: skipped: $(BASELINE_SRC) is not here"; }
+	    $$([ -f "$(BASELINE_SRC)" ] && echo --baseline $(BASELINE)) | tee $(BUILD)/bench.out
+	@[ -f "$(BASELINE_SRC)" ] || { echo; echo "== baseline: skipped: no BASELINE_SRC=FILE given (a plain C port of the paper)"; }
 	@echo; echo "== cli: rows per second through $(CLI) (files in and out, median of 3), beside the library alone"
 	@WALLTIME=$(WALLTIME) sh mk/bench_cli.sh $(CLI) $(BUILD)/bench.out | tee $(BUILD)/bench-cli.out
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1; then \
@@ -66,7 +66,7 @@ bench: $(BENCH) $(CLI) $(WALLTIME)
 	    echo; echo "== peer: skipped: Orocos KDL (liborocos-kdl-dev) or $(CXX) is not installed (sh mk/deps.sh bench)"; \
 	fi
 
-# 6-D pose targets (issue 12): swarmik's hybrid beside KDL's LMA with all six weights,
+# 6-D pose targets: swarmik's hybrid beside KDL's LMA with all six weights,
 # on the paper's arm and each preset (mk/bench_pose.sh); part of make bench.
 KDL_POSE := $(BUILD)/kdl_pose
 $(KDL_POSE): src/tools/kdl_pose.cpp src/tools/kdl_stats.hpp
@@ -131,9 +131,9 @@ bench-cli-ref: $(CLI) $(WALLTIME)
 # (between the bench:begin and bench:end marks) rewritten from its output (mk/readme_perf.sh).
 .PHONY: bench-readme
 bench-readme: bench
-	sh mk/readme_perf.sh $(BUILD) README.md
+	sh mk/readme_perf.sh $(BUILD) docs/performance.md
 
-# make bench-paths (part of make bench): the issue-13 numbers on a smooth joint path of
+# make bench-paths (part of make bench): warm starts on a smooth joint path of
 # BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
 .PHONY: bench-paths
 bench: bench-paths

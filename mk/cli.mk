@@ -22,13 +22,13 @@ uninstall-man:
 	rm -f $(DESTDIR)$(MANDIR)/man1/swarmik.1
 
 # paths-test (in make test, both precisions): tests/cli/paths.sh, solve's
-# --init, --row-starts, --follow, --prefer, --max-step (issue 13).
+# --init, --row-starts, --follow, --prefer, --max-step.
 .PHONY: paths-test
 paths-test: $(CLI)
 	@sh tests/cli/paths.sh $(CLI) $(REAL)
 
 # golden-test (in make test, both precisions): answers bit-identical to the
-# files in tests/golden/ (made before the solver interface moved, issue 10).
+# files in tests/golden/.
 .PHONY: golden-test
 golden-test: $(CLI)
 	@sh tests/golden/run.sh $(CLI) $(REAL)

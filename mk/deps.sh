@@ -6,7 +6,7 @@
 #   firmware  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 #                                    (make firmware, firmware-run; optional)
 #   riscv     gcc-riscv64-unknown-elf (the RISC-V build of firmware-test; optional)
-#   parallel  parallel               (GNU parallel: the README's sharding, its check
+#   parallel  parallel               (GNU parallel: the docs' sharding, its check
 #                                    in make test; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)

@@ -1,4 +1,4 @@
-# mk/faults.mk - the command line under faults (issue 14).
+# mk/faults.mk - the command line under faults.
 #
 #   faults-test    (in make test via mk/test.mk, both precisions; so also in
 #                  make sanitize)

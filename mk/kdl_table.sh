@@ -1,5 +1,5 @@
 #!/bin/sh
-# mk/kdl_table.sh SUMMARY - the README's table of arms checked against KDL.
+# mk/kdl_table.sh SUMMARY - the docs' table of arms checked against KDL.
 #
 # SUMMARY is what tests/kdl/run.sh wrote (make kdl-table runs it first).
 set -eu

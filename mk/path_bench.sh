@@ -1,5 +1,5 @@
 #!/bin/sh
-# mk/path_bench.sh - the issue-13 path numbers (make bench runs it).
+# mk/path_bench.sh - warm starts on a smooth path (make bench runs it).
 #
 #   SWARMIK=build/swarmik sh mk/path_bench.sh [POINTS]
 #
@@ -51,7 +51,7 @@ for m in cold follow follow_none; do
     done
     cp "$T/$m.0.csv" "$T/$m.csv"
 done
-echo "== paths (issue 13): $N-point smooth joint path, largest generating step $GEN deg; hybrid, 1e-9 m; times: the least of $REPS runs"
+echo "== paths: $N-point smooth joint path, largest generating step $GEN deg; hybrid, 1e-9 m; times: the least of $REPS runs"
 echo "mode,points,ok_1e-9,within_limits,max_step_deg,step_vs_motion,median_us,mean_us"
 # median and mean compute_time_s (us) of one run
 run_times() {

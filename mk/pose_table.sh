@@ -1,12 +1,12 @@
 #!/bin/sh
-# mk/pose_table.sh [BENCH_POSE_OUT] - the README's table of 6-D results, from the
+# mk/pose_table.sh [BENCH_POSE_OUT] - the docs' table of 6-D results, from the
 # output of `make bench-pose` (build/bench-pose.out by default; mk/bench_pose.sh writes it).
 #   sh mk/pose_table.sh build/bench-pose.out --readme
-# puts it between the README's <!-- pose-table --> markers (mk/readme_block.sh).
+# puts it between docs/cli.md's <!-- pose-table --> markers (mk/readme_block.sh).
 set -eu
 F=${1:-build/bench-pose.out}
 if [ "${2:-}" = --readme ]; then
-    sh "$0" "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" pose-table -
+    sh "$0" "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" pose-table - docs/cli.md
     exit 0
 fi
 awk -F, '

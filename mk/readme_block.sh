@@ -1,6 +1,6 @@
 #!/bin/sh
 # mk/readme_block.sh NAME FILE [README] - put FILE's lines (FILE - : standard input), as a code block, between the
-# README's markers <!-- NAME --> and <!-- end NAME -->, so numbers in the README are copies of a
+# README's markers <!-- NAME --> and <!-- end NAME -->, so numbers in the docs are copies of a
 # real run's output, never hand-kept.  The readme_*_block.sh scripts pick the lines to copy.
 # With README_BLOCK_RAW=1 the lines go in as they are (a Markdown table), without the fence.
 set -eu

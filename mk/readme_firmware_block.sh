@@ -1,11 +1,11 @@
 #!/bin/sh
-# mk/readme_firmware_block.sh LOG [README] - the README's copy of what the firmware image
+# mk/readme_firmware_block.sh LOG [README] - the docs' copy of what the firmware image
 # prints, from a real run: `make firmware-run 2>&1 | tee build/fw.log` (or a `make test` log),
 # then this script: the lines from the image's banner to its PASS/FAIL line replace the block
-# between the README's firmware-output markers.
+# between the docs' firmware-output markers.
 set -eu
 LOG=${1:?usage: readme_firmware_block.sh LOG [README]}
-README=${2:-README.md}
+README=${2:-docs/firmware.md}
 T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
 trap 'rm -f "$T" "$T.block"' EXIT INT TERM
 awk '/^swarmik .* firmware example: Cortex-M4F/ { on = 1; n = 0 } on { l[++n] = $0 }

@@ -1,11 +1,11 @@
 #!/bin/sh
-# mk/stack_table.sh [MAKE_STACK_OUTPUT] - the README's stack table from `make stack`
+# mk/stack_table.sh [MAKE_STACK_OUTPUT] - the docs' stack table from `make stack`
 # (its output on stdin, or in the file given): the entry points a firmware caller uses.
 #   make stack > build/stack.out && sh mk/stack_table.sh build/stack.out --readme
-# puts it between the README's <!-- stack-table --> markers (mk/readme_block.sh).
+# puts it between docs/testing.md's <!-- stack-table --> markers (mk/readme_block.sh).
 set -eu
 if [ "${2:-}" = --readme ]; then
-    sh "$0" "$1" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" stack-table -
+    sh "$0" "$1" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" stack-table - docs/testing.md
     exit 0
 fi
 awk 'BEGIN { n = split("swarmik_solver_init swarmik_solver_step swarmik_abc_init swarmik_abc_step " \

@@ -29,6 +29,8 @@ registry-test:
 # --- once per make test --------------------------------------------------------
 test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
 test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
+test: layout-test          # below: each folder includes only what its room may (tests/layout)
+test: docs-test            # below: every example of README.md and docs/ as pasted (tests/docs)
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------
@@ -46,6 +48,15 @@ check-one: fuzz-replay       # mk/hardening.mk: fuzz seeds and past crashes
 check-one: faults-test       # mk/faults.mk: closed fds, full disk, signals, input = output, ...
 check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs printf/strtod
 check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
+
+.PHONY: layout-test docs-test
+layout-test:
+	@sh tests/layout/run.sh .
+
+# The docs name build/swarmik: the double build, whatever REAL this make has.
+docs-test:
+	@$(MAKE) -s --no-print-directory REAL=double cli
+	@sh tests/docs/run.sh . $(O)/swarmik '$(CC)'
 
 unit-test: $(UNIT) $(CLI)
 	$(UNIT)

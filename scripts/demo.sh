@@ -165,7 +165,7 @@ frames() {      # LABEL q1..q7 -> pose,frame,x,y,z rows
     frames pso $(angles_of "$OUT/single_pso.csv" "$REP_PSO")
 } > "$OUT/arm.csv"
 
-# --- 4. the path study (issue 13): a 0.1 m circle, cold and with --follow ------
+# --- 4. the path study: a 0.1 m circle, cold and with --follow ------
 SWARMIK=$SWARMIK RESULTS=$OUT sh "$HERE/path_study.sh" > /dev/null || die "the path study failed"
 
 rm -rf "$OUT/tmp"

@@ -1,4 +1,4 @@
-# Fig. 13 (path study, issue 13): joint angles along the 0.1 m circle, solved
+# Fig. 13 (path study): joint angles along the 0.1 m circle, solved
 # cold (each row from a random swarm: the arm jumps) and with --follow (each
 # row from the previous answer: smooth curves).
 # reads: path_cold.csv id q1 q2 q3 q4 q5 q6 q7

@@ -1,4 +1,4 @@
-# Fig. 14 (path study, issue 13): solve time per point along the circle, cold
+# Fig. 14 (path study): solve time per point along the circle, cold
 # and with --follow (each row's compute_time_s).
 # reads: path_cold.csv id compute_time_s
 # reads: path_follow.csv id compute_time_s

@@ -1,5 +1,5 @@
 #!/bin/sh
-# scripts/path_study.sh - the demo's path study (issue 13): the tool traces a
+# scripts/path_study.sh - the demo's path study: the tool traces a
 # closed curve, solved cold and with --follow.
 #
 #   SWARMIK=build/swarmik RESULTS=results sh scripts/path_study.sh

@@ -335,7 +335,7 @@ static int solve_pose(const swarmik_real q[])
 }
 
 /*
- * Streaming IK (issue 13): a closed path of `points` targets, the FK of a
+ * Streaming IK: a closed path of `points` targets, the FK of a
  * smooth joint motion around q0 (amplitude 0.1 rad per joint), one
  * warm-started hybrid solve per control tick: the start is the previous
  * answer (the first: q0), so attempt 1 refines it with LM and no swarm runs.

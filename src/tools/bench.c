@@ -18,7 +18,7 @@
  *           (default objective with fast sin/cos: standard, without the
  *           incremental path, gbest-guided; and the libm reference), PSO
  *           300 x 500 (default and libm); median of 5N solves
- *   baseline with --baseline PROGRAM (../shared/baseline/baseline.c built), right
+ *   baseline with --baseline PROGRAM (a plain C port of the paper, built), right
  *           after the paper runs: its ABC and PSO mean ms beside ours, the speedup
  *   study   seconds for the 100-point study, ABC and PSO at paper settings
  *   ik      the refined and combined modes on --targets sampled reachable
@@ -266,7 +266,7 @@ static double paper_row(const char *name, double t[], double f[], int reps, doub
 }
 
 /*
- * ../shared/baseline/baseline.c (a plain C port of the paper: naive 4x4 FK,
+ * the baseline program (a plain C port of the paper: naive 4x4 FK,
  * ABC and PSO at the paper's settings), run right after our own paper runs
  * so that both see the same machine: `runs` processes of one solve each
  * (it reports the mean of its runs), and for both sides the least time (the
@@ -299,7 +299,7 @@ static void bench_baseline(const char *program, int runs, double abc_min, double
         babc_sum += babc;
         bpso_sum += bpso;
     }
-    printf("\n== baseline: the plain C port (../shared/baseline/baseline.c, naive 4x4 FK), %d processes\n", runs);
+    printf("\n== baseline: the plain C port of the paper (naive 4x4 FK), %d processes\n", runs);
     printf("== of one solve each, right after the paper runs above; speedup = baseline / swarmik by the\n");
     printf("== least time of each side (targets: >= 6x), and by the means\n");
     printf("solver,baseline_min_ms,swarmik_min_ms,speedup,baseline_mean_ms,swarmik_mean_ms,speedup_of_means\n");

@@ -54,7 +54,7 @@ answers "$T/hybrid3" hybrid
 # without --tol; one attempt (--iters 1) leaves some of these targets above it (2 of 25 with seed 1
 # in both precisions), and those rows, and only those, must say not_converged after their one attempt.
 # ABC is judged by the same default tolerance: one cycle leaves every row above it, so all say
-# not_converged (issue 12); --tol 0 asks for no criterion, and then every row says ok.
+# not_converged; --tol 0 asks for no criterion, and then every row says ok.
 if [ "$REAL" = float ]; then HTOL=9.99999974737875e-06; else HTOL=1e-9; fi
 "$S" solve --solver hybrid --iters 1 --no-times "$T/xyz" >"$T/hybrid1" 2>"$T/err"
 check "hybrid --iters 1 exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"

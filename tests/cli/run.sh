@@ -529,5 +529,21 @@ for c in solve fk sample robot; do
     done
 done
 
+# The version --version prints is the top entry of CHANGELOG.md.
+current="--version is CHANGELOG.md's top version"; : >"$T/err"
+top=$(sed -n 's/^## \([0-9][0-9.]*\) .*/\1/p' "$ROOT/CHANGELOG.md" | head -1)
+if [ -n "$top" ] && "$S" --version | grep -q "^swarmik $top "; then passed=$((passed + 1)); else fail "CHANGELOG.md says '$top'"; fi
+
+# ... and back: every option the man page names is one some --help lists, except
+# GNU parallel's, which it names in its sharding advice.
+{ "$S" --help; for c in solve fk sample robot; do "$S" $c --help; done; } |
+    grep -o -- '--[a-z][a-z0-9-]*' | sort -u >"$T/help-opts"
+sed 's/\\f[BIRP]//g; s/\\//g' "$ROOT/swarmik.1" | grep -o -- '--[a-z][a-z0-9-]*' | sort -u |
+    grep -vx -e --pipe -e --header -e --group-by >"$T/man-opts"
+for opt in $(cat "$T/man-opts"); do
+    current="--help lists the man page's $opt"; : >"$T/err"
+    if grep -qx -- "$opt" "$T/help-opts"; then passed=$((passed + 1)); else fail "in swarmik.1 but no --help lists it"; fi
+done
+
 echo "cli tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

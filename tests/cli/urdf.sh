@@ -5,7 +5,7 @@
 # a row), each checked against an independent equivalent (the paper's arm
 # rewritten in Craig's convention, a tool frame as an extra DH row, values
 # worked out by hand); URDFs (the presets and tests/kdl's own) and every
-# bad-URDF case of issue 11 with its FILE:LINE message and exit 65;
+# bad-URDF case with its FILE:LINE message and exit 65;
 # fk --pose; sample | solve --solver hybrid on every URDF chain: every
 # target ok (1e-9 m in double) within the limits, checked again with fk.
 set -u
@@ -84,7 +84,7 @@ run "prismatic: metres, limits in metres" 65 "$S" fk --robot "$T/pc.csv" 0.6 0
 err_has "q1 = 0.6 is outside the joint's limits [-0.2"; err_has ", 0.5] metres"
 run "sample: metres and degrees" 0 "$S" sample -n 200 --robot "$T/pc.csv"
 ok_if "sample ranges" "$(awk -F, 'NR > 1 && ($5 < -0.2 || $5 > 0.5 || $6 < -180 || $6 > 180) { bad = 1 } END { print bad ? "out of range" : "ok" }' "$T/out")"
-# The issue's twist bug: 90.00005 degrees is not 90 (8.7e-7 m on a 1 m link).
+# A twist read exactly: 90.00005 degrees is not 90 (8.7e-7 m on a 1 m link).
 printf '0,90.00005,0,0,-1,1\n0,0,1,0,-1,1\n' >"$T/twist.csv"
 run "twist near 90" 0 "$S" fk --robot "$T/twist.csv" 0 0
 if [ "$REAL" = double ]; then
@@ -146,7 +146,7 @@ run "tip not below base" 65 "$S" fk --robot "$PANDA" --base panda_link5 --tip pa
 err_has "tip link 'panda_link2' is not below base link 'panda_link5'"
 run "--tip on a robot file" 2 "$S" fk --robot "$ARM" --tip x 0 0 0 0 0 0 0
 err_has "--base and --tip need a URDF"
-# The bad-input cases of issue 11, each a file of tests/fuzz/corpus/fuzz_urdf.
+# The bad-input cases, each a file of tests/fuzz/corpus/fuzz_urdf.
 C=$ROOT/tests/fuzz/corpus/fuzz_urdf
 for case in "trunc|:68: not well-formed XML: no element found" "nolimit|:1: revolute joint 'j' has no <limit lower upper>" \
             "floating|:4: joint 'j' is floating" "mimic|:5: joint 'k' mimics another joint" \

@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/faults/run.sh SWARMIK [REAL] - the promises of the command line under faults.
 #
-# Issue 14: closed standard descriptors, a full disk, signals in mid-stream,
+# Closed standard descriptors, a full disk, signals in mid-stream,
 # a full or closed pipe, an input that is also an output, endless and binary
 # input, a BOM, a directory, absurd robot files, options that do nothing,
 # bounded messages, and clear messages for the usual mistakes.  Each check

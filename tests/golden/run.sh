@@ -5,7 +5,7 @@
 # with --no-times and compares the rows, and the --trace file where the case asks
 # for one, byte for byte with tests/golden/REAL/NAME.csv (NAME.trace).  The
 # expected files were written by an earlier build; --update rewrites them (only
-# for a change an issue asks for: say so in the commit).
+# for an intended change of the answers: say which and why in the commit).
 set -u
 S=${1:?usage: run.sh SWARMIK double|float [--update]}
 REAL=${2:?usage: run.sh SWARMIK double|float [--update]}

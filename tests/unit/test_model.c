@@ -396,7 +396,7 @@ START_TEST(twist_snaps_only_exact_multiples)
 {
     swarmik_real c, s, angles[3] = {0, 0, 0}, xyz[3] = {1, 2, 3}, T[12];
     int k;
-    /* the case: 90.00005 degrees is not 90 */
+    /* the case that was wrong once: 90.00005 degrees is not 90 */
     swarmik_cos_sin(swarmik_deg2rad(SWARMIK_R(90.00005)), &c, &s);
 #ifndef SWARMIK_REAL_FLOAT
     ck_assert(c != 0);

@@ -1,4 +1,4 @@
-/* test_paths.c - warm starts, preferences and step bounds (issue 13). */
+/* test_paths.c - warm starts, preferences and step bounds . */
 #include <math.h>
 #include <string.h>
 #include "suites.h"
