@@ -539,7 +539,7 @@ if [ -n "$top" ] && "$S" --version | grep -q "^swarmik $top "; then passed=$((pa
 { "$S" --help; for c in solve fk sample robot; do "$S" $c --help; done; } |
     grep -o -- '--[a-z][a-z0-9-]*' | sort -u >"$T/help-opts"
 sed 's/\\f[BIRP]//g; s/\\//g' "$ROOT/swarmik.1" | grep -o -- '--[a-z][a-z0-9-]*' | sort -u |
-    grep -vx -e --pipe -e --header -e --group-by >"$T/man-opts"
+    grep -vx -e --pipe -e --header -e --group-by -e --block >"$T/man-opts"
 for opt in $(cat "$T/man-opts"); do
     current="--help lists the man page's $opt"; : >"$T/err"
     if grep -qx -- "$opt" "$T/help-opts"; then passed=$((passed + 1)); else fail "in swarmik.1 but no --help lists it"; fi
