@@ -87,6 +87,24 @@ bench-pose: $(CLI)
 
 bench: bench-pose
 
+# make bench-tail (part of make bench): every preset arm, 6-D, near-limit and position
+# targets, swarmik beside KDL with the whole tail (median, mean, p99, max of time and FK
+# passes; mk/bench_arms.sh), written into docs/performance.md (mk/perf_doc.sh).
+BENCH_ARMS_REPS ?= 5
+.PHONY: bench-tail
+bench-tail: $(CLI)
+	@if sh mk/deps.sh kdl >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
+	    $(MAKE) --no-print-directory $(KDL_POSE) >/dev/null; then \
+	    sh mk/bench_arms.sh $(CLI) $(KDL_POSE) $(BENCH_TARGETS) $(BENCH_SEED) $(BENCH_ARMS_REPS) > $(BUILD)/bench-arms.out; \
+	else \
+	    echo "(KDL rows skipped: Orocos KDL, kdl_parser or $(CXX) not installed: sh mk/deps.sh kdl)"; \
+	    sh mk/bench_arms.sh $(CLI) "" $(BENCH_TARGETS) $(BENCH_SEED) $(BENCH_ARMS_REPS) > $(BUILD)/bench-arms.out; \
+	fi
+	@cat $(BUILD)/bench-arms.out
+	sh mk/perf_doc.sh $(BUILD)/bench-arms.out docs/performance.md
+
+bench: bench-tail
+
 # The command line's hybrid solver and --refine (in make test, both precisions).
 .PHONY: refine-cli-test
 refine-cli-test: $(CLI)

@@ -386,12 +386,16 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
     }
 }
 
-/* Solve the m x m SPD system A y = b by Cholesky, in place in L; 0 when not positive definite. */
-static int solve_spd(int m, swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
+/*
+ * Solve the 6 x 6 SPD system A y = b by Cholesky (the lower triangle of A
+ * read); 0 when A is not numerically positive definite.  The size is fixed
+ * so that the compiler unrolls the loops.
+ */
+static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real L[6][6] = {{0}}, t[6] = {0};
+    swarmik_real L[6][6], t[6];
     int i, j, k;
-    for (i = 0; i < m; i++)
+    for (i = 0; i < 6; i++)
         for (j = 0; j <= i; j++) {
             swarmik_real sum = A[i][j];
             for (k = 0; k < j; k++)
@@ -404,28 +408,29 @@ static int solve_spd(int m, swarmik_real A[6][6], const swarmik_real b[6], swarm
                 L[i][j] = sum / L[j][j];
             }
         }
-    for (i = 0; i < m; i++) {
+    for (i = 0; i < 6; i++) {
         swarmik_real sum = b[i];
         for (k = 0; k < i; k++)
             sum -= L[i][k] * t[k];
         t[i] = sum / L[i][i];
     }
-    for (i = m - 1; i >= 0; i--) {
+    for (i = 5; i >= 0; i--) {
         swarmik_real sum = t[i];
-        for (k = i + 1; k < m; k++)
+        for (k = i + 1; k < 6; k++)
             sum -= L[k][i] * y[k];
         y[i] = sum / L[i][i];
     }
     return 1;
 }
 
-static int pose_damped_step(int n, swarmik_real J[][6], const unsigned char freej[],
-                            const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
+/* The lower triangle of J W J^T over the free joints, and its trace. */
+static swarmik_real pose_normal(int n, const swarmik_real J[][6], const unsigned char freej[],
+                                swarmik_real A[6][6])
 {
-    swarmik_real A[6][6], y[6], trace = 0;
+    swarmik_real trace = 0;
     int i, r, c;
     for (r = 0; r < 6; r++)
-        for (c = 0; c < 6; c++)
+        for (c = 0; c <= r; c++)
             A[r][c] = 0;
     for (i = 0; i < n; i++) {
         if (!freej[i])
@@ -436,14 +441,27 @@ static int pose_damped_step(int n, swarmik_real J[][6], const unsigned char free
     }
     for (r = 0; r < 6; r++)
         trace += A[r][r];
+    return trace;
+}
+
+/*
+ * The damped step dq = W J^T (A + lambda' I)^-1 e, A = J W J^T of the free
+ * joints given with its trace (lambda' = lambda trace / 6).
+ */
+static int pose_damped_step(int n, const swarmik_real J[][6], const unsigned char freej[],
+                            const swarmik_real A[6][6], swarmik_real trace,
+                            const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
+{
+    swarmik_real D[6][6], y[6];
+    int i, r, c;
     if (!(trace > 0))
         return 0;
     for (r = 0; r < 6; r++) {
-        A[r][r] += lambda * trace / SWARMIK_R(6);
-        for (c = r + 1; c < 6; c++)
-            A[r][c] = A[c][r];
+        for (c = 0; c < r; c++)
+            D[r][c] = A[r][c];
+        D[r][r] = A[r][r] + lambda * trace / SWARMIK_R(6);
     }
-    if (!solve_spd(6, A, e, y))
+    if (!solve_spd6((const swarmik_real(*)[6])D, e, y))
         return 0;
     for (i = 0; i < n; i++) {
         swarmik_real v = 0;
@@ -454,18 +472,27 @@ static int pose_damped_step(int n, swarmik_real J[][6], const unsigned char free
     return 1;
 }
 
-/* As bounded_step, for the 6-row form. */
-static int pose_bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][6],
-                             const swarmik_real e[6], swarmik_real lambda, swarmik_real dq[])
+/*
+ * As bounded_step, for the 6-row form.  A0 and trace0 are J J^T over all
+ * joints, made once per Jacobian (an LM step that fails only changes lambda,
+ * and the first round of the active set frees every joint); a round with a
+ * joint frozen builds its own.
+ */
+static int pose_bounded_step(const swarmik_robot *robot, const swarmik_real q[],
+                             const swarmik_real J[][6], const swarmik_real A0[6][6],
+                             swarmik_real trace0, const swarmik_real e[6], swarmik_real lambda,
+                             swarmik_real dq[])
 {
     unsigned char freej[SWARMIK_MAX_JOINTS];
+    swarmik_real A[6][6], trace;
     int round, n = robot->n;
     free_all(n, freej);
-    for (round = 0; round <= n; round++) {
-        if (!pose_damped_step(n, J, freej, e, lambda, dq))
+    if (!pose_damped_step(n, J, freej, A0, trace0, e, lambda, dq))
+        return 0;
+    for (round = 1; round <= n && freeze_blocked(robot, q, dq, freej); round++) {
+        trace = pose_normal(n, J, freej, A);
+        if (!pose_damped_step(n, J, freej, (const swarmik_real(*)[6])A, trace, e, lambda, dq))
             return 0;
-        if (!freeze_blocked(robot, q, dq, freej))
-            return 1;
     }
     return 1;
 }
@@ -475,6 +502,8 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
 {
     pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
+    swarmik_real A[6][6], trace;
+    unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_real lambda;
     swarmik_status st;
@@ -493,10 +522,13 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
+    free_all(n, all);
     pose_jacobian(ik, &cur, J);
+    trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
     while (cur.f > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         res.iterations++;
-        if (!pose_bounded_step(ik->robot, q, J, cur.e, lambda, dq))
+        if (!pose_bounded_step(ik->robot, q, (const swarmik_real(*)[6])J,
+                               (const swarmik_real(*)[6])A, trace, cur.e, lambda, dq))
             break;
         for (i = 0; i < n; i++)
             qt[i] = keep_in_range(ik->robot, i, q[i] + dq[i]);
@@ -507,6 +539,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
                 q[i] = qt[i];
             cur = trial;
             pose_jacobian(ik, &cur, J);
+            trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
             lambda *= LAMBDA_UP;

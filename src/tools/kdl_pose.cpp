@@ -1,18 +1,31 @@
 // kdl_pose.cpp - the 6-D peer benchmark: Orocos KDL's LMA on the same pose targets.
 //
 //   kdl_pose (--paper | URDF BASE TIP) TARGETS.csv [--budget-ms MS] [--seed S] [--tol T]
+//            [--reps R] [--position] [--times FILE] [--check ANSWERS.csv]
 //
 // TARGETS.csv has the columns id,x,y,z,qx,qy,qz,qw (what `swarmik sample --pose`
-// writes).  The arm: the paper's 7-DOF arm from its DH table (--paper, as
-// kdl_peer.cpp), or the chain BASE -> TIP of a URDF (kdl_parser, limits from
-// urdfdom).  For every target, ChainIkSolverPos_LMA with all six task weights
-// L = (1,1,1,1,1,1) runs from uniform random starts within the limits,
-// restarting until the pose is within T (default 1e-9) m and T rad with every
-// joint (revolute ones wrapped to (-pi, pi]) within its limits, or the budget
-// (default 5 ms per target) is spent: the way KDL users run it.  Set
-// KDL::epsilon = 1e-15 first and compute the errors exactly, as the brief
-// says: KDL's Norm() and diff() are blind below 1e-6 otherwise.  Prints
-//   kdl_lma_restarts_6d,targets,ok,median_us,mean_us,p99_us
+// writes; with --position only x,y,z are read).  The arm: the paper's 7-DOF arm from
+// its DH table (--paper, as kdl_peer.cpp), or the chain BASE -> TIP of a URDF
+// (kdl_parser, limits from urdfdom).  For every target, ChainIkSolverPos_LMA with
+// all six task weights L = (1,1,1,1,1,1) (--position: L = (1,1,1,0,0,0)) runs from
+// uniform random starts within the limits, restarting until the pose is within T
+// (default 1e-9) m and T rad (--position: the position alone) with every joint
+// (revolute ones wrapped to (-pi, pi]) within its limits, or the budget (default
+// 5 ms per target) is spent: the way KDL users run it.  Set KDL::epsilon = 1e-15
+// first and compute the errors exactly, as the brief says: KDL's Norm() and diff()
+// are blind below 1e-6 otherwise.  Each target's random starts come from its own
+// stream (seed, target index), so the R repetitions (--reps, default 1) do the same
+// work, and a target's time is the least of them (the run least disturbed by other
+// load).  FK passes: LMA computes the pose and the Jacobian once per iteration, so
+// a target costs the sum over its restarts of (iterations + 1).  Prints
+//   kdl_lma_restarts_6d,targets,ok,median_us,mean_us,p99_us,max_us,
+//       median_passes,mean_passes,p99_passes,max_passes
+// (kdl_lma_restarts_3d with --position); --times FILE gets one line per target:
+// index,us,passes,ok.
+// --check ANSWERS.csv (swarmik solve's output for the same targets: id, q1..qN in
+// degrees or metres, status) checks every answer by KDL's FK instead of solving:
+//   kdl_check,rows,ok,worst_m,worst_rad,within_limits
+// ok counting the rows within T m (and T rad) of their target and within the limits.
 // A benchmark, not a test; not a dependency of swarmik.
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -80,7 +93,7 @@ bool urdf_arm(const char *path, const char *base, const char *tip, Arm &arm) {
     return true;
 }
 
-bool read_targets(const char *path, std::vector<KDL::Frame> &goals) {
+bool read_targets(const char *path, bool position, std::vector<KDL::Frame> &goals) {
     std::ifstream in(path);
     std::string line;
     if (!std::getline(in, line))
@@ -93,16 +106,21 @@ bool read_targets(const char *path, std::vector<KDL::Frame> &goals) {
         return static_cast<int>(std::find(names.begin(), names.end(), n) - names.begin());
     };
     int c[7] = {col("x"), col("y"), col("z"), col("qx"), col("qy"), col("qz"), col("qw")};
-    for (int k : c)
-        if (k >= static_cast<int>(names.size()))
+    for (int k = 0; k < (position ? 3 : 7); k++)
+        if (c[k] >= static_cast<int>(names.size()))
             return false;
     while (std::getline(in, line)) {
         std::vector<double> v;
         std::stringstream ls(line);
         for (std::string f; std::getline(ls, f, ',');)
             v.push_back(std::atof(f.c_str()));
-        goals.emplace_back(KDL::Rotation::Quaternion(v[c[3]], v[c[4]], v[c[5]], v[c[6]]),
-                           KDL::Vector(v[c[0]], v[c[1]], v[c[2]]));
+        if (v.size() < names.size())
+            return false;
+        KDL::Vector p(v[c[0]], v[c[1]], v[c[2]]);
+        if (position)
+            goals.emplace_back(KDL::Rotation::Identity(), p);
+        else
+            goals.emplace_back(KDL::Rotation::Quaternion(v[c[3]], v[c[4]], v[c[5]], v[c[6]]), p);
     }
     return !goals.empty();
 }
@@ -127,13 +145,137 @@ bool wrap_within_limits(const Arm &arm, KDL::JntArray &q) {
     return true;
 }
 
+// One target: restarts until solved or the budget is spent.
+struct Outcome {
+    double us;
+    long passes;
+    bool ok;
+};
+
+struct Options {
+    double budget = 5e-3, tol = 1e-9;
+    unsigned long seed = 1;
+    int reps = 1;
+    bool position = false;
+    const char *targets = nullptr, *times = nullptr, *check = nullptr;
+};
+
+Outcome solve_one(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &ik,
+                  KDL::ChainFkSolverPos_recursive &fk, const KDL::Frame &goal, size_t index) {
+    const unsigned n = arm.chain.getNrOfJoints();
+    std::seed_seq sq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
+    std::mt19937_64 rng(sq);
+    auto t0 = std::chrono::steady_clock::now();
+    Outcome r{0, 0, false};
+    double spent = 0;
+    KDL::JntArray q0(n), q(n);
+    while (!r.ok && spent < o.budget) {
+        for (unsigned j = 0; j < n; j++)
+            q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
+        ik.CartToJnt(q0, goal, q);
+        r.passes += ik.lastNrOfIter + 1;
+        if (wrap_within_limits(arm, q)) {
+            KDL::Frame f;
+            double pe, re;
+            fk.JntToCart(q, f);
+            errors(goal, f, pe, re);
+            r.ok = pe <= o.tol && (o.position || re <= o.tol);
+        }
+        spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    r.us = spent * 1e6;
+    return r;
+}
+
+// --check: swarmik's answers through KDL's FK.
+int check_answers(const Arm &arm, const Options &o, const std::vector<KDL::Frame> &goals) {
+    std::ifstream in(o.check);
+    std::string line;
+    if (!std::getline(in, line))
+        return 2;
+    std::vector<std::string> names;
+    std::stringstream hs(line);
+    for (std::string f; std::getline(hs, f, ',');)
+        names.push_back(f);
+    const unsigned n = arm.chain.getNrOfJoints();
+    std::vector<int> qc;
+    int idc = -1;
+    for (unsigned j = 0; j < n; j++)
+        qc.push_back(static_cast<int>(
+            std::find(names.begin(), names.end(), "q" + std::to_string(j + 1)) - names.begin()));
+    idc = static_cast<int>(std::find(names.begin(), names.end(), "id") - names.begin());
+    for (int k : qc)
+        if (k >= static_cast<int>(names.size()) || idc >= static_cast<int>(names.size()))
+            return 2;
+    KDL::ChainFkSolverPos_recursive fk(arm.chain);
+    size_t rows = 0, ok = 0, within = 0;
+    double worst_m = 0, worst_rad = 0;
+    while (std::getline(in, line)) {
+        std::vector<std::string> v;
+        std::stringstream ls(line);
+        for (std::string f; std::getline(ls, f, ',');)
+            v.push_back(f);
+        if (v.size() < names.size())
+            continue;
+        size_t id = static_cast<size_t>(std::atol(v[idc].c_str()));
+        if (id < 1 || id > goals.size())
+            continue;
+        KDL::JntArray q(n);
+        bool in_limits = true;
+        for (unsigned j = 0; j < n; j++) {
+            double x = std::atof(v[qc[j]].c_str());
+            q(j) = arm.revolute[j] ? x * kDeg : x;
+            // the printed degrees, read back, must lie within the limits (a few ulp of the conversion)
+            if (q(j) < arm.lo[j] - 1e-12 || q(j) > arm.hi[j] + 1e-12)
+                in_limits = false;
+        }
+        KDL::Frame f;
+        double pe, re;
+        fk.JntToCart(q, f);
+        errors(goals[id - 1], f, pe, re);
+        if (o.position)
+            re = 0;
+        rows++;
+        within += in_limits;
+        ok += in_limits && pe <= o.tol && re <= o.tol;
+        worst_m = std::max(worst_m, pe);
+        worst_rad = std::max(worst_rad, re);
+    }
+    std::printf("kdl_check,%zu,%.1f%%,%.3g,%.3g,%.1f%%\n", rows,
+                rows ? 100.0 * static_cast<double>(ok) / static_cast<double>(rows) : 0.0, worst_m,
+                worst_rad, rows ? 100.0 * static_cast<double>(within) / static_cast<double>(rows) : 0.0);
+    return rows == goals.size() ? 0 : 1;
+}
+
+bool parse_options(int argc, char **argv, int i, Options &o) {
+    for (; i < argc; i++) {
+        if (std::strcmp(argv[i], "--budget-ms") == 0 && i + 1 < argc)
+            o.budget = std::atof(argv[++i]) * 1e-3;
+        else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
+            o.seed = std::strtoul(argv[++i], nullptr, 10);
+        else if (std::strcmp(argv[i], "--tol") == 0 && i + 1 < argc)
+            o.tol = std::atof(argv[++i]);
+        else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc)
+            o.reps = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--times") == 0 && i + 1 < argc)
+            o.times = argv[++i];
+        else if (std::strcmp(argv[i], "--check") == 0 && i + 1 < argc)
+            o.check = argv[++i];
+        else if (std::strcmp(argv[i], "--position") == 0)
+            o.position = true;
+        else if (o.targets == nullptr)
+            o.targets = argv[i];
+        else
+            return false;
+    }
+    return o.targets != nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
     Arm arm;
-    const char *targets = nullptr;
-    double budget = 5e-3, tol = 1e-9;
-    unsigned seed = 1;
+    Options o;
     int i = 1;
     if (argc > 1 && std::strcmp(argv[1], "--paper") == 0) {
         paper_arm(arm);
@@ -145,56 +287,45 @@ int main(int argc, char **argv) {
         }
         i = 4;
     }
-    for (; i < argc; i++) {
-        if (std::strcmp(argv[i], "--budget-ms") == 0 && i + 1 < argc)
-            budget = std::atof(argv[++i]) * 1e-3;
-        else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
-            seed = static_cast<unsigned>(std::atol(argv[++i]));
-        else if (std::strcmp(argv[i], "--tol") == 0 && i + 1 < argc)
-            tol = std::atof(argv[++i]);
-        else if (targets == nullptr)
-            targets = argv[i];
-        else
-            targets = "";
-    }
     std::vector<KDL::Frame> goals;
-    if (arm.lo.empty() || targets == nullptr || !read_targets(targets, goals)) {
+    if (arm.lo.empty() || !parse_options(argc, argv, i, o) || !read_targets(o.targets, o.position, goals)) {
         std::fprintf(stderr, "usage: kdl_pose (--paper | URDF BASE TIP) TARGETS.csv [--budget-ms MS] "
-                             "[--seed S] [--tol T]\n");
+                             "[--seed S] [--tol T] [--reps R] [--position] [--times FILE] "
+                             "[--check ANSWERS.csv]\n");
         return 2;
     }
     KDL::epsilon = 1e-15;
-    const unsigned n = arm.chain.getNrOfJoints();
+    if (o.check != nullptr)
+        return check_answers(arm, o, goals);
     Eigen::Matrix<double, 6, 1> L;
-    L << 1, 1, 1, 1, 1, 1;
+    if (o.position)
+        L << 1, 1, 1, 0, 0, 0;
+    else
+        L << 1, 1, 1, 1, 1, 1;
     KDL::ChainIkSolverPos_LMA ik(arm.chain, L, 1e-15, 500, 1e-15);
     KDL::ChainFkSolverPos_recursive fk(arm.chain);
-    std::mt19937_64 rng(seed);
-    std::vector<double> us;
-    int ok = 0;
-    for (const KDL::Frame &goal : goals) {
-        auto t0 = std::chrono::steady_clock::now();
-        double spent = 0;
-        bool done = false;
-        KDL::JntArray q0(n), q(n);
-        while (!done && spent < budget) {
-            for (unsigned j = 0; j < n; j++)
-                q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
-            ik.CartToJnt(q0, goal, q);
-            if (wrap_within_limits(arm, q)) {
-                KDL::Frame f;
-                double pe, re;
-                fk.JntToCart(q, f);
-                errors(goal, f, pe, re);
-                done = pe <= tol && re <= tol;
-            }
-            spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<Outcome> best(goals.size());
+    for (int rep = 0; rep < o.reps; rep++)
+        for (size_t k = 0; k < goals.size(); k++) {
+            Outcome r = solve_one(arm, o, ik, fk, goals[k], k);
+            if (rep == 0 || r.us < best[k].us)
+                best[k] = r;
         }
-        ok += done;
-        us.push_back(spent * 1e6);
+    std::vector<double> us, passes;
+    int ok = 0;
+    FILE *tf = o.times != nullptr ? std::fopen(o.times, "w") : nullptr;
+    for (size_t k = 0; k < best.size(); k++) {
+        us.push_back(best[k].us);
+        passes.push_back(static_cast<double>(best[k].passes));
+        ok += best[k].ok;
+        if (tf != nullptr)
+            std::fprintf(tf, "%zu,%.3f,%ld,%d\n", k + 1, best[k].us, best[k].passes, best[k].ok ? 1 : 0);
     }
-    kdl_stats st = kdl_summarize(us);
-    std::printf("kdl_lma_restarts_6d,%zu,%.1f%%,%.1f,%.1f,%.1f\n", us.size(),
-                100.0 * ok / static_cast<double>(us.size()), st.median, st.mean, st.p99);
+    if (tf != nullptr)
+        std::fclose(tf);
+    kdl_stats st = kdl_summarize(us), sp = kdl_summarize(passes);
+    std::printf("kdl_lma_restarts_%s,%zu,%.1f%%,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f\n",
+                o.position ? "3d" : "6d", us.size(), 100.0 * ok / static_cast<double>(us.size()),
+                st.median, st.mean, st.p99, st.max, sp.median, sp.mean, sp.p99, sp.max);
     return 0;
 }
