@@ -37,7 +37,7 @@ deps-test:
 # and every shell suite uses the one harness, tests/lib.sh.
 SHELL_SUITES = tests/cli/run.sh tests/cli/urdf.sh tests/cli/paths.sh tests/cli/pose.sh \
     tests/cli/refine.sh tests/demo/test_demo.sh tests/determinism/run.sh tests/faults/run.sh \
-    tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh
+    tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh tests/docs/run.sh tests/layout/run.sh
 registry-test:
 	@if grep -n '^\(check-one\|test\|test-all\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
 	    echo "registry-test: FAIL: register the suites above in mk/test.mk instead" >&2; exit 1; fi
@@ -50,6 +50,8 @@ registry-test:
 # --- once per make test --------------------------------------------------------
 test-all: firmware-test    # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run, RISC-V
 test-all: simd-test        # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
+test-all: layout-test      # below: each folder includes only what its room may (tests/layout)
+test-all: docs-test        # below: every example of README.md and docs/ as pasted (tests/docs)
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------
@@ -67,6 +69,15 @@ check-one: fuzz-replay       # mk/hardening.mk: fuzz seeds and past crashes
 check-one: faults-test       # mk/faults.mk: closed fds, full disk, signals, input = output, ...
 check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs printf/strtod
 check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
+
+.PHONY: layout-test docs-test
+layout-test:
+	@sh tests/layout/run.sh .
+
+# The docs name build/swarmik: the double build, whatever REAL this make has.
+docs-test:
+	@$(MAKE) -s --no-print-directory REAL=double cli
+	@sh tests/docs/run.sh . $(O)/swarmik '$(CC)'
 
 unit-test: $(UNIT) $(CLI)
 	@$(UNIT)

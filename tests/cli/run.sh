@@ -24,32 +24,32 @@ run() {
     shift 3
     "$@" <"$in" >"$T/out" 2>"$T/err"
     rc=$?
-    if [ "$rc" -eq "$want" ]; then passed=$((passed + 1)); else fail "exit $rc, expected $want"; fi
+    if [ "$rc" -eq "$want" ]; then pass; else fail "exit $rc, expected $want"; fi
 }
 
 err_empty() {
-    if [ -s "$T/err" ]; then fail "stderr not empty"; else passed=$((passed + 1)); fi
+    if [ -s "$T/err" ]; then fail "stderr not empty"; else pass; fi
 }
 out_empty() {
-    if [ -s "$T/out" ]; then fail "stdout not empty"; else passed=$((passed + 1)); fi
+    if [ -s "$T/out" ]; then fail "stdout not empty"; else pass; fi
 }
 # out_lines N : stdout has N lines.
 out_lines() {
     n=$(wc -l <"$T/out" | tr -d ' ')
-    if [ "$n" -eq "$1" ]; then passed=$((passed + 1)); else fail "stdout has $n lines, expected $1"; fi
+    if [ "$n" -eq "$1" ]; then pass; else fail "stdout has $n lines, expected $1"; fi
 }
 # line_is N TEXT : line N of stdout is TEXT.
 line_is() {
     got=$(sed -n "$1p" "$T/out")
-    if [ "$got" = "$2" ]; then passed=$((passed + 1)); else fail "line $1 is '$got', expected '$2'"; fi
+    if [ "$got" = "$2" ]; then pass; else fail "line $1 is '$got', expected '$2'"; fi
 }
 # same A B WHAT : files A and B are identical.
 same() {
-    if cmp -s "$1" "$2"; then passed=$((passed + 1)); else fail "$3 differ"; diff "$1" "$2" | head -6 >&2; fi
+    if cmp -s "$1" "$2"; then pass; else fail "$3 differ"; diff "$1" "$2" | head -6 >&2; fi
 }
 # ok_if CONDITION_TEXT RESULT : RESULT is "ok", else a failure saying CONDITION_TEXT.
 ok_if() {
-    if [ "$2" = ok ]; then passed=$((passed + 1)); else fail "$1 ($2)"; fi
+    if [ "$2" = ok ]; then pass; else fail "$1 ($2)"; fi
 }
 # near A B : |A - B| <= TOL (scaled by max(1, |B|)).
 near() {
@@ -379,7 +379,7 @@ for how in file pipe; do
         current="lines across the read blocks ($how)"
         cat "$T/blocks.csv" | "$S" fk >"$T/out" 2>"$T/err"
         rc=$?
-        if [ "$rc" -eq 65 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 65"; fi
+        if [ "$rc" -eq 65 ]; then pass; else fail "exit $rc, expected 65"; fi
         name="<stdin>"
     fi
     sed 1d "$T/out" | cut -d, -f1 >"$T/blocks.got"
@@ -394,7 +394,7 @@ done
 current="a row in two pieces"
 { printf 'q1,q2,q3,q4,q5,q6,q7\n10,20,'; sleep 0.3; printf '30,40,50,60,70\n'; } | "$S" fk >"$T/out" 2>"$T/err"
 rc=$?
-if [ "$rc" -eq 0 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 0"; fi
+if [ "$rc" -eq 0 ]; then pass; else fail "exit $rc, expected 0"; fi
 line_is 2 "$(cat "$T/blocks.pos")"
 printf 'id,x,y,z\n1,1e300,0,0\n2,0.3,0.2,0.6\n' >"$T/huge.csv"
 run "a target beyond 1e15 m" 65 "$T/huge.csv" "$S" solve --iters 3 --no-times
@@ -508,8 +508,24 @@ sed 's/\\//g' "$ROOT/swarmik.1" >"$T/man.txt"
 for c in solve fk sample robot; do
     for opt in $("$S" $c --help | grep -o -- '--[a-z][a-z0-9-]*' | sort -u); do
         current="man page lists $c $opt"; : >"$T/err"
-        if grep -qF -- "$opt" "$T/man.txt"; then passed=$((passed + 1)); else fail "not in swarmik.1"; fi
+        if grep -qF -- "$opt" "$T/man.txt"; then pass; else fail "not in swarmik.1"; fi
     done
+done
+
+# The version --version prints is the top entry of CHANGELOG.md.
+current="--version is CHANGELOG.md's top version"; : >"$T/err"
+top=$(sed -n 's/^## \([0-9][0-9.]*\) .*/\1/p' "$ROOT/CHANGELOG.md" | head -1)
+if [ -n "$top" ] && "$S" --version | grep -q "^swarmik $top "; then pass; else fail "CHANGELOG.md says '$top'"; fi
+
+# ... and back: every option the man page names is one some --help lists, except
+# GNU parallel's, which it names in its sharding advice.
+{ "$S" --help; for c in solve fk sample robot; do "$S" $c --help; done; } |
+    grep -o -- '--[a-z][a-z0-9-]*' | sort -u >"$T/help-opts"
+sed 's/\\f[BIRP]//g; s/\\//g' "$ROOT/swarmik.1" | grep -o -- '--[a-z][a-z0-9-]*' | sort -u |
+    grep -vx -e --pipe -e --header -e --group-by -e --block >"$T/man-opts"
+for opt in $(cat "$T/man-opts"); do
+    current="--help lists the man page's $opt"; : >"$T/err"
+    if grep -qx -- "$opt" "$T/help-opts"; then pass; else fail "in swarmik.1 but no --help lists it"; fi
 done
 
 t_end
