@@ -175,6 +175,24 @@ cp "$T/out" "$T/whole"
 cat "$T/sa" "$T/sb" >"$T/shards"
 current="shards of whole paths = one process"
 if cmp -s "$T/shards" "$T/whole"; then pass; else fail "answers differ"; fi
+# A path value that returns (a a b b a a): the chain restarts at every change
+# of value, so rows 5-6 start cold in one process too, and shards split into
+# runs of equal values (the docs' recipe) give the rows of one process; a
+# split by value alone would put rows 5-6 behind rows 1-2 and change them.
+{ echo "path,id,x,y,z"; sed -n '2,3p' "$T/path.csv" | sed 's/^/a,/'; sed -n '101,102p' "$T/path.csv" | sed 's/^/b,/'
+  sed -n '4,5p' "$T/path.csv" | sed 's/^/a,/'; } >"$T/back.csv"
+run "a path that returns" 0 "$S" solve $H --no-times --follow "$T/back.csv"
+cp "$T/out" "$T/whole"
+ok_if "a path that returns restarts at each change (rows 1, 3, 5 cold)" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $(c["dq_deg"]) == ""; want = (NR == 2 || NR == 4 || NR == 6); if (e != want && !msg) msg = "row " NR - 1 " dq_deg \"" $(c["dq_deg"]) "\"" }
+    END { print msg ? msg : "ok" }' "$T/whole")"
+rm -f "$T"/run-*.csv
+(cd "$T" && awk -F, 'NR == 1 { h = $0; next } $1 != p { n++; p = $1; f = "run-" n ".csv"; print h > f } { print > f }' back.csv)
+for f in "$T"/run-1.csv "$T"/run-2.csv "$T"/run-3.csv; do
+    "$S" solve $H --no-times --follow "$f" | sed 1d
+done >"$T/runs"
+current="shards of runs of equal path values = one process"
+if [ "$(sed 1d "$T/whole")" = "$(cat "$T/runs")" ]; then pass; else fail "answers differ"; fi
 
 # ---- other solvers: a warm start seeds one member ----------------------------------------------
 run "abc --refine from the answers" 0 "$S" solve --solver abc --iters 5 --refine --no-times --row-starts "$T/s20"
