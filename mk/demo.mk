@@ -2,6 +2,7 @@
 #
 #   make validate   ABC on the Karaboga & Akay (2009) benchmarks, ours beside published
 #   make demo       the paper's single target and 100-point study: CSV, PNG, REPORT.md
+#                   (installs what it needs first, or builds without URDF: below)
 #   make plots      redraw the PNGs from the CSV files under $(RESULTS)
 #   demo-test       (in make test) a small demo run: the CSV files have the columns
 #                   the gnuplot scripts read, REPORT.md's numbers are the CSVs'
@@ -23,9 +24,19 @@ $(VALIDATE): $(BUILD)/obj/tools/validate.o $(LIB)
 validate: $(VALIDATE)
 	$(VALIDATE) $(VALIDATE_ARGS)
 
-# The figures need gnuplot: install it when missing (mk/deps.sh), and
-# when that cannot be done say so and still succeed with CSV and report.
-demo: $(CLI)
+# make demo sets itself up: it says what it needs (mk/deps.sh plan), installs
+# expat when missing, and where it cannot, builds the command line without
+# URDF support (the demo's arm is the embedded one) and says so.  The figures
+# need gnuplot: installed when missing, and when that cannot be done the demo
+# says so and still succeeds with CSV and report.
+.PHONY: demo-run
+demo:
+	@sh mk/deps.sh plan urdf plots
+	@if [ "$(URDF)" = 0 ] || sh mk/deps.sh urdf; then u=$(URDF); else u=0; \
+	    echo "demo: expat (libexpat1-dev) is missing and cannot be installed here: building swarmik without URDF support (the demo needs none)"; \
+	fi; $(MAKE) --no-print-directory URDF=$$u demo-run
+
+demo-run: $(CLI)
 	@$(DEMO_ENV) SWARMIK=$(CLI) RESULTS=$(RESULTS) sh scripts/demo.sh
 	@if sh mk/deps.sh plots; then \
 	    RESULTS=$(RESULTS) sh scripts/plots.sh; \

@@ -67,14 +67,24 @@ can_install() {
     command -v apt-get >/dev/null 2>&1
 }
 
+# DEPS_ABSENT="GROUP ...": take these groups as missing and not installable
+# here (to try what a fresh machine without them does: make demo's fallbacks).
+absent() {
+    case " ${DEPS_ABSENT:-} " in *" $1 "*) return 0 ;; esac
+    return 1
+}
+present() {
+    ! absent "$1" && sh -c "$probe" >/dev/null 2>&1
+}
+
 group=${1:-test}
 if [ "$group" = plan ]; then
     shift
     for g in "$@"; do
         info "$g" || { echo "deps.sh: unknown group '$g'" >&2; exit 2; }
-        if sh -c "$probe" >/dev/null 2>&1; then
+        if present "$g"; then
             state="installed"
-        elif can_install; then
+        elif ! absent "$g" && can_install; then
             state="missing: will be installed with apt-get"
         else
             state="missing (cannot install here: sudo apt-get install $pkgs)"
@@ -85,7 +95,11 @@ if [ "$group" = plan ]; then
 fi
 info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2; }
 
-sh -c "$probe" >/dev/null 2>&1 && exit 0
+present "$group" && exit 0
+if absent "$group"; then
+    echo "deps.sh: $group needs: $pkgs (taken as missing: DEPS_ABSENT)" >&2
+    exit 1
+fi
 
 if ! command -v apt-get >/dev/null 2>&1; then
     echo "deps.sh: $group needs: $pkgs, and this system has no apt-get; install them with its package manager" >&2

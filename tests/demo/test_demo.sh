@@ -105,4 +105,20 @@ else
     echo "demo-test: validate checks skipped: no VALIDATE binary given"
 fi
 
+# --- 6. make demo on a machine without expat or gnuplot ------------------------------
+# (DEPS_ABSENT: mk/deps.sh takes them as missing and not installable) it says
+# what it needs, builds swarmik without URDF support, and still writes CSV and
+# report; once, in the double pass (a build of its own under $WORK/fresh).
+if [ "$REAL" = double ] && command -v "${MAKE:-make}" >/dev/null 2>&1; then
+    DEPS_ABSENT="urdf plots" "${MAKE:-make}" -s --no-print-directory REAL=double O="$WORK/fresh" \
+        RESULTS="$WORK/fresh-results" DEMO_ENV="SEEDS=1 POINT_SEEDS=1" demo >"$WORK/fresh.out" 2>&1
+    rc=$?
+    if [ $rc -eq 0 ]; then ok; else fail "make demo without expat: exit $rc: $(tail -3 "$WORK/fresh.out")"; fi
+    for want in "deps: urdf - " "building swarmik without URDF support" "plots skipped"; do
+        if grep -qF -- "$want" "$WORK/fresh.out"; then ok; else fail "make demo without expat does not say '$want'"; fi
+    done
+    if [ -x "$WORK/fresh/nourdf/swarmik" ] && [ -s "$WORK/fresh-results/REPORT.md" ]; then ok; else
+        fail "make demo without expat: no URDF=0 swarmik or no REPORT.md"; fi
+fi
+
 t_end
