@@ -126,12 +126,22 @@ $(LIB): $(LIB_OBJ)
 define CLI_OBJ_RULE
 $$(BUILD)/obj/$(1)/%.o: src/$(1)/%.c $$(BUILD)/obj/$(1)/%.d $$(BUILD_CONFIG)
 	@mkdir -p $$(@D)
-	$$(COMPILE) $$(CLI_INC) $$(CLI_CPPFLAGS) -c $$< -o $$@
+	$$(Q)$$(COMPILE) $$(CLI_INC) $$(CLI_CPPFLAGS) -c $$< -o $$@
 endef
 $(foreach d,$(CLI_DIRS),$(eval $(call CLI_OBJ_RULE,$(d))))
 
-$(CLI): $(CLI_OBJ) $(LIB)
-	$(Q)$(LINK) -o $@ $(CLI_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)
+# The man page as text lines for `swarmik man` (mk/man2c.awk), built in.
+MAN_TEXT_SRC := $(BUILD)/gen/man_text.c
+MAN_TEXT_OBJ := $(BUILD)/obj/gen/man_text.o
+$(MAN_TEXT_SRC): swarmik.1 mk/man2c.awk
+	@mkdir -p $(@D)
+	$(Q)awk -f mk/man2c.awk swarmik.1 > $@.tmp && mv -f $@.tmp $@
+$(MAN_TEXT_OBJ): $(MAN_TEXT_SRC) $(BUILD_CONFIG)
+	@mkdir -p $(@D)
+	$(Q)$(COMPILE) -c $< -o $@
+
+$(CLI): $(CLI_OBJ) $(MAN_TEXT_OBJ) $(LIB)
+	$(Q)$(LINK) -o $@ $(CLI_OBJ) $(MAN_TEXT_OBJ) $(LIB) $(CLI_LIBS) $(LINK_LIBS)
 
 $(BUILD)/obj/unit/%.o: tests/unit/%.c $(BUILD)/obj/unit/%.d $(BUILD_CONFIG)
 	@mkdir -p $(@D)

@@ -22,11 +22,13 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg);
 int cli_cmd_fk(int argc, char **argv, FILE *msg);
 int cli_cmd_solve(int argc, char **argv, FILE *msg);
 int cli_cmd_robot(int argc, char **argv, FILE *msg);
+int cli_cmd_man(int argc, char **argv, FILE *msg);
 
 void cli_help_sample(FILE *out);
 void cli_help_fk(FILE *out);
 void cli_help_solve(FILE *out);
 void cli_help_robot(FILE *out);
+void cli_help_man(FILE *out);
 
 typedef struct cli_sample_args {
     long n;

@@ -21,6 +21,7 @@ static const command commands[] = {
     {"fk", cli_cmd_fk, cli_help_fk, "joint angles -> position, or every frame origin"},
     {"sample", cli_cmd_sample, cli_help_sample, "N reachable targets from uniform joint vectors"},
     {"robot", cli_cmd_robot, cli_help_robot, "print the DH table in use"},
+    {"man", cli_cmd_man, cli_help_man, "the full reference (the man page) as text: all, or a TOPIC"},
     {NULL, NULL, NULL, NULL}
 };
 
@@ -36,7 +37,8 @@ static void usage(FILE *out)
         fprintf(out, "  %-8s %s\n", c->name, c->summary);
     fprintf(out, "\nExample: swarmik sample -n 100 | swarmik solve > out.csv\n"
                  "Exit status: 0 ok, 2 usage error, 65 bad input data, 66 cannot open a file,\n"
-                 "74 cannot write the output.  See swarmik COMMAND --help and man swarmik.\n");
+                 "74 cannot write the output.  See swarmik COMMAND --help, and for the full\n"
+                 "reference swarmik man [COMMAND] (the man page, also as man swarmik).\n");
 }
 
 static const command *find(const char *name)

@@ -528,4 +528,31 @@ for opt in $(cat "$T/man-opts"); do
     if grep -qx -- "$opt" "$T/help-opts"; then pass; else fail "in swarmik.1 but no --help lists it"; fi
 done
 
+# ---- swarmik man: the man page as text, for machines without man ----------------
+run "man" 0 $NUL "$S" man
+for h in $(sed -n 's/^\.SH //p' "$ROOT/swarmik.1" | tr ' ' '_'); do
+    current="swarmik man has the section $h"; : >"$T/err"
+    if grep -qx -- "$(echo "$h" | tr '_' ' ')" "$T/out"; then pass; else fail "missing"; fi
+done
+for c in solve fk sample robot; do
+    run "man $c" 0 $NUL "$S" man $c
+    line_is 1 "   $c"
+    for opt in $("$S" $c --help | grep -o -- '--[a-z][a-z0-9-]*' | grep -vx -e --help -e --version | sort -u); do
+        current="swarmik man $c lists $opt"; : >"$T/err"
+        if grep -qF -- "$opt" "$T/out"; then pass; else fail "not in its section"; fi
+    done
+done
+run "man 'exit status' (any case)" 0 $NUL "$S" man 'Exit Status'
+line_is 1 "EXIT STATUS"
+out_has "the output could not be written"
+current="man solve stops at the next command"; : >"$T/err"
+"$S" man solve >"$T/out" 2>"$T/err"
+if grep -qx '   fk' "$T/out"; then fail "it runs into fk"; else pass; fi
+run "man no-such-topic" 2 $NUL "$S" man no-such-topic
+err_has "man: no topic 'no-such-topic'"
+err_has "'EXIT STATUS'"
+run "man two topics" 2 $NUL "$S" man solve fk
+run "help man" 0 $NUL "$S" help man
+out_has "usage: swarmik man [TOPIC]"
+
 t_end
