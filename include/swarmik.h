@@ -20,5 +20,6 @@
 #include "swarmik/ik.h"
 #include "swarmik/refine.h"
 #include "swarmik/testfn.h"
+#include "swarmik/orient.h"
 
 #endif /* SWARMIK_H */

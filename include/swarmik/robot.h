@@ -159,4 +159,7 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
  */
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
 
+/* 1 when point p[3] lies beyond that bound (no pose reaches it), else 0. */
+int swarmik_robot_beyond_reach(const swarmik_robot *robot, const swarmik_real p[3]);
+
 #endif /* SWARMIK_ROBOT_H */

@@ -386,12 +386,7 @@ void swarmik_ik_use_libm(swarmik_problem *problem)
 
 swarmik_ik_verdict swarmik_ik_judge(const swarmik_ik *ik, swarmik_real error, swarmik_real tol)
 {
-    swarmik_real center[3], radius, dx, dy, dz;
-    swarmik_robot_reach(ik->robot, center, &radius);
-    dx = ik->target[0] - center[0];
-    dy = ik->target[1] - center[1];
-    dz = ik->target[2] - center[2];
-    if (dx * dx + dy * dy + dz * dz > radius * radius)
+    if (swarmik_robot_beyond_reach(ik->robot, ik->target))
         return SWARMIK_IK_UNREACHABLE;
     if (tol > 0 && !(error <= tol))
         return SWARMIK_IK_NOT_CONVERGED;

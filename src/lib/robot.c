@@ -432,3 +432,10 @@ void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swa
         center[i] = robot->reach_center[i];
     *radius = robot->reach_radius;
 }
+
+int swarmik_robot_beyond_reach(const swarmik_robot *robot, const swarmik_real p[3])
+{
+    swarmik_real dx = p[0] - robot->reach_center[0], dy = p[1] - robot->reach_center[1];
+    swarmik_real dz = p[2] - robot->reach_center[2], r = robot->reach_radius;
+    return dx * dx + dy * dy + dz * dz > r * r;
+}
