@@ -46,7 +46,7 @@ demo-run: $(CLI)
 	fi
 
 plots:
-	@sh mk/deps.sh plots
+	@sh mk/deps.sh plan plots && sh mk/deps.sh plots
 	@RESULTS=$(RESULTS) sh scripts/plots.sh
 
 demo-test: $(CLI) $(VALIDATE)

@@ -28,7 +28,7 @@ SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86:log_path=
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG)
 
 sanitize: deps-test
-	@sh mk/deps.sh fuzz
+	@sh mk/deps.sh plan fuzz && sh mk/deps.sh fuzz
 	@rm -rf $(SANITIZE_O)/reports && mkdir -p $(SANITIZE_O)/reports
 	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=double CC=$(SANITIZE_CC) \
 	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
@@ -55,7 +55,7 @@ loops:
 	@tail -1 $(O)/loops.txt; echo "loops: the list is in $(O)/loops.txt"
 
 cppcheck:
-	@sh mk/deps.sh analyze
+	@sh mk/deps.sh plan analyze && sh mk/deps.sh analyze
 	@for r in DOUBLE FLOAT; do \
 	    echo "cppcheck (SWARMIK_REAL_$$r)"; \
 	    cppcheck $(CPPCHECK_FLAGS) $(ANALYZE_INC) -DSWARMIK_REAL_$$r \
@@ -67,7 +67,7 @@ cppcheck:
 # between translation units).  It prints "N warnings generated" for the
 # suppressed system-header noise; drop those lines, keep its exit status.
 clang-tidy:
-	@sh mk/deps.sh analyze
+	@sh mk/deps.sh plan analyze && sh mk/deps.sh analyze
 	@for r in DOUBLE FLOAT; do \
 	    echo "clang-tidy (SWARMIK_REAL_$$r)"; \
 	    for f in $(ANALYZE_SRC); do \
@@ -153,7 +153,7 @@ fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 FUZZ_REALS ?= double float
 
 fuzz:
-	@sh mk/deps.sh fuzz
+	@sh mk/deps.sh plan fuzz && sh mk/deps.sh fuzz
 	@for r in $(FUZZ_REALS); do \
 	    case $$r in double|float) ;; *) echo "fuzz: FUZZ_REALS: '$$r' is not double or float"; exit 2;; esac; \
 	    $(MAKE) --no-print-directory O=$(FUZZ_O) REAL=$$r CC=clang \
@@ -197,7 +197,7 @@ VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
 MEMCHECK_REALS ?= double float
 
 memcheck:
-	@sh mk/deps.sh memcheck
+	@sh mk/deps.sh plan memcheck && sh mk/deps.sh memcheck
 	@for r in $(MEMCHECK_REALS); do \
 	    case $$r in double|float) ;; *) echo "memcheck: MEMCHECK_REALS: '$$r' is not double or float"; exit 2;; esac; \
 	    $(MAKE) --no-print-directory O=$(MEMCHECK_O) REAL=$$r CFLAGS='-O1 -g' memcheck-one || exit 1; \

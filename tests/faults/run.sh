@@ -589,7 +589,26 @@ if command -v make >/dev/null 2>&1; then
     MAKEFLAGS= make -s -C "$ROOT" -n -B O="$T/mk" REAL=double CFLAGS=-DSWARMIK_LINK_MARK cli >"$T/mk.txt" 2>&1
     check "the link of swarmik lacks CFLAGS" \
         sh -c "grep -- '-o $T/mk/swarmik ' '$T/mk.txt' | grep -q -- -DSWARMIK_LINK_MARK"
+    # compile lines: quiet by default, shown with V=1
+    current="make: compile lines quiet, V=1 shows them"
+    MAKEFLAGS= make --no-print-directory -C "$ROOT" O="$T/mq" REAL=double "$T/mq/obj/lib/rng.o" >"$T/mq.txt" 2>&1
+    check "a compile line shown without V=1: $(head -c 200 "$T/mq.txt")" sh -c "! grep -q 'rng\.c' '$T/mq.txt'"
+    check "the object was built" [ -s "$T/mq/obj/lib/rng.o" ]
+    rm -f "$T/mq/obj/lib/rng.o"
+    MAKEFLAGS= make --no-print-directory -C "$ROOT" O="$T/mq" REAL=double V=1 "$T/mq/obj/lib/rng.o" >"$T/mq.txt" 2>&1
+    check "V=1 shows the compile line" grep -q -- '-c src/lib/rng\.c' "$T/mq.txt"
 fi
+# make test says first what it may install, one line per group, and ends with one line
+current="mk/deps.sh plan"
+sh "$ROOT/mk/deps.sh" plan test kdl >"$T/out" 2>"$T/err"
+check "one line per group, saying why ($(head -c 200 "$T/out"))" \
+    [ "$(grep -c '^deps: \(test\|kdl\) - .*: \(installed\|missing\)' "$T/out")" -eq 2 ]
+printf 'a (double): 3 passed, 0 failed\n100%%: Checks: 5, Failures: 0, Errors: 0\nb: 2 passed, 1 failed\n' >"$T/log"
+current="make test's summary line"
+check "all passed: $(sh "$ROOT/mk/test_summary.sh" "$T/log" 0)" \
+    [ "$(sh "$ROOT/mk/test_summary.sh" "$T/log" 0)" = "make test: FAILED (exit 0): 3 suites ran, 11 checks, 1 failed (the FAIL lines above)" ]
+sed '$d' "$T/log" >"$T/log2"
+check "the one line" [ "$(sh "$ROOT/mk/test_summary.sh" "$T/log2" 0)" = "make test: 2 suites, 8 checks, 0 failed" ]
 
 # ---- unclear messages -------------------------------------------------------------
 printf 'x,y,z\n0.3\r,0.2,0.6\n' >"$T/cr.csv"
