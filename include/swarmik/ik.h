@@ -37,6 +37,17 @@ typedef enum swarmik_ik_mode {
  */
 #define SWARMIK_IK_ROT_WEIGHT 0.2
 
+/*
+ * The default acceptance tolerance, m for position and rad for rotation (the
+ * hybrid's default tol, the session's tol and tol_rot, the CLI's --tol and
+ * --tol-rot): 1e-9, or 1e-5 in float, about what its FK can resolve.
+ */
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_IK_TOL 1e-5
+#else
+#define SWARMIK_IK_TOL 1e-9
+#endif
+
 /* IK of one target.  Size: a robot pointer and 2*MAX_JOINTS+16 reals. */
 typedef struct swarmik_ik {
     const swarmik_robot *robot;
@@ -107,7 +118,9 @@ swarmik_real swarmik_ik_objective_fast(void *ctx, const swarmik_real q[], int di
 typedef enum swarmik_ik_verdict {
     SWARMIK_IK_OK = 0,            /* error <= tol (or no tolerance given, tol = 0) */
     SWARMIK_IK_NOT_CONVERGED = 1, /* error > tol */
-    SWARMIK_IK_UNREACHABLE = 2    /* the target lies beyond swarmik_robot_reach */
+    SWARMIK_IK_UNREACHABLE = 2,   /* the target lies beyond swarmik_robot_reach */
+    SWARMIK_IK_JUMP = 3           /* ok, but a joint moved farther than the request's
+                                     max_step from its start (session.h) */
 } swarmik_ik_verdict;
 
 /* The verdict on an answer with this error (m) for ik's target, tol 0: no criterion. */
@@ -123,7 +136,7 @@ swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[
                                      swarmik_real tol, swarmik_real tol_rot,
                                      swarmik_real *position, swarmik_real *rotation);
 
-/* "ok", "not_converged", "unreachable". */
+/* "ok", "not_converged", "unreachable", "jump"; "unknown" for any other value. */
 const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict);
 
 #endif /* SWARMIK_IK_H */

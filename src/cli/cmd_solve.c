@@ -1,6 +1,7 @@
 /*
  * cmd_solve.c - `swarmik solve`: targets x,y,z in, joint angles out (the
- * options are in solve_args.c, the solvers in the library: solver.h).
+ * options are in solve_args.c; each row is one request to the library's IK
+ * session, session.h, which owns every rule of a solve and its verdict).
  *
  * One row per target, each solved with the seed swarmik_seed_derive(seed, id),
  * so a row's answer does not depend on the rows around it (sharding gives
@@ -33,14 +34,12 @@ typedef struct solve_run {
     FILE *msg;                /* messages (stderr; NULL: none) */
     cli_table t;
     int xcol[3], id_col;
-    swarmik_ik_mode mode;     /* from the columns: position, pose (qx..qw) or axis (ax..az) */
     int ocol[4];              /* the orientation's columns */
     cli_out out;              /* the result rows */
     cli_out trace;            /* --trace FILE, when tracing */
     int tracing;
     uint64_t id;
-    /* paths: the current row's config (its start), and where starts come from */
-    swarmik_solver_config cfg;
+    swarmik_ik_request req;   /* the command's request; each row sets its target, start, seed */
     int with_dq;              /* rows have starts: the dq_deg column */
     int has_init;
     swarmik_real init[SWARMIK_MAX_JOINTS];  /* --init (radians) */
@@ -51,42 +50,63 @@ typedef struct solve_run {
     char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
     double flushed;           /* cli_clock when the rows were last handed on (--no-times) */
     double unflushed_s;       /* solving time since then */
-    swarmik_solver solver;    /* the current row's solve */
+    swarmik_ik_session session; /* the current row's solve */
 } solve_run;
 
+/* An output line being built: bad once anything did not fit. */
+typedef struct row_text {
+    char buf[8192];
+    size_t pos;
+    int bad;
+} row_text;
+
+/* ",v" and its kin: the next field of the line. */
+static void put_real(row_text *t, double v)
+{
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
+}
+
+static void put_long(row_text *t, long v)
+{
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_long(t->buf, sizeof t->buf, &t->pos, v);
+}
+
+/* The id and the solver's name: the first two fields. */
+static void put_head(row_text *t, uint64_t id, const char *solver, int refine)
+{
+    t->bad |= cli_put_u64(t->buf, sizeof t->buf, &t->pos, id);
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, solver);
+    if (refine)
+        t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, "+refine");
+}
+
 /* Joint values: degrees, metres for a prismatic joint. */
-static void put_angles(char *buf, size_t cap, size_t *pos, int *bad, const swarmik_robot *robot,
-                       const swarmik_real *x)
+static void put_angles(row_text *t, const swarmik_robot *robot, const swarmik_real *x)
 {
     int j;
-    for (j = 0; j < robot->n; j++) {
-        *bad |= cli_put_char(buf, cap, pos, ',');
-        *bad |= cli_put_real(buf, cap, pos, cli_joint_to_user(robot, j, x[j]));
-    }
+    for (j = 0; j < robot->n; j++)
+        put_real(t, cli_joint_to_user(robot, j, x[j]));
 }
 
 /* The trace hook: one row per iteration. */
 static int trace_row(void *ctx, const swarmik_result *r)
 {
     solve_run *run = ctx;
-    char row[8192];
-    size_t pos = 0;
-    int bad = 0;
-    bad |= cli_put_u64(row, sizeof row, &pos, run->id);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(run->a->config.kind));
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_real(row, sizeof row, &pos, (double)r->f);
-    put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
-    if (!run->a->no_times) {
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
-    }
-    bad |= cli_put_char(row, sizeof row, &pos, '\n');
-    if (!bad)
-        (void)cli_out_write(&run->trace, row, pos);
+    row_text t;
+    t.pos = 0;
+    t.bad = 0;
+    put_head(&t, run->id, swarmik_solver_name(run->req.solver), 0);
+    put_long(&t, r->iterations);
+    put_real(&t, (double)r->f);
+    put_angles(&t, run->robot, r->x);
+    if (!run->a->no_times)
+        put_real(&t, r->compute_time_s);
+    t.bad |= cli_put_char(t.buf, sizeof t.buf, &t.pos, '\n');
+    if (!t.bad)
+        (void)cli_out_write(&run->trace, t.buf, t.pos);
     return 0;
 }
 
@@ -108,14 +128,14 @@ static void write_headers(solve_run *run)
 {
     int j, n = run->robot->n;
     (void)cli_out_puts(&run->out, "id,solver,x,y,z");
-    if (run->mode == SWARMIK_IK_POSE)
+    if (run->req.mode == SWARMIK_IK_POSE)
         (void)cli_out_puts(&run->out, ",qx,qy,qz,qw");
-    else if (run->mode == SWARMIK_IK_AXIS)
+    else if (run->req.mode == SWARMIK_IK_AXIS)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
     (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s,status\n",
-                         run->mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
+                         run->req.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          run->with_dq ? ",dq_deg" : "");
     if (!run->tracing)
@@ -126,67 +146,22 @@ static void write_headers(solve_run *run)
     (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
 }
 
-/* The dq_deg field (empty without a start) and the status: jump beyond --max-step. */
-static void put_path_fields(const solve_run *run, const swarmik_solver_config *cfg,
-                            const swarmik_result *r, swarmik_ik_verdict v, char *row, size_t cap,
-                            size_t *pos, int *bad)
+/* The dq_deg field (empty without a start) and the status. */
+static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, row_text *t)
 {
-    swarmik_real dq = cfg->has_start ? swarmik_max_change(r->x, cfg->start, run->robot->n) : 0;
     double shown = 0;
     int j;
     /* in the output's units: degrees (metres for a prismatic joint) */
-    for (j = 0; j < run->robot->n && cfg->has_start; j++)
-        shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->x[j]) -
-                                 cli_joint_to_user(run->robot, j, cfg->start[j])));
+    for (j = 0; j < run->robot->n && r->has_start; j++)
+        shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->q[j]) -
+                                 cli_joint_to_user(run->robot, j, r->start[j])));
     if (run->with_dq) {
-        *bad |= cli_put_char(row, cap, pos, ',');
-        if (cfg->has_start)
-            *bad |= cli_put_real(row, cap, pos, shown);
+        t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+        if (r->has_start)
+            t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, shown);
     }
-    *bad |= cli_put_char(row, cap, pos, ',');
-    if (v == SWARMIK_IK_OK && cfg->has_start && cfg->kind == SWARMIK_SOLVER_HYBRID &&
-        cfg->u.hybrid.max_step > 0 && dq > cfg->u.hybrid.max_step)
-        *bad |= cli_put_str(row, cap, pos, "jump");
-    else
-        *bad |= cli_put_str(row, cap, pos, swarmik_ik_verdict_name(v));
-}
-
-/* The row's problem: position, pose or axis by the columns. */
-static swarmik_status make_problem(const solve_run *run, const swarmik_real target[3],
-                                   const swarmik_real orient[4], swarmik_ik *ik, swarmik_problem *problem)
-{
-    swarmik_real w = (swarmik_real)run->a->rot_weight;
-    if (run->mode == SWARMIK_IK_POSE)
-        return swarmik_ik_init_pose(ik, run->robot, target, orient, w, problem);
-    if (run->mode == SWARMIK_IK_AXIS)
-        return swarmik_ik_init_axis(ik, run->robot, target, orient, w, problem);
-    return swarmik_ik_init(ik, run->robot, target, problem);
-}
-
-/*
- * The solver's stop tolerance for this row: with --stop-at-tol (and always
- * for the hybrid, whose budget is one of restarts) the objective value at
- * which both acceptance tolerances hold; else 0, the whole budget.  The
- * hybrid's attempts on pose targets start from its initial population.
- */
-static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_config *cfg)
-{
-    swarmik_real stop = swarmik_ik_objective_tol(ik, (swarmik_real)run->a->tol,
-                                                 (swarmik_real)run->a->tol_rot);
-    if (cfg->kind == SWARMIK_SOLVER_HYBRID)
-        cfg->u.hybrid.tol = stop;
-    /* Pose and axis targets: the swarm's initial population alone picks the start of
-     * each attempt (mk/bench_pose.sh: a cycle costs more than it finds in 6-D). */
-    if (cfg->kind == SWARMIK_SOLVER_HYBRID && ik->mode != SWARMIK_IK_POSITION) {
-        cfg->u.hybrid.swarm.max_cycles = 0;
-        /* near a wrist singularity LM converges linearly: give it room (a converging
-         * attempt stops at the tolerance; a stuck one at the damping limit) */
-        cfg->u.hybrid.refine.max_iterations = 200;
-    }
-    else if (cfg->kind == SWARMIK_SOLVER_PSO)
-        cfg->u.pso.tol = run->a->stop_at_tol ? stop : 0;
-    else
-        cfg->u.abc.tol = run->a->stop_at_tol ? stop : 0;
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, swarmik_ik_verdict_name(r->verdict));
 }
 
 /*
@@ -196,10 +171,10 @@ static void set_stop(const solve_run *run, const swarmik_ik *ik, swarmik_solver_
  * input (cli_reader_direct), but not with a write(2) per row, which costs as
  * much as a fast row's solve.
  */
-static void hand_on(solve_run *run, const swarmik_result *r)
+static void hand_on(solve_run *run, double compute_time_s)
 {
-    if (r->compute_time_s >= 0) {
-        run->unflushed_s += r->compute_time_s;
+    if (compute_time_s >= 0) {
+        run->unflushed_s += compute_time_s;
     } else {
         double now = cli_clock(NULL);
         run->unflushed_s = now - run->flushed;
@@ -212,82 +187,51 @@ static void hand_on(solve_run *run, const swarmik_result *r)
     run->unflushed_s = 0;
 }
 
-/* Solve the current row's target and write its output row. */
-static int solve_target(solve_run *run, const swarmik_real target[3], const swarmik_real orient[4])
+/* Solve the current row's request and write its output row. */
+static int solve_target(solve_run *run)
 {
-    swarmik_solver_config cfg = run->cfg; /* with the row's start */
-    const swarmik_result *r;
-    swarmik_hooks hooks;
-    swarmik_problem problem;
-    swarmik_ik ik;
-    swarmik_ik_verdict verdict;
-    swarmik_real pos_err, rot_err;
-    char row[8192];
-    size_t pos = 0;
-    int bad = 0, k;
-    swarmik_status st = make_problem(run, target, orient, &ik, &problem);
+    const swarmik_ik_request *q = &run->req;
+    const swarmik_ik_result *r;
+    row_text t;
+    int k, n_orient = q->mode == SWARMIK_IK_POSE ? 4 : q->mode == SWARMIK_IK_AXIS ? 3 : 0;
+    swarmik_status st = swarmik_ik_session_init(&run->session, run->robot, q);
     if (st == SWARMIK_OK)
-        set_stop(run, &ik, &cfg);
-    hooks.clock = run->a->no_times ? NULL : cli_clock;
-    hooks.clock_ctx = NULL;
-    hooks.trace = run->tracing ? trace_row : watch_signals;
-    hooks.trace_ctx = run;
-    if (st == SWARMIK_OK)
-        st = swarmik_solver_init(&run->solver, &cfg, &problem,
-                                 swarmik_seed_derive(run->a->seed, run->id), &hooks);
-    if (st == SWARMIK_OK)
-        st = swarmik_solver_run(&run->solver) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
+        st = swarmik_ik_session_run(&run->session) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
     if (st != SWARMIK_OK) {
         cli_reader_report(&run->t.in, run->t.in.line, "cannot solve this target: %s",
                    swarmik_status_name(st));
         return -1;
     }
-    r = swarmik_solver_result(&run->solver);
-    verdict = swarmik_ik_assess(&ik, r->x, r->f, (swarmik_real)run->a->tol, (swarmik_real)run->a->tol_rot,
-                                &pos_err, &rot_err);
-    bad |= cli_put_u64(row, sizeof row, &pos, run->id);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_str(row, sizeof row, &pos, swarmik_solver_name(cfg.kind));
-    if (cfg.refine)
-        bad |= cli_put_str(row, sizeof row, &pos, "+refine");
-    for (k = 0; k < 3; k++) {
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, (double)target[k]);
-    }
-    for (k = 0; k < (run->mode == SWARMIK_IK_POSE ? 4 : run->mode == SWARMIK_IK_AXIS ? 3 : 0); k++) {
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, (double)orient[k]);
-    }
-    put_angles(row, sizeof row, &pos, &bad, run->robot, r->x);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_real(row, sizeof row, &pos, (double)pos_err);
-    if (run->mode != SWARMIK_IK_POSITION) {
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, (double)rot_err);
-    }
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_long(row, sizeof row, &pos, r->iterations);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_long(row, sizeof row, &pos, r->best_iteration);
-    bad |= cli_put_char(row, sizeof row, &pos, ',');
-    bad |= cli_put_long(row, sizeof row, &pos, r->evaluations);
+    r = swarmik_ik_session_result(&run->session);
+    t.pos = 0;
+    t.bad = 0;
+    put_head(&t, run->id, swarmik_solver_name(q->solver), q->refine);
+    for (k = 0; k < 3; k++)
+        put_real(&t, (double)q->position[k]);
+    for (k = 0; k < n_orient; k++)
+        put_real(&t, (double)q->orientation[k]);
+    put_angles(&t, run->robot, r->q);
+    put_real(&t, (double)r->error);
+    if (q->mode != SWARMIK_IK_POSITION)
+        put_real(&t, (double)r->rot_error);
+    put_long(&t, r->iterations);
+    put_long(&t, r->best_iteration);
+    put_long(&t, r->evaluations);
     if (!run->a->no_times) {
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, r->solution_time_s);
-        bad |= cli_put_char(row, sizeof row, &pos, ',');
-        bad |= cli_put_real(row, sizeof row, &pos, r->compute_time_s);
+        put_real(&t, r->solution_time_s);
+        put_real(&t, r->compute_time_s);
     }
-    put_path_fields(run, &cfg, r, verdict, row, sizeof row, &pos, &bad);
-    bad |= cli_put_char(row, sizeof row, &pos, '\n');
-    if (bad) {
+    put_path_fields(run, r, &t);
+    t.bad |= cli_put_char(t.buf, sizeof t.buf, &t.pos, '\n');
+    if (t.bad) {
         cli_reader_report(&run->t.in, run->t.in.line, "output row too long");
         return -1;
     }
-    (void)cli_out_write(&run->out, row, pos);
-    hand_on(run, r);
+    (void)cli_out_write(&run->out, t.buf, t.pos);
+    hand_on(run, r->compute_time_s);
     if (run->a->follow) {
         for (k = 0; k < run->robot->n; k++)
-            run->prev[k] = r->x[k];
+            run->prev[k] = r->q[k];
         run->have_prev = 1;
     }
     return 0;
@@ -316,13 +260,12 @@ static int row_start_columns(solve_run *run, swarmik_real q[])
 }
 
 /*
- * The current row's start into run->cfg: its q columns (--row-starts), the
- * previous answer (--follow, unless the `path` value changed), --init, or
- * none.  0, or -1 after a message.
+ * The current row's start into the request: its q columns (--row-starts),
+ * the previous answer (--follow, unless the `path` value changed), --init,
+ * or none (the session takes it into the limits).  0, or -1 after a message.
  */
 static int row_start(solve_run *run)
 {
-    swarmik_solver_config *c = &run->cfg;
     swarmik_real q[SWARMIK_MAX_JOINTS];
     const swarmik_real *from = NULL;
     int j;
@@ -343,31 +286,24 @@ static int row_start(solve_run *run)
     }
     if (from == NULL && run->has_init)
         from = run->init;
-    c->has_start = from != NULL;
-    for (j = 0; j < run->robot->n && from != NULL; j++) /* within the limits: the library's rule */
-        c->start[j] = from[j] < run->robot->joint[j].qmin   ? run->robot->joint[j].qmin
-                      : from[j] > run->robot->joint[j].qmax ? run->robot->joint[j].qmax
-                                                            : from[j];
-    /* without a start: no nearest, no step bound (the row is solved cold) */
-    c->prefer = c->has_start || run->a->config.prefer != SWARMIK_PREFER_NEAREST
-                    ? run->a->config.prefer : SWARMIK_PREFER_NONE;
-    if (c->kind == SWARMIK_SOLVER_HYBRID)
-        c->u.hybrid.max_step = c->has_start ? run->a->config.u.hybrid.max_step : 0;
+    run->req.has_start = from != NULL;
+    for (j = 0; j < run->robot->n && from != NULL; j++)
+        run->req.start[j] = from[j];
     return 0;
 }
 
-/* How far from unit length a quaternion or axis may be (the issue's, and ROS's, tolerance). */
+/* How far from unit length a quaternion or axis may be (ROS's tolerance). */
 #define CLI_UNIT_TOL 1e-6
 
 /* The row's quaternion or axis, checked for unit length: 0, or -1 after a message. */
 static int parse_orientation(solve_run *run, swarmik_real orient[4])
 {
     static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", ""}};
-    int k, n = run->mode == SWARMIK_IK_POSE ? 4 : 3, which = run->mode == SWARMIK_IK_POSE ? 0 : 1;
+    int k, n = run->req.mode == SWARMIK_IK_POSE ? 4 : 3, which = run->req.mode == SWARMIK_IK_POSE ? 0 : 1;
     double v[4] = {0, 0, 0, 1}, norm = 0;
     orient[0] = orient[1] = orient[2] = 0;
     orient[3] = 1;
-    if (run->mode == SWARMIK_IK_POSITION)
+    if (run->req.mode == SWARMIK_IK_POSITION)
         return 0;
     for (k = 0; k < n; k++) {
         const char *f = run->t.fields[run->ocol[k]];
@@ -396,7 +332,6 @@ static int parse_orientation(solve_run *run, swarmik_real orient[4])
 static int solve_row(solve_run *run)
 {
     static const char *const axis[3] = {"x", "y", "z"};
-    swarmik_real target[3], orient[4];
     int k;
     run->id = (uint64_t)run->t.ordinal;
     if (run->id_col >= 0 && cli_parse_u64(run->t.fields[run->id_col], &run->id) != CLI_NUM_OK) {
@@ -418,11 +353,12 @@ static int solve_row(solve_run *run)
                        CLI_MAX_COORD);
             return -1;
         }
-        target[k] = (swarmik_real)v;
+        run->req.position[k] = (swarmik_real)v;
     }
-    if (parse_orientation(run, orient) != 0 || row_start(run) != 0)
+    if (parse_orientation(run, run->req.orientation) != 0 || row_start(run) != 0)
         return -1;
-    return solve_target(run, target, orient);
+    run->req.seed = swarmik_seed_derive(run->a->seed, run->id);
+    return solve_target(run);
 }
 
 /*
@@ -440,7 +376,7 @@ static int map_orientation(solve_run *run)
                 return -1;
             found[g] += col[g][k] >= 0;
         }
-    run->mode = SWARMIK_IK_POSITION;
+    run->req.mode = SWARMIK_IK_POSITION;
     if (found[0] > 0 && found[1] > 0) {
         cli_report(run->msg, run->t.in.name, run->t.header_line,
                    "both an orientation (qx,qy,qz,qw) and a tool axis (ax,ay,az): give one of them");
@@ -459,7 +395,7 @@ static int map_orientation(solve_run *run)
             }
         for (k = 0; k < n; k++)
             run->ocol[k] = col[g][k];
-        run->mode = g == 0 ? SWARMIK_IK_POSE : SWARMIK_IK_AXIS;
+        run->req.mode = g == 0 ? SWARMIK_IK_POSE : SWARMIK_IK_AXIS;
     }
     return 0;
 }
@@ -644,8 +580,11 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->a = &a;
     run->robot = &robot;
     run->msg = msg;
-    run->cfg = a.config;
-    run->with_dq = a.config.has_start;
+    run->req = a.req; /* the mode from the columns, then each row's target, start and seed */
+    run->req.hooks.clock = a.no_times ? NULL : cli_clock;
+    run->req.hooks.trace = a.trace != NULL ? trace_row : watch_signals;
+    run->req.hooks.trace_ctx = run;
+    run->with_dq = a.req.has_start;
     if (a.init != NULL && parse_init(run, a.init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);
         free(run);

@@ -53,7 +53,8 @@ typedef struct cli_fk_args {
 int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen);
 
 typedef struct cli_solve_args {
-    swarmik_solver_config config;  /* the solver and its settings, checked by the library */
+    swarmik_ik_request req; /* the solver, its settings, tolerances and path rules (the rows
+                               fill in the target, the start and the seed) */
     uint64_t seed;
     const char *robot;
     const char *base, *tip; /* --base, --tip (URDF) */
@@ -62,24 +63,13 @@ typedef struct cli_solve_args {
     int no_times;
     int strict;
     int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
-    double tol;          /* --tol: acceptance, m (default CLI_TOL) */
-    double tol_rot;      /* --tol-rot: acceptance, rad (default CLI_TOL) */
-    double rot_weight;   /* --rot-weight: m per rad in the swarm objective of pose targets */
-    int stop_at_tol;     /* --stop-at-tol: abc, pso, gabc stop once the answer is ok */
-    /* paths (issue 13); config.has_start says whether rows have starts */
+    /* paths; req.has_start says whether rows have starts */
     const char *init;      /* --init Q1,...,QN (degrees), read against the robot in cmd_solve.c */
     int row_starts;        /* --row-starts: q1..qN columns are the rows' starts */
     int follow;            /* --follow: the previous answer is the next start */
-    const char *prefer;    /* --prefer, as given (NULL: the default), in config.prefer */
-    const char *max_step;  /* --max-step, as given, in config.u.hybrid.max_step */
+    const char *prefer;    /* --prefer, as given (NULL: the default), in req.prefer */
+    const char *max_step;  /* --max-step, as given, in req.max_step */
 } cli_solve_args;
-
-/* The default acceptance tolerances (m and rad): what float can resolve, else 1e-9. */
-#ifdef SWARMIK_REAL_FLOAT
-#define CLI_TOL 1e-5
-#else
-#define CLI_TOL 1e-9
-#endif
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);
 

@@ -4,7 +4,7 @@
  * To add a solve option: one line in solve_options[] (its name, which
  * solvers it tunes, the library config fields it sets) and, for a tuning
  * option, its handler (tune_*), which parses the value into the library's
- * swarmik_solver_config; then its line in cli_help_solve and swarmik.1.
+ * request (session.h); then its line in cli_help_solve and swarmik.1.
  * Tuning options are applied after the whole command line is read (the
  * solver may come last), in table order (so --pso-variant resets the PSO
  * constants before --c1 and the others override them); the library's
@@ -33,7 +33,7 @@ enum {
 #define K_SWARMS (K_ABC | K_GABC)
 #define K_ALL (K_ABC | K_PSO | K_GABC | K_HYBRID)
 
-typedef int (*tune_fn)(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+typedef int (*tune_fn)(swarmik_ik_request *req, const char *word, const char *arg, char *err,
                        size_t errlen);
 
 typedef struct solve_option {
@@ -43,18 +43,18 @@ typedef struct solve_option {
     const char *fields; /* the config fields it sets, ' '-separated (the check's verdict) */
 } solve_option;
 
-static int tune_pop(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_iters(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_limit(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_selection(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_variant(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_c1(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_c2(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_chi(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_wstart(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_wend(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
-static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_pop(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_iters(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_limit(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_selection(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_variant(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_c1(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_c2(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_chi(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_wstart(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_wend(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_vmax(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_refine(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
 
 static const solve_option solve_options[] = {
     {{"solver", 'a', 1, OPT_SOLVER}, 0, NULL, NULL},
@@ -85,7 +85,7 @@ static const solve_option solve_options[] = {
     {{"quiet", 'q', 0, OPT_QUIET}, 0, NULL, NULL},
     {{"help", 'h', 0, OPT_HELP}, 0, NULL, NULL},
     {{"version", 'V', 0, OPT_VERSION}, 0, NULL, NULL},
-    /* paths (issue 13): checked together in path_rules, the --init values in cmd_solve.c */
+    /* paths: checked together in path_rules, the --init values in cmd_solve.c */
     {{"init", 0, 1, OPT_INIT}, 0, NULL, NULL},
     {{"row-starts", 0, 0, OPT_ROW_STARTS}, 0, NULL, NULL},
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
@@ -149,7 +149,7 @@ void cli_help_solve(FILE *out)
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
             "                       for every iteration (0 = initial population; the\n"
             "                       hybrid: one row per attempt) to FILE\n",
-            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, CLI_TOL, CLI_TOL, SWARMIK_IK_ROT_WEIGHT);
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, SWARMIK_IK_TOL, SWARMIK_IK_TOL, SWARMIK_IK_ROT_WEIGHT);
     fputs(
             "\n"
             "Paths (each row starts where the arm is; see swarmik(1), PATHS):\n"
@@ -220,46 +220,46 @@ static int saturate(long v)
     return v > SWARMIK_MAX_POP ? SWARMIK_MAX_POP + 1 : (int)v;
 }
 
-static int tune_pop(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_pop(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
     long v;
     if (parse_count(word, arg, 1, &v, err, errlen) != 0)
         return -1;
-    if (cfg->kind == SWARMIK_SOLVER_PSO)
-        cfg->u.pso.particles = saturate(v);
-    else if (cfg->kind == SWARMIK_SOLVER_HYBRID)
-        cfg->u.hybrid.swarm.colony = saturate(v);
+    if (req->solver == SWARMIK_SOLVER_PSO)
+        req->pso.particles = saturate(v);
+    else if (req->solver == SWARMIK_SOLVER_HYBRID)
+        req->hybrid.swarm.colony = saturate(v);
     else
-        cfg->u.abc.colony = saturate(v);
+        req->abc.colony = saturate(v);
     return 0;
 }
 
-static int tune_iters(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_iters(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
     long v;
     if (parse_count(word, arg, 0, &v, err, errlen) != 0)
         return -1;
-    if (cfg->kind == SWARMIK_SOLVER_PSO)
-        cfg->u.pso.max_iterations = v;
-    else if (cfg->kind == SWARMIK_SOLVER_HYBRID)
-        cfg->u.hybrid.max_attempts = v;
+    if (req->solver == SWARMIK_SOLVER_PSO)
+        req->pso.max_iterations = v;
+    else if (req->solver == SWARMIK_SOLVER_HYBRID)
+        req->hybrid.max_attempts = v;
     else
-        cfg->u.abc.max_cycles = v;
+        req->abc.max_cycles = v;
     return 0;
 }
 
-static int tune_limit(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_limit(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_count(word, arg, 0, &cfg->u.abc.limit, err, errlen);
+    return parse_count(word, arg, 0, &req->abc.limit, err, errlen);
 }
 
-static int tune_selection(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+static int tune_selection(swarmik_ik_request *req, const char *word, const char *arg, char *err,
                           size_t errlen)
 {
     if (strcmp(arg, "karaboga") == 0)
-        cfg->u.abc.selection = SWARMIK_ABC_SELECT_KARABOGA;
+        req->abc.selection = SWARMIK_ABC_SELECT_KARABOGA;
     else if (strcmp(arg, "roulette") == 0)
-        cfg->u.abc.selection = SWARMIK_ABC_SELECT_ROULETTE;
+        req->abc.selection = SWARMIK_ABC_SELECT_ROULETTE;
     else {
         snprintf(err, errlen, "%.30s '%.40s': expected karaboga or roulette", word, arg);
         return -1;
@@ -267,13 +267,13 @@ static int tune_selection(swarmik_solver_config *cfg, const char *word, const ch
     return 0;
 }
 
-static int tune_variant(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+static int tune_variant(swarmik_ik_request *req, const char *word, const char *arg, char *err,
                         size_t errlen)
 {
     if (strcmp(arg, "constriction") == 0)
-        swarmik_pso_config_default(&cfg->u.pso);
+        swarmik_pso_config_default(&req->pso);
     else if (strcmp(arg, "inertia") == 0)
-        swarmik_pso_config_inertia(&cfg->u.pso);
+        swarmik_pso_config_inertia(&req->pso);
     else {
         snprintf(err, errlen, "%.30s '%.40s': expected constriction or inertia", word, arg);
         return -1;
@@ -281,44 +281,44 @@ static int tune_variant(swarmik_solver_config *cfg, const char *word, const char
     return 0;
 }
 
-static int tune_c1(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_c1(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.c1, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.c1, err, errlen);
 }
 
-static int tune_c2(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_c2(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.c2, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.c2, err, errlen);
 }
 
-static int tune_chi(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_chi(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.chi, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.chi, err, errlen);
 }
 
-static int tune_wstart(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+static int tune_wstart(swarmik_ik_request *req, const char *word, const char *arg, char *err,
                        size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.w_start, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.w_start, err, errlen);
 }
 
-static int tune_wend(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_wend(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.w_end, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.w_end, err, errlen);
 }
 
-static int tune_vmax(swarmik_solver_config *cfg, const char *word, const char *arg, char *err, size_t errlen)
+static int tune_vmax(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
 {
-    return parse_nonneg(word, arg, &cfg->u.pso.vmax_frac, err, errlen);
+    return parse_nonneg(word, arg, &req->pso.vmax_frac, err, errlen);
 }
 
-static int tune_refine(swarmik_solver_config *cfg, const char *word, const char *arg, char *err,
+static int tune_refine(swarmik_ik_request *req, const char *word, const char *arg, char *err,
                        size_t errlen)
 {
     (void)word, (void)arg;
     if (errlen > 0)
         err[0] = '\0'; /* a flag: nothing can be wrong with it */
-    cfg->refine = 1;
+    req->refine = 1;
     return 0;
 }
 
@@ -369,7 +369,7 @@ static int check_config(const cli_solve_args *a, const char *const value[], char
 {
     swarmik_config_fault fault = {NULL, NULL};
     const solve_option *o;
-    if (swarmik_solver_config_check(&a->config, &fault) == SWARMIK_OK)
+    if (swarmik_ik_request_check(&a->req, &fault) == SWARMIK_OK)
         return 0;
     o = option_of_field(fault.field);
     if (o != NULL && value[o - solve_options] != NULL)
@@ -377,7 +377,7 @@ static int check_config(const cli_solve_args *a, const char *const value[], char
                  fault.field, fault.rule);
     else
         snprintf(err, errlen, "the %s settings are not valid: %s must be %s",
-                 swarmik_solver_name(a->config.kind), fault.field != NULL ? fault.field : "config",
+                 swarmik_solver_name(a->req.solver), fault.field != NULL ? fault.field : "config",
                  fault.rule);
     return -1;
 }
@@ -385,32 +385,34 @@ static int check_config(const cli_solve_args *a, const char *const value[], char
 /* Every tuning option given, in table order: refused if it does not tune this solver. */
 static int apply_tuning(cli_solve_args *a, const char *const value[], char *err, size_t errlen)
 {
-    const char *name = swarmik_solver_name(a->config.kind);
+    const char *name = swarmik_solver_name(a->req.solver);
     int k;
     for (k = 0; k < N_OPTIONS; k++) {
         const solve_option *o = &solve_options[k];
         char word[40];
         if (value[k] == NULL || o->tune == NULL)
             continue;
-        if (!(o->solvers & (1u << a->config.kind))) {
+        if (!(o->solvers & (1u << a->req.solver))) {
             snprintf(err, errlen, "--%s does not apply to --solver %s", o->opt.name, name);
             return -1;
         }
         snprintf(word, sizeof word, "--%s", o->opt.name);
-        if (o->tune(&a->config, word, value[k], err, errlen) != 0)
+        if (o->tune(&a->req, word, value[k], err, errlen) != 0)
             return -1;
     }
     return 0;
 }
 
 /* A tolerance or weight: finite, >= 0 (> 0 when positive is set). */
-static int parse_setting(const cli_opts *s, int positive, double *out, char *err, size_t errlen)
+static int parse_setting(const cli_opts *s, int positive, swarmik_real *out, char *err, size_t errlen)
 {
-    if (cli_parse_real(s->arg, out) != CLI_NUM_OK || *out < 0 || (positive && !(*out > 0))) {
+    double v;
+    if (cli_parse_real(s->arg, &v) != CLI_NUM_OK || v < 0 || (positive && !(v > 0))) {
         snprintf(err, errlen, "%.30s '%.40s': expected a finite number %s 0", s->word, s->arg,
                  positive ? ">" : ">=");
         return -1;
     }
+    *out = (swarmik_real)v;
     return 0;
 }
 
@@ -425,9 +427,9 @@ static int check_variant(const cli_solve_args *a, const char *const value[], cha
         {OPT_CHI, SWARMIK_PSO_CONSTRICTION}, {OPT_WSTART, SWARMIK_PSO_INERTIA},
         {OPT_WEND, SWARMIK_PSO_INERTIA}
     };
-    swarmik_pso_variant v = a->config.u.pso.variant;
+    swarmik_pso_variant v = a->req.pso.variant;
     size_t i;
-    if (a->config.kind != SWARMIK_SOLVER_PSO)
+    if (a->req.solver != SWARMIK_SOLVER_PSO)
         return 0;
     for (i = 0; i < sizeof only / sizeof only[0]; i++) {
         const solve_option *o = option_with_id(only[i].id);
@@ -446,12 +448,12 @@ static int check_variant(const cli_solve_args *a, const char *const value[], cha
 static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
 {
     switch (id) {
-    case OPT_TOL: return parse_setting(s, 0, &a->tol, err, errlen);
-    case OPT_TOL_ROT: return parse_setting(s, 0, &a->tol_rot, err, errlen);
-    case OPT_ROT_WEIGHT: return parse_setting(s, 1, &a->rot_weight, err, errlen);
-    case OPT_STOP_AT_TOL: a->stop_at_tol = 1; return 0;
+    case OPT_TOL: return parse_setting(s, 0, &a->req.tol, err, errlen);
+    case OPT_TOL_ROT: return parse_setting(s, 0, &a->req.tol_rot, err, errlen);
+    case OPT_ROT_WEIGHT: return parse_setting(s, 1, &a->req.rot_weight, err, errlen);
+    case OPT_STOP_AT_TOL: a->req.stop_at_tol = 1; return 0;
     case OPT_SOLVER:
-        if (swarmik_solver_find(s->arg, &a->config.kind) != SWARMIK_OK) {
+        if (swarmik_solver_find(s->arg, &a->req.solver) != SWARMIK_OK) {
             unknown_solver(s->arg, err, errlen);
             return -1;
         }
@@ -505,14 +507,14 @@ static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t er
  * The path options together (the --init values need the robot: cmd_solve.c).
  * Rows get a start from --init, --follow or --row-starts; the preference
  * defaults to nearest when they do and the solver refines (the hybrid, or
- * --refine), else none.  The config then says has_start 1 (the rows fill
+ * --refine), else none.  The request then says has_start 1 (the rows fill
  * the start in; a row without one clears it) so the library's check sees
  * the combination the rows will have.
  */
 static int path_rules(cli_solve_args *a, char *err, size_t errlen)
 {
-    swarmik_solver_config *c = &a->config;
-    int hybrid = c->kind == SWARMIK_SOLVER_HYBRID, refines = hybrid || c->refine;
+    swarmik_ik_request *r = &a->req;
+    int hybrid = r->solver == SWARMIK_SOLVER_HYBRID, refines = hybrid || r->refine;
     int starts = a->init != NULL || a->follow || a->row_starts;
     swarmik_prefer p = starts && refines ? SWARMIK_PREFER_NEAREST : SWARMIK_PREFER_NONE;
     double step;
@@ -549,10 +551,10 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
             snprintf(err, errlen, "--max-step needs a start: --init, --follow or --row-starts");
             return -1;
         }
-        c->u.hybrid.max_step = swarmik_deg2rad((swarmik_real)step);
+        r->max_step = swarmik_deg2rad((swarmik_real)step);
     }
-    c->has_start = starts;
-    c->prefer = p;
+    r->has_start = starts;
+    r->prefer = p;
     return 0;
 }
 
@@ -564,10 +566,7 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
     int id, k, rc = CLI_PARSE_OK;
     memset(a, 0, sizeof *a);
     a->seed = 1;
-    a->tol = CLI_TOL;
-    a->tol_rot = CLI_TOL;
-    a->rot_weight = SWARMIK_IK_ROT_WEIGHT;
-    a->config.kind = SWARMIK_SOLVER_ABC;
+    swarmik_ik_request_default(&a->req, SWARMIK_SOLVER_ABC); /* --solver sets req.solver */
     for (k = 0; k < N_OPTIONS; k++) {
         opts[k] = solve_options[k].opt;
         value[k] = NULL;
@@ -589,7 +588,6 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         if (k > 0)
             return rc;
     }
-    swarmik_solver_config_default(&a->config, a->config.kind);
     if (apply_tuning(a, value, err, errlen) != 0 || check_variant(a, value, err, errlen) != 0 ||
         path_rules(a, err, errlen) != 0 ||
         check_config(a, value, err, errlen) != 0)

@@ -1,6 +1,7 @@
 /* hybrid.c - a small swarm, the problem's local refinement, restarts (hybrid.h). */
 #include <stddef.h>
 #include "swarmik/hybrid.h"
+#include "swarmik/ik.h"
 #include "solver_internal.h"
 #include "rmath.h"
 
@@ -14,11 +15,7 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->swarm.colony = 10;
     cfg->swarm.max_cycles = 1;
     swarmik_refine_config_default(&cfg->refine);
-#ifdef SWARMIK_REAL_FLOAT
-    cfg->tol = SWARMIK_R(1e-5);
-#else
-    cfg->tol = SWARMIK_R(1e-9);
-#endif
+    cfg->tol = SWARMIK_R(SWARMIK_IK_TOL);
     cfg->max_attempts = 200;
     cfg->max_evaluations = 0;
     cfg->has_start = 0;

@@ -404,6 +404,7 @@ const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict)
     case SWARMIK_IK_OK: return "ok";
     case SWARMIK_IK_NOT_CONVERGED: return "not_converged";
     case SWARMIK_IK_UNREACHABLE: return "unreachable";
+    case SWARMIK_IK_JUMP: return "jump";
     }
     return "unknown";
 }

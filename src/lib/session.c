@@ -1,0 +1,250 @@
+/* session.c - one IK request solved and judged (session.h): the rules of a solve. */
+#include <stddef.h>
+#include "swarmik/session.h"
+#include "rmath.h"
+#include "solver_internal.h"
+
+/* Refinement iterations of the hybrid's attempts on pose and axis targets (session.h). */
+#define POSE_REFINE_ITERATIONS 200
+
+void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kind)
+{
+    swarmik_solver_config cfg;
+    int j;
+    swarmik_solver_config_default(&cfg, kind);
+    req->mode = SWARMIK_IK_POSITION;
+    for (j = 0; j < 3; j++)
+        req->position[j] = 0;
+    req->orientation[0] = req->orientation[1] = req->orientation[2] = 0;
+    req->orientation[3] = 1;
+    req->tol = SWARMIK_R(SWARMIK_IK_TOL);
+    req->tol_rot = SWARMIK_R(SWARMIK_IK_TOL);
+    req->rot_weight = SWARMIK_R(SWARMIK_IK_ROT_WEIGHT);
+    req->stop_at_tol = 0;
+    req->has_start = 0;
+    for (j = 0; j < SWARMIK_MAX_JOINTS; j++)
+        req->start[j] = 0;
+    req->prefer = SWARMIK_PREFER_NONE;
+    req->max_step = 0;
+    req->solver = cfg.kind;
+    swarmik_abc_config_default(&req->abc);
+    swarmik_pso_config_default(&req->pso);
+    swarmik_hybrid_config_default(&req->hybrid);
+    req->refine = 0;
+    swarmik_refine_config_default(&req->refine_cfg);
+    req->seed = 1;
+    req->hooks.clock = NULL;
+    req->hooks.clock_ctx = NULL;
+    req->hooks.trace = NULL;
+    req->hooks.trace_ctx = NULL;
+}
+
+/* A tolerance: finite and >= 0. */
+static int valid_tol(swarmik_real t)
+{
+    return r_finite(t) && t >= 0;
+}
+
+/*
+ * The solver's config for req: the chosen kind's settings, the stop value
+ * and the path rules (a cold solve drops NEAREST and max_step).  stop is
+ * the objective value at which the request is ok; start[n] the start as
+ * used (read when req->has_start); pose: the target is a pose or an axis.
+ */
+static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int pose,
+                          const swarmik_real start[], int n, swarmik_solver_config *cfg)
+{
+    swarmik_real stop_swarm = req->stop_at_tol ? stop : 0;
+    int j;
+    cfg->kind = req->solver;
+    switch (req->solver) {
+    case SWARMIK_SOLVER_PSO:
+        cfg->u.pso = req->pso;
+        cfg->u.pso.tol = stop_swarm;
+        break;
+    case SWARMIK_SOLVER_HYBRID:
+        cfg->u.hybrid = req->hybrid;
+        cfg->u.hybrid.tol = stop; /* its budget is one of restarts: it always stops */
+        if (pose) {
+            cfg->u.hybrid.swarm.max_cycles = 0;
+            cfg->u.hybrid.refine.max_iterations = POSE_REFINE_ITERATIONS;
+        }
+        cfg->u.hybrid.max_step = req->has_start ? req->max_step : 0;
+        break;
+    case SWARMIK_SOLVER_ABC:
+    case SWARMIK_SOLVER_GABC:
+    default:
+        cfg->u.abc = req->abc;
+        cfg->u.abc.variant = req->solver == SWARMIK_SOLVER_GABC ? SWARMIK_ABC_GBEST
+                                                                 : SWARMIK_ABC_STANDARD;
+        cfg->u.abc.tol = stop_swarm;
+        break;
+    }
+    cfg->refine = req->refine;
+    cfg->refine_cfg = req->refine_cfg;
+    cfg->has_start = req->has_start;
+    for (j = 0; j < SWARMIK_MAX_DIM; j++)
+        cfg->start[j] = req->has_start && j < n ? start[j] : 0;
+    cfg->prefer = req->has_start || req->prefer != SWARMIK_PREFER_NEAREST ? req->prefer
+                                                                          : SWARMIK_PREFER_NONE;
+}
+
+/* The request's own fields (the solver's are checked by swarmik_solver_config_check). */
+static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config_fault *fault)
+{
+    if (req->mode != SWARMIK_IK_POSITION && req->mode != SWARMIK_IK_POSE &&
+        req->mode != SWARMIK_IK_AXIS)
+        return swarmik_fault(fault, "mode", "a swarmik_ik_mode", SWARMIK_EINVAL);
+    if (!valid_tol(req->tol))
+        return swarmik_fault(fault, "tol", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
+    if (!valid_tol(req->tol_rot))
+        return swarmik_fault(fault, "tol_rot", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
+    if (!r_finite(req->rot_weight) || !(req->rot_weight > 0))
+        return swarmik_fault(fault, "rot_weight", "a finite number > 0", SWARMIK_EINVAL);
+    if (req->stop_at_tol != 0 && req->stop_at_tol != 1)
+        return swarmik_fault(fault, "stop_at_tol", "0 or 1", SWARMIK_EINVAL);
+    if (req->has_start != 0 && req->has_start != 1)
+        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
+    if (!valid_tol(req->max_step))
+        return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
+    if (req->max_step > 0 && req->solver != SWARMIK_SOLVER_HYBRID)
+        return swarmik_fault(fault, "max_step", "0 unless the solver is the hybrid",
+                             SWARMIK_EINVAL);
+    return SWARMIK_OK;
+}
+
+swarmik_status swarmik_ik_request_check(const swarmik_ik_request *req, swarmik_config_fault *fault)
+{
+    swarmik_solver_config cfg;
+    swarmik_status st;
+    if (req == NULL)
+        return swarmik_fault(fault, NULL, "a request", SWARMIK_EINVAL);
+    st = check_fields(req, fault);
+    if (st != SWARMIK_OK)
+        return st;
+    if (req->has_start && !r_all_finite(req->start, SWARMIK_MAX_JOINTS))
+        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    solver_config(req, req->tol, 0, req->start, SWARMIK_MAX_JOINTS, &cfg);
+    return swarmik_solver_config_check(&cfg, fault);
+}
+
+/* The problem of req's target. */
+static swarmik_status make_problem(swarmik_ik_session *s, const swarmik_ik_request *req)
+{
+    if (req->mode == SWARMIK_IK_POSE)
+        return swarmik_ik_init_pose(&s->ik, s->robot, req->position, req->orientation,
+                                    req->rot_weight, &s->problem);
+    if (req->mode == SWARMIK_IK_AXIS)
+        return swarmik_ik_init_axis(&s->ik, s->robot, req->position, req->orientation,
+                                    req->rot_weight, &s->problem);
+    return swarmik_ik_init(&s->ik, s->robot, req->position, &s->problem);
+}
+
+/*
+ * A start value within joint j's limits: clamped, or for a continuous joint
+ * the same angle in -pi..pi (its bounds).  Values within the limits are
+ * kept as they are (a NaN too: the solver's init refuses it).
+ */
+static swarmik_real start_within(const swarmik_robot *robot, int j, swarmik_real v)
+{
+    swarmik_real lo = robot->joint[j].qmin, hi = robot->joint[j].qmax;
+    if (!(v < lo || v > hi))
+        return v;
+    if (robot->kind[j] & SWARMIK_JOINT_UNLIMITED) {
+        swarmik_real turn = 2 * R_PI, w = r_fmod(v, turn); /* in (-2 pi, 2 pi), exact */
+        if (w > R_PI)
+            w -= turn;
+        else if (w < -R_PI)
+            w += turn;
+        return w < lo ? lo : (w > hi ? hi : w); /* pi itself may round past the bound */
+    }
+    return v < lo ? lo : hi;
+}
+
+swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
+                                       const swarmik_ik_request *req)
+{
+    swarmik_solver_config cfg;
+    swarmik_status st;
+    int j, n;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    s->phase = 0; /* unusable until init succeeds */
+    if (robot == NULL || req == NULL)
+        return SWARMIK_EINVAL;
+    st = check_fields(req, NULL);
+    if (st != SWARMIK_OK)
+        return st;
+    s->robot = robot;
+    st = make_problem(s, req);
+    if (st != SWARMIK_OK)
+        return st;
+    n = robot->n;
+    s->result.n = n;
+    s->result.has_start = req->has_start;
+    for (j = 0; j < n; j++)
+        s->result.start[j] = req->has_start ? start_within(robot, j, req->start[j]) : 0;
+    solver_config(req, swarmik_ik_objective_tol(&s->ik, req->tol, req->tol_rot),
+                  req->mode != SWARMIK_IK_POSITION, s->result.start, n, &cfg);
+    s->tol = req->tol;
+    s->tol_rot = req->tol_rot;
+    s->max_step = cfg.kind == SWARMIK_SOLVER_HYBRID ? cfg.u.hybrid.max_step : 0;
+    st = swarmik_solver_init(&s->solver, &cfg, &s->problem, req->seed, &req->hooks);
+    if (st == SWARMIK_OK)
+        s->phase = 1;
+    return st;
+}
+
+/* The solver's answer, judged: the verdict, both errors, the move from the start. */
+static void judge(swarmik_ik_session *s)
+{
+    const swarmik_result *r = swarmik_solver_result(&s->solver);
+    swarmik_ik_result *out = &s->result;
+    int j;
+    for (j = 0; j < out->n; j++)
+        out->q[j] = r->x[j];
+    out->f = r->f;
+    out->verdict = swarmik_ik_assess(&s->ik, r->x, r->f, s->tol, s->tol_rot, &out->error,
+                                     &out->rot_error);
+    out->step = out->has_start ? swarmik_max_change(r->x, out->start, out->n) : 0;
+    if (out->verdict == SWARMIK_IK_OK && s->max_step > 0 && out->step > s->max_step)
+        out->verdict = SWARMIK_IK_JUMP;
+    out->iterations = r->iterations;
+    out->best_iteration = r->best_iteration;
+    out->evaluations = r->evaluations;
+    out->solution_time_s = r->solution_time_s;
+    out->compute_time_s = r->compute_time_s;
+    out->stop = r->stop;
+}
+
+swarmik_status swarmik_ik_session_step(swarmik_ik_session *s)
+{
+    swarmik_status st;
+    if (s == NULL || s->phase == 0)
+        return SWARMIK_EINVAL;
+    if (s->phase == 2)
+        return SWARMIK_DONE;
+    st = swarmik_solver_step(&s->solver);
+    if (st == SWARMIK_DONE) {
+        judge(s);
+        s->phase = 2;
+    }
+    return st;
+}
+
+swarmik_status swarmik_ik_session_run(swarmik_ik_session *s)
+{
+    swarmik_status st = SWARMIK_OK;
+    long guard;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    /* The solver stops within its own budget; the guard only makes the bound visible. */
+    for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS + 1 && st == SWARMIK_OK; guard++)
+        st = swarmik_ik_session_step(s);
+    return st;
+}
+
+const swarmik_ik_result *swarmik_ik_session_result(const swarmik_ik_session *s)
+{
+    return s != NULL && s->phase == 2 ? &s->result : NULL;
+}
