@@ -17,10 +17,8 @@
 #include "output.h"
 #include "progress.h"
 #include "robotfile.h"
+#include "solve_rows.h"
 #include "table.h"
-
-/* Targets farther out would overflow squared distances in float; no arm is this large. */
-#define CLI_MAX_COORD 1e15
 
 /* Rows done are handed on at least this often (seconds). */
 #define CLI_FLUSH_S 0.1
@@ -33,8 +31,7 @@ typedef struct solve_run {
     const swarmik_robot *robot;
     FILE *msg;                /* messages (stderr; NULL: none) */
     cli_table t;
-    int xcol[3], id_col;
-    int ocol[4];              /* the orientation's columns */
+    cli_solve_columns cols;   /* of the input */
     cli_out out;              /* the result rows */
     cli_out trace;            /* --trace FILE, when tracing */
     int tracing;
@@ -43,8 +40,6 @@ typedef struct solve_run {
     int with_dq;              /* rows have starts: the dq_deg column */
     int has_init;
     swarmik_real init[SWARMIK_MAX_JOINTS];  /* --init (radians) */
-    int qcol[SWARMIK_MAX_JOINTS];           /* --row-starts: the q1..qN columns */
-    int path_col;                           /* --follow: the `path` column, or -1 */
     int have_prev;
     swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
     char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
@@ -128,14 +123,14 @@ static void write_headers(solve_run *run)
 {
     int j, n = run->robot->n;
     (void)cli_out_puts(&run->out, "id,solver,x,y,z");
-    if (run->req.mode == SWARMIK_IK_POSE)
+    if (run->cols.mode == SWARMIK_IK_POSE)
         (void)cli_out_puts(&run->out, ",qx,qy,qz,qw");
-    else if (run->req.mode == SWARMIK_IK_AXIS)
+    else if (run->cols.mode == SWARMIK_IK_AXIS)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
     (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s,status\n",
-                         run->req.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
+                         run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          run->with_dq ? ",dq_deg" : "");
     if (!run->tracing)
@@ -237,28 +232,6 @@ static int solve_target(solve_run *run)
     return 0;
 }
 
-/* A joint vector in degrees from the start columns: 0, or -1 after a message. */
-static int row_start_columns(solve_run *run, swarmik_real q[])
-{
-    char err[200];
-    int j;
-    for (j = 0; j < run->robot->n; j++) {
-        const char *f = run->t.fields[run->qcol[j]];
-        double v;
-        cli_num r = cli_parse_real(f, &v);
-        if (r != CLI_NUM_OK) {
-            cli_reader_report(&run->t.in, run->t.in.line, "start q%d: '%s' %s", j + 1, f,
-                       cli_num_phrase(r));
-            return -1;
-        }
-        if (cli_joint_value(run->robot, j, v, 0, &q[j], err, sizeof err) != 0) {
-            cli_reader_report(&run->t.in, run->t.in.line, "start %s", err);
-            return -1;
-        }
-    }
-    return 0;
-}
-
 /*
  * The current row's start into the request: its q columns (--row-starts),
  * the previous answer (--follow, unless the `path` value changed), --init,
@@ -272,12 +245,12 @@ static int row_start(solve_run *run)
     if (!run->with_dq)
         return 0;
     if (run->a->row_starts) {
-        if (row_start_columns(run, q) != 0)
+        if (cli_solve_row_start(&run->cols, &run->t, run->robot, q) != 0)
             return -1;
         from = q;
     } else if (run->a->follow) {
-        if (run->path_col >= 0) {
-            const char *p = run->t.fields[run->path_col];
+        if (run->cols.path >= 0) {
+            const char *p = run->t.fields[run->cols.path];
             if (strcmp(p, run->prev_path) != 0)
                 run->have_prev = 0; /* a new path: its chain starts afresh */
             snprintf(run->prev_path, sizeof run->prev_path, "%s", p);
@@ -292,154 +265,13 @@ static int row_start(solve_run *run)
     return 0;
 }
 
-/* How far from unit length a quaternion or axis may be (ROS's tolerance). */
-#define CLI_UNIT_TOL 1e-6
-
-/* The row's quaternion or axis, checked for unit length: 0, or -1 after a message. */
-static int parse_orientation(solve_run *run, swarmik_real orient[4])
-{
-    static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", ""}};
-    int k, n = run->req.mode == SWARMIK_IK_POSE ? 4 : 3, which = run->req.mode == SWARMIK_IK_POSE ? 0 : 1;
-    double v[4] = {0, 0, 0, 1}, norm = 0;
-    orient[0] = orient[1] = orient[2] = 0;
-    orient[3] = 1;
-    if (run->req.mode == SWARMIK_IK_POSITION)
-        return 0;
-    for (k = 0; k < n; k++) {
-        const char *f = run->t.fields[run->ocol[k]];
-        cli_num r = cli_parse_real(f, &v[k]);
-        if (r != CLI_NUM_OK) {
-            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' %s", names[which][k], f,
-                       cli_num_phrase(r));
-            return -1;
-        }
-        norm += v[k] * v[k];
-    }
-    norm = sqrt(norm);
-    if (!(norm > 0) || fabs(norm - 1) > CLI_UNIT_TOL) {
-        cli_reader_report(&run->t.in, run->t.in.line,
-                   "%s has length %.9g, not 1 (within %g): %s", which == 0 ? "the quaternion qx,qy,qz,qw"
-                   : "the axis ax,ay,az", norm, CLI_UNIT_TOL,
-                   norm > 0 ? "normalise it" : "a zero vector has no direction");
-        return -1;
-    }
-    for (k = 0; k < n; k++)
-        orient[k] = (swarmik_real)v[k];
-    return 0;
-}
-
 /* Parse the current row: 0 and solved, or -1 after a message. */
 static int solve_row(solve_run *run)
 {
-    static const char *const axis[3] = {"x", "y", "z"};
-    int k;
-    run->id = (uint64_t)run->t.ordinal;
-    if (run->id_col >= 0 && cli_parse_u64(run->t.fields[run->id_col], &run->id) != CLI_NUM_OK) {
-        cli_reader_report(&run->t.in, run->t.in.line, "id '%s' is not a non-negative integer",
-                   run->t.fields[run->id_col]);
-        return -1;
-    }
-    for (k = 0; k < 3; k++) {
-        const char *f = run->t.fields[run->xcol[k]];
-        double v;
-        cli_num r = cli_parse_real(f, &v);
-        if (r != CLI_NUM_OK) {
-            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' %s", axis[k], f,
-                       cli_num_phrase(r));
-            return -1;
-        }
-        if (v > CLI_MAX_COORD || v < -CLI_MAX_COORD) {
-            cli_reader_report(&run->t.in, run->t.in.line, "%s: '%s' is beyond %g m", axis[k], f,
-                       CLI_MAX_COORD);
-            return -1;
-        }
-        run->req.position[k] = (swarmik_real)v;
-    }
-    if (parse_orientation(run, run->req.orientation) != 0 || row_start(run) != 0)
+    if (cli_solve_row_target(&run->cols, &run->t, &run->id, &run->req) != 0 || row_start(run) != 0)
         return -1;
     run->req.seed = swarmik_seed_derive(run->a->seed, run->id);
     return solve_target(run);
-}
-
-/*
- * The optional orientation: all of qx,qy,qz,qw (pose) or all of ax,ay,az
- * (axis) or none of them; 0, or -1 after a message.
- */
-static int map_orientation(solve_run *run)
-{
-    static const char *const names[2][4] = {{"qx", "qy", "qz", "qw"}, {"ax", "ay", "az", NULL}};
-    int col[2][4], found[2] = {0, 0}, g, k;
-    for (g = 0; g < 2; g++)
-        for (k = 0; k < 4 && names[g][k] != NULL; k++) {
-            col[g][k] = cli_table_column(&run->t, names[g][k]);
-            if (col[g][k] == -2)
-                return -1;
-            found[g] += col[g][k] >= 0;
-        }
-    run->req.mode = SWARMIK_IK_POSITION;
-    if (found[0] > 0 && found[1] > 0) {
-        cli_report(run->msg, run->t.in.name, run->t.header_line,
-                   "both an orientation (qx,qy,qz,qw) and a tool axis (ax,ay,az): give one of them");
-        return -1;
-    }
-    for (g = 0; g < 2; g++) {
-        int n = g == 0 ? 4 : 3;
-        if (found[g] == 0)
-            continue;
-        for (k = 0; k < n; k++)
-            if (col[g][k] < 0) {
-                cli_report(run->msg, run->t.in.name, run->t.header_line,
-                           "missing column '%s' (%s needs all of %s)", names[g][k],
-                           g == 0 ? "an orientation" : "a tool axis", g == 0 ? "qx,qy,qz,qw" : "ax,ay,az");
-                return -1;
-            }
-        for (k = 0; k < n; k++)
-            run->ocol[k] = col[g][k];
-        run->req.mode = g == 0 ? SWARMIK_IK_POSE : SWARMIK_IK_AXIS;
-    }
-    return 0;
-}
-
-/* --row-starts: the q1..qN columns; --follow: the optional `path` column.  0, or -1. */
-static int map_path_columns(solve_run *run)
-{
-    char name[16];
-    int j;
-    run->path_col = -1;
-    if (run->a->follow && (run->path_col = cli_table_column(&run->t, "path")) == -2)
-        return -1;
-    for (j = 0; j < run->robot->n && run->a->row_starts; j++) {
-        snprintf(name, sizeof name, "q%d", j + 1);
-        run->qcol[j] = cli_table_column(&run->t, name);
-        if (run->qcol[j] == -1)
-            cli_report(run->msg, run->t.in.name, run->t.header_line,
-                       "missing column '%s' (--row-starts reads q1..q%d)", name, run->robot->n);
-        if (run->qcol[j] < 0)
-            return -1;
-    }
-    return 0;
-}
-
-static int map_columns(solve_run *run)
-{
-    static const char *const axis[3] = {"x", "y", "z"};
-    int k;
-    for (k = 0; k < 3; k++) {
-        run->xcol[k] = cli_table_column(&run->t, axis[k]);
-        if (run->xcol[k] == -1)
-            cli_report(run->msg, run->t.in.name, run->t.header_line,
-                       "missing column '%s' (targets need x,y,z)", axis[k]);
-        if (run->xcol[k] == -1)
-            cli_table_hint(&run->t, axis[k]);
-        if (run->xcol[k] < 0)
-            return -1;
-    }
-    run->id_col = cli_table_column(&run->t, "id");
-    if (run->id_col == -2)
-        return -1;
-    if (map_orientation(run) != 0)
-        return -1;
-    return map_path_columns(run);
 }
 
 static int output_failed(const solve_run *run)
@@ -451,7 +283,9 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
 {
     cli_progress prog;
     int r, bad = 0;
-    if (cli_table_begin(&run->t, fp, name, run->msg) != 0 || map_columns(run) != 0)
+    if (cli_table_begin(&run->t, fp, name, run->msg) != 0 ||
+        cli_solve_columns_map(&run->cols, &run->t, run->msg, run->robot->n, run->a->follow,
+                              run->a->row_starts) != 0)
         return CLI_EXIT_DATAERR;
     run->t.in.strict = run->a->strict; /* so the reader's messages do not say "skipped" */
     write_headers(run);
@@ -505,48 +339,6 @@ static int solve_file(solve_run *run)
     return out != 0 ? out : rc;
 }
 
-/* --init Q1,...,QN: the robot's joint count, numbers, within the limits.  0, or -1 with err. */
-static int parse_init(solve_run *run, const char *arg, char *err, size_t errlen)
-{
-    char buf[CLI_LINE_MAX + 1], *p, *comma;
-    int n = 0;
-    if (strlen(arg) >= sizeof buf) {
-        snprintf(err, errlen, "--init: too long");
-        return -1;
-    }
-    memcpy(buf, arg, strlen(arg) + 1); /* fits: checked above */
-    for (p = buf; p != NULL; p = comma != NULL ? comma + 1 : NULL) {
-        double v;
-        cli_num r;
-        comma = strchr(p, ',');
-        if (comma != NULL)
-            *comma = '\0';
-        if (n >= run->robot->n) {
-            n++;
-            continue; /* counted for the message */
-        }
-        r = cli_parse_real(p, &v);
-        if (r != CLI_NUM_OK) {
-            snprintf(err, errlen, "--init: q%d '%.40s' %s", n + 1, p, cli_num_phrase(r));
-            return -1;
-        }
-        if (cli_joint_value(run->robot, n, v, 0, &run->init[n], err, errlen) != 0) {
-            char why[200];
-            snprintf(why, sizeof why, "%s", err);
-            snprintf(err, errlen, "--init: %.150s", why);
-            return -1;
-        }
-        n++;
-    }
-    if (n != run->robot->n) {
-        snprintf(err, errlen, "--init: %d value%s for a robot of %d joints (one per joint, "
-                 "comma-separated)", n, n == 1 ? "" : "s", run->robot->n);
-        return -1;
-    }
-    run->has_init = 1;
-    return 0;
-}
-
 int cli_cmd_solve(int argc, char **argv, FILE *msg)
 {
     cli_solve_args a;
@@ -585,7 +377,8 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->req.hooks.trace = a.trace != NULL ? trace_row : watch_signals;
     run->req.hooks.trace_ctx = run;
     run->with_dq = a.req.has_start;
-    if (a.init != NULL && parse_init(run, a.init, err, sizeof err) != 0) {
+    run->has_init = a.init != NULL;
+    if (a.init != NULL && cli_solve_parse_init(&robot, a.init, run->init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);
         free(run);
         return CLI_EXIT_USAGE;

@@ -1,0 +1,47 @@
+/*
+ * solve_rows.h - what `swarmik solve` reads from its input: the columns of
+ * the header (x,y,z, id, an orientation, start columns, path) and each
+ * row's values; and --init's joint values.  Messages say FILE:LINE: what.
+ */
+#ifndef SWARMIK_CLI_SOLVE_ROWS_H
+#define SWARMIK_CLI_SOLVE_ROWS_H
+
+#include <stdint.h>
+#include <stdio.h>
+#include "swarmik.h"
+#include "table.h"
+
+/* The columns of a solve input (indices into the row's fields). */
+typedef struct cli_solve_columns {
+    int x[3];                     /* x, y, z */
+    int id;                       /* -1: none (a row's id is its ordinal) */
+    swarmik_ik_mode mode;         /* by the columns: position, pose (qx..qw) or axis (ax..az) */
+    int orient[4];                /* the orientation's columns */
+    int q[SWARMIK_MAX_JOINTS];    /* row_starts: the q1..qN columns */
+    int path;                     /* follow: the `path` column, or -1 */
+} cli_solve_columns;
+
+/*
+ * Find the columns in t's header for a robot of n joints (q1..qN only with
+ * row_starts, path only with follow): 0, or -1 after a message on msg.
+ */
+int cli_solve_columns_map(cli_solve_columns *c, cli_table *t, FILE *msg, int n, int follow,
+                          int row_starts);
+
+/*
+ * The current row's id (its ordinal without an id column), target and
+ * orientation (checked for unit length) into *id and req's position and
+ * orientation: 0, or -1 after a message.
+ */
+int cli_solve_row_target(const cli_solve_columns *c, cli_table *t, uint64_t *id,
+                         swarmik_ik_request *req);
+
+/* The current row's start columns (degrees; metres for prismatic) into q: 0, or -1. */
+int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,
+                        swarmik_real q[]);
+
+/* --init Q1,...,QN: one value per joint, within the limits, into q.  0, or -1 with err. */
+int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, swarmik_real q[], char *err,
+                         size_t errlen);
+
+#endif
