@@ -34,10 +34,7 @@ static void check_solve(int argc, char **argv)
 {
     static cli_solve_args a;
     static swarmik_robot robot;
-    static swarmik_ik ik;
-    static swarmik_solver ctx;
-    swarmik_problem problem;
-    swarmik_real target[3] = {SWARMIK_R(0.4), SWARMIK_R(0.2), SWARMIK_R(0.6)};
+    static swarmik_ik_session session;
     swarmik_status st;
     char err[256];
     err[0] = '\0';
@@ -45,15 +42,17 @@ static void check_solve(int argc, char **argv)
         check_err(err, sizeof err);
         return;
     }
-    /* A parsed command line is a config the library accepts. */
-    fuzz_check(swarmik_solver_config_check(&a.config, NULL) == SWARMIK_OK);
+    /* A parsed command line is a request the library accepts. */
+    fuzz_check(swarmik_ik_request_check(&a.req, NULL) == SWARMIK_OK);
     swarmik_robot_paper(&robot);
-    fuzz_check(swarmik_ik_init(&ik, &robot, target, &problem) == SWARMIK_OK);
-    fuzz_check(swarmik_solver_init(&ctx, &a.config, &problem, a.seed, NULL) == SWARMIK_OK);
+    a.req.position[0] = SWARMIK_R(0.4);
+    a.req.position[1] = SWARMIK_R(0.2);
+    a.req.position[2] = SWARMIK_R(0.6);
+    fuzz_check(swarmik_ik_session_init(&session, &robot, &a.req) == SWARMIK_OK);
     /* One step: one cycle, iteration or hybrid attempt (the whole solve is too long here). */
-    st = swarmik_solver_step(&ctx);
+    st = swarmik_ik_session_step(&session);
     fuzz_check(st == SWARMIK_OK || st == SWARMIK_DONE);
-    fuzz_check(swarmik_robot_within_limits(&robot, swarmik_solver_result(&ctx)->x));
+    fuzz_check(swarmik_robot_within_limits(&robot, swarmik_solver_result(&session.solver)->x));
 }
 
 static void check_fk(int argc, char **argv)
