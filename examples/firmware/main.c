@@ -59,11 +59,8 @@
 
 /* Everything the solvers need, in .bss: sizes fixed by SWARMIK_MAX_* at build time. */
 static swarmik_robot robot;
-static swarmik_ik ik;
-static swarmik_problem problem;
-static swarmik_ik ik_pose;       /* the 6-D target */
-static swarmik_problem problem_pose;
-static swarmik_solver solver; /* one solve at a time: the largest solver's state */
+static swarmik_ik_request req;     /* what to solve and how (the session copies it) */
+static swarmik_ik_session session; /* one solve at a time: the largest solver's state */
 
 static long ticks;
 
@@ -210,13 +207,13 @@ static double error_double(const swarmik_real q[], const swarmik_real target_q[]
 #endif
 
 /* Print one solver's answer; 1 when its double-checked error is within bound. */
-static int report(const char *name, const swarmik_result *r, const struct meter *m,
+static int report(const char *name, const swarmik_ik_result *r, const struct meter *m,
                   const swarmik_real target[3], const swarmik_real target_q[], double bound)
 {
     swarmik_real p[3];
     double err;
-    swarmik_fk_position(&robot, r->x, p);
-    err = error_double(r->x, target_q);
+    swarmik_fk_position(&robot, r->q, p);
+    err = error_double(r->q, target_q);
     fw_puts(name);
     fw_puts(": ");
     fw_put_long(r->iterations);
@@ -227,7 +224,7 @@ static int report(const char *name, const swarmik_result *r, const struct meter 
     fw_puts(", ");
     fw_put_long(r->evaluations);
     fw_puts(" evaluations\n");
-    put_vector("  q (deg):", r->x, r->dim, 1);
+    put_vector("  q (deg):", r->q, r->n, 1);
     put_vector("  x,y,z (m):", p, 3, 0);
     put_meter(m);
     fw_puts("  error_m: ");
@@ -245,89 +242,86 @@ static int report(const char *name, const swarmik_result *r, const struct meter 
     return err <= bound;
 }
 
-/* One solve through the library's solver interface, one step per control tick. */
+/*
+ * One solve of the request through the IK session, one step per control tick;
+ * the meter reads init and every step.  The result, or NULL when init failed.
+ */
+static const swarmik_ik_result *solve_stepwise(struct meter *m)
+{
+    uint32_t t = SYST_CVR;
+    swarmik_status st = swarmik_ik_session_init(&session, &robot, &req);
+    if (st != SWARMIK_OK)
+        return NULL;
+    m->init = meter_since(t);
+    ticks = 0;
+    do { /* one iteration per control tick */
+        t = SYST_CVR;
+        st = swarmik_ik_session_step(&session);
+        meter_step(m, t);
+        control_tick();
+    } while (st == SWARMIK_OK);
+    return swarmik_ik_session_result(&session);
+}
+
+/* A position target solved by one solver at its defaults. */
 static int solve(swarmik_solver_kind kind, const char *name, const swarmik_real target[3],
                  const swarmik_real target_q[], double bound)
 {
-    swarmik_solver_config cfg;
     struct meter m = {0, 0, 0, 0};
-    swarmik_status st;
-    uint32_t t;
-    swarmik_solver_config_default(&cfg, kind);
-    t = SYST_CVR;
-    if (swarmik_solver_init(&solver, &cfg, &problem, swarmik_seed_derive(SEED, 0), NULL) !=
-        SWARMIK_OK) {
+    const swarmik_ik_result *r;
+    int i;
+    swarmik_ik_request_default(&req, kind);
+    for (i = 0; i < 3; i++)
+        req.position[i] = target[i];
+    req.seed = swarmik_seed_derive(SEED, 0);
+    r = solve_stepwise(&m);
+    if (r == NULL) {
         fw_puts("swarmik-fw: solver init failed: ");
         fw_puts(name);
         fw_puts("\n");
         return 0;
     }
-    m.init = meter_since(t);
-    ticks = 0;
-    do { /* one iteration per control tick */
-        t = SYST_CVR;
-        st = swarmik_solver_step(&solver);
-        meter_step(&m, t);
-        control_tick();
-    } while (st == SWARMIK_OK);
-    return report(name, swarmik_solver_result(&solver), &m, target, target_q, bound);
+    return report(name, r, &m, target, target_q, bound);
 }
 
 /*
  * A 6-D target: the pose (position and orientation) of the joints q, solved by
  * the hybrid (Levenberg-Marquardt on the 6-D residual), one attempt per control
- * tick; both errors printed, the library's own (float).
+ * tick; both errors printed, the library's own (float).  The solve itself is
+ * four calls: request defaults, session init, step, result.
  */
 static int solve_pose(const swarmik_real q[])
 {
-    swarmik_solver_config cfg;
     struct meter m = {0, 0, 0, 0};
-    swarmik_real P[16], pos[3], quat[4], pe, re;
-    swarmik_status st;
-    uint32_t t;
+    const swarmik_ik_result *r;
+    swarmik_real P[16];
     int ok;
     swarmik_fk_pose(&robot, q, P);
-    pos[0] = P[3], pos[1] = P[7], pos[2] = P[11];
-    swarmik_transform_quat(P, quat);
-    put_vector("6-D target: x,y,z (m):", pos, 3, 0);
-    put_vector("  qx,qy,qz,qw:", quat, 4, 0);
-    if (swarmik_ik_init_pose(&ik_pose, &robot, pos, quat, SWARMIK_R(SWARMIK_IK_ROT_WEIGHT), &problem_pose) !=
-        SWARMIK_OK) {
-        fw_puts("swarmik-fw: cannot set up the pose problem\n");
-        return 0;
-    }
-    swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
-    cfg.u.hybrid.swarm.max_cycles = 0; /* as `swarmik solve` does for pose targets */
-    cfg.u.hybrid.tol = swarmik_ik_objective_tol(&ik_pose, SWARMIK_R(POSE_TOL), SWARMIK_R(POSE_TOL));
-    t = SYST_CVR;
-    if (swarmik_solver_init(&solver, &cfg, &problem_pose, swarmik_seed_derive(SEED, 1), NULL) !=
-        SWARMIK_OK) {
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    req.mode = SWARMIK_IK_POSE;
+    req.position[0] = P[3], req.position[1] = P[7], req.position[2] = P[11];
+    swarmik_transform_quat(P, req.orientation);
+    req.tol = req.tol_rot = SWARMIK_R(POSE_TOL);
+    req.seed = swarmik_seed_derive(SEED, 1);
+    put_vector("6-D target: x,y,z (m):", req.position, 3, 0);
+    put_vector("  qx,qy,qz,qw:", req.orientation, 4, 0);
+    r = solve_stepwise(&m);
+    if (r == NULL) {
         fw_puts("swarmik-fw: 6-D solver init failed\n");
         return 0;
     }
-    m.init = meter_since(t);
-    ticks = 0;
-    do {
-        t = SYST_CVR;
-        st = swarmik_solver_step(&solver);
-        meter_step(&m, t);
-        control_tick();
-    } while (st == SWARMIK_OK);
-    swarmik_ik_errors(&ik_pose, swarmik_solver_result(&solver)->x, &pe, &re);
-    ok = swarmik_ik_assess(&ik_pose, swarmik_solver_result(&solver)->x, swarmik_solver_result(&solver)->f,
-                           SWARMIK_R(POSE_TOL), SWARMIK_R(POSE_TOL), &pe, &re) == SWARMIK_IK_OK &&
-         swarmik_robot_within_limits(&robot, swarmik_solver_result(&solver)->x);
+    ok = r->verdict == SWARMIK_IK_OK && swarmik_robot_within_limits(&robot, r->q);
     fw_puts("hybrid, 6-D: ");
-    fw_put_long(swarmik_solver_result(&solver)->iterations);
+    fw_put_long(r->iterations);
     fw_puts(" attempts, ");
-    fw_put_long(swarmik_solver_result(&solver)->evaluations);
+    fw_put_long(r->evaluations);
     fw_puts(" evaluations\n");
-    put_vector("  q (deg):", swarmik_solver_result(&solver)->x, robot.n, 1);
+    put_vector("  q (deg):", r->q, robot.n, 1);
     put_meter(&m);
     fw_puts("  error_m: ");
-    fw_put_sci(pe, 3);
+    fw_put_sci(r->error, 3);
     fw_puts(", rot_error_rad: ");
-    fw_put_sci(re, 3);
+    fw_put_sci(r->rot_error, 3);
     fw_puts(ok ? " <= " : " > ");
     fw_put_sci((float)POSE_TOL, 1);
     fw_puts(ok ? " ok\n" : " FAIL\n");
@@ -335,7 +329,7 @@ static int solve_pose(const swarmik_real q[])
 }
 
 /*
- * Streaming IK (issue 13): a closed path of `points` targets, the FK of a
+ * Streaming IK: a closed path of `points` targets, the FK of a
  * smooth joint motion around q0 (amplitude 0.1 rad per joint), one
  * warm-started hybrid solve per control tick: the start is the previous
  * answer (the first: q0), so attempt 1 refines it with LM and no swarm runs.
@@ -352,8 +346,7 @@ static uint32_t path_cost[PATH_MAX_POINTS];
 static int solve_path(const swarmik_real q0[], int points)
 {
     swarmik_real C, S; /* cos and sin of 2 pi / points: the motion turns by one step per tick */
-    swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS], prev[SWARMIK_PAPER_JOINTS], target[3];
-    swarmik_solver_config cfg;
+    swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS];
     double worst = 0, step = 0;
     uint64_t sum = 0;
     uint32_t mx = 0;
@@ -362,42 +355,38 @@ static int solve_path(const swarmik_real q0[], int points)
     if (points < 1 || points > PATH_MAX_POINTS)
         return 0;
     swarmik_cos_sin(SWARMIK_R(6.283185307179586) / (swarmik_real)points, &C, &S);
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    req.has_start = 1; /* where the arm is: the previous answer */
     for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
-        prev[j] = q0[j];
+        req.start[j] = q0[j];
     for (i = 0; i < points; i++) {
-        const swarmik_result *r;
+        const swarmik_ik_result *r;
         swarmik_real cn = c * C - s0 * S;
         uint32_t t;
         s0 = s0 * C + c * S;
         c = cn;
         for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) /* within the paper arm's limits around q0 */
             qt[j] = q0[j] + SWARMIK_R(0.1) * ((j & 1) ? s0 : c - 1);
-        swarmik_fk_position(&robot, qt, target);
-        if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK)
-            return 0;
-        swarmik_solver_config_default(&cfg, SWARMIK_SOLVER_HYBRID);
-        cfg.has_start = 1;
-        for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
-            cfg.start[j] = prev[j];
+        swarmik_fk_position(&robot, qt, req.position);
+        req.seed = swarmik_seed_derive(SEED, (uint64_t)i);
         t = SYST_CVR;
-        if (swarmik_solver_init(&solver, &cfg, &problem, swarmik_seed_derive(SEED, (uint64_t)i), NULL) !=
-                SWARMIK_OK ||
-            swarmik_solver_run(&solver) != SWARMIK_DONE)
+        if (swarmik_ik_session_init(&session, &robot, &req) != SWARMIK_OK ||
+            swarmik_ik_session_run(&session) != SWARMIK_DONE)
             return 0;
         path_cost[i] = meter_since(t);
         control_tick();
-        r = swarmik_solver_result(&solver);
+        r = swarmik_ik_session_result(&session);
         evals += r->evaluations;
         sum += path_cost[i];
         mx = path_cost[i] > mx ? path_cost[i] : mx;
-        worst = error_double(r->x, qt) > worst ? error_double(r->x, qt) : worst;
+        worst = error_double(r->q, qt) > worst ? error_double(r->q, qt) : worst;
         for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) {
-            double d = (double)r->x[j] - (double)prev[j];
+            double d = (double)r->q[j] - (double)req.start[j];
             d = d < 0 ? -d : d;
             step = d > step ? d : step;
-            prev[j] = r->x[j];
+            req.start[j] = r->q[j];
         }
-        ok = ok && r->stop == SWARMIK_STOP_TOLERANCE && swarmik_robot_within_limits(&robot, r->x);
+        ok = ok && r->verdict == SWARMIK_IK_OK && swarmik_robot_within_limits(&robot, r->q);
     }
     for (i = 1; i < points; i++) { /* insertion sort, for the median */
         uint32_t v = path_cost[i];
@@ -445,10 +434,6 @@ static int main_robot_file(void)
     fw_put_long(robot.n);
     fw_puts(" joints, from robot_def.h\n");
     put_vector("target (m), FK of the joints at 37 % of their ranges:", target, 3, 0);
-    if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK) {
-        fw_puts("swarmik-fw: cannot set up the IK problem\n");
-        return 2;
-    }
     if (!solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M)) {
         fw_puts("swarmik-fw: FAIL\n");
@@ -476,10 +461,6 @@ int main(void)
         q[i] = swarmik_deg2rad(pose_deg[i]);
     swarmik_fk_position(&robot, q, target);
     put_vector("target (m), FK of 45,0,45,0,45,0,0 deg:", target, 3, 0);
-    if (swarmik_ik_init(&ik, &robot, target, &problem) != SWARMIK_OK) {
-        fw_puts("swarmik-fw: cannot set up the IK problem\n");
-        return 2;
-    }
     /* The defaults: NP 100, 500 cycles, limit (NP/2)*D; 300 particles, 500 iterations,
      * constriction; the hybrid's colony 10, one cycle per attempt, up to 200 attempts. */
     ok = solve(SWARMIK_SOLVER_ABC, "ABC (NP 100, 500 cycles)", target, q, ABC_BOUND_M);
