@@ -47,8 +47,9 @@ check-one: faults-test       # mk/faults.mk: closed fds, full disk, signals, inp
 check-one: numbers-test      # mk/numbers.mk: number text byte for byte vs printf/strtod
 check-one: kdl-test          # mk/kdl.mk: the robot model against Orocos KDL (double, URDF=1)
 
+# SWARMIK_CLI: the session suite runs the binary as the independent side.
 unit-test: $(UNIT) $(CLI)
-	$(UNIT)
+	SWARMIK_CLI=$(CLI) $(UNIT)
 
 # Every function the library exports ends in this build's configuration tag
 # (include/swarmik/abi.h); the tag is what SWARMIK_ABI appends here.

@@ -19,6 +19,7 @@ Suite *model_suite(void);
 Suite *solver_suite(void);
 Suite *pose_suite(void);
 Suite *paths_suite(void);
+Suite *session_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT
