@@ -13,7 +13,6 @@
 #define r_exp expf
 #define r_atan2 atan2f
 #define r_pow powf
-#define r_fmod fmodf
 #define R_HUGE HUGE_VALF
 #else
 #define r_sin sin
@@ -23,7 +22,6 @@
 #define r_exp exp
 #define r_atan2 atan2
 #define r_pow pow
-#define r_fmod fmod
 #define R_HUGE HUGE_VAL
 #endif
 

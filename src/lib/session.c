@@ -140,25 +140,30 @@ static swarmik_status make_problem(swarmik_ik_session *s, const swarmik_ik_reque
     return swarmik_ik_init(&s->ik, s->robot, req->position, &s->problem);
 }
 
+/* Turns beyond which a continuous joint's start is clamped: no angle is left in its bits. */
+#define MAX_TURNS SWARMIK_R(1e9)
+
 /*
  * A start value within joint j's limits: clamped, or for a continuous joint
- * the same angle in -pi..pi (its bounds).  Values within the limits are
- * kept as they are (a NaN too: the solver's init refuses it).
+ * the same angle in -pi..pi (its bounds, to within the rounding of the
+ * whole turns taken off).  Values within the limits are kept as they are
+ * (a NaN too: the solver's init refuses it).
  */
 static swarmik_real start_within(const swarmik_robot *robot, int j, swarmik_real v)
 {
-    swarmik_real lo = robot->joint[j].qmin, hi = robot->joint[j].qmax;
+    swarmik_real lo = robot->joint[j].qmin, hi = robot->joint[j].qmax, turn = 2 * R_PI;
     if (!(v < lo || v > hi))
         return v;
-    if (robot->kind[j] & SWARMIK_JOINT_UNLIMITED) {
-        swarmik_real turn = 2 * R_PI, w = r_fmod(v, turn); /* in (-2 pi, 2 pi), exact */
+    if ((robot->kind[j] & SWARMIK_JOINT_UNLIMITED) && v / turn > -MAX_TURNS && v / turn < MAX_TURNS) {
+        /* whole turns off (no fmod: not every C library a firmware links declares fmodf) */
+        swarmik_real w = v - turn * (swarmik_real)(long)(v / turn);
         if (w > R_PI)
             w -= turn;
         else if (w < -R_PI)
             w += turn;
-        return w < lo ? lo : (w > hi ? hi : w); /* pi itself may round past the bound */
+        v = w; /* pi itself may round past a bound: clamped below */
     }
-    return v < lo ? lo : hi;
+    return v < lo ? lo : (v > hi ? hi : v);
 }
 
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
