@@ -356,9 +356,9 @@ static int solve_path(const swarmik_real q0[], int points)
         return 0;
     swarmik_cos_sin(SWARMIK_R(6.283185307179586) / (swarmik_real)points, &C, &S);
     swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
-    req.has_start = 1; /* where the arm is: the previous answer */
+    req.start.has_start = 1; /* where the arm is: the previous answer */
     for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
-        req.start[j] = q0[j];
+        req.start.q[j] = q0[j];
     for (i = 0; i < points; i++) {
         const swarmik_ik_result *r;
         swarmik_real cn = c * C - s0 * S;
@@ -381,10 +381,10 @@ static int solve_path(const swarmik_real q0[], int points)
         mx = path_cost[i] > mx ? path_cost[i] : mx;
         worst = error_double(r->q, qt) > worst ? error_double(r->q, qt) : worst;
         for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) {
-            double d = (double)r->q[j] - (double)req.start[j];
+            double d = (double)r->q[j] - (double)req.start.q[j];
             d = d < 0 ? -d : d;
             step = d > step ? d : step;
-            req.start[j] = r->q[j];
+            req.start.q[j] = r->q[j];
         }
         ok = ok && r->verdict == SWARMIK_IK_OK && swarmik_robot_within_limits(&robot, r->q);
     }

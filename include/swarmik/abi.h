@@ -124,7 +124,6 @@
 #define swarmik_solver_run SWARMIK_ABI(swarmik_solver_run)
 #define swarmik_solver_step SWARMIK_ABI(swarmik_solver_step)
 #define swarmik_solver_summary SWARMIK_ABI(swarmik_solver_summary)
-#define swarmik_solver_tolerance SWARMIK_ABI(swarmik_solver_tolerance)
 #define swarmik_sphere SWARMIK_ABI(swarmik_sphere)
 #define swarmik_status_name SWARMIK_ABI(swarmik_status_name)
 #define swarmik_testfn_bound SWARMIK_ABI(swarmik_testfn_bound)

@@ -13,8 +13,9 @@
  * objective calls plus refine.max_iterations + 2 FK passes) or
  * swarmik_hybrid_run; the answer is swarmik_hybrid_result().
  *
- * Paths: with has_start the first attempt refines start itself (no swarm:
- * a warm start costs a few FK passes).  With max_step, an answer within the
+ * Paths: with a start (start->has_start) the first attempt refines the
+ * start itself (no swarm: a warm start costs a few FK passes).  With
+ * max_step, an answer within the
  * tolerance but farther than max_step from start (in any variable) is kept
  * only until a nearer one is found: attempts 2..1+step_retries start from
  * start's neighbourhood, and if none is near, the solve ends with the
@@ -35,11 +36,13 @@ typedef struct swarmik_hybrid_config {
     long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
     long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
     /* Paths (a start where the arm is, a preference, continuity): */
-    int has_start;                       /* 1: attempt 1 refines from start[]; default 0 */
-    swarmik_real start[SWARMIK_MAX_DIM]; /* within the bounds (init refuses others) */
-    swarmik_prefer prefer;               /* once converged (problem.h); default NONE;
-                                            NEAREST needs has_start */
-    swarmik_real max_step;               /* > 0 (needs has_start): an answer that moves a
+    const swarmik_start *start;          /* NULL (default): no start, no preference; else
+                                            read by pointer during the whole solve (keep it
+                                            alive): with start->has_start attempt 1 refines
+                                            from start->q, start->prefer once converged
+                                            (problem.h).  swarmik_solver sets it to its
+                                            config's start */
+    swarmik_real max_step;               /* > 0 (needs a start): an answer that moves a
                                             variable farther than this from start is a jump;
                                             default 0: no such rule */
     long step_retries;                   /* with max_step: attempts 2..1+step_retries refine

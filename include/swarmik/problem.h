@@ -93,6 +93,19 @@ typedef enum swarmik_prefer {
 } swarmik_prefer;
 
 /*
+ * Where a solve starts (where the arm is) and which answer it prefers: the
+ * one struct every solver reads (solver.h's config holds it, the hybrid
+ * reads it by pointer, the IK request of session.h holds it).  Size:
+ * SWARMIK_MAX_DIM reals and two ints.
+ */
+typedef struct swarmik_start {
+    int has_start;                   /* 1: q[] is the start; default 0 */
+    swarmik_real q[SWARMIK_MAX_DIM]; /* the start: the problem's dim values, within its
+                                        bounds (the solver's init refuses others) */
+    swarmik_prefer prefer;           /* default NONE; NEAREST needs has_start 1 */
+} swarmik_start;
+
+/*
  * Optional: move a converged x[dim] towards ref[] (smaller
  * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0) while the objective stays at
  * most max(its value at x, cfg->tol), never leaving the bounds; for IK,

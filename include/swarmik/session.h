@@ -65,10 +65,9 @@ typedef struct swarmik_ik_request {
     int stop_at_tol;               /* ABC, PSO, GABC: 1 stop once ok; 0 (default) run the
                                       whole budget; the hybrid always stops once ok */
     /* Paths: where the arm is, which answer to prefer, how far it may move. */
-    int has_start;                        /* 1: start[] is where the arm is; default 0 */
-    swarmik_real start[SWARMIK_MAX_JOINTS]; /* rad (m for a prismatic joint) */
-    swarmik_prefer prefer;                /* among exact answers (problem.h); default NONE;
-                                             not NONE needs the hybrid or refine */
+    swarmik_start start;                  /* has_start, q[] (rad; m for a prismatic joint)
+                                             and prefer (problem.h); default: no start,
+                                             NONE; a preference needs the hybrid or refine */
     swarmik_real max_step;                /* hybrid with a start: > 0 bounds each joint's
                                              move from the start (rad); 0 (default): none */
     /* The solver: its kind and the settings of each kind (only the chosen one is read). */

@@ -13,12 +13,14 @@
  * refinement included.  The problem is any swarmik_problem (problem.h); the
  * hybrid needs one with a refine hook (ik.h makes such problems).
  *
- * A start (has_start, start[]): ABC, PSO and GABC place one member of the
- * initial population there; the hybrid's first attempt refines it (its
- * has_start and start are set from these).  prefer: the hybrid applies it
- * once converged (set into u.hybrid.prefer); ABC, PSO and GABC after the
- * final refinement (refine 1) when it converged.  u.hybrid.max_step bounds
- * the hybrid's steps from the start (hybrid.h).
+ * The start and preference (start, a swarmik_start: problem.h) serve every
+ * kind: ABC, PSO and GABC place one member of the initial population at
+ * start.q; the hybrid reads it by pointer (u.hybrid.start is set to the
+ * solver's copy: the one given there is not read), its first attempt
+ * refines it and it applies the preference once converged; ABC, PSO and
+ * GABC apply the preference after the final refinement (refine 1) when it
+ * converged.  u.hybrid.max_step bounds the hybrid's steps from the start
+ * (hybrid.h).
  *
  * Adding a solver: its own header and source with config_default,
  * config_check, init, step and result (as abc.h), one enum value below, one
@@ -49,11 +51,9 @@ typedef struct swarmik_solver_config {
     int refine;                       /* 1: polish the final answer with the problem's
                                          refine hook; default 0 */
     swarmik_refine_config refine_cfg; /* its settings; default swarmik_refine_config_default */
-    /* Paths: where the arm is, and which answer to prefer (default: no start, NONE). */
-    int has_start;                       /* 1: start[] (within the bounds) is the start */
-    swarmik_real start[SWARMIK_MAX_DIM];
-    swarmik_prefer prefer;               /* problem.h; NEAREST needs a start; for ABC, PSO
-                                            and GABC it needs refine (it acts after it) */
+    /* Paths: where the arm is, and which answer to prefer (default: no start, NONE);
+     * a preference other than NONE for ABC, PSO and GABC needs refine (it acts after it). */
+    swarmik_start start;
 } swarmik_solver_config;
 
 /*
@@ -67,9 +67,7 @@ typedef struct swarmik_solver {
     swarmik_refine_config refine_cfg;
     int phase;                        /* 0 not initialised, 1 running, 2 finished (and refined) */
     swarmik_result refined;           /* the answer after the final refinement */
-    int has_start;                    /* the config's start and preference */
-    swarmik_real start[SWARMIK_MAX_DIM];
-    swarmik_prefer prefer;
+    swarmik_start start;              /* the config's (the problem's dim values of q) */
     union {
         swarmik_abc abc;
         swarmik_pso pso;
@@ -98,12 +96,6 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
                                            swarmik_config_fault *fault);
 
 /*
- * The error an answer must not exceed to count as converged: the ABC and PSO
- * tol (0: none, the paper runs the whole budget), the hybrid's tol.
- */
-swarmik_real swarmik_solver_tolerance(const swarmik_solver_config *cfg);
-
-/*
  * Start a solve (the initial population of ABC and PSO is evaluated here).
  * The config is copied, the problem too (its bounds and context are kept by
  * pointer); hooks may be NULL.  The errors of the checks, SWARMIK_EINVAL for
@@ -122,7 +114,7 @@ swarmik_status swarmik_solver_step(swarmik_solver *s);
 /* Steps until done: SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_solver_run(swarmik_solver *s);
 
-/* The answer so far. */
+/* The answer so far; NULL for a NULL state. */
 const swarmik_result *swarmik_solver_result(const swarmik_solver *s);
 
 #endif /* SWARMIK_SOLVER_H */

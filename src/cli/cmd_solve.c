@@ -259,9 +259,9 @@ static int row_start(solve_run *run)
     }
     if (from == NULL && run->has_init)
         from = run->init;
-    run->req.has_start = from != NULL;
+    run->req.start.has_start = from != NULL;
     for (j = 0; j < run->robot->n && from != NULL; j++)
-        run->req.start[j] = from[j];
+        run->req.start.q[j] = from[j];
     return 0;
 }
 
@@ -376,7 +376,7 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->req.hooks.clock = a.no_times ? NULL : cli_clock;
     run->req.hooks.trace = a.trace != NULL ? trace_row : watch_signals;
     run->req.hooks.trace_ctx = run;
-    run->with_dq = a.req.has_start;
+    run->with_dq = a.req.start.has_start;
     run->has_init = a.init != NULL;
     if (a.init != NULL && cli_solve_parse_init(&robot, a.init, run->init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);

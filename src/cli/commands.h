@@ -63,11 +63,11 @@ typedef struct cli_solve_args {
     int no_times;
     int strict;
     int progress;        /* 1 --progress, -1 --quiet, 0 terminal only */
-    /* paths; req.has_start says whether rows have starts */
+    /* paths; req.start.has_start says whether rows have starts */
     const char *init;      /* --init Q1,...,QN (degrees), read against the robot in cmd_solve.c */
     int row_starts;        /* --row-starts: q1..qN columns are the rows' starts */
     int follow;            /* --follow: the previous answer is the next start */
-    const char *prefer;    /* --prefer, as given (NULL: the default), in req.prefer */
+    const char *prefer;    /* --prefer, as given (NULL: the default), in req.start.prefer */
     const char *max_step;  /* --max-step, as given, in req.max_step */
 } cli_solve_args;
 

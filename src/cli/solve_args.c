@@ -553,8 +553,8 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         }
         r->max_step = swarmik_deg2rad((swarmik_real)step);
     }
-    r->has_start = starts;
-    r->prefer = p;
+    r->start.has_start = starts;
+    r->start.prefer = p;
     return 0;
 }
 

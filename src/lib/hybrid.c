@@ -7,7 +7,6 @@
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
-    int i;
     swarmik_abc_config_default(&cfg->swarm);
     /* Measured on 1000 targets (make bench): 5 food sources and one cycle
      * find a basin LM finishes in ~1.05 attempts on average; longer swarms
@@ -18,10 +17,7 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->tol = SWARMIK_R(SWARMIK_IK_TOL);
     cfg->max_attempts = 200;
     cfg->max_evaluations = 0;
-    cfg->has_start = 0;
-    for (i = 0; i < SWARMIK_MAX_DIM; i++)
-        cfg->start[i] = 0;
-    cfg->prefer = SWARMIK_PREFER_NONE;
+    cfg->start = NULL;
     cfg->max_step = 0;
     cfg->step_retries = 8;
     /* Measured (FK passes per row, --prefer none): on make bench-paths' path 5.0
@@ -31,22 +27,23 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->warm_lambda0 = SWARMIK_R(1e-4);
 }
 
-/* The path fields: a start, a preference, a step bound. */
-static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_config_fault *fault)
+/* Whether the solve has a start point. */
+static int has_start(const swarmik_hybrid_config *cfg)
 {
-    if (cfg->has_start != 0 && cfg->has_start != 1)
-        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
-    if (cfg->has_start && !r_all_finite(cfg->start, SWARMIK_MAX_DIM))
-        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
-    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
-        cfg->prefer != SWARMIK_PREFER_CENTER)
-        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
-    if (cfg->prefer == SWARMIK_PREFER_NEAREST && !cfg->has_start)
-        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
-                             SWARMIK_EINVAL);
+    return cfg->start != NULL && cfg->start->has_start;
+}
+
+/* The path fields: a start (dim of its values), a preference, a step bound. */
+static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim,
+                                 swarmik_config_fault *fault)
+{
+    swarmik_status st = cfg->start != NULL ? swarmik_start_check(cfg->start, dim, fault)
+                                           : SWARMIK_OK;
+    if (st != SWARMIK_OK)
+        return st;
     if (!(cfg->max_step >= 0) || !r_finite(cfg->max_step))
         return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
-    if (cfg->max_step > 0 && !cfg->has_start)
+    if (cfg->max_step > 0 && !has_start(cfg))
         return swarmik_fault(fault, "max_step", "0 without a start (has_start 1)", SWARMIK_EINVAL);
     if (cfg->step_retries < 0 || cfg->step_retries > SWARMIK_MAX_ITERATIONS)
         return swarmik_fault(fault, "step_retries", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
@@ -56,8 +53,9 @@ static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_confi
     return SWARMIK_OK;
 }
 
-swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
-                                           swarmik_config_fault *fault)
+/* The checks, with the start's values read over dim (the problem's, when known). */
+static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim,
+                                   swarmik_config_fault *fault)
 {
     swarmik_status st;
     if (cfg == NULL)
@@ -73,7 +71,7 @@ swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
                              cfg->max_evaluations < 0 ? SWARMIK_EINVAL : SWARMIK_ETOOBIG);
     if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
         return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
-    st = check_path(cfg, fault);
+    st = check_path(cfg, dim, fault);
     if (st != SWARMIK_OK)
         return st;
     st = swarmik_abc_config_check(&cfg->swarm, fault);
@@ -99,6 +97,12 @@ swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
     return SWARMIK_OK;
 }
 
+swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
+                                           swarmik_config_fault *fault)
+{
+    return check_config(cfg, SWARMIK_MAX_DIM, fault);
+}
+
 swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
                                    const swarmik_problem *problem, uint64_t seed,
                                    const swarmik_hooks *hooks)
@@ -107,15 +111,15 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
     if (h == NULL)
         return SWARMIK_EINVAL;
     h->result.dim = 0;
-    st = swarmik_hybrid_config_check(cfg, NULL);
+    st = swarmik_problem_check(problem);
     if (st != SWARMIK_OK)
         return st;
-    st = swarmik_problem_check(problem);
+    st = check_config(cfg, problem->dim, NULL);
     if (st != SWARMIK_OK)
         return st;
     if (problem->refine == NULL)
         return SWARMIK_EINVAL;
-    if (cfg->has_start && !swarmik_problem_within_bounds(problem, cfg->start))
+    if (has_start(cfg) && !swarmik_problem_within_bounds(problem, cfg->start->q))
         return SWARMIK_EBOUNDS;
     if (cfg != &h->cfg) /* swarmik_solver_init merges the config in place */
         h->cfg = *cfg;
@@ -137,11 +141,11 @@ static int warm_point(const swarmik_hybrid *h, long a, swarmik_real q[])
     const swarmik_hybrid_config *c = &h->cfg;
     swarmik_rng rng;
     int i;
-    if (!c->has_start || (a > 1 && !(c->max_step > 0 && a <= 1 + c->step_retries)))
+    if (!has_start(c) || (a > 1 && !(c->max_step > 0 && a <= 1 + c->step_retries)))
         return 0;
     swarmik_rng_seed(&rng, swarmik_seed_derive(h->seed, (uint64_t)a), 0x2545f4914f6cdd1dULL);
     for (i = 0; i < h->problem.dim; i++) {
-        swarmik_real v = c->start[i];
+        swarmik_real v = c->start->q[i];
         if (a > 1)
             v += swarmik_rng_range(&rng, -c->max_step, c->max_step);
         q[i] = swarmik_solver_clamp(v, h->problem.lo[i], h->problem.hi[i]);
@@ -192,7 +196,7 @@ static int converged(const swarmik_hybrid *h, const swarmik_real x[], swarmik_re
 /* With max_step: no variable farther than max_step from the start. */
 static int near_start(const swarmik_hybrid *h, const swarmik_real x[])
 {
-    return swarmik_max_change(x, h->cfg.start, h->problem.dim) <= h->cfg.max_step;
+    return swarmik_max_change(x, h->cfg.start->q, h->problem.dim) <= h->cfg.max_step;
 }
 
 /*
@@ -207,8 +211,8 @@ static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarm
     if (rq != rb)
         return rq < rb;
     if (rq == 1)
-        return swarmik_max_change(q, h->cfg.start, h->problem.dim) <
-               swarmik_max_change(res->x, h->cfg.start, h->problem.dim);
+        return swarmik_max_change(q, h->cfg.start->q, h->problem.dim) <
+               swarmik_max_change(res->x, h->cfg.start->q, h->problem.dim);
     return err < res->f;
 }
 
@@ -222,12 +226,13 @@ static void prefer_answer(swarmik_hybrid *h)
     swarmik_real x[SWARMIK_MAX_DIM], f = res->f;
     long evals = 0;
     int i, n = h->problem.dim;
-    if (h->cfg.prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
+    const swarmik_start *start = h->cfg.start;
+    if (start == NULL || start->prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
         return;
     for (i = 0; i < n; i++)
         x[i] = res->x[i];
-    if (swarmik_problem_prefer(&h->problem, h->cfg.prefer, h->cfg.start, &h->cfg.refine, x, &f,
-                               &evals) != SWARMIK_OK)
+    if (swarmik_problem_prefer(&h->problem, start->prefer, start->has_start ? start->q : NULL,
+                               &h->cfg.refine, x, &f, &evals) != SWARMIK_OK)
         return;
     res->evaluations += evals;
     if (!converged(h, x, f) ||

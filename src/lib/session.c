@@ -21,10 +21,7 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
     req->tol_rot = SWARMIK_R(SWARMIK_IK_TOL);
     req->rot_weight = SWARMIK_R(SWARMIK_IK_ROT_WEIGHT);
     req->stop_at_tol = 0;
-    req->has_start = 0;
-    for (j = 0; j < SWARMIK_MAX_JOINTS; j++)
-        req->start[j] = 0;
-    req->prefer = SWARMIK_PREFER_NONE;
+    req->start = cfg.start; /* none, NONE */
     req->max_step = 0;
     req->solver = cfg.kind;
     swarmik_abc_config_default(&req->abc);
@@ -49,7 +46,7 @@ static int valid_tol(swarmik_real t)
  * The solver's config for req: the chosen kind's settings, the stop value
  * and the path rules (a cold solve drops NEAREST and max_step).  stop is
  * the objective value at which the request is ok; start[n] the start as
- * used (read when req->has_start); pose: the target is a pose or an axis.
+ * used (read when req->start.has_start); pose: the target is a pose or an axis.
  */
 static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int pose,
                           const swarmik_real start[], int n, swarmik_solver_config *cfg)
@@ -69,7 +66,7 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
             cfg->u.hybrid.swarm.max_cycles = 0;
             cfg->u.hybrid.refine.max_iterations = POSE_REFINE_ITERATIONS;
         }
-        cfg->u.hybrid.max_step = req->has_start ? req->max_step : 0;
+        cfg->u.hybrid.max_step = req->start.has_start ? req->max_step : 0;
         break;
     case SWARMIK_SOLVER_ABC:
     case SWARMIK_SOLVER_GABC:
@@ -82,11 +79,11 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
     }
     cfg->refine = req->refine;
     cfg->refine_cfg = req->refine_cfg;
-    cfg->has_start = req->has_start;
+    cfg->start.has_start = req->start.has_start;
     for (j = 0; j < SWARMIK_MAX_DIM; j++)
-        cfg->start[j] = req->has_start && j < n ? start[j] : 0;
-    cfg->prefer = req->has_start || req->prefer != SWARMIK_PREFER_NEAREST ? req->prefer
-                                                                          : SWARMIK_PREFER_NONE;
+        cfg->start.q[j] = req->start.has_start && j < n ? start[j] : 0;
+    cfg->start.prefer = req->start.has_start || req->start.prefer != SWARMIK_PREFER_NEAREST
+                            ? req->start.prefer : SWARMIK_PREFER_NONE;
 }
 
 /* The request's own fields (the solver's are checked by swarmik_solver_config_check). */
@@ -103,8 +100,6 @@ static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config
         return swarmik_fault(fault, "rot_weight", "a finite number > 0", SWARMIK_EINVAL);
     if (req->stop_at_tol != 0 && req->stop_at_tol != 1)
         return swarmik_fault(fault, "stop_at_tol", "0 or 1", SWARMIK_EINVAL);
-    if (req->has_start != 0 && req->has_start != 1)
-        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
     if (!valid_tol(req->max_step))
         return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
     if (req->max_step > 0 && req->solver != SWARMIK_SOLVER_HYBRID)
@@ -122,9 +117,7 @@ swarmik_status swarmik_ik_request_check(const swarmik_ik_request *req, swarmik_c
     st = check_fields(req, fault);
     if (st != SWARMIK_OK)
         return st;
-    if (req->has_start && !r_all_finite(req->start, SWARMIK_MAX_JOINTS))
-        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
-    solver_config(req, req->tol, 0, req->start, SWARMIK_MAX_JOINTS, &cfg);
+    solver_config(req, req->tol, 0, req->start.q, SWARMIK_MAX_DIM, &cfg);
     return swarmik_solver_config_check(&cfg, fault);
 }
 
@@ -186,9 +179,9 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
         return st;
     n = robot->n;
     s->result.n = n;
-    s->result.has_start = req->has_start;
+    s->result.has_start = req->start.has_start;
     for (j = 0; j < n; j++)
-        s->result.start[j] = req->has_start ? start_within(robot, j, req->start[j]) : 0;
+        s->result.start[j] = req->start.has_start ? start_within(robot, j, req->start.q[j]) : 0;
     solver_config(req, swarmik_ik_objective_tol(&s->ik, req->tol, req->tol_rot),
                   req->mode != SWARMIK_IK_POSITION, s->result.start, n, &cfg);
     s->tol = req->tol;

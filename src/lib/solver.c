@@ -78,27 +78,20 @@ void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_ki
     }
     cfg->refine = 0;
     swarmik_refine_config_default(&cfg->refine_cfg);
-    cfg->has_start = 0;
+    cfg->start.has_start = 0;
     for (k = 0; k < SWARMIK_MAX_DIM; k++)
-        cfg->start[k] = 0;
-    cfg->prefer = SWARMIK_PREFER_NONE;
+        cfg->start.q[k] = 0;
+    cfg->start.prefer = SWARMIK_PREFER_NONE;
 }
 
 /* The start and the preference: what every kind shares. */
 static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
 {
-    if (cfg->has_start != 0 && cfg->has_start != 1)
-        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
-    if (cfg->has_start && !r_all_finite(cfg->start, SWARMIK_MAX_DIM))
-        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
-    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
-        cfg->prefer != SWARMIK_PREFER_CENTER)
-        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
-    if (cfg->prefer == SWARMIK_PREFER_NEAREST && !cfg->has_start &&
-        !(cfg->kind == SWARMIK_SOLVER_HYBRID && cfg->u.hybrid.has_start))
-        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
-                             SWARMIK_EINVAL);
-    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->kind != SWARMIK_SOLVER_HYBRID && !cfg->refine)
+    swarmik_status st = swarmik_start_check(&cfg->start, SWARMIK_MAX_DIM, fault);
+    if (st != SWARMIK_OK)
+        return st;
+    if (cfg->start.prefer != SWARMIK_PREFER_NONE && cfg->kind != SWARMIK_SOLVER_HYBRID &&
+        !cfg->refine)
         return swarmik_fault(fault, "prefer", "NONE unless refine is 1 (or the solver the hybrid)",
                              SWARMIK_EINVAL);
     return SWARMIK_OK;
@@ -112,26 +105,13 @@ static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_confi
  */
 static int start_length(const swarmik_solver_config *cfg, const swarmik_problem *problem)
 {
-    if (!cfg->has_start)
+    if (!cfg->start.has_start)
         return 0;
     if (problem == NULL || problem->dim < 1 || problem->dim > SWARMIK_MAX_DIM)
         return SWARMIK_MAX_DIM;
     return problem->dim;
 }
 
-/* The hybrid's config with the solver config's start and preference set into it. */
-static void merge_hybrid(const swarmik_solver_config *cfg, swarmik_hybrid_config *h)
-{
-    int k;
-    *h = cfg->u.hybrid;
-    if (cfg->has_start) {
-        h->has_start = 1;
-        for (k = 0; k < SWARMIK_MAX_DIM; k++)
-            h->start[k] = cfg->start[k];
-    }
-    if (cfg->prefer != SWARMIK_PREFER_NONE)
-        h->prefer = cfg->prefer;
-}
 
 /* What the kinds' own checks do not see: refine, the path fields, the kind and the ABC variant. */
 static swarmik_status check_shared(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
@@ -179,24 +159,14 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
     case SWARMIK_SOLVER_PSO:
         return swarmik_pso_config_check(&cfg->u.pso, fault);
     case SWARMIK_SOLVER_HYBRID:
-        merge_hybrid(cfg, &hybrid);
+        hybrid = cfg->u.hybrid;
+        hybrid.start = &cfg->start; /* the solver's start is the hybrid's */
         return swarmik_hybrid_config_check(&hybrid, fault);
     case SWARMIK_SOLVER_ABC:
     case SWARMIK_SOLVER_GABC:
     default:
         return swarmik_abc_config_check(&cfg->u.abc, fault);
     }
-}
-
-swarmik_real swarmik_solver_tolerance(const swarmik_solver_config *cfg)
-{
-    switch (cfg->kind) {
-    case SWARMIK_SOLVER_PSO: return cfg->u.pso.tol;
-    case SWARMIK_SOLVER_HYBRID: return cfg->u.hybrid.tol;
-    case SWARMIK_SOLVER_ABC:
-    case SWARMIK_SOLVER_GABC: return cfg->u.abc.tol;
-    }
-    return 0;
 }
 
 /* The kind's own init, with the start and the preference passed on. */
@@ -209,19 +179,20 @@ static swarmik_status init_kind(swarmik_solver *s, const swarmik_solver_config *
     switch (cfg->kind) {
     case SWARMIK_SOLVER_PSO:
         pso = cfg->u.pso;
-        if (cfg->has_start)
-            pso.start = cfg->start;
+        if (cfg->start.has_start)
+            pso.start = cfg->start.q;
         return swarmik_pso_init(&s->u.pso, &pso, problem, seed, hooks);
     case SWARMIK_SOLVER_HYBRID:
-        /* the hybrid config is large (a start of its own): merged in place, in the state */
-        merge_hybrid(cfg, &s->u.hybrid.cfg);
+        /* set in place, in the state: the start it reads is the solver's copy */
+        s->u.hybrid.cfg = cfg->u.hybrid;
+        s->u.hybrid.cfg.start = &s->start;
         return swarmik_hybrid_init(&s->u.hybrid, &s->u.hybrid.cfg, problem, seed, hooks);
     case SWARMIK_SOLVER_ABC:
     case SWARMIK_SOLVER_GABC:
     default:
         abc = cfg->u.abc;
-        if (cfg->has_start)
-            abc.start = cfg->start;
+        if (cfg->start.has_start)
+            abc.start = cfg->start.q;
         return swarmik_abc_init(&s->u.abc, &abc, problem, seed, hooks);
     }
 }
@@ -245,11 +216,11 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
     s->kind = cfg->kind;
     s->refine = cfg->refine;
     s->refine_cfg = cfg->refine_cfg;
-    s->has_start = cfg->has_start;
-    s->prefer = cfg->prefer;
+    s->start.has_start = cfg->start.has_start;
+    s->start.prefer = cfg->start.prefer;
     len = start_length(cfg, problem);
     for (k = 0; k < len; k++)
-        s->start[k] = cfg->start[k];
+        s->start.q[k] = cfg->start.q[k];
     st = init_kind(s, cfg, problem, seed, hooks);
     if (st == SWARMIK_OK)
         s->phase = 1;
@@ -312,7 +283,7 @@ static void refine_answer(swarmik_solver *s)
     s->refined.evaluations += rr.evaluations;
     /* the preference, once the refinement converged (never at the cost of accuracy) */
     if (rr.converged)
-        (void)swarmik_problem_prefer(problem, s->prefer, s->has_start ? s->start : NULL,
+        (void)swarmik_problem_prefer(problem, s->start.prefer, s->start.has_start ? s->start.q : NULL,
                                      &s->refine_cfg, s->refined.x, &s->refined.f,
                                      &s->refined.evaluations);
     if (t1 >= 0 && s->refined.compute_time_s >= 0) {
@@ -357,5 +328,7 @@ swarmik_status swarmik_solver_run(swarmik_solver *s)
 
 const swarmik_result *swarmik_solver_result(const swarmik_solver *s)
 {
+    if (s == NULL)
+        return NULL;
     return (s->refine && s->phase == 2) ? &s->refined : inner_result(s);
 }

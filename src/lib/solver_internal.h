@@ -78,4 +78,29 @@ const char *swarmik_hybrid_swarm_field(const char *abc_field);
 swarmik_status swarmik_refine_config_check(const swarmik_refine_config *cfg,
                                            swarmik_config_fault *fault);
 
+/*
+ * A start and preference (problem.h) are valid: has_start 0 or 1, the first
+ * dim values finite when there is a start, a known preference, NEAREST only
+ * with a start.  One check for every solver.
+ */
+static inline swarmik_status swarmik_start_check(const swarmik_start *st, int dim,
+                                                 swarmik_config_fault *fault)
+{
+    swarmik_real zero = 0;
+    int i;
+    if (st->has_start != 0 && st->has_start != 1)
+        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
+    for (i = 0; i < dim && st->has_start; i++)
+        zero += st->q[i] - st->q[i]; /* r_all_finite's test, over dim values */
+    if (!(zero == SWARMIK_R(0)))
+        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
+    if (st->prefer != SWARMIK_PREFER_NONE && st->prefer != SWARMIK_PREFER_NEAREST &&
+        st->prefer != SWARMIK_PREFER_CENTER)
+        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
+    if (st->prefer == SWARMIK_PREFER_NEAREST && !st->has_start)
+        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
+                             SWARMIK_EINVAL);
+    return SWARMIK_OK;
+}
+
 #endif

@@ -1,4 +1,4 @@
-/* test_paths.c - warm starts, preferences and step bounds (issue 13). */
+/* test_paths.c - warm starts, preferences and step bounds. */
 #include <math.h>
 #include <string.h>
 #include "suites.h"
@@ -33,6 +33,15 @@ static void dh_position(const swarmik_robot *r, const swarmik_real q[], double p
     }
     for (a = 0; a < 3; a++)
         p[a] = T[a][3];
+}
+
+/* The hybrid's defaults with st as its start: none, NONE (st is zeroed). */
+static void path_default(swarmik_hybrid_config *c, swarmik_start *st)
+{
+    swarmik_hybrid_config_default(c);
+    memset(st, 0, sizeof *st);
+    st->prefer = SWARMIK_PREFER_NONE;
+    c->start = st;
 }
 
 static double dh_error(const swarmik_robot *r, const swarmik_real q[], const swarmik_real t[3])
@@ -83,6 +92,7 @@ START_TEST(warm_start_one_attempt)
     swarmik_robot r;
     swarmik_rng rng;
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_real q[SWARMIK_MAX_JOINTS], t[3];
     long warm = 0, cold = 0;
     int k, j;
@@ -91,20 +101,20 @@ START_TEST(warm_start_one_attempt)
     for (k = 0; k < 20; k++) {
         const swarmik_result *res;
         random_pose(&rng, &r, 0.1, q, t);
-        swarmik_hybrid_config_default(&c);
+        path_default(&c, &st);
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, (uint64_t)k), SWARMIK_DONE);
         cold += hyb.result.evaluations;
-        c.has_start = 1;
+        st.has_start = 1;
         for (j = 0; j < r.n; j++)
-            c.start[j] = q[j] + swarmik_rng_range(&rng, SWARMIK_R(-0.05), SWARMIK_R(0.05));
+            st.q[j] = q[j] + swarmik_rng_range(&rng, SWARMIK_R(-0.05), SWARMIK_R(0.05));
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, (uint64_t)k), SWARMIK_DONE);
         res = swarmik_hybrid_result(&hyb);
         ck_assert_int_eq(res->stop, SWARMIK_STOP_TOLERANCE);
         ck_assert_int_eq(res->iterations, 1);
         ck_assert(dh_error(&r, res->x, t) <= EXACT_TOL);
         ck_assert(within_limits(&r, res->x));
-        ck_assert_msg(max_change(res->x, c.start, r.n) < 0.2, "moved %g rad",
-                      max_change(res->x, c.start, r.n));
+        ck_assert_msg(max_change(res->x, st.q, r.n) < 0.2, "moved %g rad",
+                      max_change(res->x, st.q, r.n));
         warm += res->evaluations;
     }
     ck_assert_msg(warm * 2 < cold, "warm %ld, cold %ld evaluations", warm, cold);
@@ -116,12 +126,13 @@ START_TEST(follow_a_path)
 {
     swarmik_robot r;
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_real q[SWARMIK_MAX_JOINTS] = {0}, prev[SWARMIK_MAX_JOINTS] = {0}, t[3];
     double p[3], gen = 0, worst = 0;
     static const double center[7] = {0.7, -0.5, 0.7, 0.35, 0.5, 0.35, 0.5};
     int i, j;
     swarmik_robot_paper(&r);
-    swarmik_hybrid_config_default(&c);
+    path_default(&c, &st);
     for (i = 0; i < 100; i++) {
         swarmik_real qprev_gen[SWARMIK_MAX_JOINTS];
         for (j = 0; j < r.n; j++) {
@@ -133,10 +144,10 @@ START_TEST(follow_a_path)
         dh_position(&r, q, p);
         for (j = 0; j < 3; j++)
             t[j] = (swarmik_real)p[j];
-        c.has_start = 1;
+        st.has_start = 1;
         for (j = 0; j < r.n; j++)
-            c.start[j] = i == 0 ? q[j] : prev[j];
-        c.prefer = SWARMIK_PREFER_NEAREST;
+            st.q[j] = i == 0 ? q[j] : prev[j];
+        st.prefer = SWARMIK_PREFER_NEAREST;
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, (uint64_t)i), SWARMIK_DONE);
         ck_assert(dh_error(&r, hyb.result.x, t) <= EXACT_TOL);
         ck_assert(within_limits(&r, hyb.result.x));
@@ -154,6 +165,7 @@ START_TEST(toward_never_less_accurate)
     swarmik_robot r;
     swarmik_rng rng;
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_refine_config rc;
     swarmik_refine_result rr;
     swarmik_real q[SWARMIK_MAX_JOINTS], x[SWARMIK_MAX_JOINTS], t[3], scale[SWARMIK_MAX_JOINTS];
@@ -166,7 +178,7 @@ START_TEST(toward_never_less_accurate)
     for (k = 0; k < 20; k++) {
         double e0, h0 = 0, h1 = 0;
         random_pose(&rng, &r, 0.05, q, t);
-        swarmik_hybrid_config_default(&c);
+        path_default(&c, &st);
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, (uint64_t)k + 100), SWARMIK_DONE);
         memcpy(x, hyb.result.x, sizeof x);
         e0 = dh_error(&r, x, t);
@@ -191,6 +203,7 @@ START_TEST(hybrid_preferences)
     swarmik_robot r;
     swarmik_rng rng;
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_real q[SWARMIK_MAX_JOINTS], none[SWARMIK_MAX_JOINTS], t[3];
     int k, j;
     swarmik_robot_paper(&r);
@@ -198,11 +211,11 @@ START_TEST(hybrid_preferences)
     for (k = 0; k < 10; k++) {
         double dn = 0, dp = 0, cn = 0, cp = 0;
         random_pose(&rng, &r, 0.05, q, t);
-        swarmik_hybrid_config_default(&c);
-        c.has_start = 1; /* all zeros: far from most answers */
+        path_default(&c, &st);
+        st.has_start = 1; /* all zeros: far from most answers */
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 5), SWARMIK_DONE);
         memcpy(none, hyb.result.x, sizeof none);
-        c.prefer = SWARMIK_PREFER_NEAREST;
+        st.prefer = SWARMIK_PREFER_NEAREST;
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 5), SWARMIK_DONE);
         ck_assert(dh_error(&r, hyb.result.x, t) <= EXACT_TOL);
         for (j = 0; j < r.n; j++) {
@@ -210,7 +223,7 @@ START_TEST(hybrid_preferences)
             dp += (double)hyb.result.x[j] * (double)hyb.result.x[j];
         }
         ck_assert_msg(dp <= dn * (1 + REL_SLACK), "nearest %g, none %g", dp, dn);
-        c.prefer = SWARMIK_PREFER_CENTER;
+        st.prefer = SWARMIK_PREFER_CENTER;
         ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 5), SWARMIK_DONE);
         ck_assert(dh_error(&r, hyb.result.x, t) <= EXACT_TOL);
         ck_assert(within_limits(&r, hyb.result.x));
@@ -230,21 +243,22 @@ START_TEST(max_step_jump)
 {
     swarmik_robot r;
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_real t[3];
     swarmik_robot_paper(&r);
     paper_target(t);
     t[0] += SWARMIK_R(0.1);
-    swarmik_hybrid_config_default(&c);
-    c.has_start = 1;
+    path_default(&c, &st);
+    st.has_start = 1;
     c.max_step = SWARMIK_R(0.035); /* 2 degrees */
     ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 1), SWARMIK_DONE);
     ck_assert_int_eq(hyb.result.stop, SWARMIK_STOP_TOLERANCE);
     ck_assert_int_eq(hyb.result.iterations, 1 + c.step_retries);
-    ck_assert(swarmik_max_change(hyb.result.x, c.start, r.n) > c.max_step);
+    ck_assert(swarmik_max_change(hyb.result.x, st.q, r.n) > c.max_step);
     ck_assert(dh_error(&r, hyb.result.x, t) <= EXACT_TOL);
     c.max_step = SWARMIK_R(1.6); /* 90 degrees: the first answer will do */
     ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 1), SWARMIK_DONE);
-    ck_assert(swarmik_max_change(hyb.result.x, c.start, r.n) <= c.max_step);
+    ck_assert(swarmik_max_change(hyb.result.x, st.q, r.n) <= c.max_step);
     ck_assert(dh_error(&r, hyb.result.x, t) <= EXACT_TOL);
 }
 END_TEST
@@ -253,33 +267,34 @@ END_TEST
 START_TEST(path_config_faults)
 {
     swarmik_hybrid_config c;
+    swarmik_start st;
     swarmik_solver_config sc;
     swarmik_config_fault f;
     swarmik_robot r;
     swarmik_real t[3];
     swarmik_robot_paper(&r);
     paper_target(t);
-    swarmik_hybrid_config_default(&c);
-    c.prefer = SWARMIK_PREFER_NEAREST;
+    path_default(&c, &st);
+    st.prefer = SWARMIK_PREFER_NEAREST;
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
     ck_assert_str_eq(f.field, "prefer");
-    swarmik_hybrid_config_default(&c);
+    path_default(&c, &st);
     c.max_step = SWARMIK_R(0.1);
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
     ck_assert_str_eq(f.field, "max_step");
-    c.has_start = 1;
+    st.has_start = 1;
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_OK);
     c.max_step = (swarmik_real)NAN;
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
     ck_assert_str_eq(f.field, "max_step");
     c.max_step = 0;
-    c.start[2] = (swarmik_real)INFINITY;
+    st.q[2] = (swarmik_real)INFINITY;
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_ENOTFINITE);
     ck_assert_str_eq(f.field, "start");
-    c.start[2] = SWARMIK_R(4); /* beyond q3's 120 degrees */
+    st.q[2] = SWARMIK_R(4); /* beyond q3's 120 degrees */
     ck_assert_int_eq(hybrid_solve(&hyb, &c, &r, t, 1), SWARMIK_EBOUNDS);
     swarmik_solver_config_default(&sc, SWARMIK_SOLVER_ABC);
-    sc.prefer = SWARMIK_PREFER_CENTER;
+    sc.start.prefer = SWARMIK_PREFER_CENTER;
     ck_assert_int_eq(swarmik_solver_config_check(&sc, &f), SWARMIK_EINVAL);
     ck_assert_str_eq(f.field, "prefer");
     sc.refine = 1;
@@ -287,9 +302,9 @@ START_TEST(path_config_faults)
     swarmik_solver_config_default(&sc, SWARMIK_SOLVER_HYBRID);
     sc.u.hybrid.max_step = SWARMIK_R(0.1);
     ck_assert_int_eq(swarmik_solver_config_check(&sc, &f), SWARMIK_EINVAL);
-    sc.has_start = 1; /* the solver's start counts for the hybrid's step bound */
+    sc.start.has_start = 1; /* the solver's start counts for the hybrid's step bound */
     ck_assert_int_eq(swarmik_solver_config_check(&sc, &f), SWARMIK_OK);
-    swarmik_hybrid_config_default(&c);
+    path_default(&c, &st);
     c.warm_lambda0 = 0;
     ck_assert_int_eq(swarmik_hybrid_config_check(&c, &f), SWARMIK_EINVAL);
     ck_assert_str_eq(f.field, "warm_lambda0");
@@ -351,15 +366,15 @@ START_TEST(swarm_member_at_start)
     ck_assert_int_eq(swarmik_ik_init(&ik, &r, t, &p), SWARMIK_OK);
     for (k = 0; k < 3; k++) {
         swarmik_solver_config_default(&c, kinds[k]);
-        c.has_start = 1;
+        c.start.has_start = 1;
         for (j = 0; j < r.n; j++)
-            c.start[j] = q[j];
+            c.start.q[j] = q[j];
         ck_assert_int_eq(swarmik_solver_init(&solver, &c, &p, 1, NULL), SWARMIK_OK);
         ck_assert_msg((double)swarmik_solver_result(&solver)->f <= 10 * TOL_POS + 1e-15,
                       "%s: f %g after init", swarmik_solver_name(kinds[k]),
                       (double)swarmik_solver_result(&solver)->f);
         ck_assert(max_change(swarmik_solver_result(&solver)->x, q, r.n) == 0);
-        c.start[0] = r.joint[0].qmax + 1;
+        c.start.q[0] = r.joint[0].qmax + 1;
         ck_assert_int_eq(swarmik_solver_init(&solver, &c, &p, 1, NULL), SWARMIK_EBOUNDS);
     }
 }

@@ -247,10 +247,10 @@ START_TEST(test_jump_as_cli)
     req.mode = SWARMIK_IK_POSITION;
     for (j = 0; j < 4; j++)
         *strrchr(values, ',') = '\0'; /* keep id,x,y,z */
-    req.has_start = 1;
+    req.start.has_start = 1;
     for (j = 0; j < robot.n; j++)
-        req.start[j] = 0;
-    req.prefer = SWARMIK_PREFER_NEAREST; /* the CLI's default with a start and the hybrid */
+        req.start.q[j] = 0;
+    req.start.prefer = SWARMIK_PREFER_NEAREST; /* the CLI's default with a start and the hybrid */
     req.max_step = swarmik_deg2rad(SWARMIK_R(1));
     req.seed = swarmik_seed_derive(1, 1);
     r = solve(&robot, &req);
@@ -280,17 +280,17 @@ START_TEST(test_start_wrapped_or_clamped)
     ck_assert_int_eq(swarmik_robot_build(&robot, &def), SWARMIK_OK);
     swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
     req.position[0] = SWARMIK_R(0.5), req.position[1] = SWARMIK_R(0.3);
-    req.has_start = 1;
-    req.start[0] = swarmik_deg2rad(SWARMIK_R(270)); /* continuous: -90 degrees */
-    req.start[1] = SWARMIK_R(3);                    /* beyond qmax 2: 2 */
-    req.start[2] = SWARMIK_R(-1);                   /* within: kept */
+    req.start.has_start = 1;
+    req.start.q[0] = swarmik_deg2rad(SWARMIK_R(270)); /* continuous: -90 degrees */
+    req.start.q[1] = SWARMIK_R(3);                    /* beyond qmax 2: 2 */
+    req.start.q[2] = SWARMIK_R(-1);                   /* within: kept */
     r = solve(&robot, &req);
     ck_assert(r->has_start);
     ck_near(r->start[0], -0.5 * 3.14159265358979323846, 4 * SWARMIK_REAL_EPSILON);
     ck_assert(r->start[1] == SWARMIK_R(2));
     ck_assert(r->start[2] == SWARMIK_R(-1));
     /* -450 degrees is -90 too; -7 pi/2 + 4 pi */
-    req.start[0] = swarmik_deg2rad(SWARMIK_R(-450));
+    req.start.q[0] = swarmik_deg2rad(SWARMIK_R(-450));
     r = solve(&robot, &req);
     ck_near(r->start[0], -0.5 * 3.14159265358979323846, 8 * SWARMIK_REAL_EPSILON);
     ck_assert(r->start[0] >= robot.joint[0].qmin && r->start[0] <= robot.joint[0].qmax);
@@ -308,7 +308,7 @@ START_TEST(test_cold_without_start)
     swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
     paper_target(req.position);
     cold = *solve(&robot, &req);
-    req.prefer = SWARMIK_PREFER_NEAREST;
+    req.start.prefer = SWARMIK_PREFER_NEAREST;
     req.max_step = SWARMIK_R(0.01);
     ck_assert_int_eq(swarmik_ik_request_check(&req, NULL), SWARMIK_OK);
     r = solve(&robot, &req);
