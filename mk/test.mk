@@ -10,7 +10,7 @@
 # prints "skipped" and why.  No suite measures time (make bench does).  Each
 # suite's rule sits with its area (mk/cli.mk, ...); new suites: one line here.
 
-.PHONY: test check check-one deps-test registry-test unit-test abi-test install-test
+.PHONY: test check check-one deps-test registry-test unit-test abi-test cxx-test install-test
 
 test: deps-test registry-test
 	$(MAKE) --no-print-directory REAL=double check-one
@@ -34,6 +34,7 @@ test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths agai
 # --- per precision (check-one) -------------------------------------------------
 check-one: unit-test         # below: the Check unit suites (tests/unit)
 check-one: abi-test          # below: every exported symbol carries the ABI tag
+check-one: cxx-test          # below: a C++ program on the headers and the library
 check-one: cli-test          # mk/cli.mk: tests/cli/run.sh drives the binary
 check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
 check-one: paths-test        # mk/cli.mk: tests/cli/paths.sh, warm starts and continuity
@@ -57,6 +58,20 @@ abi-test: $(LIB)
 	@tag=$$(printf '#include "swarmik/config.h"\nSWARMIK_ABI(x)\n' | \
 	    $(CC) $(SWARMIK_CPPFLAGS) $(CPPFLAGS) -E -P -x c - | tail -1); \
 	sh tests/abi/nm.sh '$(NM)' $(LIB) $(REAL) "$${tag#x}"
+
+# A C++ consumer (tests/cxx/consumer.cpp): every public header compiled as C++
+# with all warnings, linked with the C library (extern "C", the ABI names),
+# run.  The C++ compiler of the C compiler's family (clang -> clang++), so that
+# a sanitizer build's runtime matches; CFLAGS and LDFLAGS as for C.
+CXX_CONSUMER := $(BUILD)/cxx_consumer
+CXX_OF_CC = $(if $(findstring clang,$(notdir $(CC))),$(subst clang,clang++,$(CC)),$(CXX))
+$(CXX_CONSUMER): tests/cxx/consumer.cpp $(LIB) $(HEADERS) $(BUILD_CONFIG)
+	$(CXX_OF_CC) -std=c++11 -Wall -Wextra -Wpedantic -Werror $(SWARMIK_CPPFLAGS) $(CPPFLAGS) \
+	    $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LINK_LIBS)
+cxx-test: $(LIB)
+	@if command -v $(firstword $(CXX_OF_CC)) >/dev/null 2>&1; then \
+	    $(MAKE) -s --no-print-directory $(CXX_CONSUMER) && $(CXX_CONSUMER); \
+	else echo "cxx-test: skipped, $(firstword $(CXX_OF_CC)) not installed"; fi
 
 # make install of each precision into its own DESTDIR under $(O)/install-test,
 # then programs built against them (tests/install/run.sh).

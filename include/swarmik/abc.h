@@ -23,6 +23,10 @@
 #include "swarmik/rng.h"
 #include "swarmik/result.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * Incremental evaluation of one-variable moves (the problem's optional
  * incremental hook, problem.h; IK has one) keeps a cache of
@@ -119,5 +123,9 @@ swarmik_status swarmik_abc_run(swarmik_abc *abc);
 
 /* The answer so far (abc->result). */
 const swarmik_result *swarmik_abc_result(const swarmik_abc *abc);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_ABC_H */

@@ -139,6 +139,10 @@ typedef double swarmik_real;
 /* Link names that carry this configuration (after the limits: it reads them). */
 #include "swarmik/abi.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * Status codes: zero is success, positive values are normal outcomes of a
  * step call, negative values are errors (as in jsmn).
@@ -165,5 +169,9 @@ typedef struct swarmik_config_fault {
 
 /* A short English name for a status code ("ok", "too big", ...). */
 const char *swarmik_status_name(swarmik_status status);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_CONFIG_H */

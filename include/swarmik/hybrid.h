@@ -29,6 +29,10 @@
 
 #include "swarmik/abc.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct swarmik_hybrid_config {
     swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
@@ -101,5 +105,9 @@ swarmik_status swarmik_hybrid_run(swarmik_hybrid *h);
 
 /* The answer so far. */
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_HYBRID_H */

@@ -21,6 +21,10 @@
 #include "swarmik/problem.h"
 #include "swarmik/robot.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* What a target asks for. */
 typedef enum swarmik_ik_mode {
     SWARMIK_IK_POSITION = 0, /* the tool's position (3-D), the paper's */
@@ -138,5 +142,9 @@ swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[
 
 /* "ok", "not_converged", "unreachable", "jump"; "unknown" for any other value. */
 const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_IK_H */

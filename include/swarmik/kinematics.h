@@ -13,6 +13,10 @@
 
 #include "swarmik/robot.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* End-effector position p[3] (m).  The hot path of every IK solver. */
 void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3]);
 
@@ -48,5 +52,9 @@ void swarmik_fk_axes(const swarmik_robot *robot, const swarmik_real q[], swarmik
 
 /* Euclidean distance between two points, the paper's Eq. 13 (m). */
 swarmik_real swarmik_distance(const swarmik_real a[3], const swarmik_real b[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_KINEMATICS_H */

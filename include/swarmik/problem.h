@@ -14,6 +14,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * The objective: ctx is the caller's, x holds dim variables.  It must return
  * a value >= 0 for ABC's fitness 1/(1+f) to rank correctly (PSO accepts any
@@ -163,5 +167,9 @@ swarmik_real swarmik_problem_eval(const swarmik_problem *problem, const swarmik_
 
 /* 1 when every x[j] lies within [lo[j], hi[j]], else 0. */
 int swarmik_problem_within_bounds(const swarmik_problem *problem, const swarmik_real x[]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_PROBLEM_H */

@@ -17,6 +17,10 @@
 #include "swarmik/rng.h"
 #include "swarmik/result.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum swarmik_pso_variant {
     SWARMIK_PSO_CONSTRICTION = 0,
     SWARMIK_PSO_INERTIA = 1
@@ -96,5 +100,9 @@ swarmik_status swarmik_pso_run(swarmik_pso *pso);
 
 /* The answer so far (pso->result). */
 const swarmik_result *swarmik_pso_result(const swarmik_pso *pso);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_PSO_H */

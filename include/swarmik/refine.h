@@ -19,6 +19,10 @@
 #include "swarmik/robot.h"
 #include "swarmik/ik.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * Refine q[robot->n] (radians; clamped into the limits first) towards
  * target[3].  q is overwritten with the best point found; out->error is
@@ -70,5 +74,9 @@ swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_r
                                      swarmik_real q[], const swarmik_real ref[],
                                      const swarmik_real scale[], const swarmik_refine_config *cfg,
                                      swarmik_refine_result *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_REFINE_H */

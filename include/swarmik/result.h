@@ -11,6 +11,10 @@
 
 #include "swarmik/problem.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Seconds on any monotonic clock the caller likes; ctx is the caller's. */
 typedef double (*swarmik_clock_fn)(void *ctx);
 
@@ -55,5 +59,9 @@ typedef struct swarmik_result {
     double compute_time_s;           /* clock time from init to now */
     swarmik_stop stop;               /* why it stopped, or NONE */
 } swarmik_result;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_RESULT_H */

@@ -11,6 +11,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct swarmik_rng {
     uint64_t state; /* current state */
     uint64_t inc;   /* stream selector, always odd */
@@ -37,5 +41,9 @@ swarmik_real swarmik_rng_range(swarmik_rng *rng, swarmik_real lo, swarmik_real h
  * process or shard it lands in.
  */
 uint64_t swarmik_seed_derive(uint64_t run_seed, uint64_t id);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_RNG_H */

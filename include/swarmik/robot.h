@@ -24,6 +24,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* One row of a DH table, as a caller writes it. */
 typedef struct swarmik_dh {
     swarmik_real a;            /* link length, m */
@@ -158,5 +162,9 @@ int swarmik_robot_within_limits(const swarmik_robot *robot, const swarmik_real q
  * built: this returns the stored bound.
  */
 void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swarmik_real *radius);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_ROBOT_H */

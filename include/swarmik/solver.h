@@ -33,6 +33,10 @@
 #include "swarmik/pso.h"
 #include "swarmik/hybrid.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum swarmik_solver_kind {
     SWARMIK_SOLVER_ABC = 0,   /* Karaboga's ABC (abc.h), the paper's */
     SWARMIK_SOLVER_PSO = 1,   /* PSO (pso.h) */
@@ -116,5 +120,9 @@ swarmik_status swarmik_solver_run(swarmik_solver *s);
 
 /* The answer so far; NULL for a NULL state. */
 const swarmik_result *swarmik_solver_result(const swarmik_solver *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_SOLVER_H */

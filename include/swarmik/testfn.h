@@ -9,6 +9,10 @@
 
 #include "swarmik/problem.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 swarmik_real swarmik_sphere(void *ctx, const swarmik_real x[], int dim);     /* [-100,100] */
 swarmik_real swarmik_rosenbrock(void *ctx, const swarmik_real x[], int dim); /* [-30,30] */
 swarmik_real swarmik_rastrigin(void *ctx, const swarmik_real x[], int dim);  /* [-5.12,5.12] */
@@ -17,5 +21,9 @@ swarmik_real swarmik_ackley(void *ctx, const swarmik_real x[], int dim);     /* 
 
 /* The half-width of the usual symmetric domain of fn, or 0 for another function. */
 swarmik_real swarmik_testfn_bound(swarmik_objective_fn fn);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_TESTFN_H */
