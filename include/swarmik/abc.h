@@ -121,7 +121,7 @@ swarmik_status swarmik_abc_step(swarmik_abc *abc);
 /* Cycles until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_abc_run(swarmik_abc *abc);
 
-/* The answer so far (abc->result). */
+/* The answer so far (abc->result); NULL for a NULL state. */
 const swarmik_result *swarmik_abc_result(const swarmik_abc *abc);
 
 #ifdef __cplusplus

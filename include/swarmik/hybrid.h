@@ -103,7 +103,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h);
 /* Attempts until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_hybrid_run(swarmik_hybrid *h);
 
-/* The answer so far. */
+/* The answer so far (h->result); NULL for a NULL state. */
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h);
 
 #ifdef __cplusplus

@@ -79,8 +79,10 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
  * normalised here.  The objective is |p - p*| + rot_weight * (geodesic angle
  * between the tool's rotation and the target's), with libm; the refine hook
  * is Levenberg-Marquardt on the 6-D residual (refine.h).  No incremental
- * hook.  SWARMIK_EINVAL also for a zero or non-finite quaternion or a
- * rot_weight that is not finite and > 0.
+ * hook.  The errors of swarmik_ik_init, SWARMIK_ENOTFINITE also for a NaN or
+ * infinite component of quat, SWARMIK_EINVAL for a NULL or zero quat (or
+ * one whose length overflows) and for a rot_weight that is not finite and
+ * > 0.
  */
 swarmik_status swarmik_ik_init_pose(swarmik_ik *ik, const swarmik_robot *robot,
                                     const swarmik_real position[3], const swarmik_real quat[4],
@@ -88,8 +90,8 @@ swarmik_status swarmik_ik_init_pose(swarmik_ik *ik, const swarmik_robot *robot,
 
 /*
  * Tool-axis (5-D) IK: the tool's z axis must point along axis[3] (normalised
- * here), the rotation about it is free.  As swarmik_ik_init_pose, with the
- * angle between the axes.
+ * here), the rotation about it is free.  As swarmik_ik_init_pose (the same
+ * errors, for axis), with the angle between the axes.
  */
 swarmik_status swarmik_ik_init_axis(swarmik_ik *ik, const swarmik_robot *robot,
                                     const swarmik_real position[3], const swarmik_real axis[3],

@@ -98,7 +98,7 @@ swarmik_status swarmik_pso_step(swarmik_pso *pso);
 
 swarmik_status swarmik_pso_run(swarmik_pso *pso);
 
-/* The answer so far (pso->result). */
+/* The answer so far (pso->result); NULL for a NULL state. */
 const swarmik_result *swarmik_pso_result(const swarmik_pso *pso);
 
 #ifdef __cplusplus

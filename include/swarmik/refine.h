@@ -66,8 +66,9 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
  * the limits; out->error is |FK(q) - target| by swarmik_fk_position when a
  * round moved q; when none did, q is returned as given (clamped into the
  * limits) and out->error is the first round's estimate of it (within a few
- * ulp).  The errors of swarmik_refine, and SWARMIK_EINVAL for a NULL ref or
- * scale or a scale that is not > 0.
+ * ulp).  The errors of swarmik_refine, SWARMIK_EINVAL for a NULL ref or
+ * scale or a scale that is not > 0, SWARMIK_ENOTFINITE for a NaN or
+ * infinite value in ref or scale.
  */
 #define SWARMIK_REFINE_TOWARD_ROUNDS 8
 swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_real target[3],

@@ -344,5 +344,5 @@ swarmik_status swarmik_abc_run(swarmik_abc *abc)
 
 const swarmik_result *swarmik_abc_result(const swarmik_abc *abc)
 {
-    return &abc->result;
+    return abc != NULL ? &abc->result : NULL;
 }

@@ -304,5 +304,5 @@ swarmik_status swarmik_hybrid_run(swarmik_hybrid *h)
 
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h)
 {
-    return &h->result;
+    return h != NULL ? &h->result : NULL;
 }

@@ -410,5 +410,5 @@ swarmik_status swarmik_pso_run(swarmik_pso *pso)
 
 const swarmik_result *swarmik_pso_result(const swarmik_pso *pso)
 {
-    return &pso->result;
+    return pso != NULL ? &pso->result : NULL;
 }

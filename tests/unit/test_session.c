@@ -358,6 +358,59 @@ START_TEST(test_request_checks)
 }
 END_TEST
 
+/* The status codes the headers promise (ik.h, refine.h), and NULL states for the getters. */
+START_TEST(test_status_codes_as_documented)
+{
+    static swarmik_ik ik;
+    swarmik_problem p;
+    swarmik_robot robot;
+    swarmik_real pos[3], quat[4] = {0, 0, 0, 1}, axis[3] = {0, 0, 1}, q[SWARMIK_PAPER_JOINTS];
+    swarmik_real ref[SWARMIK_PAPER_JOINTS], scale[SWARMIK_PAPER_JOINTS];
+    swarmik_refine_config rc;
+    swarmik_refine_result rr;
+    const swarmik_real w = SWARMIK_R(SWARMIK_IK_ROT_WEIGHT);
+    int j;
+    swarmik_robot_paper(&robot);
+    paper_target(pos);
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, w, &p), SWARMIK_OK);
+    quat[1] = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, w, &p), SWARMIK_ENOTFINITE);
+    quat[1] = (swarmik_real)INFINITY;
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, w, &p), SWARMIK_ENOTFINITE);
+    quat[1] = 0, quat[3] = 0;
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, w, &p), SWARMIK_EINVAL);
+    quat[3] = 1;
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, NULL, w, &p), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, (swarmik_real)NAN, &p), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, 0, &p), SWARMIK_EINVAL);
+    axis[0] = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_ik_init_axis(&ik, &robot, pos, axis, w, &p), SWARMIK_ENOTFINITE);
+    axis[0] = axis[2] = 0;
+    ck_assert_int_eq(swarmik_ik_init_axis(&ik, &robot, pos, axis, w, &p), SWARMIK_EINVAL);
+    pos[0] = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &robot, pos, quat, w, &p), SWARMIK_ENOTFINITE);
+
+    paper_target(pos);
+    swarmik_refine_config_default(&rc);
+    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+        q[j] = ref[j] = 0, scale[j] = 1;
+    ck_assert_int_eq(swarmik_refine_toward(&robot, pos, q, ref, scale, &rc, &rr), SWARMIK_OK);
+    scale[3] = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_refine_toward(&robot, pos, q, ref, scale, &rc, &rr), SWARMIK_ENOTFINITE);
+    scale[3] = -1;
+    ck_assert_int_eq(swarmik_refine_toward(&robot, pos, q, ref, scale, &rc, &rr), SWARMIK_EINVAL);
+    scale[3] = 1, ref[2] = (swarmik_real)INFINITY;
+    ck_assert_int_eq(swarmik_refine_toward(&robot, pos, q, ref, scale, &rc, &rr), SWARMIK_ENOTFINITE);
+    ck_assert_int_eq(swarmik_refine_toward(&robot, pos, q, NULL, scale, &rc, &rr), SWARMIK_EINVAL);
+
+    ck_assert_ptr_null(swarmik_solver_result(NULL));
+    ck_assert_ptr_null(swarmik_abc_result(NULL));
+    ck_assert_ptr_null(swarmik_pso_result(NULL));
+    ck_assert_ptr_null(swarmik_hybrid_result(NULL));
+    ck_assert_ptr_null(swarmik_ik_session_result(NULL));
+}
+END_TEST
+
 Suite *session_suite(void)
 {
     Suite *s = suite_create("session");
@@ -371,6 +424,7 @@ Suite *session_suite(void)
     tcase_add_test(tc, test_start_wrapped_or_clamped);
     tcase_add_test(tc, test_cold_without_start);
     tcase_add_test(tc, test_request_checks);
+    tcase_add_test(tc, test_status_codes_as_documented);
     suite_add_tcase(s, tc);
     return s;
 }
