@@ -19,7 +19,8 @@
  * tolerance but farther than max_step from start (in any variable) is kept
  * only until a nearer one is found: attempts 2..1+step_retries start from
  * start's neighbourhood, and if none is near, the solve ends with the
- * smallest such jump (stop TOLERANCE; swarmik_max_change tells).  A
+ * smallest such jump (stop TOLERANCE; swarmik_max_change tells; with
+ * max_steps, per variable: the smallest largest share of its bound).  A
  * preference (prefer) moves the converged answer along the solutions
  * (problem.h's prefer hook) in the step that converges, never to a larger
  * error nor to a jump.
@@ -49,6 +50,11 @@ typedef struct swarmik_hybrid_config {
     swarmik_real max_step;               /* > 0 (needs a start): an answer that moves a
                                             variable farther than this from start is a jump;
                                             default 0: no such rule */
+    const swarmik_real *max_steps;       /* NULL (default): max_step bounds every variable;
+                                            else (with max_step > 0) variable j's bound is
+                                            max_steps[j] > 0 (dim values, read by pointer
+                                            during the solve, checked at init): variables
+                                            in different units (rad, m) */
     long step_retries;                   /* with max_step: attempts 2..1+step_retries refine
                                             from start + uniform noise within +-max_step before
                                             swarm attempts; default 8 */

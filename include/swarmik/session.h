@@ -32,7 +32,8 @@
  *  - without a start the solve is cold: prefer NEAREST and max_step have
  *    nothing to act on and are ignored;
  *  - jump: with the hybrid, a start and max_step > 0, an answer within the
- *    tolerances that moves a joint farther than max_step from the start.
+ *    tolerances that moves a joint farther than its bound from the start
+ *    (max_step rad for a revolute joint, max_step_m m for a prismatic one).
  */
 #ifndef SWARMIK_SESSION_H
 #define SWARMIK_SESSION_H
@@ -68,8 +69,11 @@ typedef struct swarmik_ik_request {
     swarmik_start start;                  /* has_start, q[] (rad; m for a prismatic joint)
                                              and prefer (problem.h); default: no start,
                                              NONE; a preference needs the hybrid or refine */
-    swarmik_real max_step;                /* hybrid with a start: > 0 bounds each joint's
-                                             move from the start (rad); 0 (default): none */
+    swarmik_real max_step;                /* hybrid with a start: > 0 bounds each revolute
+                                             joint's move from the start (rad); 0 (default):
+                                             no bound for any joint */
+    swarmik_real max_step_m;              /* with max_step > 0: the bound of a prismatic
+                                             joint (m); 0 (default): max_step's number */
     /* The solver: its kind and the settings of each kind (only the chosen one is read). */
     swarmik_solver_kind solver;          /* default ABC */
     swarmik_abc_config abc;              /* ABC and GABC (the variant follows solver) */
@@ -125,6 +129,8 @@ typedef struct swarmik_ik_session {
     swarmik_problem problem;
     swarmik_real tol, tol_rot;       /* the request's acceptance */
     swarmik_real max_step;           /* the jump rule's bound (0: none) */
+    int per_joint;                   /* 1: step_bound[] holds each joint's (prismatic ones) */
+    swarmik_real step_bound[SWARMIK_MAX_JOINTS];
     int phase;                       /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_result result;
     swarmik_solver solver;

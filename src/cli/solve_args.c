@@ -163,9 +163,10 @@ void cli_help_solve(FILE *out)
             "      --prefer P       among exact answers: nearest (to the start; default\n"
             "                       with a start and the hybrid or --refine), center (away\n"
             "                       from the limits) or none (default otherwise)\n"
-            "      --max-step DEG   hybrid: an answer moving a joint more than DEG from its\n"
-            "                       start is retried from the start's neighbourhood; if\n"
-            "                       still too far, status jump (the best answer written)\n"
+            "      --max-step DEG   hybrid: an answer moving a joint more than DEG degrees\n"
+            "                       (metres for a prismatic joint) from its start is retried\n"
+            "                       from the start's neighbourhood; if still too far,\n"
+            "                       status jump (the best answer written)\n"
             "      With a start, the output has a column dq_deg before status: the largest\n"
             "      joint change from the row's start (empty for a row without one).\n"
             "\n"
@@ -551,7 +552,8 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
             snprintf(err, errlen, "--max-step needs a start: --init, --follow or --row-starts");
             return -1;
         }
-        r->max_step = swarmik_deg2rad((swarmik_real)step);
+        r->max_step = swarmik_deg2rad((swarmik_real)step); /* revolute joints: degrees */
+        r->max_step_m = (swarmik_real)step;                 /* prismatic: metres, as --init */
     }
     r->start.has_start = starts;
     r->start.prefer = p;

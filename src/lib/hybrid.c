@@ -19,6 +19,7 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->max_evaluations = 0;
     cfg->start = NULL;
     cfg->max_step = 0;
+    cfg->max_steps = NULL;
     cfg->step_retries = 8;
     /* Measured (FK passes per row, --prefer none): on make bench-paths' path 5.0
      * instead of 6.0 with 1e-3 (that damping bounds LM's error reduction to about
@@ -33,10 +34,14 @@ static int has_start(const swarmik_hybrid_config *cfg)
     return cfg->start != NULL && cfg->start->has_start;
 }
 
-/* The path fields: a start (dim of its values), a preference, a step bound. */
-static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim,
+/*
+ * The path fields: a start (dim of its values), a preference, a step bound
+ * (steps of max_steps' values: 0 before init, which knows how many there are).
+ */
+static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim, int steps,
                                  swarmik_config_fault *fault)
 {
+    int i;
     swarmik_status st = cfg->start != NULL ? swarmik_start_check(cfg->start, dim, fault)
                                            : SWARMIK_OK;
     if (st != SWARMIK_OK)
@@ -45,6 +50,9 @@ static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim,
         return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
     if (cfg->max_step > 0 && !has_start(cfg))
         return swarmik_fault(fault, "max_step", "0 without a start (has_start 1)", SWARMIK_EINVAL);
+    for (i = 0; i < steps && cfg->max_steps != NULL; i++)
+        if (!r_finite(cfg->max_steps[i]) || !(cfg->max_steps[i] > 0))
+            return swarmik_fault(fault, "max_steps", "NULL, or finite numbers > 0", SWARMIK_EINVAL);
     if (cfg->step_retries < 0 || cfg->step_retries > SWARMIK_MAX_ITERATIONS)
         return swarmik_fault(fault, "step_retries", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
                              SWARMIK_EINVAL);
@@ -53,8 +61,8 @@ static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim,
     return SWARMIK_OK;
 }
 
-/* The checks, with the start's values read over dim (the problem's, when known). */
-static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim,
+/* The checks, with the start's values read over dim; steps as check_path's. */
+static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim, int steps,
                                    swarmik_config_fault *fault)
 {
     swarmik_status st;
@@ -71,7 +79,7 @@ static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim,
                              cfg->max_evaluations < 0 ? SWARMIK_EINVAL : SWARMIK_ETOOBIG);
     if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
         return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
-    st = check_path(cfg, dim, fault);
+    st = check_path(cfg, dim, steps, fault);
     if (st != SWARMIK_OK)
         return st;
     st = swarmik_abc_config_check(&cfg->swarm, fault);
@@ -100,7 +108,7 @@ static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim,
 swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
                                            swarmik_config_fault *fault)
 {
-    return check_config(cfg, SWARMIK_MAX_DIM, fault);
+    return check_config(cfg, SWARMIK_MAX_DIM, 0, fault);
 }
 
 swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
@@ -114,7 +122,7 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
     st = swarmik_problem_check(problem);
     if (st != SWARMIK_OK)
         return st;
-    st = check_config(cfg, problem->dim, NULL);
+    st = check_config(cfg, problem->dim, problem->dim, NULL);
     if (st != SWARMIK_OK)
         return st;
     if (problem->refine == NULL)
@@ -145,9 +153,9 @@ static int warm_point(const swarmik_hybrid *h, long a, swarmik_real q[])
         return 0;
     swarmik_rng_seed(&rng, swarmik_seed_derive(h->seed, (uint64_t)a), 0x2545f4914f6cdd1dULL);
     for (i = 0; i < h->problem.dim; i++) {
-        swarmik_real v = c->start->q[i];
+        swarmik_real v = c->start->q[i], b = c->max_steps != NULL ? c->max_steps[i] : c->max_step;
         if (a > 1)
-            v += swarmik_rng_range(&rng, -c->max_step, c->max_step);
+            v += swarmik_rng_range(&rng, -b, b);
         q[i] = swarmik_solver_clamp(v, h->problem.lo[i], h->problem.hi[i]);
     }
     return 1;
@@ -193,10 +201,34 @@ static int converged(const swarmik_hybrid *h, const swarmik_real x[], swarmik_re
     return f <= h->cfg.tol && swarmik_problem_within_bounds(&h->problem, x);
 }
 
-/* With max_step: no variable farther than max_step from the start. */
+/*
+ * How far x moved from the start: the largest change of a variable, or with
+ * max_steps the largest share of its own bound (1: at the bound).
+ */
+static swarmik_real jump_of(const swarmik_hybrid *h, const swarmik_real x[])
+{
+    const swarmik_real *s = h->cfg.start->q, *b = h->cfg.max_steps;
+    swarmik_real m = 0;
+    int i;
+    if (b == NULL)
+        return swarmik_max_change(x, s, h->problem.dim);
+    for (i = 0; i < h->problem.dim; i++) {
+        swarmik_real d = r_fabs(x[i] - s[i]) / b[i];
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
+/* With max_step: no variable farther than its bound from the start. */
 static int near_start(const swarmik_hybrid *h, const swarmik_real x[])
 {
-    return swarmik_max_change(x, h->cfg.start->q, h->problem.dim) <= h->cfg.max_step;
+    const swarmik_real *s = h->cfg.start->q, *b = h->cfg.max_steps;
+    int i, near = 1;
+    if (b == NULL)
+        return swarmik_max_change(x, s, h->problem.dim) <= h->cfg.max_step;
+    for (i = 0; i < h->problem.dim; i++)
+        near &= r_fabs(x[i] - s[i]) <= b[i];
+    return near;
 }
 
 /*
@@ -211,8 +243,7 @@ static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarm
     if (rq != rb)
         return rq < rb;
     if (rq == 1)
-        return swarmik_max_change(q, h->cfg.start->q, h->problem.dim) <
-               swarmik_max_change(res->x, h->cfg.start->q, h->problem.dim);
+        return jump_of(h, q) < jump_of(h, res->x);
     return err < res->f;
 }
 

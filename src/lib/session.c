@@ -23,6 +23,7 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
     req->stop_at_tol = 0;
     req->start = cfg.start; /* none, NONE */
     req->max_step = 0;
+    req->max_step_m = 0;
     req->solver = cfg.kind;
     swarmik_abc_config_default(&req->abc);
     swarmik_pso_config_default(&req->pso);
@@ -46,10 +47,12 @@ static int valid_tol(swarmik_real t)
  * The solver's config for req: the chosen kind's settings, the stop value
  * and the path rules (a cold solve drops NEAREST and max_step).  stop is
  * the objective value at which the request is ok; start[n] the start as
- * used (read when req->start.has_start); pose: the target is a pose or an axis.
+ * used (read when req->start.has_start); pose: the target is a pose or an axis;
+ * bounds: each joint's step bound, or NULL for max_step's alone.
  */
 static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int pose,
-                          const swarmik_real start[], int n, swarmik_solver_config *cfg)
+                          const swarmik_real start[], int n, const swarmik_real *bounds,
+                          swarmik_solver_config *cfg)
 {
     swarmik_real stop_swarm = req->stop_at_tol ? stop : 0;
     int j;
@@ -67,6 +70,7 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
             cfg->u.hybrid.refine.max_iterations = POSE_REFINE_ITERATIONS;
         }
         cfg->u.hybrid.max_step = req->start.has_start ? req->max_step : 0;
+        cfg->u.hybrid.max_steps = req->start.has_start ? bounds : NULL;
         break;
     case SWARMIK_SOLVER_ABC:
     case SWARMIK_SOLVER_GABC:
@@ -105,6 +109,9 @@ static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config
     if (req->max_step > 0 && req->solver != SWARMIK_SOLVER_HYBRID)
         return swarmik_fault(fault, "max_step", "0 unless the solver is the hybrid",
                              SWARMIK_EINVAL);
+    if (!valid_tol(req->max_step_m))
+        return swarmik_fault(fault, "max_step_m", "a finite number >= 0 (0: max_step)",
+                             SWARMIK_EINVAL);
     return SWARMIK_OK;
 }
 
@@ -117,7 +124,7 @@ swarmik_status swarmik_ik_request_check(const swarmik_ik_request *req, swarmik_c
     st = check_fields(req, fault);
     if (st != SWARMIK_OK)
         return st;
-    solver_config(req, req->tol, 0, req->start.q, SWARMIK_MAX_DIM, &cfg);
+    solver_config(req, req->tol, 0, req->start.q, SWARMIK_MAX_DIM, NULL, &cfg);
     return swarmik_solver_config_check(&cfg, fault);
 }
 
@@ -159,6 +166,34 @@ static swarmik_real start_within(const swarmik_robot *robot, int j, swarmik_real
     return v < lo ? lo : (v > hi ? hi : v);
 }
 
+/*
+ * Each joint's step bound into s->step_bound when they differ (a prismatic
+ * joint with max_step_m): 1, or 0 when max_step alone bounds every joint.
+ */
+static int step_bounds(swarmik_ik_session *s, const swarmik_ik_request *req)
+{
+    int j, differ = 0;
+    for (j = 0; j < s->robot->n && req->max_step > 0 && req->max_step_m > 0; j++) {
+        int prismatic = (s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC) != 0;
+        s->step_bound[j] = prismatic ? req->max_step_m : req->max_step;
+        differ |= prismatic && req->max_step_m != req->max_step;
+    }
+    return differ;
+}
+
+/* The jump rule: ok, but some joint moved farther than its bound from the start. */
+static int jumped(const swarmik_ik_session *s, const swarmik_ik_result *r)
+{
+    int j, far = 0;
+    if (!(s->max_step > 0))
+        return 0;
+    if (!s->per_joint)
+        return r->step > s->max_step;
+    for (j = 0; j < r->n; j++)
+        far |= r_fabs(r->q[j] - r->start[j]) > s->step_bound[j];
+    return far;
+}
+
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
                                        const swarmik_ik_request *req)
 {
@@ -182,8 +217,10 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     s->result.has_start = req->start.has_start;
     for (j = 0; j < n; j++)
         s->result.start[j] = req->start.has_start ? start_within(robot, j, req->start.q[j]) : 0;
+    s->per_joint = step_bounds(s, req);
     solver_config(req, swarmik_ik_objective_tol(&s->ik, req->tol, req->tol_rot),
-                  req->mode != SWARMIK_IK_POSITION, s->result.start, n, &cfg);
+                  req->mode != SWARMIK_IK_POSITION, s->result.start, n,
+                  s->per_joint ? s->step_bound : NULL, &cfg);
     s->tol = req->tol;
     s->tol_rot = req->tol_rot;
     s->max_step = cfg.kind == SWARMIK_SOLVER_HYBRID ? cfg.u.hybrid.max_step : 0;
@@ -205,7 +242,7 @@ static void judge(swarmik_ik_session *s)
     out->verdict = swarmik_ik_assess(&s->ik, r->x, r->f, s->tol, s->tol_rot, &out->error,
                                      &out->rot_error);
     out->step = out->has_start ? swarmik_max_change(r->x, out->start, out->n) : 0;
-    if (out->verdict == SWARMIK_IK_OK && s->max_step > 0 && out->step > s->max_step)
+    if (out->verdict == SWARMIK_IK_OK && jumped(s, out))
         out->verdict = SWARMIK_IK_JUMP;
     out->iterations = r->iterations;
     out->best_iteration = r->best_iteration;

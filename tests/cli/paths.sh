@@ -192,5 +192,38 @@ if cmp -s "$T/shards" "$T/whole"; then pass; else fail "answers differ"; fi
 run "abc --refine from the answers" 0 "$S" solve --solver abc --iters 5 --refine --no-times --row-starts "$T/s20"
 check "abc+refine rows from the answers" "$(awk -F, '{ sub(/,not_converged$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
 
+# ---- --max-step per joint kind: degrees for revolute, metres for prismatic --------------------
+# tests/kdl/prismatic.urdf: three prismatic joints, then two revolute.  The target is the start
+# with the first prismatic joint 0.05 m farther: a 2-degree bound (2 m for a prismatic joint)
+# lets that move through; 0.01 (degrees and metres) does not.
+PR="-r $ROOT/tests/kdl/prismatic.urdf --tip wrist2"
+# shellcheck disable=SC2086 # PR is a word list on purpose
+"$S" fk $PR 1.05 0 0.5 10 20 | awk -F, 'NR == 1 { print "id," $0; next } { print "1," $0 }' >"$T/pr.csv"
+# shellcheck disable=SC2086
+run "prismatic: a 0.05 m move under --max-step 2" 0 "$S" solve --solver hybrid $PR --no-times \
+    --init 1,0,0.5,10,20 --max-step 2 "$T/pr.csv"
+check "prismatic 0.05 m within 2 (metres): ok" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($(c["status"]) != "ok" || $(c["dq_deg"]) + 0 > 2) msg = $(c["status"]) " dq " $(c["dq_deg"]) }
+    END { print msg ? msg : "ok" }' "$T/out")"
+# shellcheck disable=SC2086
+run "prismatic: a 0.05 m move under --max-step 0.01" 0 "$S" solve --solver hybrid $PR --no-times \
+    --init 1,0,0.5,10,20 --max-step 0.01 "$T/pr.csv"
+check "0.05 m beyond 0.01 (metres and degrees): jump" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($(c["status"]) != "jump") msg = $(c["status"]) " dq " $(c["dq_deg"]) }
+    END { print msg ? msg : "ok" }' "$T/out")"
+
+# ---- --init on a continuous joint: wrapped (the same angle), never clamped ----------------------
+# tests/kdl/mixed.urdf's third joint is continuous: 270 degrees is -90; the target is the FK of
+# the start itself, so the start is the answer (a clamp to 180 would move the joint 90 degrees).
+MX="-r $ROOT/tests/kdl/mixed.urdf --tip l5_flange"
+# shellcheck disable=SC2086 # MX is a word list on purpose
+"$S" fk $MX 10 0.1 -90 20 30 | awk -F, 'NR == 1 { print "id," $0; next } { print "1," $0 }' >"$T/mx.csv"
+# shellcheck disable=SC2086
+run "continuous joint: --init 270" 0 "$S" solve --solver hybrid $MX --no-times \
+    --init 10,0.1,270,20,30 --max-step 2 "$T/mx.csv"
+check "270 wrapped to -90: ok, no move" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { if ($(c["status"]) != "ok" || $(c["dq_deg"]) + 0 > 1e-3) msg = $(c["status"]) " dq " $(c["dq_deg"]) }
+    END { print msg ? msg : "ok" }' "$T/out")"
+
 echo "paths tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
