@@ -84,8 +84,9 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
     cfg->refine = req->refine;
     cfg->refine_cfg = req->refine_cfg;
     cfg->start.has_start = req->start.has_start;
-    for (j = 0; j < SWARMIK_MAX_DIM; j++)
-        cfg->start.q[j] = req->start.has_start && j < n ? start[j] : 0;
+    /* read only with a start (the checks read all SWARMIK_MAX_DIM: zeros past n) */
+    for (j = 0; j < SWARMIK_MAX_DIM && req->start.has_start; j++)
+        cfg->start.q[j] = j < n ? start[j] : 0;
     cfg->start.prefer = req->start.has_start || req->start.prefer != SWARMIK_PREFER_NEAREST
                             ? req->start.prefer : SWARMIK_PREFER_NONE;
 }
