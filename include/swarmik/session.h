@@ -47,9 +47,9 @@ extern "C" {
 
 /*
  * What a caller asks for, and how.  Fill it with swarmik_ik_request_default,
- * then set the target and whatever else differs.  Size: about 1 KiB in
- * double with the default limits (sizeof tells); the session copies what it
- * needs, so one request can serve many solves.
+ * then set the target and whatever else differs.  Size: under 1 KiB with
+ * the default limits (792 bytes in double; sizeof tells); the session
+ * copies what it needs, so one request can serve many solves.
  */
 typedef struct swarmik_ik_request {
     /* The target. */
@@ -119,9 +119,9 @@ typedef struct swarmik_ik_result {
 } swarmik_ik_result;
 
 /*
- * One solve, caller-owned.  Large (it holds a swarmik_solver: about 250 KiB
- * in double with the default limits; sizeof tells): static or pooled
- * memory, not a small stack.  The robot is kept by pointer.
+ * One solve, caller-owned.  Large (it holds a swarmik_solver: 277 KiB in
+ * double, 139 KiB in float with the default limits; sizeof tells): static
+ * or pooled memory, not a small stack.  The robot is kept by pointer.
  */
 typedef struct swarmik_ik_session {
     const swarmik_robot *robot;
