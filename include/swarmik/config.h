@@ -144,6 +144,18 @@ extern "C" {
 #endif
 
 /*
+ * The default tolerance of a solve in the objective's units (for IK: m, and
+ * rad for orientation), about what the precision resolves on an arm of a
+ * metre: the hybrid's default tol, the IK request's tol and tol_rot
+ * (session.h), the CLI's --tol and --tol-rot.
+ */
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_DEFAULT_TOL 1e-5
+#else
+#define SWARMIK_DEFAULT_TOL 1e-9
+#endif
+
+/*
  * Status codes: zero is success, positive values are normal outcomes of a
  * step call, negative values are errors (as in jsmn).
  */

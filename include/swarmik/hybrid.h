@@ -37,7 +37,7 @@ extern "C" {
 typedef struct swarmik_hybrid_config {
     swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
-    swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
+    swarmik_real tol;             /* success: f <= tol; default SWARMIK_DEFAULT_TOL (config.h) */
     long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
     long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
     /* Paths (a start where the arm is, a preference, continuity): */

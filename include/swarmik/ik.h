@@ -41,17 +41,6 @@ typedef enum swarmik_ik_mode {
  */
 #define SWARMIK_IK_ROT_WEIGHT 0.2
 
-/*
- * The default acceptance tolerance, m for position and rad for rotation (the
- * hybrid's default tol, the session's tol and tol_rot, the CLI's --tol and
- * --tol-rot): 1e-9, or 1e-5 in float, about what its FK can resolve.
- */
-#ifdef SWARMIK_REAL_FLOAT
-#define SWARMIK_IK_TOL 1e-5
-#else
-#define SWARMIK_IK_TOL 1e-9
-#endif
-
 /* IK of one target.  Size: a robot pointer and 2*MAX_JOINTS+16 reals. */
 typedef struct swarmik_ik {
     const swarmik_robot *robot;

@@ -16,7 +16,7 @@
  *
  * The rules of a solve live here, once, for every caller:
  *  - acceptance: ok when error <= tol (m) and rot_error <= tol_rot (rad); a
- *    tolerance of 0 is no criterion for that error.  Defaults SWARMIK_IK_TOL;
+ *    tolerance of 0 is no criterion for that error.  Defaults SWARMIK_DEFAULT_TOL;
  *  - stopping: the hybrid stops once the answer is ok (its budget is one of
  *    restarts); ABC, PSO and GABC run their whole budget, as the paper does,
  *    unless stop_at_tol is 1.  The stop value is the objective value at
@@ -59,8 +59,8 @@ typedef struct swarmik_ik_request {
                                       order); AXIS: [0..2] the direction of the tool's z
                                       axis; normalised at init; unused for POSITION */
     /* Acceptance and the swarm objective. */
-    swarmik_real tol;              /* ok: error <= tol, m; default SWARMIK_IK_TOL; 0: none */
-    swarmik_real tol_rot;          /* and rot_error <= tol_rot, rad; default SWARMIK_IK_TOL */
+    swarmik_real tol;              /* ok: error <= tol, m; default SWARMIK_DEFAULT_TOL; 0: none */
+    swarmik_real tol_rot;          /* and rot_error <= tol_rot, rad; default SWARMIK_DEFAULT_TOL */
     swarmik_real rot_weight;       /* POSE, AXIS: m per rad in the swarm objective;
                                       default SWARMIK_IK_ROT_WEIGHT */
     int stop_at_tol;               /* ABC, PSO, GABC: 1 stop once ok; 0 (default) run the

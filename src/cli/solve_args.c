@@ -149,7 +149,7 @@ void cli_help_solve(FILE *out)
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
             "                       for every iteration (0 = initial population; the\n"
             "                       hybrid: one row per attempt) to FILE\n",
-            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, SWARMIK_IK_TOL, SWARMIK_IK_TOL, SWARMIK_IK_ROT_WEIGHT);
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, SWARMIK_DEFAULT_TOL, SWARMIK_DEFAULT_TOL, SWARMIK_IK_ROT_WEIGHT);
     fputs(
             "\n"
             "Paths (each row starts where the arm is; see swarmik(1), PATHS):\n"

@@ -1,7 +1,6 @@
 /* hybrid.c - a small swarm, the problem's local refinement, restarts (hybrid.h). */
 #include <stddef.h>
 #include "swarmik/hybrid.h"
-#include "swarmik/ik.h"
 #include "solver_internal.h"
 #include "rmath.h"
 
@@ -14,7 +13,7 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->swarm.colony = 10;
     cfg->swarm.max_cycles = 1;
     swarmik_refine_config_default(&cfg->refine);
-    cfg->tol = SWARMIK_R(SWARMIK_IK_TOL);
+    cfg->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL);
     cfg->max_attempts = 200;
     cfg->max_evaluations = 0;
     cfg->start = NULL;

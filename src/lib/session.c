@@ -17,8 +17,8 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
         req->position[j] = 0;
     req->orientation[0] = req->orientation[1] = req->orientation[2] = 0;
     req->orientation[3] = 1;
-    req->tol = SWARMIK_R(SWARMIK_IK_TOL);
-    req->tol_rot = SWARMIK_R(SWARMIK_IK_TOL);
+    req->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL);
+    req->tol_rot = SWARMIK_R(SWARMIK_DEFAULT_TOL);
     req->rot_weight = SWARMIK_R(SWARMIK_IK_ROT_WEIGHT);
     req->stop_at_tol = 0;
     req->start = cfg.start; /* none, NONE */

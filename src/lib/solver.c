@@ -12,7 +12,8 @@ static const struct solver_entry {
     {"abc", "Artificial Bee Colony (Karaboga), colony NP default 100"},
     {"pso", "Particle Swarm Optimization, default 300 particles"},
     {"gabc", "gbest-guided ABC (Zhu & Kwong 2010), colony NP default 100"},
-    {"hybrid", "small ABC swarm + Levenberg-Marquardt + restarts until --tol (1e-9 m)"},
+    {"hybrid", "small ABC swarm + Levenberg-Marquardt + restarts until --tol ("
+               SWARMIK_XSTR(SWARMIK_DEFAULT_TOL) " m)"},
 };
 
 static int known(swarmik_solver_kind kind)
