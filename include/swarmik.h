@@ -21,5 +21,6 @@
 #include "swarmik/refine.h"
 #include "swarmik/session.h"
 #include "swarmik/testfn.h"
+#include "swarmik/orient.h"
 
 #endif /* SWARMIK_H */
