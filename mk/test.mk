@@ -80,6 +80,9 @@ $(CXX_CONSUMER): tests/cxx/consumer.cpp $(LIB) $(HEADERS) $(BUILD_CONFIG)
 	$(CXX_OF_CC) -std=c++11 -Wall -Wextra -Wpedantic -Werror $(SWARMIK_CPPFLAGS) $(CPPFLAGS) \
 	    $(CFLAGS) $(LDFLAGS) -o $@ $< $(LIB) $(LINK_LIBS)
 cxx-test: $(LIB)
+	@for h in $(filter-out %/abi.h %/build_config.h,$(wildcard include/swarmik/*.h)); do \
+	    grep -q 'extern "C"' $$h || { echo "cxx-test: FAIL: $$h has no extern \"C\" guards" >&2; exit 1; }; \
+	done
 	@if command -v $(firstword $(CXX_OF_CC)) >/dev/null 2>&1; then \
 	    $(MAKE) -s --no-print-directory $(CXX_CONSUMER) && $(CXX_CONSUMER); \
 	else echo "cxx-test: skipped, $(firstword $(CXX_OF_CC)) not installed"; fi
