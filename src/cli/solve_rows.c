@@ -77,11 +77,11 @@ int cli_solve_columns_map(cli_solve_columns *c, cli_table *t, FILE *msg, int n, 
     int k;
     for (k = 0; k < 3; k++) {
         c->x[k] = cli_table_column(t, axis[k]);
-        if (c->x[k] == -1)
+        if (c->x[k] == -1) {
             cli_report(msg, t->in.name, t->header_line,
                        "missing column '%s' (targets need x,y,z)", axis[k]);
-        if (c->x[k] == -1)
             cli_table_hint(t, axis[k]);
+        }
         if (c->x[k] < 0)
             return -1;
     }
