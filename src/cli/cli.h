@@ -13,6 +13,7 @@
 #include "numtext.h"
 #include "output.h"
 #include "report.h"
+#include "robotfile.h"
 
 /* Joint limits are checked with this slack (degrees), for angles printed and read back. */
 #define CLI_LIMIT_SLACK_DEG 1e-6
@@ -23,7 +24,7 @@
  * no_limits); 0, or -1 with the reason in err ("q2 = 400 is outside ...").
  * fk's angles, solve's --init and start columns (cmd_fk.c).
  */
-int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
+int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits, cli_units u,
                     swarmik_real *q, char *err, size_t errlen);
 
 /* Seconds on CLOCK_MONOTONIC; the library's clock hook (ctx unused). */

@@ -18,7 +18,7 @@
 #include "table.h"
 
 
-enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_HELP, OPT_VERSION };
+enum { OPT_FRAMES = 1, OPT_POSE, OPT_NO_LIMITS, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_UNITS, OPT_HELP, OPT_VERSION };
 
 static const cli_option fk_options[] = {
     {"frames", 'f', 0, OPT_FRAMES},
@@ -26,6 +26,7 @@ static const cli_option fk_options[] = {
     {"base", 0, 1, OPT_BASE},
     {"tip", 0, 1, OPT_TIP},
     {"no-limits", 0, 0, OPT_NO_LIMITS},
+    {"units", 0, 1, OPT_UNITS},
     {"robot", 'r', 1, OPT_ROBOT},
     {"help", 'h', 0, OPT_HELP},
     {"version", 'V', 0, OPT_VERSION},
@@ -51,6 +52,7 @@ void cli_help_fk(FILE *out)
             "                   effector; without an id column the id is the data row's\n"
             "                   number); with --pose every frame's pose\n"
             "      --no-limits  accept values outside the joint limits\n"
+            "      --units U    joint values in deg (default) or rad (prismatic: metres)\n"
             "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
             "      --base LINK  URDF: the chain's first link (default: the root)\n"
             "      --tip LINK   URDF: its last link (default: the only leaf)\n"
@@ -75,6 +77,12 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
         case OPT_BASE: a->base = s.arg; break;
         case OPT_TIP: a->tip = s.arg; break;
         case OPT_NO_LIMITS: a->no_limits = 1; break;
+        case OPT_UNITS:
+            if (cli_parse_units(s.arg, &a->units) != 0) {
+                snprintf(err, errlen, "--units '%.40s': expected deg or rad", s.arg);
+                return CLI_PARSE_USAGE;
+            }
+            break;
         case OPT_ROBOT: a->robot = s.arg; break;
         case OPT_HELP: return CLI_PARSE_HELP;
         case OPT_VERSION: return CLI_PARSE_VERSION;
@@ -94,26 +102,27 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
     return CLI_PARSE_OK;
 }
 
-int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits,
+int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits, cli_units u,
                        swarmik_real *q, char *err, size_t errlen)
 {
     int prismatic = cli_joint_is_prismatic(robot, j);
-    double lo = cli_joint_to_user(robot, j, robot->joint[j].qmin);
-    double hi = cli_joint_to_user(robot, j, robot->joint[j].qmax);
+    double lo = cli_joint_to_user(robot, j, robot->joint[j].qmin, u);
+    double hi = cli_joint_to_user(robot, j, robot->joint[j].qmax, u);
     /* metres: the slack scaled as degrees' 1e-6 is to a degree's radians; and a
      * few units in the last place of the build's precision, so that a float
      * answer printed at its limit (9 digits) still reads as within it */
-    double slack = prismatic ? CLI_LIMIT_SLACK_DEG * 1e-3 : CLI_LIMIT_SLACK_DEG;
+    double slack = prismatic ? CLI_LIMIT_SLACK_DEG * 1e-3
+                   : u == CLI_UNITS_RAD ? CLI_LIMIT_SLACK_DEG * 0.017453292519943295 : CLI_LIMIT_SLACK_DEG;
     double ulps = 4.0 * (double)SWARMIK_REAL_EPSILON * fmax(fabs(lo), fabs(hi));
     if (slack < ulps)
         slack = ulps;
     if (!no_limits && !(robot->kind[j] & SWARMIK_JOINT_UNLIMITED) &&
         (v < lo - slack || v > hi + slack)) {
         snprintf(err, errlen, "q%d = %.9g is outside the joint's limits [%.9g, %.9g] %s",
-                 j + 1, v, lo, hi, prismatic ? "metres" : "degrees");
+                 j + 1, v, lo, hi, prismatic ? "metres" : u == CLI_UNITS_RAD ? "radians" : "degrees");
         return -1;
     }
-    *q = cli_joint_from_user(robot, j, v);
+    *q = cli_joint_from_user(robot, j, v, u);
     return 0;
 }
 
@@ -206,7 +215,7 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, F
             cli_error(msg, "fk: q%d: '%s' %s", j + 1, a->operands[j], cli_num_phrase(r));
             return CLI_EXIT_USAGE;
         }
-        if (cli_joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+        if (cli_joint_value(robot, j, v, a->no_limits, a->units, &q[j], err, sizeof err) != 0) {
             cli_error(msg, "fk: %s", err);
             return CLI_EXIT_DATAERR;
         }
@@ -291,7 +300,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
                        cli_num_phrase(r));
             return -1;
         }
-        if (cli_joint_value(robot, j, v, a->no_limits, &q[j], err, sizeof err) != 0) {
+        if (cli_joint_value(robot, j, v, a->no_limits, a->units, &q[j], err, sizeof err) != 0) {
             cli_reader_report(&s->t.in, s->t.in.line, "%s", err);
             return -1;
         }

@@ -17,7 +17,7 @@
 /* A fixed stream for sampling, apart from the solvers' streams. */
 #define SAMPLE_STREAM 0x5a3b1e0f00d5eedULL
 
-enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_POSE, OPT_AXIS, OPT_HELP, OPT_VERSION };
+enum { OPT_N = 1, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_POSE, OPT_AXIS, OPT_UNITS, OPT_HELP, OPT_VERSION };
 
 static const cli_option sample_options[] = {
     {"count", 'n', 1, OPT_N},
@@ -27,6 +27,7 @@ static const cli_option sample_options[] = {
     {"tip", 0, 1, OPT_TIP},
     {"pose", 'P', 0, OPT_POSE},
     {"axis", 0, 0, OPT_AXIS},
+    {"units", 0, 1, OPT_UNITS},
     {"help", 'h', 0, OPT_HELP},
     {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
@@ -52,6 +53,7 @@ void cli_help_sample(FILE *out)
             "  -P, --pose       also the tool's orientation: a unit quaternion qx,qy,qz,qw\n"
             "                   (Hamilton, the ROS/TUM order, qw >= 0): 6-D targets\n"
             "      --axis       also the tool's z axis ax,ay,az: 5-D targets\n"
+            "      --units U    the angles q1..qN in deg (default) or rad\n"
             "  -h, --help       this help\n"
             "  -V, --version    the version\n");
 }
@@ -65,6 +67,7 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
     a->robot = NULL;
     a->base = a->tip = NULL;
     a->orient = 0;
+    a->units = CLI_UNITS_DEG;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, sample_options)) != CLI_OPT_END) {
         switch (id) {
@@ -95,6 +98,12 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
             }
             a->orient = id == OPT_POSE ? 1 : 2;
             break;
+        case OPT_UNITS:
+            if (cli_parse_units(s.arg, &a->units) != 0) {
+                snprintf(err, errlen, "--units '%.40s': expected deg or rad", s.arg);
+                return CLI_PARSE_USAGE;
+            }
+            break;
         case OPT_HELP:
             return CLI_PARSE_HELP;
         case OPT_VERSION:
@@ -111,10 +120,10 @@ int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_
 }
 
 /* A joint value as printed, and read back: what the output row really says. */
-static double as_printed(double degrees, char *text, size_t cap)
+static double as_printed(double value, char *text, size_t cap)
 {
     size_t pos = 0;
-    (void)cli_put_real(text, cap, &pos, degrees);
+    (void)cli_put_real(text, cap, &pos, value);
     return strtod(text, NULL);
 }
 
@@ -136,18 +145,20 @@ static int put_orientation(char *row, size_t cap, size_t *pos, const swarmik_rob
     return bad;
 }
 
-static int sample_row(cli_out *out, const swarmik_robot *robot, uint64_t seed, uint64_t id, int orient)
+static int sample_row(cli_out *out, const swarmik_robot *robot, const cli_sample_args *a, uint64_t id)
 {
+    int orient = a->orient;
+    cli_units units = a->units;
     char row[4096], text[SWARMIK_MAX_JOINTS][40];
     swarmik_real q[SWARMIK_MAX_JOINTS], p[3];
     swarmik_rng rng;
     size_t pos = 0;
     int j, bad = 0;
-    swarmik_rng_seed(&rng, swarmik_seed_derive(seed, id), SAMPLE_STREAM);
+    swarmik_rng_seed(&rng, swarmik_seed_derive(a->seed, id), SAMPLE_STREAM);
     for (j = 0; j < robot->n; j++) {
         swarmik_real r = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
-        double v = as_printed(cli_joint_to_user(robot, j, r), text[j], sizeof text[j]);
-        q[j] = cli_joint_from_user(robot, j, v);
+        double v = as_printed(cli_joint_to_user(robot, j, r, units), text[j], sizeof text[j]);
+        q[j] = cli_joint_from_user(robot, j, v, units);
     }
     swarmik_fk_position(robot, q, p);
     bad |= cli_put_u64(row, sizeof row, &pos, id);
@@ -202,7 +213,7 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg)
     rc = CLI_EXIT_OK;
     /* Stop at the first failed write. */
     for (i = 1; i <= a.n && !cli_out_failed(&out); i++)
-        if (sample_row(&out, &robot, a.seed, (uint64_t)i, a.orient) != 0) {
+        if (sample_row(&out, &robot, &a, (uint64_t)i) != 0) {
             cli_error(msg, "sample: row %ld does not fit the output buffer", i);
             rc = CLI_EXIT_DATAERR;
             break;

@@ -79,11 +79,11 @@ static void put_head(row_text *t, uint64_t id, const char *solver, int refine)
 }
 
 /* Joint values: degrees, metres for a prismatic joint. */
-static void put_angles(row_text *t, const swarmik_robot *robot, const swarmik_real *x)
+static void put_angles(row_text *t, const swarmik_robot *robot, const swarmik_real *x, cli_units u)
 {
     int j;
     for (j = 0; j < robot->n; j++)
-        put_real(t, cli_joint_to_user(robot, j, x[j]));
+        put_real(t, cli_joint_to_user(robot, j, x[j], u));
 }
 
 /* The trace hook: one row per iteration. */
@@ -96,7 +96,7 @@ static int trace_row(void *ctx, const swarmik_result *r)
     put_head(&t, run->id, swarmik_solver_name(run->req.solver), 0);
     put_long(&t, r->iterations);
     put_real(&t, (double)r->f);
-    put_angles(&t, run->robot, r->x);
+    put_angles(&t, run->robot, r->x, run->a->units);
     if (!run->a->no_times)
         put_real(&t, r->compute_time_s);
     t.bad |= cli_put_char(t.buf, sizeof t.buf, &t.pos, '\n');
@@ -132,7 +132,7 @@ static void write_headers(solve_run *run)
     (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s,status\n",
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
-                         run->with_dq ? ",dq_deg" : "");
+                         !run->with_dq ? "" : run->a->units == CLI_UNITS_RAD ? ",dq_rad" : ",dq_deg");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -148,8 +148,8 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
     int j;
     /* in the output's units: degrees (metres for a prismatic joint) */
     for (j = 0; j < run->robot->n && r->has_start; j++)
-        shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->q[j]) -
-                                 cli_joint_to_user(run->robot, j, r->start[j])));
+        shown = fmax(shown, fabs(cli_joint_to_user(run->robot, j, r->q[j], run->a->units) -
+                                 cli_joint_to_user(run->robot, j, r->start[j], run->a->units)));
     if (run->with_dq) {
         t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
         if (r->has_start)
@@ -205,7 +205,7 @@ static int solve_target(solve_run *run)
         put_real(&t, (double)q->position[k]);
     for (k = 0; k < n_orient; k++)
         put_real(&t, (double)q->orientation[k]);
-    put_angles(&t, run->robot, r->q);
+    put_angles(&t, run->robot, r->q, run->a->units);
     put_real(&t, (double)r->error);
     if (q->mode != SWARMIK_IK_POSITION)
         put_real(&t, (double)r->rot_error);
@@ -245,7 +245,7 @@ static int row_start(solve_run *run)
     if (!run->with_dq)
         return 0;
     if (run->a->row_starts) {
-        if (cli_solve_row_start(&run->cols, &run->t, run->robot, q) != 0)
+        if (cli_solve_row_start(&run->cols, &run->t, run->robot, run->a->units, q) != 0)
             return -1;
         from = q;
     } else if (run->a->follow) {
@@ -378,7 +378,7 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->req.hooks.trace_ctx = run;
     run->with_dq = a.req.start.has_start;
     run->has_init = a.init != NULL;
-    if (a.init != NULL && cli_solve_parse_init(&robot, a.init, run->init, err, sizeof err) != 0) {
+    if (a.init != NULL && cli_solve_parse_init(&robot, a.init, a.units, run->init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);
         free(run);
         return CLI_EXIT_USAGE;

@@ -9,6 +9,7 @@
 
 #include <stdint.h>
 #include <stdio.h>
+#include "robotfile.h"
 
 #define CLI_PARSE_OK 0
 #define CLI_PARSE_HELP 1    /* --help was asked for */
@@ -36,6 +37,7 @@ typedef struct cli_sample_args {
     const char *robot;
     const char *base, *tip; /* --base, --tip (URDF) */
     int orient;             /* 0; 1 --pose: qx,qy,qz,qw; 2 --axis: ax,ay,az */
+    cli_units units;        /* --units: the generating angles in degrees or radians */
 } cli_sample_args;
 
 int cli_sample_parse(int argc, char **argv, cli_sample_args *a, char *err, size_t errlen);
@@ -48,6 +50,7 @@ typedef struct cli_fk_args {
     int no_limits;
     const char *robot;
     const char *base, *tip; /* --base, --tip (URDF) */
+    cli_units units;        /* --units: the joint values in degrees or radians */
     int noperands;
     char *operands[CLI_FK_MAX_OPERANDS]; /* angles, or one FILE */
 } cli_fk_args;
@@ -71,6 +74,7 @@ typedef struct cli_solve_args {
     int follow;            /* --follow: the previous answer is the next start */
     const char *prefer;    /* --prefer, as given (NULL: the default), in req.start.prefer */
     const char *max_step;  /* --max-step, as given, in req.max_step */
+    cli_units units;       /* --units: joint values in and out in degrees or radians */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

@@ -24,7 +24,7 @@ enum {
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
-    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP
+    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_UNITS
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -93,6 +93,7 @@ static const solve_option solve_options[] = {
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
     {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
+    {{"units", 0, 1, OPT_UNITS}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -155,7 +156,8 @@ void cli_help_solve(FILE *out)
     fputs(
             "\n"
             "Paths (each row starts where the arm is; see swarmik(1), PATHS):\n"
-            "      --init Q1,...,QN start every row at these joint values (degrees)\n"
+            "      --init Q1,...,QN start every row at these joint values (degrees, or\n"
+            "                       radians with --units rad; metres for a prismatic joint)\n"
             "      --row-starts     each row's start is its q1..qN columns (without this\n"
             "                       option q columns are ignored, e.g. sample's\n"
             "                       generating angles)\n"
@@ -166,11 +168,15 @@ void cli_help_solve(FILE *out)
             "                       with a start and the hybrid or --refine), center (away\n"
             "                       from the limits) or none (default otherwise)\n"
             "      --max-step DEG   hybrid: an answer moving a joint more than DEG degrees\n"
-            "                       (metres for a prismatic joint) from its start is retried\n"
+            "                       (radians with --units rad; metres for a prismatic joint)\n"
+            "                       from its start is retried\n"
             "                       from the start's neighbourhood; if still too far,\n"
             "                       status jump (the best answer written)\n"
-            "      With a start, the output has a column dq_deg before status: the largest\n"
-            "      joint change from the row's start (empty for a row without one).\n"
+            "      With a start, the output has a column dq_deg (dq_rad with --units rad)\n"
+            "      before status: the largest joint change from the row's start (empty for\n"
+            "      a row without one).\n"
+            "      --units U        joint values in and out - q1..qN, --init, start columns,\n"
+            "                       --max-step, the trace - in deg (default) or rad\n"
             "\n"
             "      --no-times       leave out solution_time_s and compute_time_s (and the\n"
             "                       trace's elapsed_s), so that runs compare byte for byte\n"
@@ -512,6 +518,12 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_FOLLOW: a->follow = 1; return 0;
     case OPT_PREFER: a->prefer = s->arg; return 0;
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
+    case OPT_UNITS:
+        if (cli_parse_units(s->arg, &a->units) != 0) {
+            snprintf(err, errlen, "--units '%.40s': expected deg or rad", s->arg);
+            return -1;
+        }
+        return 0;
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
     case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
     case CLI_OPT_OPERAND:
@@ -558,6 +570,7 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
     int starts = a->init != NULL || a->follow || a->row_starts;
     swarmik_prefer p = starts && refines ? SWARMIK_PREFER_NEAREST : SWARMIK_PREFER_NONE;
     double step;
+    swarmik_real rad;
     if (a->row_starts && a->follow) {
         snprintf(err, errlen, "--row-starts and --follow both choose each row's start: give one");
         return -1;
@@ -594,8 +607,8 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
             return -1;
         }
         /* kept in radians (revolute) and metres (prismatic): neither may underflow */
-        if (check_underflow("--max-step", a->max_step, (double)swarmik_deg2rad((swarmik_real)step), err,
-                            errlen) != 0 ||
+        rad = a->units == CLI_UNITS_RAD ? (swarmik_real)step : swarmik_deg2rad((swarmik_real)step);
+        if (check_underflow("--max-step", a->max_step, (double)rad, err, errlen) != 0 ||
             check_underflow("--max-step", a->max_step, step, err, errlen) != 0)
             return -1;
         if (!hybrid) {
@@ -606,8 +619,8 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
             snprintf(err, errlen, "--max-step needs a start: --init, --follow or --row-starts");
             return -1;
         }
-        r->max_step = swarmik_deg2rad((swarmik_real)step); /* revolute joints: degrees */
-        r->max_step_m = (swarmik_real)step;                 /* prismatic: metres, as --init */
+        r->max_step = rad;                  /* revolute joints: degrees, or radians (--units rad) */
+        r->max_step_m = (swarmik_real)step; /* prismatic: metres, as --init */
     }
     r->start.has_start = starts;
     r->start.prefer = p;

@@ -157,7 +157,7 @@ int cli_solve_row_target(const cli_solve_columns *c, cli_table *t, uint64_t *id,
 }
 
 int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,
-                        swarmik_real q[])
+                        cli_units u, swarmik_real q[])
 {
     char err[200];
     int j;
@@ -170,7 +170,7 @@ int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_
                               cli_num_phrase(r));
             return -1;
         }
-        if (cli_joint_value(robot, j, v, 0, &q[j], err, sizeof err) != 0) {
+        if (cli_joint_value(robot, j, v, 0, u, &q[j], err, sizeof err) != 0) {
             cli_reader_report(&t->in, t->in.line, "start %s", err);
             return -1;
         }
@@ -178,8 +178,8 @@ int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_
     return 0;
 }
 
-int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, swarmik_real q[], char *err,
-                         size_t errlen)
+int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, cli_units u, swarmik_real q[],
+                         char *err, size_t errlen)
 {
     char buf[CLI_LINE_MAX + 1], *p, *comma;
     int n = 0;
@@ -203,7 +203,7 @@ int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, swarmik_re
             snprintf(err, errlen, "--init: q%d '%.40s' %s", n + 1, p, cli_num_phrase(r));
             return -1;
         }
-        if (cli_joint_value(robot, n, v, 0, &q[n], err, errlen) != 0) {
+        if (cli_joint_value(robot, n, v, 0, u, &q[n], err, errlen) != 0) {
             char why[200];
             snprintf(why, sizeof why, "%s", err);
             snprintf(err, errlen, "--init: %.150s", why);

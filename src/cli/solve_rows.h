@@ -38,10 +38,10 @@ int cli_solve_row_target(const cli_solve_columns *c, cli_table *t, uint64_t *id,
 
 /* The current row's start columns (degrees; metres for prismatic) into q: 0, or -1. */
 int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,
-                        swarmik_real q[]);
+                        cli_units u, swarmik_real q[]);
 
 /* --init Q1,...,QN: one value per joint, within the limits, into q.  0, or -1 with err. */
-int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, swarmik_real q[], char *err,
-                         size_t errlen);
+int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, cli_units u, swarmik_real q[],
+                         char *err, size_t errlen);
 
 #endif

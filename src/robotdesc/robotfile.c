@@ -494,12 +494,24 @@ int cli_joint_is_prismatic(const swarmik_robot *robot, int j)
     return (robot->kind[j] & SWARMIK_JOINT_PRISMATIC) != 0;
 }
 
-double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q)
+int cli_parse_units(const char *word, cli_units *u)
 {
-    return cli_joint_is_prismatic(robot, j) ? (double)q : (double)swarmik_rad2deg(q);
+    if (strcmp(word, "deg") == 0)
+        *u = CLI_UNITS_DEG;
+    else if (strcmp(word, "rad") == 0)
+        *u = CLI_UNITS_RAD;
+    else
+        return -1;
+    return 0;
 }
 
-swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v)
+double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q, cli_units u)
 {
-    return cli_joint_is_prismatic(robot, j) ? (swarmik_real)v : swarmik_deg2rad((swarmik_real)v);
+    return cli_joint_is_prismatic(robot, j) || u == CLI_UNITS_RAD ? (double)q : (double)swarmik_rad2deg(q);
+}
+
+swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v, cli_units u)
+{
+    return cli_joint_is_prismatic(robot, j) || u == CLI_UNITS_RAD ? (swarmik_real)v
+                                                                   : swarmik_deg2rad((swarmik_real)v);
 }

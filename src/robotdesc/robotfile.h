@@ -69,9 +69,17 @@ swarmik_real cli_table_deg2rad(double degrees);
  */
 int cli_frame_from_values(const double v[], int nv, swarmik_real T[12]);
 
-/* Joint values at the interface: degrees for revolute joints, metres for prismatic. */
+/* The unit of revolute joint values at the interface (--units): degrees or radians. */
+typedef enum cli_units { CLI_UNITS_DEG = 0, CLI_UNITS_RAD = 1 } cli_units;
+
+/* --units' word, "deg" or "rad": 0, or -1 for anything else. */
+int cli_parse_units(const char *word, cli_units *u);
+
+/* Joint values at the interface: degrees (radians with CLI_UNITS_RAD) for
+ * revolute joints, metres for prismatic ones.  Radians are the library's own
+ * values, so a printed answer reads back as exactly what was solved. */
 int cli_joint_is_prismatic(const swarmik_robot *robot, int j);
-double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q);
-swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v);
+double cli_joint_to_user(const swarmik_robot *robot, int j, swarmik_real q, cli_units u);
+swarmik_real cli_joint_from_user(const swarmik_robot *robot, int j, double v, cli_units u);
 
 #endif

@@ -17,7 +17,7 @@ ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
 . "$ROOT/tests/lib.sh"
 t_begin "urdf cli tests ($REAL)" urdf
-if [ "$REAL" = float ]; then TOL=2e-5; SOLVE_TOL=1e-5; else TOL=1e-12; SOLVE_TOL=1e-9; fi
+if [ "$REAL" = float ]; then TOL=2e-5; SOLVE_TOL=1e-5; FKTOL=2e-5; else TOL=1e-12; SOLVE_TOL=1e-9; FKTOL=2e-9; fi
 run() {
     current=$1 want=$2; shift 2
     "$@" </dev/null >"$T/out" 2>"$T/err"
@@ -180,5 +180,39 @@ while IFS='|' read -r urdf base tip csv; do
         FNR > 1 { dx = $2 - x[FNR]; dy = $3 - y[FNR]; dz = $4 - z[FNR]; if (sqrt(dx * dx + dy * dy + dz * dz) > 2 * t) bad++ }
         END { print bad ? bad " off" : "ok" }' "$T/targets.csv" "$T/reached.csv")"
 done <"$ROOT/tests/kdl/chains"
+
+# ---- --units rad: joint values in and out in radians -------------------------------------
+# fk --units rad against tests/cli/fk.awk (degrees, written apart) on the same angles
+"$S" sample -n 20 --seed 9 --units rad >"$T/srad.csv" 2>"$T/err"
+ok_if "sample --units rad" "$([ $? -eq 0 ] && echo ok || echo "exit $?")"
+awk -F, 'BEGIN { OFS = ","; pi = atan2(0, -1) } NR == 1 { print; next }
+    { for (i = 5; i <= NF; i++) $i = sprintf("%.17g", $i * 180 / pi); print }' "$T/srad.csv" >"$T/sdeg.csv"
+run "fk --units rad" 0 "$S" fk --units rad "$T/srad.csv"
+awk -v robot="$ARM" -f "$HERE/dh.awk" -f "$HERE/fk.awk" "$T/sdeg.csv" | cut -d, -f1,12-14 >"$T/fkawk.csv"
+ok_if "fk --units rad is fk.awk's FK of the angles in degrees" "$(close "$T/out" "$T/fkawk.csv" "$FKTOL")"
+ok_if "sample --units rad: its x,y,z are the FK of its printed radians" "$(cut -d, -f1-4 "$T/srad.csv" | close - "$T/out" 0)"
+run "--units grad" 2 "$S" fk --units grad 0 0 0 0 0 0 0
+err_has "--units 'grad': expected deg or rad"
+# A chain with a limit that is not a whole number of degrees (3.8223 rad = 219.0016... deg):
+# solved with --units rad, every printed answer reads back within the URDF's limits.
+printf '<robot name="r"><link name="a"/><link name="b"/><link name="c"/>\n<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-0.5" upper="3.8223"/></joint>\n<joint name="j2" type="revolute"><parent link="b"/><child link="c"/><origin xyz="0.4 0 0"/><axis xyz="0 1 0"/><limit lower="-1.2" upper="1.2"/></joint>\n</robot>\n' >"$T/lim.urdf"
+"$S" fk --units rad --robot "$T/lim.urdf" 3.8223 1.2 >"$T/limpos" 2>"$T/err"
+ok_if "fk --units rad at the limits themselves" "$([ $? -eq 0 ] && echo ok || head -1 "$T/err")"
+{ echo "id,x,y,z"; sed 1d "$T/limpos" | sed 's/^/1,/'; "$S" sample -n 30 --seed 2 --units rad --robot "$T/lim.urdf" | sed 1d | cut -d, -f1-4 | awk -F, 'BEGIN { OFS = "," } { $1 += 1; print }'; } >"$T/limt.csv"
+run "solve --units rad on the chain" 0 "$S" solve --solver hybrid --units rad --no-times --robot "$T/lim.urdf" "$T/limt.csv"
+ok_if "every answer read back lies within the URDF's limits (radians)" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { q1 = $(c["q1"]) + 0; q2 = $(c["q2"]) + 0; if (q1 < -0.5 || q1 > 3.8223 || q2 < -1.2 || q2 > 1.2) { print "row " NR - 1 ": " q1 ", " q2; bad = 1; exit } }
+    END { if (!bad) print (NR == 32 ? "ok" : NR " lines") }' "$T/out")"
+ok_if "and reaches its target" "$(cut -d, -f1,6,7 "$T/out" | "$S" fk --units rad --robot "$T/lim.urdf" 2>&1 | close - "$T/limt.csv" "$FKTOL")"
+# --init, start columns and --max-step in radians; the dq column in radians
+"$S" sample -n 1 --seed 3 --units rad >"$T/one.csv"
+INIT=$(sed -n 2p "$T/one.csv" | cut -d, -f5-)
+run "--init and --max-step in radians" 0 "$S" solve --solver hybrid --units rad --no-times --init "$INIT" \
+    --max-step 0.001 "$T/one.csv"
+ok_if "the start is the answer: ok, dq_rad ~ 0" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; if (!("dq_rad" in c)) { print "no dq_rad column"; exit } next }
+    { if ($(c["status"]) != "ok" || $(c["dq_rad"]) + 0 > 1e-3) print $(c["status"]) " dq " $(c["dq_rad"]); else print "ok" }' "$T/out")"
+run "--init in radians is checked against the limits in radians" 2 "$S" solve --solver hybrid --units rad --init 9,0,0,0,0,0,0 "$T/one.csv"
+err_has "outside the joint's limits"
+err_has "radians"
 
 t_end
