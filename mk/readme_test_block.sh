@@ -8,7 +8,7 @@ LOG=${1:?usage: readme_test_block.sh LOG [README]}
 README=${2:-docs/testing.md}
 T=$(mktemp "${TMPDIR:-/tmp}/swarmik-readme.XXXXXX")
 trap 'rm -f "$T" "$T.block"' EXIT INT TERM
-grep -E '^(heapfree: ok|swarmik-fw: PASS|swarmik unit tests|[0-9]+%: Checks|[a-z0-9 -]+ \((double|float)\): .*(passed|checks|failures|refused)|[a-z-]+: [0-9]+ passed|install-test|kdl tests|abi \(|golden \(|pose-cli|paths|faults|urdf cli|numbers|check_numbers)' "$LOG" |
+grep -E '^(make test: |heapfree: ok|swarmik-fw: PASS|swarmik unit tests|[0-9]+%: Checks|[a-z0-9 -]+ \((double|float)\): .*(passed|checks|failures|refused)|[a-z-]+: [0-9]+ passed|install-test|kdl tests|abi \(|golden \(|pose-cli|paths|faults|urdf cli|numbers|check_numbers)' "$LOG" |
     grep -v '^gcc\|^clang' > "$T.block" || true
 [ -s "$T.block" ] || { echo "readme_test_block.sh: no summary lines in $LOG" >&2; exit 1; }
 sh "$(dirname "$0")/readme_block.sh" make-test-summary "$T.block" "$README"

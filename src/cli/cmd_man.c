@@ -24,15 +24,17 @@ static int heading(const char *s)
     return 0;
 }
 
+static int lower(unsigned char c)
+{
+    return c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c;
+}
+
 /* ASCII case-insensitive equality (the topics are ASCII). */
 static int same_word(const char *a, const char *b)
 {
-    for (; *a != '\0' && *b != '\0'; a++, b++) {
-        char x = (*a >= 'A' && *a <= 'Z') ? (char)(*a - 'A' + 'a') : *a;
-        char y = (*b >= 'A' && *b <= 'Z') ? (char)(*b - 'A' + 'a') : *b;
-        if (x != y)
+    for (; *a != '\0' && *b != '\0'; a++, b++)
+        if (lower((unsigned char)*a) != lower((unsigned char)*b))
             return 0;
-    }
     return *a == *b;
 }
 
