@@ -35,10 +35,14 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
  * orientation to the target's (for an axis target: the rotation turning the
  * tool's z axis onto the axis, with the Jacobian's rotation rows projected
  * off the z axis, so the free rotation about it costs nothing), w = ik's
- * rot_weight.  The same damping, active set and limits as swarmik_refine.
- * out->error is the objective |p* - p| + w angle by the reference FK; the
- * stop rule is out->error <= cfg->tol.  A position target of ik is passed
- * to swarmik_refine.
+ * rot_weight.  The same active set and limits as swarmik_refine; a failed
+ * step raises the damping 20x, and the refinement also ends when |e| has not
+ * halved in 8 iterations (stalled in a local minimum: a restart elsewhere
+ * costs less than the rest of the budget).  J J^T is formed once per
+ * Jacobian and reused by every damping and active-set round.  out->error is
+ * the objective |p* - p| + w angle by the reference FK; the stop rule is
+ * out->error <= cfg->tol.  A position target of ik is passed to
+ * swarmik_refine.
  */
 swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
                                    const swarmik_refine_config *cfg, swarmik_refine_result *out);

@@ -11,6 +11,18 @@
 #define LAMBDA_DOWN SWARMIK_R(0.25)
 #define LAMBDA_MAX SWARMIK_R(1e10) /* damped this hard, no step helps: a local minimum */
 #define LAMBDA_MIN SWARMIK_R(1e-12)
+/*
+ * The pose LM (swarmik_refine_pose), measured on 300 random 6-D targets of
+ * five arms (mk/bench_arms.sh): a failed step raises the damping 20x (4x:
+ * 18 % more FK passes at the median, 10 % more on the mean), and an attempt
+ * whose cost has not halved in POSE_STALL_WINDOW iterations has stalled in a
+ * local minimum and ends (the hybrid restarts it elsewhere): without that
+ * rule the mean was 2.7-4.8x the median, stuck attempts running their whole
+ * iteration budget; with it 1.5-1.9x, and the mean FK passes fall 45-60 %.
+ */
+#define POSE_LAMBDA_UP SWARMIK_R(20)
+#define POSE_STALL_WINDOW 8
+#define POSE_STALL_RATIO SWARMIK_R(0.5)
 
 /* One FK pass in the state the Jacobian needs: every joint axis and origin. */
 typedef struct chain_state {
@@ -502,7 +514,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
 {
     pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real A[6][6], trace;
+    swarmik_real A[6][6], trace, mark;
     unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_real lambda;
@@ -525,7 +537,13 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     free_all(n, all);
     pose_jacobian(ik, &cur, J);
     trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
+    mark = cur.cost;
     while (cur.f > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
+        if (res.iterations > 0 && res.iterations % POSE_STALL_WINDOW == 0) {
+            if (!(cur.cost <= POSE_STALL_RATIO * mark))
+                break; /* stalled: a local minimum, or a crawl no budget would finish */
+            mark = cur.cost;
+        }
         res.iterations++;
         if (!pose_bounded_step(ik->robot, q, (const swarmik_real(*)[6])J,
                                (const swarmik_real(*)[6])A, trace, cur.e, lambda, dq))
@@ -542,7 +560,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
-            lambda *= LAMBDA_UP;
+            lambda *= POSE_LAMBDA_UP;
         }
     }
     res.error = cur.f;
