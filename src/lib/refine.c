@@ -19,10 +19,14 @@
  * local minimum and ends (the hybrid restarts it elsewhere): without that
  * rule the mean was 2.7-4.8x the median, stuck attempts running their whole
  * iteration budget; with it 1.5-1.9x, and the mean FK passes fall 45-60 %.
+ * Not below POSE_STALL_FLOOR times the arm's reach, though: there LM only
+ * crawls near a singular solution (a wrist at 0.06 degrees from straight),
+ * and that crawl ends at the answer.
  */
 #define POSE_LAMBDA_UP SWARMIK_R(20)
 #define POSE_STALL_WINDOW 8
 #define POSE_STALL_RATIO SWARMIK_R(0.5)
+#define POSE_STALL_FLOOR SWARMIK_R(1e-3) /* of the reach: below it, a crawl is convergence */
 
 /* One FK pass in the state the Jacobian needs: every joint axis and origin. */
 typedef struct chain_state {
@@ -514,7 +518,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
 {
     pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real A[6][6], trace, mark;
+    swarmik_real A[6][6], trace, mark, floor;
     unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_real lambda;
@@ -538,9 +542,10 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     pose_jacobian(ik, &cur, J);
     trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
     mark = cur.cost;
+    floor = POSE_STALL_FLOOR * ik->robot->reach_radius;
     while (cur.f > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         if (res.iterations > 0 && res.iterations % POSE_STALL_WINDOW == 0) {
-            if (!(cur.cost <= POSE_STALL_RATIO * mark))
+            if (!(cur.cost <= POSE_STALL_RATIO * mark) && cur.cost > floor)
                 break; /* stalled: a local minimum, or a crawl no budget would finish */
             mark = cur.cost;
         }
