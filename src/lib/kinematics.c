@@ -185,6 +185,32 @@ static void joint_axis(const swarmik_robot *robot, int i, const swarmik_real T[1
     }
 }
 
+/*
+ * Joint i is a bare rotation about its z axis (revolute, standard DH with
+ * a = d = alpha = 0: how a URDF chain's joints come, their geometry in P_i).
+ */
+static int bare_rz(const swarmik_robot *robot, int i)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    return !(robot->kind[i] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_MODIFIED)) && j->a == 0 &&
+           j->d == 0 && robot->sin_alpha[i] == 0 && robot->cos_alpha[i] == 1;
+}
+
+/*
+ * T <- T Rz(theta): the product of swarmik_transform_mul without its terms
+ * that are zero (so the same values), a quarter of its arithmetic.
+ */
+static void rotate_z(swarmik_real T[12], swarmik_real theta)
+{
+    swarmik_real c = r_cos(theta), s = r_sin(theta);
+    int r;
+    for (r = 0; r < 3; r++) {
+        swarmik_real x = T[4 * r], y = T[4 * r + 1];
+        T[4 * r] = x * c + y * s;
+        T[4 * r + 1] = x * -s + y * c;
+    }
+}
+
 static void affine_identity(swarmik_real T[12])
 {
     int r;
@@ -204,9 +230,11 @@ static void walk(const swarmik_robot *robot, const swarmik_real q[], swarmik_rea
 {
     swarmik_real A[12];
     int i, r;
-    affine_identity(T);
-    if (robot->has_base)
-        swarmik_transform_mul(T, T, robot->base);
+    if (robot->has_base) /* I B: B itself */
+        for (r = 0; r < 12; r++)
+            T[r] = robot->base[r];
+    else
+        affine_identity(T);
     if (frames != NULL)
         for (r = 0; r < 12; r++)
             frames[0][r] = T[r];
@@ -215,8 +243,12 @@ static void walk(const swarmik_robot *robot, const swarmik_real q[], swarmik_rea
             swarmik_transform_mul(T, T, robot->pre[i]);
         if (axis != NULL)
             joint_axis(robot, i, T, axis[i], point[i]);
-        joint_transform(robot, i, q[i], A);
-        swarmik_transform_mul(T, T, A);
+        if (bare_rz(robot, i)) {
+            rotate_z(T, q[i] + robot->joint[i].theta_offset);
+        } else {
+            joint_transform(robot, i, q[i], A);
+            swarmik_transform_mul(T, T, A);
+        }
         if (i == robot->n - 1 && robot->has_tool)
             swarmik_transform_mul(T, T, robot->tool);
         if (frames != NULL)

@@ -404,38 +404,65 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
 
 /*
  * Solve the 6 x 6 SPD system A y = b by Cholesky (the lower triangle of A
- * read); 0 when A is not numerically positive definite.  The size is fixed
- * so that the compiler unrolls the loops.
+ * read); 0 when A is not numerically positive definite.  The textbook loops
+ * written out, each sum in their order: the solve runs once per LM step, and
+ * the loops' index work cost more than their arithmetic.
  */
 static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real L[6][6], t[6];
-    int i, j, k;
-    for (i = 0; i < 6; i++)
-        for (j = 0; j <= i; j++) {
-            swarmik_real sum = A[i][j];
-            for (k = 0; k < j; k++)
-                sum -= L[i][k] * L[j][k];
-            if (i == j) {
-                if (!(sum > 0))
-                    return 0;
-                L[i][i] = r_sqrt(sum);
-            } else {
-                L[i][j] = sum / L[j][j];
-            }
-        }
-    for (i = 0; i < 6; i++) {
-        swarmik_real sum = b[i];
-        for (k = 0; k < i; k++)
-            sum -= L[i][k] * t[k];
-        t[i] = sum / L[i][i];
-    }
-    for (i = 5; i >= 0; i--) {
-        swarmik_real sum = t[i];
-        for (k = i + 1; k < 6; k++)
-            sum -= L[k][i] * y[k];
-        y[i] = sum / L[i][i];
-    }
+    swarmik_real l00, l10, l11, l20, l21, l22, l30, l31, l32, l33, l40, l41, l42, l43, l44, l50, l51, l52, l53, l54, l55, s;
+    swarmik_real t0, t1, t2, t3, t4, t5;
+    s = A[0][0];
+    if (!(s > 0))
+        return 0;
+    l00 = r_sqrt(s);
+    l10 = (A[1][0]) / l00;
+    s = A[1][1] - l10 * l10;
+    if (!(s > 0))
+        return 0;
+    l11 = r_sqrt(s);
+    l20 = (A[2][0]) / l00;
+    l21 = (A[2][1] - l20 * l10) / l11;
+    s = A[2][2] - l20 * l20 - l21 * l21;
+    if (!(s > 0))
+        return 0;
+    l22 = r_sqrt(s);
+    l30 = (A[3][0]) / l00;
+    l31 = (A[3][1] - l30 * l10) / l11;
+    l32 = (A[3][2] - l30 * l20 - l31 * l21) / l22;
+    s = A[3][3] - l30 * l30 - l31 * l31 - l32 * l32;
+    if (!(s > 0))
+        return 0;
+    l33 = r_sqrt(s);
+    l40 = (A[4][0]) / l00;
+    l41 = (A[4][1] - l40 * l10) / l11;
+    l42 = (A[4][2] - l40 * l20 - l41 * l21) / l22;
+    l43 = (A[4][3] - l40 * l30 - l41 * l31 - l42 * l32) / l33;
+    s = A[4][4] - l40 * l40 - l41 * l41 - l42 * l42 - l43 * l43;
+    if (!(s > 0))
+        return 0;
+    l44 = r_sqrt(s);
+    l50 = (A[5][0]) / l00;
+    l51 = (A[5][1] - l50 * l10) / l11;
+    l52 = (A[5][2] - l50 * l20 - l51 * l21) / l22;
+    l53 = (A[5][3] - l50 * l30 - l51 * l31 - l52 * l32) / l33;
+    l54 = (A[5][4] - l50 * l40 - l51 * l41 - l52 * l42 - l53 * l43) / l44;
+    s = A[5][5] - l50 * l50 - l51 * l51 - l52 * l52 - l53 * l53 - l54 * l54;
+    if (!(s > 0))
+        return 0;
+    l55 = r_sqrt(s);
+    t0 = (b[0]) / l00;
+    t1 = (b[1] - l10 * t0) / l11;
+    t2 = (b[2] - l20 * t0 - l21 * t1) / l22;
+    t3 = (b[3] - l30 * t0 - l31 * t1 - l32 * t2) / l33;
+    t4 = (b[4] - l40 * t0 - l41 * t1 - l42 * t2 - l43 * t3) / l44;
+    t5 = (b[5] - l50 * t0 - l51 * t1 - l52 * t2 - l53 * t3 - l54 * t4) / l55;
+    y[5] = (t5) / l55;
+    y[4] = (t4 - l54 * y[5]) / l44;
+    y[3] = (t3 - l43 * y[4] - l53 * y[5]) / l33;
+    y[2] = (t2 - l32 * y[3] - l42 * y[4] - l52 * y[5]) / l22;
+    y[1] = (t1 - l21 * y[2] - l31 * y[3] - l41 * y[4] - l51 * y[5]) / l11;
+    y[0] = (t0 - l10 * y[1] - l20 * y[2] - l30 * y[3] - l40 * y[4] - l50 * y[5]) / l00;
     return 1;
 }
 
@@ -443,21 +470,38 @@ static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarm
 static swarmik_real pose_normal(int n, const swarmik_real J[][6], const unsigned char freej[],
                                 swarmik_real A[6][6])
 {
-    swarmik_real trace = 0;
-    int i, r, c;
-    for (r = 0; r < 6; r++)
-        for (c = 0; c <= r; c++)
-            A[r][c] = 0;
+    swarmik_real a[21] = {0}; /* row-major lower triangle, in registers */
+    int i, r, c, k;
     for (i = 0; i < n; i++) {
+        const swarmik_real *j = J[i];
         if (!freej[i])
             continue;
-        for (r = 0; r < 6; r++)
-            for (c = 0; c <= r; c++)
-                A[r][c] += J[i][r] * J[i][c];
+        a[0] += j[0] * j[0];
+        a[1] += j[1] * j[0];
+        a[2] += j[1] * j[1];
+        a[3] += j[2] * j[0];
+        a[4] += j[2] * j[1];
+        a[5] += j[2] * j[2];
+        a[6] += j[3] * j[0];
+        a[7] += j[3] * j[1];
+        a[8] += j[3] * j[2];
+        a[9] += j[3] * j[3];
+        a[10] += j[4] * j[0];
+        a[11] += j[4] * j[1];
+        a[12] += j[4] * j[2];
+        a[13] += j[4] * j[3];
+        a[14] += j[4] * j[4];
+        a[15] += j[5] * j[0];
+        a[16] += j[5] * j[1];
+        a[17] += j[5] * j[2];
+        a[18] += j[5] * j[3];
+        a[19] += j[5] * j[4];
+        a[20] += j[5] * j[5];
     }
-    for (r = 0; r < 6; r++)
-        trace += A[r][r];
-    return trace;
+    for (r = 0, k = 0; r < 6; r++)
+        for (c = 0; c <= r; c++)
+            A[r][c] = a[k++];
+    return a[0] + a[2] + a[5] + a[9] + a[14] + a[20];
 }
 
 /*
