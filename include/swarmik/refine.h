@@ -40,7 +40,9 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
  * halved in 8 iterations while above 1e-3 of the arm's reach (stalled in a
  * local minimum: a restart elsewhere costs less than the rest of the
  * budget; below that, slow progress is the approach to a near-singular
- * answer).  J J^T is formed once per
+ * answer).  No step turns a joint by more than 1 rad (a longer one is
+ * scaled down), and a revolute joint with a full turn of range that would
+ * step past an end takes the same angle a turn back.  J J^T is formed once per
  * Jacobian and reused by every damping and active-set round.  out->error is
  * the objective |p* - p| + w angle by the reference FK; the stop rule is
  * out->error <= cfg->tol.  A position target of ik is passed to

@@ -267,6 +267,46 @@ static swarmik_real keep_in_range(const swarmik_robot *robot, int i, swarmik_rea
     return swarmik_solver_clamp(v, robot->joint[i].qmin, robot->joint[i].qmax);
 }
 
+/*
+ * The pose LM's trial point: a revolute joint whose range spans a full turn
+ * that would step past an end takes the same angle a turn back (when that
+ * lies in range) rather than stopping at the end, where the active set would
+ * freeze it; the rest as keep_in_range.  Measured (mk/bench_arms.sh, 1000
+ * 6-D targets): the UR5's (+-2 pi) mean FK passes 40 -> 25, the IRB 2400's
+ * 34 -> 21; no change on arms without such joints.
+ */
+static swarmik_real pose_keep_in_range(const swarmik_robot *robot, int i, swarmik_real v)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    if (!(robot->kind[i] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED)) &&
+        j->qmax - j->qmin >= SWARMIK_R(2) * R_PI) {
+        if (v > j->qmax && v - SWARMIK_R(2) * R_PI >= j->qmin)
+            v -= SWARMIK_R(2) * R_PI;
+        else if (v < j->qmin && v + SWARMIK_R(2) * R_PI <= j->qmax)
+            v += SWARMIK_R(2) * R_PI;
+    }
+    return keep_in_range(robot, i, v);
+}
+
+/*
+ * A step that turns some joint by more than POSE_STEP_CAP radians (or moves
+ * it that many metres) is scaled down to it: far from the answer the
+ * Gauss-Newton step of a linearisation overshoots by turns, and the damping
+ * would take several failed steps to learn that.  Measured as above: FK
+ * passes 5-13 % fewer at the median and on the mean of the 7-DOF arms.
+ */
+#define POSE_STEP_CAP SWARMIK_R(1)
+static void cap_step(int n, swarmik_real dq[])
+{
+    swarmik_real big = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        big = r_fabs(dq[i]) > big ? r_fabs(dq[i]) : big;
+    if (big > POSE_STEP_CAP)
+        for (i = 0; i < n; i++)
+            dq[i] *= POSE_STEP_CAP / big;
+}
+
 static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_real target[3],
                                    const swarmik_real q[], const swarmik_refine_config *cfg)
 {
@@ -597,8 +637,9 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
         if (!pose_bounded_step(ik->robot, q, (const swarmik_real(*)[6])J,
                                (const swarmik_real(*)[6])A, trace, cur.e, lambda, dq))
             break;
+        cap_step(n, dq);
         for (i = 0; i < n; i++)
-            qt[i] = keep_in_range(ik->robot, i, q[i] + dq[i]);
+            qt[i] = pose_keep_in_range(ik->robot, i, q[i] + dq[i]);
         pose_pass(ik, qt, &trial);
         res.evaluations++;
         if (trial.cost < cur.cost) {
