@@ -28,12 +28,24 @@
 
 #include "swarmik/abc.h"
 
+/*
+ * The default budget: at most SWARMIK_HYBRID_BUDGET FK passes, then the
+ * attempt under way finishes (so a solve costs at most the budget plus one
+ * attempt's bound above: 20,000 + 213 passes for a 6-D target at the
+ * command line's settings), and at most SWARMIK_HYBRID_MAX_ATTEMPTS
+ * attempts (the pass budget binds first for attempts of 3 passes or more).
+ */
+#define SWARMIK_HYBRID_BUDGET 20000L
+#define SWARMIK_HYBRID_MAX_ATTEMPTS 10000L
+
 typedef struct swarmik_hybrid_config {
     swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
     swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
-    long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
-    long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
+    long max_attempts;            /* swarm + refine rounds (its iterations); default
+                                     SWARMIK_HYBRID_MAX_ATTEMPTS */
+    long max_evaluations;         /* the budget in FK passes: objective calls + refinement
+                                     evaluations (0 = none); default SWARMIK_HYBRID_BUDGET */
     /* Paths (a start where the arm is, a preference, continuity): */
     int has_start;                       /* 1: attempt 1 refines from start[]; default 0 */
     swarmik_real start[SWARMIK_MAX_DIM]; /* within the bounds (init refuses others) */

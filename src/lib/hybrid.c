@@ -19,8 +19,12 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 #else
     cfg->tol = SWARMIK_R(1e-9);
 #endif
-    cfg->max_attempts = 200;
-    cfg->max_evaluations = 0;
+    /* The budget is one of FK passes (objective calls and refinement passes),
+     * so the worst case is stated whatever an attempt costs: measured
+     * (mk/bench_arms.sh, 1000 random and 200 near-limit 6-D targets on each of
+     * five arms) the largest any target needed is under 2,000. */
+    cfg->max_attempts = SWARMIK_HYBRID_MAX_ATTEMPTS;
+    cfg->max_evaluations = SWARMIK_HYBRID_BUDGET;
     cfg->has_start = 0;
     for (i = 0; i < SWARMIK_MAX_DIM; i++)
         cfg->start[i] = 0;
