@@ -39,7 +39,8 @@
 #define SWARMIK_HYBRID_MAX_ATTEMPTS 10000L
 
 typedef struct swarmik_hybrid_config {
-    swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
+    swarmik_abc_config swarm;     /* per attempt; default colony 10, 0 cycles (its initial
+                                     population alone) */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
     swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
     long max_attempts;            /* swarm + refine rounds (its iterations); default

@@ -7,7 +7,9 @@
  * the 3 x n position Jacobian, e the error vector and W masks the joints
  * that sit on a limit and would be pushed past it; the step is clamped to
  * the limits, kept only when it lowers |e| (lambda shrinks) and otherwise
- * retried with more damping.  q never leaves [qmin, qmax].  Stack only,
+ * retried with more damping.  No step turns a joint by more than 1 rad (a
+ * longer one is scaled down), and a revolute joint whose range spans a full
+ * turn that would step past an end takes the same angle a turn back.  q never leaves [qmin, qmax].  Stack only,
  * no heap; at most cfg->max_iterations iterations, each one FK pass.
  * It is the refine hook of the IK problem (ik.h) that the hybrid solver
  * (hybrid.h) and the solvers' refine option (solver.h) call.
@@ -40,9 +42,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
  * halved in 8 iterations while above 1e-3 of the arm's reach (stalled in a
  * local minimum: a restart elsewhere costs less than the rest of the
  * budget; below that, slow progress is the approach to a near-singular
- * answer).  No step turns a joint by more than 1 rad (a longer one is
- * scaled down), and a revolute joint with a full turn of range that would
- * step past an end takes the same angle a turn back.  J J^T is formed once per
+ * answer); steps capped and wrapped as there.  J J^T is formed once per
  * Jacobian and reused by every damping and active-set round.  out->error is
  * the objective |p* - p| + w angle by the reference FK; the stop rule is
  * out->error <= cfg->tol.  A position target of ik is passed to

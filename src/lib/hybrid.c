@@ -8,11 +8,13 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
     int i;
     swarmik_abc_config_default(&cfg->swarm);
-    /* Measured on 1000 targets (make bench): 5 food sources and one cycle
-     * find a basin LM finishes in ~1.05 attempts on average; longer swarms
-     * only add time. */
+    /* 5 food sources, and the best of them refined: measured on 1000 position
+     * targets of the paper's arm and of three URDF arms (mk/bench_arms.sh), a
+     * swarm cycle on top (10 more FK passes) gave LM no better start: mean FK
+     * passes per target 27 -> 17 on the paper's arm, 27-32 -> 15-21 on the
+     * others, without it; longer swarms only add time. */
     cfg->swarm.colony = 10;
-    cfg->swarm.max_cycles = 1;
+    cfg->swarm.max_cycles = 0;
     swarmik_refine_config_default(&cfg->refine);
 #ifdef SWARMIK_REAL_FLOAT
     cfg->tol = SWARMIK_R(1e-5);

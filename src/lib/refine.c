@@ -268,14 +268,14 @@ static swarmik_real keep_in_range(const swarmik_robot *robot, int i, swarmik_rea
 }
 
 /*
- * The pose LM's trial point: a revolute joint whose range spans a full turn
- * that would step past an end takes the same angle a turn back (when that
- * lies in range) rather than stopping at the end, where the active set would
- * freeze it; the rest as keep_in_range.  Measured (mk/bench_arms.sh, 1000
- * 6-D targets): the UR5's (+-2 pi) mean FK passes 40 -> 25, the IRB 2400's
- * 34 -> 21; no change on arms without such joints.
+ * LM's trial point: a revolute joint whose range spans a full turn that
+ * would step past an end takes the same angle a turn back (when that lies in
+ * range) rather than stopping at the end, where the active set would freeze
+ * it; the rest as keep_in_range.  Measured (mk/bench_arms.sh, 1000 targets):
+ * 6-D, the UR5's (+-2 pi) mean FK passes 40 -> 25, the IRB 2400's 34 -> 21;
+ * position, the UR5's 31 -> 27; no change on arms without such joints.
  */
-static swarmik_real pose_keep_in_range(const swarmik_robot *robot, int i, swarmik_real v)
+static swarmik_real step_in_range(const swarmik_robot *robot, int i, swarmik_real v)
 {
     const swarmik_dh *j = &robot->joint[i];
     if (!(robot->kind[i] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED)) &&
@@ -289,22 +289,22 @@ static swarmik_real pose_keep_in_range(const swarmik_robot *robot, int i, swarmi
 }
 
 /*
- * A step that turns some joint by more than POSE_STEP_CAP radians (or moves
- * it that many metres) is scaled down to it: far from the answer the
+ * A step that turns some joint by more than STEP_CAP radians (or moves it
+ * that many metres) is scaled down to it: far from the answer the
  * Gauss-Newton step of a linearisation overshoots by turns, and the damping
- * would take several failed steps to learn that.  Measured as above: FK
+ * would take several failed steps to learn that.  Measured as above: 6-D FK
  * passes 5-13 % fewer at the median and on the mean of the 7-DOF arms.
  */
-#define POSE_STEP_CAP SWARMIK_R(1)
+#define STEP_CAP SWARMIK_R(1)
 static void cap_step(int n, swarmik_real dq[])
 {
     swarmik_real big = 0;
     int i;
     for (i = 0; i < n; i++)
         big = r_fabs(dq[i]) > big ? r_fabs(dq[i]) : big;
-    if (big > POSE_STEP_CAP)
+    if (big > STEP_CAP)
         for (i = 0; i < n; i++)
-            dq[i] *= POSE_STEP_CAP / big;
+            dq[i] *= STEP_CAP / big;
 }
 
 static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_real target[3],
@@ -349,8 +349,9 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
         res.iterations++;
         if (!bounded_step(robot, q, J, cur->e, lambda, dq))
             break; /* every joint frozen on a limit, or J vanished: nothing moves */
+        cap_step(n, dq);
         for (i = 0; i < n; i++)
-            qt[i] = keep_in_range(robot, i, q[i] + dq[i]);
+            qt[i] = step_in_range(robot, i, q[i] + dq[i]);
         forward_pass(robot, qt, target, trial);
         res.evaluations++;
         if (trial->err < cur->err) {
@@ -639,7 +640,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             break;
         cap_step(n, dq);
         for (i = 0; i < n; i++)
-            qt[i] = pose_keep_in_range(ik->robot, i, q[i] + dq[i]);
+            qt[i] = step_in_range(ik->robot, i, q[i] + dq[i]);
         pose_pass(ik, qt, &trial);
         res.evaluations++;
         if (trial.cost < cur.cost) {
