@@ -66,4 +66,12 @@ void swarmik_fk_trig_fast(const swarmik_robot *robot, const swarmik_real q[], sw
 void swarmik_fk_chain(const swarmik_robot *robot, const swarmik_real cs[], int from,
                       const swarmik_real pair[2], const swarmik_real start[3], swarmik_real pts[][3]);
 
+/*
+ * swarmik_fk_axes (kinematics.h) with the fast sine and cosine (fasttrig.h:
+ * within about 2 ulp of libm's): for LM's passes, whose answers the
+ * reference FK judges at the end (refine.c).
+ */
+void swarmik_fk_axes_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real pose[12],
+                          swarmik_real axis[][3], swarmik_real point[][3]);
+
 #endif

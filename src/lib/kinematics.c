@@ -138,20 +138,21 @@ void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[]
 }
 
 /* The top three rows of joint i's transform A_i (Eq. 1, or Craig's form). */
-static void joint_transform(const swarmik_robot *robot, int i, swarmik_real qi, swarmik_real A[12])
+static void joint_transform(const swarmik_robot *robot, int i, swarmik_real qi, int fast,
+                            swarmik_real A[12])
 {
     const swarmik_dh *j = &robot->joint[i];
     swarmik_real c, s, d;
     swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
     if (robot->kind[i] & SWARMIK_JOINT_MODIFIED) {
-        joint_values(robot, i, qi, 0, &c, &s, &d);
+        joint_values(robot, i, qi, fast, &c, &s, &d);
         A[0] = c;       A[1] = -s;      A[2] = 0;    A[3] = j->a;
         A[4] = ca * s;  A[5] = ca * c;  A[6] = -sa;  A[7] = -sa * d;
         A[8] = sa * s;  A[9] = sa * c;  A[10] = ca;  A[11] = ca * d;
         return;
     }
-    if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
-        joint_values(robot, i, qi, 0, &c, &s, &d);
+    if ((robot->kind[i] & SWARMIK_JOINT_PRISMATIC) || fast) {
+        joint_values(robot, i, qi, fast, &c, &s, &d);
     } else { /* the paper's joint: these exact steps keep its bits */
         swarmik_real th = qi + j->theta_offset;
         c = r_cos(th);
@@ -200,10 +201,16 @@ static int bare_rz(const swarmik_robot *robot, int i)
  * T <- T Rz(theta): the product of swarmik_transform_mul without its terms
  * that are zero (so the same values), a quarter of its arithmetic.
  */
-static void rotate_z(swarmik_real T[12], swarmik_real theta)
+static void rotate_z(swarmik_real T[12], swarmik_real theta, int fast)
 {
-    swarmik_real c = r_cos(theta), s = r_sin(theta);
+    swarmik_real c, s;
     int r;
+    if (fast) {
+        swarmik_sincos_fast(theta, &s, &c);
+    } else {
+        c = r_cos(theta);
+        s = r_sin(theta);
+    }
     for (r = 0; r < 3; r++) {
         swarmik_real x = T[4 * r], y = T[4 * r + 1];
         T[4 * r] = x * c + y * s;
@@ -223,9 +230,10 @@ static void affine_identity(swarmik_real T[12])
  * outputs: frames[k] the transform after joint k (frames[0] = B, frames[n]
  * the end effector, with E); axis[i] and point[i] joint i's motion axis and
  * a point on it, in the base frame.  Identity B, P_i, E are skipped, so a
- * plain robot runs the paper's products exactly.
+ * plain robot runs the paper's products exactly.  fast: the fast sine and
+ * cosine (fasttrig.h) instead of libm's.
  */
-static void walk(const swarmik_robot *robot, const swarmik_real q[], swarmik_real T[12],
+static void walk(const swarmik_robot *robot, const swarmik_real q[], int fast, swarmik_real T[12],
                  swarmik_real frames[][12], swarmik_real axis[][3], swarmik_real point[][3])
 {
     swarmik_real A[12];
@@ -244,9 +252,9 @@ static void walk(const swarmik_robot *robot, const swarmik_real q[], swarmik_rea
         if (axis != NULL)
             joint_axis(robot, i, T, axis[i], point[i]);
         if (bare_rz(robot, i)) {
-            rotate_z(T, q[i] + robot->joint[i].theta_offset);
+            rotate_z(T, q[i] + robot->joint[i].theta_offset, fast);
         } else {
-            joint_transform(robot, i, q[i], A);
+            joint_transform(robot, i, q[i], fast, A);
             swarmik_transform_mul(T, T, A);
         }
         if (i == robot->n - 1 && robot->has_tool)
@@ -261,7 +269,7 @@ void swarmik_fk_pose(const swarmik_robot *robot, const swarmik_real q[], swarmik
 {
     swarmik_real T[12];
     int i;
-    walk(robot, q, T, NULL, NULL, NULL);
+    walk(robot, q, 0, T, NULL, NULL, NULL);
     for (i = 0; i < 12; i++)
         pose[i] = T[i];
     pose[12] = 0;
@@ -273,7 +281,7 @@ void swarmik_fk_pose(const swarmik_robot *robot, const swarmik_real q[], swarmik
 void swarmik_fk_frame_poses(const swarmik_robot *robot, const swarmik_real q[], swarmik_real frames[][12])
 {
     swarmik_real T[12];
-    walk(robot, q, T, frames, NULL, NULL);
+    walk(robot, q, 0, T, frames, NULL, NULL);
 }
 
 void swarmik_fk_frames(const swarmik_robot *robot, const swarmik_real q[], swarmik_real origin[][3])
@@ -291,7 +299,13 @@ void swarmik_fk_frames(const swarmik_robot *robot, const swarmik_real q[], swarm
 void swarmik_fk_axes(const swarmik_robot *robot, const swarmik_real q[], swarmik_real pose[12],
                      swarmik_real axis[][3], swarmik_real point[][3])
 {
-    walk(robot, q, pose, NULL, axis, point);
+    walk(robot, q, 0, pose, NULL, axis, point);
+}
+
+void swarmik_fk_axes_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real pose[12],
+                          swarmik_real axis[][3], swarmik_real point[][3])
+{
+    walk(robot, q, 1, pose, NULL, axis, point);
 }
 
 swarmik_real swarmik_distance(const swarmik_real a[3], const swarmik_real b[3])

@@ -6,6 +6,7 @@
 #include "rmath.h"
 #include "rotation.h"
 #include "fasttrig.h"
+#include "chain.h"
 
 #define LAMBDA_UP SWARMIK_R(4)
 #define LAMBDA_DOWN SWARMIK_R(0.25)
@@ -389,11 +390,15 @@ typedef struct pose_state {
     swarmik_real f;      /* |p* - p| + w angle: the objective */
 } pose_state;
 
-static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], pose_state *ps)
+/* fast: the fast sine and cosine (LM's own passes; the reference FK judges the answer). */
+static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], int fast, pose_state *ps)
 {
     swarmik_real w[3], angle, pe = 0, c = 0;
     int r;
-    swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
+    if (fast)
+        swarmik_fk_axes_fast(ik->robot, q, ps->T, ps->z, ps->o);
+    else
+        swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
     for (r = 0; r < 3; r++)
         ps->e[r] = ik->target[r] - ps->T[4 * r + 3];
     angle = ik->mode == SWARMIK_IK_POSE ? swarmik_rotation_error(ik->rot, ps->T, w)
@@ -619,7 +624,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     n = ik->robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(ik->robot, i, q[i]);
-    pose_pass(ik, q, &cur);
+    pose_pass(ik, q, 1, &cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
@@ -641,7 +646,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
         cap_step(n, dq);
         for (i = 0; i < n; i++)
             qt[i] = step_in_range(ik->robot, i, q[i] + dq[i]);
-        pose_pass(ik, qt, &trial);
+        pose_pass(ik, qt, 1, &trial);
         res.evaluations++;
         if (trial.cost < cur.cost) {
             for (i = 0; i < n; i++)
@@ -654,7 +659,9 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             lambda *= POSE_LAMBDA_UP;
         }
     }
-    res.error = cur.f;
+    pose_pass(ik, q, 0, &trial); /* the objective by the reference FK */
+    res.evaluations++;
+    res.error = trial.f;
     res.converged = res.error <= cfg->tol;
     if (out != NULL)
         *out = res;
