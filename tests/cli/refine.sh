@@ -51,12 +51,12 @@ check "hybrid same seed same bytes" "$(cmp -s "$T/hybrid" "$T/hybrid2" && echo o
 answers "$T/hybrid3" hybrid
 
 # status follows each solver's own tolerance.  The hybrid stops at 1e-9 m (1e-5 m in float) even
-# without --tol; one attempt (--iters 1) leaves some of these targets above it (2 of 25 with seed 1
+# without --tol; one attempt (--iters 1) leaves some of these targets above it (1 of 25 with seed 2
 # in both precisions), and those rows, and only those, must say not_converged after their one attempt.
 # ABC is judged by the same default tolerance: one cycle leaves every row above it, so all say
 # not_converged; --tol 0 asks for no criterion, and then every row says ok.
 if [ "$REAL" = float ]; then HTOL=9.99999974737875e-06; else HTOL=1e-9; fi
-"$S" solve --solver hybrid --iters 1 --no-times "$T/xyz" >"$T/hybrid1" 2>"$T/err"
+"$S" solve --solver hybrid --iters 1 --seed 2 --no-times "$T/xyz" >"$T/hybrid1" 2>"$T/err"
 check "hybrid --iters 1 exit" "$( [ $? -eq 0 ] && echo ok || echo "exit status; $(head -2 "$T/err")")"
 check "hybrid --iters 1 status by its tolerance" "$(awk -F, -v tol="$HTOL" '
     NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
