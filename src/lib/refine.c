@@ -279,6 +279,8 @@ static swarmik_real keep_in_range(const swarmik_robot *robot, int i, swarmik_rea
 static swarmik_real step_in_range(const swarmik_robot *robot, int i, swarmik_real v)
 {
     const swarmik_dh *j = &robot->joint[i];
+    if (v >= j->qmin && v <= j->qmax) /* the common case, first: nothing to do */
+        return v;
     if (!(robot->kind[i] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED)) &&
         j->qmax - j->qmin >= SWARMIK_R(2) * R_PI) {
         if (v > j->qmax && v - SWARMIK_R(2) * R_PI >= j->qmin)
