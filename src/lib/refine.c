@@ -38,13 +38,17 @@ typedef struct chain_state {
     swarmik_real o[SWARMIK_MAX_JOINTS][3];   /* origin of frame i-1 */
 } chain_state;
 
-/* The same for a general robot (base, P_i, tool, modified or prismatic joints). */
+/*
+ * The same for a general robot (base, P_i, tool, modified or prismatic
+ * joints), with the fast sine and cosine: swarmik_refine reports the error
+ * of its answer by swarmik_fk_position, so its passes need not be libm's.
+ */
 static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
                          const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[12];
     int r;
-    swarmik_fk_axes(robot, q, T, cs->z, cs->o);
+    swarmik_fk_axes_fast(robot, q, T, cs->z, cs->o);
     for (r = 0; r < 3; r++) {
         cs->p[r] = T[4 * r + 3];
         cs->e[r] = target[r] - cs->p[r];
@@ -180,28 +184,47 @@ static int solve3(const swarmik_real A[3][3], const swarmik_real b[3], swarmik_r
     return 1;
 }
 
-/* The damped step dq = W J^T (J W J^T + lambda' I)^-1 e over the free joints. */
-static int damped_step(int n, swarmik_real J[][3], const unsigned char freej[],
-                       const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+/* The lower triangle of J W J^T over the free joints, and its trace. */
+static swarmik_real normal3(int n, const swarmik_real J[][3], const unsigned char freej[],
+                            swarmik_real A[3][3])
 {
-    swarmik_real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, y[3], trace;
-    int i, r, c;
+    swarmik_real a00 = 0, a10 = 0, a11 = 0, a20 = 0, a21 = 0, a22 = 0;
+    int i;
     for (i = 0; i < n; i++) {
+        const swarmik_real *j = J[i];
         if (!freej[i])
             continue;
-        for (r = 0; r < 3; r++)
-            for (c = 0; c <= r; c++)
-                A[r][c] += J[i][r] * J[i][c];
+        a00 += j[0] * j[0];
+        a10 += j[1] * j[0];
+        a11 += j[1] * j[1];
+        a20 += j[2] * j[0];
+        a21 += j[2] * j[1];
+        a22 += j[2] * j[2];
     }
-    trace = A[0][0] + A[1][1] + A[2][2];
+    A[0][0] = a00;
+    A[1][0] = a10;
+    A[1][1] = a11;
+    A[2][0] = a20;
+    A[2][1] = a21;
+    A[2][2] = a22;
+    return a00 + a11 + a22;
+}
+
+/* The damped step dq = W J^T (A + lambda' I)^-1 e, A = J W J^T of the free joints with its trace. */
+static int damped_step(int n, const swarmik_real J[][3], const unsigned char freej[],
+                       const swarmik_real A[3][3], swarmik_real trace, const swarmik_real e[3],
+                       swarmik_real lambda, swarmik_real dq[])
+{
+    swarmik_real D[3][3], y[3];
+    int i, r, c;
     if (!(trace > 0))
         return 0;
     for (r = 0; r < 3; r++) {
-        A[r][r] += lambda * trace / SWARMIK_R(3);
-        for (c = r + 1; c < 3; c++)
-            A[r][c] = A[c][r];
+        for (c = 0; c < r; c++)
+            D[r][c] = A[r][c];
+        D[r][r] = A[r][r] + lambda * trace / SWARMIK_R(3);
     }
-    if (!solve3((const swarmik_real(*)[3])A, e, y))
+    if (!solve3((const swarmik_real(*)[3])D, e, y))
         return 0;
     for (i = 0; i < n; i++)
         dq[i] = freej[i] ? J[i][0] * y[0] + J[i][1] * y[1] + J[i][2] * y[2] : SWARMIK_R(0);
@@ -235,18 +258,26 @@ static void free_all(int n, unsigned char freej[])
         freej[i] = 1;
 }
 
-/* The damped step within the limits (at most n + 1 rounds of the active set). */
-static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][3],
-                        const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+/*
+ * The damped step within the limits (at most n + 1 rounds of the active
+ * set).  A0 and trace0 are J J^T over all joints, made once per Jacobian (a
+ * failed LM step changes only lambda); a round with a joint frozen builds
+ * its own.
+ */
+static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], const swarmik_real J[][3],
+                        const swarmik_real A0[3][3], swarmik_real trace0, const swarmik_real e[3],
+                        swarmik_real lambda, swarmik_real dq[])
 {
     unsigned char freej[SWARMIK_MAX_JOINTS];
+    swarmik_real A[3][3], trace;
     int round, n = robot->n;
     free_all(n, freej);
-    for (round = 0; round <= n; round++) {
-        if (!damped_step(n, J, freej, e, lambda, dq))
+    if (!damped_step(n, J, freej, A0, trace0, e, lambda, dq))
+        return 0;
+    for (round = 1; round <= n && freeze_blocked(robot, q, dq, freej); round++) {
+        trace = normal3(n, J, freej, A);
+        if (!damped_step(n, J, freej, (const swarmik_real(*)[3])A, trace, e, lambda, dq))
             return 0;
-        if (!freeze_blocked(robot, q, dq, freej))
-            return 1;
     }
     return 1;
 }
@@ -334,7 +365,8 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
 {
     chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real lambda, p[3];
+    swarmik_real lambda, p[3], A[3][3], trace;
+    unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_status st = check_refine(robot, target, q, cfg);
     int i, n;
@@ -347,10 +379,13 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
+    free_all(n, all);
     jacobian(robot, cur, J);
+    trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
     while (cur->err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         res.iterations++;
-        if (!bounded_step(robot, q, J, cur->e, lambda, dq))
+        if (!bounded_step(robot, q, (const swarmik_real(*)[3])J, (const swarmik_real(*)[3])A, trace,
+                          cur->e, lambda, dq))
             break; /* every joint frozen on a limit, or J vanished: nothing moves */
         cap_step(n, dq);
         for (i = 0; i < n; i++)
@@ -364,6 +399,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
             cur = trial;
             trial = t;
             jacobian(robot, cur, J);
+            trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
             lambda *= LAMBDA_UP;
