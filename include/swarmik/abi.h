@@ -41,6 +41,7 @@
 #define swarmik_deg2rad SWARMIK_ABI(swarmik_deg2rad)
 #define swarmik_distance SWARMIK_ABI(swarmik_distance)
 #define swarmik_fk_axes SWARMIK_ABI(swarmik_fk_axes)
+#define swarmik_fk_axes_fast SWARMIK_ABI(swarmik_fk_axes_fast)
 #define swarmik_fk_chain SWARMIK_ABI(swarmik_fk_chain)
 #define swarmik_fk_frame_poses SWARMIK_ABI(swarmik_fk_frame_poses)
 #define swarmik_fk_frames SWARMIK_ABI(swarmik_fk_frames)
