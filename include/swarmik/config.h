@@ -139,6 +139,22 @@ typedef double swarmik_real;
 /* Link names that carry this configuration (after the limits: it reads them). */
 #include "swarmik/abi.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * The default tolerance of a solve in the objective's units (for IK: m, and
+ * rad for orientation), about what the precision resolves on an arm of a
+ * metre: the hybrid's default tol, the IK request's tol and tol_rot
+ * (session.h), the CLI's --tol and --tol-rot.
+ */
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_DEFAULT_TOL 1e-5
+#else
+#define SWARMIK_DEFAULT_TOL 1e-9
+#endif
+
 /*
  * Status codes: zero is success, positive values are normal outcomes of a
  * step call, negative values are errors (as in jsmn).
@@ -165,5 +181,9 @@ typedef struct swarmik_config_fault {
 
 /* A short English name for a status code ("ok", "too big", ...). */
 const char *swarmik_status_name(swarmik_status status);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_CONFIG_H */

@@ -13,12 +13,14 @@
  * objective calls plus refine.max_iterations + 2 FK passes) or
  * swarmik_hybrid_run; the answer is swarmik_hybrid_result().
  *
- * Paths: with has_start the first attempt refines start itself (no swarm:
- * a warm start costs a few FK passes).  With max_step, an answer within the
+ * Paths: with a start (start->has_start) the first attempt refines the
+ * start itself (no swarm: a warm start costs a few FK passes).  With
+ * max_step, an answer within the
  * tolerance but farther than max_step from start (in any variable) is kept
  * only until a nearer one is found: attempts 2..1+step_retries start from
  * start's neighbourhood, and if none is near, the solve ends with the
- * smallest such jump (stop TOLERANCE; swarmik_max_change tells).  A
+ * smallest such jump (stop TOLERANCE; swarmik_max_change tells; with
+ * max_steps, per variable: the smallest largest share of its bound).  A
  * preference (prefer) moves the converged answer along the solutions
  * (problem.h's prefer hook) in the step that converges, never to a larger
  * error nor to a jump.
@@ -27,6 +29,10 @@
 #define SWARMIK_HYBRID_H
 
 #include "swarmik/abc.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /*
  * The default budget: at most SWARMIK_HYBRID_BUDGET FK passes, then the
@@ -42,19 +48,26 @@ typedef struct swarmik_hybrid_config {
     swarmik_abc_config swarm;     /* per attempt; default colony 10, 0 cycles (its initial
                                      population alone) */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
-    swarmik_real tol;             /* success: f <= tol (m); default 1e-9 (1e-5 in float) */
+    swarmik_real tol;             /* success: f <= tol; default SWARMIK_DEFAULT_TOL (config.h) */
     long max_attempts;            /* swarm + refine rounds (its iterations); default
                                      SWARMIK_HYBRID_MAX_ATTEMPTS */
     long max_evaluations;         /* the budget in FK passes: objective calls + refinement
                                      evaluations (0 = none); default SWARMIK_HYBRID_BUDGET */
     /* Paths (a start where the arm is, a preference, continuity): */
-    int has_start;                       /* 1: attempt 1 refines from start[]; default 0 */
-    swarmik_real start[SWARMIK_MAX_DIM]; /* within the bounds (init refuses others) */
-    swarmik_prefer prefer;               /* once converged (problem.h); default NONE;
-                                            NEAREST needs has_start */
-    swarmik_real max_step;               /* > 0 (needs has_start): an answer that moves a
+    const swarmik_start *start;          /* NULL (default): no start, no preference; else
+                                            read by pointer during the whole solve (keep it
+                                            alive): with start->has_start attempt 1 refines
+                                            from start->q, start->prefer once converged
+                                            (problem.h).  swarmik_solver sets it to its
+                                            config's start */
+    swarmik_real max_step;               /* > 0 (needs a start): an answer that moves a
                                             variable farther than this from start is a jump;
                                             default 0: no such rule */
+    const swarmik_real *max_steps;       /* NULL (default): max_step bounds every variable;
+                                            else (with max_step > 0) variable j's bound is
+                                            max_steps[j] > 0 (dim values, read by pointer
+                                            during the solve, checked at init): variables
+                                            in different units (rad, m) */
     long step_retries;                   /* with max_step: attempts 2..1+step_retries refine
                                             from start + uniform noise within +-max_step before
                                             swarm attempts; default 8 */
@@ -109,7 +122,11 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h);
 /* Attempts until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_hybrid_run(swarmik_hybrid *h);
 
-/* The answer so far. */
+/* The answer so far (h->result); NULL for a NULL state. */
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_HYBRID_H */

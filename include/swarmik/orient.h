@@ -19,6 +19,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * Direction i (0..n-1) of the n-point Fibonacci sphere, a unit vector in d[3].
  * SWARMIK_EINVAL for NULL, n < 1, n > SWARMIK_MAX_ORIENTATIONS or i outside 0..n-1.
@@ -32,5 +36,9 @@ swarmik_status swarmik_sphere_direction(long i, long n, swarmik_real d[3]);
  * n or rolls < 1, n * rolls > SWARMIK_MAX_ORIENTATIONS or k outside the set.
  */
 swarmik_status swarmik_orientation(long k, long n, long rolls, swarmik_real q[4]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_ORIENT_H */

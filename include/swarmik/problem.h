@@ -14,6 +14,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * The objective: ctx is the caller's, x holds dim variables.  It must return
  * a value >= 0 for ABC's fitness 1/(1+f) to rank correctly (PSO accepts any
@@ -93,6 +97,19 @@ typedef enum swarmik_prefer {
 } swarmik_prefer;
 
 /*
+ * Where a solve starts (where the arm is) and which answer it prefers: the
+ * one struct every solver reads (solver.h's config holds it, the hybrid
+ * reads it by pointer, the IK request of session.h holds it).  Size:
+ * SWARMIK_MAX_DIM reals and two ints.
+ */
+typedef struct swarmik_start {
+    int has_start;                   /* 1: q[] is the start; default 0 */
+    swarmik_real q[SWARMIK_MAX_DIM]; /* the start: the problem's dim values, within its
+                                        bounds (the solver's init refuses others) */
+    swarmik_prefer prefer;           /* default NONE; NEAREST needs has_start 1 */
+} swarmik_start;
+
+/*
  * Optional: move a converged x[dim] towards ref[] (smaller
  * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0) while the objective stays at
  * most max(its value at x, cfg->tol), never leaving the bounds; for IK,
@@ -150,5 +167,9 @@ swarmik_real swarmik_problem_eval(const swarmik_problem *problem, const swarmik_
 
 /* 1 when every x[j] lies within [lo[j], hi[j]], else 0. */
 int swarmik_problem_within_bounds(const swarmik_problem *problem, const swarmik_real x[]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_PROBLEM_H */

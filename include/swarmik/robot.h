@@ -24,6 +24,10 @@
 
 #include "swarmik/config.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* One row of a DH table, as a caller writes it. */
 typedef struct swarmik_dh {
     swarmik_real a;            /* link length, m */
@@ -161,5 +165,9 @@ void swarmik_robot_reach(const swarmik_robot *robot, swarmik_real center[3], swa
 
 /* 1 when point p[3] lies beyond that bound (no pose reaches it), else 0. */
 int swarmik_robot_beyond_reach(const swarmik_robot *robot, const swarmik_real p[3]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_ROBOT_H */

@@ -6,7 +6,6 @@
 
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
-    int i;
     swarmik_abc_config_default(&cfg->swarm);
     /* 5 food sources, and the best of them refined: measured on 1000 position
      * targets of the paper's arm and of three URDF arms (mk/bench_arms.sh), a
@@ -16,22 +15,16 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->swarm.colony = 10;
     cfg->swarm.max_cycles = 0;
     swarmik_refine_config_default(&cfg->refine);
-#ifdef SWARMIK_REAL_FLOAT
-    cfg->tol = SWARMIK_R(1e-5);
-#else
-    cfg->tol = SWARMIK_R(1e-9);
-#endif
+    cfg->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL);
     /* The budget is one of FK passes (objective calls and refinement passes),
      * so the worst case is stated whatever an attempt costs: measured
      * (mk/bench_arms.sh, 1000 random and 200 near-limit 6-D targets on each of
      * five arms) the largest any target needed is under 2,000. */
     cfg->max_attempts = SWARMIK_HYBRID_MAX_ATTEMPTS;
     cfg->max_evaluations = SWARMIK_HYBRID_BUDGET;
-    cfg->has_start = 0;
-    for (i = 0; i < SWARMIK_MAX_DIM; i++)
-        cfg->start[i] = 0;
-    cfg->prefer = SWARMIK_PREFER_NONE;
+    cfg->start = NULL;
     cfg->max_step = 0;
+    cfg->max_steps = NULL;
     cfg->step_retries = 8;
     /* Measured (FK passes per row, --prefer none): on make bench-paths' path 5.0
      * instead of 6.0 with 1e-3 (that damping bounds LM's error reduction to about
@@ -40,23 +33,31 @@ void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
     cfg->warm_lambda0 = SWARMIK_R(1e-4);
 }
 
-/* The path fields: a start, a preference, a step bound. */
-static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_config_fault *fault)
+/* Whether the solve has a start point. */
+static int has_start(const swarmik_hybrid_config *cfg)
 {
-    if (cfg->has_start != 0 && cfg->has_start != 1)
-        return swarmik_fault(fault, "has_start", "0 or 1", SWARMIK_EINVAL);
-    if (cfg->has_start && !r_all_finite(cfg->start, SWARMIK_MAX_DIM))
-        return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
-    if (cfg->prefer != SWARMIK_PREFER_NONE && cfg->prefer != SWARMIK_PREFER_NEAREST &&
-        cfg->prefer != SWARMIK_PREFER_CENTER)
-        return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
-    if (cfg->prefer == SWARMIK_PREFER_NEAREST && !cfg->has_start)
-        return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",
-                             SWARMIK_EINVAL);
+    return cfg->start != NULL && cfg->start->has_start;
+}
+
+/*
+ * The path fields: a start (dim of its values), a preference, a step bound
+ * (steps of max_steps' values: 0 before init, which knows how many there are).
+ */
+static swarmik_status check_path(const swarmik_hybrid_config *cfg, int dim, int steps,
+                                 swarmik_config_fault *fault)
+{
+    int i;
+    swarmik_status st = cfg->start != NULL ? swarmik_start_check(cfg->start, dim, fault)
+                                           : SWARMIK_OK;
+    if (st != SWARMIK_OK)
+        return st;
     if (!(cfg->max_step >= 0) || !r_finite(cfg->max_step))
         return swarmik_fault(fault, "max_step", "a finite number >= 0 (0: none)", SWARMIK_EINVAL);
-    if (cfg->max_step > 0 && !cfg->has_start)
+    if (cfg->max_step > 0 && !has_start(cfg))
         return swarmik_fault(fault, "max_step", "0 without a start (has_start 1)", SWARMIK_EINVAL);
+    for (i = 0; i < steps && cfg->max_steps != NULL; i++)
+        if (!r_finite(cfg->max_steps[i]) || !(cfg->max_steps[i] > 0))
+            return swarmik_fault(fault, "max_steps", "NULL, or finite numbers > 0", SWARMIK_EINVAL);
     if (cfg->step_retries < 0 || cfg->step_retries > SWARMIK_MAX_ITERATIONS)
         return swarmik_fault(fault, "step_retries", SWARMIK_RULE_COUNT(0, SWARMIK_MAX_ITERATIONS),
                              SWARMIK_EINVAL);
@@ -65,8 +66,9 @@ static swarmik_status check_path(const swarmik_hybrid_config *cfg, swarmik_confi
     return SWARMIK_OK;
 }
 
-swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
-                                           swarmik_config_fault *fault)
+/* The checks, with the start's values read over dim; steps as check_path's. */
+static swarmik_status check_config(const swarmik_hybrid_config *cfg, int dim, int steps,
+                                   swarmik_config_fault *fault)
 {
     swarmik_status st;
     if (cfg == NULL)
@@ -82,7 +84,7 @@ swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
                              cfg->max_evaluations < 0 ? SWARMIK_EINVAL : SWARMIK_ETOOBIG);
     if (!(cfg->tol >= 0) || !r_finite(cfg->tol))
         return swarmik_fault(fault, "tol", SWARMIK_RULE_TOL, SWARMIK_EINVAL);
-    st = check_path(cfg, fault);
+    st = check_path(cfg, dim, steps, fault);
     if (st != SWARMIK_OK)
         return st;
     st = swarmik_abc_config_check(&cfg->swarm, fault);
@@ -108,6 +110,12 @@ swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
     return SWARMIK_OK;
 }
 
+swarmik_status swarmik_hybrid_config_check(const swarmik_hybrid_config *cfg,
+                                           swarmik_config_fault *fault)
+{
+    return check_config(cfg, SWARMIK_MAX_DIM, 0, fault);
+}
+
 swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_config *cfg,
                                    const swarmik_problem *problem, uint64_t seed,
                                    const swarmik_hooks *hooks)
@@ -116,15 +124,15 @@ swarmik_status swarmik_hybrid_init(swarmik_hybrid *h, const swarmik_hybrid_confi
     if (h == NULL)
         return SWARMIK_EINVAL;
     h->result.dim = 0;
-    st = swarmik_hybrid_config_check(cfg, NULL);
+    st = swarmik_problem_check(problem);
     if (st != SWARMIK_OK)
         return st;
-    st = swarmik_problem_check(problem);
+    st = check_config(cfg, problem->dim, problem->dim, NULL);
     if (st != SWARMIK_OK)
         return st;
     if (problem->refine == NULL)
         return SWARMIK_EINVAL;
-    if (cfg->has_start && !swarmik_problem_within_bounds(problem, cfg->start))
+    if (has_start(cfg) && !swarmik_problem_within_bounds(problem, cfg->start->q))
         return SWARMIK_EBOUNDS;
     if (cfg != &h->cfg) /* swarmik_solver_init merges the config in place */
         h->cfg = *cfg;
@@ -146,13 +154,13 @@ static int warm_point(const swarmik_hybrid *h, long a, swarmik_real q[])
     const swarmik_hybrid_config *c = &h->cfg;
     swarmik_rng rng;
     int i;
-    if (!c->has_start || (a > 1 && !(c->max_step > 0 && a <= 1 + c->step_retries)))
+    if (!has_start(c) || (a > 1 && !(c->max_step > 0 && a <= 1 + c->step_retries)))
         return 0;
     swarmik_rng_seed(&rng, swarmik_seed_derive(h->seed, (uint64_t)a), 0x2545f4914f6cdd1dULL);
     for (i = 0; i < h->problem.dim; i++) {
-        swarmik_real v = c->start[i];
+        swarmik_real v = c->start->q[i], b = c->max_steps != NULL ? c->max_steps[i] : c->max_step;
         if (a > 1)
-            v += swarmik_rng_range(&rng, -c->max_step, c->max_step);
+            v += swarmik_rng_range(&rng, -b, b);
         q[i] = swarmik_solver_clamp(v, h->problem.lo[i], h->problem.hi[i]);
     }
     return 1;
@@ -198,10 +206,34 @@ static int converged(const swarmik_hybrid *h, const swarmik_real x[], swarmik_re
     return f <= h->cfg.tol && swarmik_problem_within_bounds(&h->problem, x);
 }
 
-/* With max_step: no variable farther than max_step from the start. */
+/*
+ * How far x moved from the start: the largest change of a variable, or with
+ * max_steps the largest share of its own bound (1: at the bound).
+ */
+static swarmik_real jump_of(const swarmik_hybrid *h, const swarmik_real x[])
+{
+    const swarmik_real *s = h->cfg.start->q, *b = h->cfg.max_steps;
+    swarmik_real m = 0;
+    int i;
+    if (b == NULL)
+        return swarmik_max_change(x, s, h->problem.dim);
+    for (i = 0; i < h->problem.dim; i++) {
+        swarmik_real d = r_fabs(x[i] - s[i]) / b[i];
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
+/* With max_step: no variable farther than its bound from the start. */
 static int near_start(const swarmik_hybrid *h, const swarmik_real x[])
 {
-    return swarmik_max_change(x, h->cfg.start, h->problem.dim) <= h->cfg.max_step;
+    const swarmik_real *s = h->cfg.start->q, *b = h->cfg.max_steps;
+    int i, near = 1;
+    if (b == NULL)
+        return swarmik_max_change(x, s, h->problem.dim) <= h->cfg.max_step;
+    for (i = 0; i < h->problem.dim; i++)
+        near &= r_fabs(x[i] - s[i]) <= b[i];
+    return near;
 }
 
 /*
@@ -216,8 +248,7 @@ static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarm
     if (rq != rb)
         return rq < rb;
     if (rq == 1)
-        return swarmik_max_change(q, h->cfg.start, h->problem.dim) <
-               swarmik_max_change(res->x, h->cfg.start, h->problem.dim);
+        return jump_of(h, q) < jump_of(h, res->x);
     return err < res->f;
 }
 
@@ -231,12 +262,13 @@ static void prefer_answer(swarmik_hybrid *h)
     swarmik_real x[SWARMIK_MAX_DIM], f = res->f;
     long evals = 0;
     int i, n = h->problem.dim;
-    if (h->cfg.prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
+    const swarmik_start *start = h->cfg.start;
+    if (start == NULL || start->prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
         return;
     for (i = 0; i < n; i++)
         x[i] = res->x[i];
-    if (swarmik_problem_prefer(&h->problem, h->cfg.prefer, h->cfg.start, &h->cfg.refine, x, &f,
-                               &evals) != SWARMIK_OK)
+    if (swarmik_problem_prefer(&h->problem, start->prefer, start->has_start ? start->q : NULL,
+                               &h->cfg.refine, x, &f, &evals) != SWARMIK_OK)
         return;
     res->evaluations += evals;
     if (!converged(h, x, f) ||
@@ -308,5 +340,5 @@ swarmik_status swarmik_hybrid_run(swarmik_hybrid *h)
 
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h)
 {
-    return &h->result;
+    return h != NULL ? &h->result : NULL;
 }
