@@ -60,47 +60,13 @@ static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
  * T <- T A_i with A_i of Eq. 1 written out column by column: with
  * u = c T0 + s T1 and w = c T1 - s T0 (T0..T3 the columns of T),
  * A's columns give u, ca w + sa T2, ca T2 - sa w and T3 + a u + d T2.
+ * The fast sine and cosine (fasttrig.h, about 2 ulp of libm's): LM's step
+ * direction and its test of a step do not need libm's last bits, and the
+ * answer's error is the reference FK's (swarmik_refine reports
+ * swarmik_fk_position's; the null-space rounds re-converge).
  */
 static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
                          const swarmik_real target[3], chain_state *cs)
-{
-    swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
-    int i, r;
-    if (robot->general) {
-        general_pass(robot, q, target, cs);
-        return;
-    }
-    for (i = 0; i < robot->n; i++) {
-        const swarmik_dh *j = &robot->joint[i];
-        swarmik_real th = q[i] + j->theta_offset;
-        swarmik_real c = r_cos(th), s = r_sin(th);
-        swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
-        for (r = 0; r < 3; r++) {
-            swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
-            swarmik_real t2 = T[2][r];
-            cs->z[i][r] = t2;
-            cs->o[i][r] = T[3][r];
-            T[0][r] = u;
-            T[1][r] = ca * w + sa * t2;
-            T[2][r] = ca * t2 - sa * w;
-            T[3][r] = T[3][r] + j->a * u + j->d * t2;
-        }
-    }
-    for (r = 0; r < 3; r++) {
-        cs->p[r] = T[3][r];
-        cs->e[r] = target[r] - T[3][r];
-    }
-    cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
-}
-
-/*
- * forward_pass with the fast sine and cosine (fasttrig.h): for the
- * null-space rounds, whose step direction and bound do not need libm's
- * last bits (the re-convergence judges the answer).  A copy rather than a
- * flag: LM's own pass stays the code that gives its answers their bits.
- */
-static void forward_pass_fast(const swarmik_robot *robot, const swarmik_real q[],
-                              const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
     int i, r;
@@ -771,7 +737,7 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
     int i, k, n = robot->n;
     /* Only the direction of the step and a bound come from this pass (the
      * re-convergence below judges the answer): the fast sine and cosine. */
-    forward_pass_fast(robot, q, target, &cs);
+    forward_pass(robot, q, target, &cs);
     res->evaluations++;
     if (*bound < 0) { /* the first round: never worse than the answer given, nor than cfg->tol */
         *bound = cs.err > cfg->tol ? cs.err : cfg->tol;
