@@ -67,7 +67,9 @@ static void hybrid_limits(const swarmik_problem *p, const swarmik_problem *far)
     swarmik_hybrid_config_default(&c);
     c.max_attempts = SWARMIK_MAX_ITERATIONS + 1;
     EXPECT(hybrid_solve(&c, p) == SWARMIK_ETOOBIG);
-    /* Each attempt within the limits, but all of them together past 2^31 evaluations. */
+    /* Each attempt within the limits, but all of them together past 2^31 evaluations
+     * when no budget in evaluations bounds them (the default has one). */
+    c.max_evaluations = 0;
     c.max_attempts = 10000;
     c.swarm.colony = SWARMIK_MAX_POP;
     c.swarm.max_cycles = 10000;
