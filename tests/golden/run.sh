@@ -1,7 +1,8 @@
 #!/bin/sh
 # tests/golden/run.sh SWARMIK REAL [--update] - answers stay bit-identical.
 #
-# Runs every case of tests/golden/cases (solve options) on tests/golden/targets.csv
+# Runs every case of tests/golden/cases (solve options) on its input (tests/golden/targets.csv
+# unless the case names another file of tests/golden)
 # with --no-times and compares the rows, and the --trace file where the case asks
 # for one, byte for byte with tests/golden/REAL/NAME.csv (NAME.trace).  The
 # expected files were written by an earlier build; --update rewrites them (only
@@ -23,13 +24,14 @@ compare() { # NAME FILE EXPECTED
         diff "$3" "$2" | head -6 >&2
     fi
 }
-while IFS='|' read -r name args; do
+while IFS='|' read -r name args input; do
     case $name in ''|'#'*) continue ;; esac
+    input=$D/${input:-targets.csv}
     case $args in
     *--trace) args="${args% --trace} --trace $T/$name.trace" ;;
     esac
     # shellcheck disable=SC2086 # args is a word list on purpose
-    "$S" solve $args --no-times -q "$D/targets.csv" > "$T/$name.csv"
+    "$S" solve $args --no-times -q "$input" > "$T/$name.csv"
     rc=$?
     [ $rc -eq 0 ] || { failed=$((failed + 1)); echo "FAIL: golden $name: exit $rc" >&2; }
     compare "$name" "$T/$name.csv" "$G/$name.csv"
