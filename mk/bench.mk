@@ -93,6 +93,7 @@ bench: bench-pose
 BENCH_ARMS_REPS ?= 5
 .PHONY: bench-tail
 bench-tail: $(CLI)
+	@echo "$$(date -u '+%Y-%m-%d %H:%M UTC'), $$(uname -m), $$(nproc) cores, load $$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null), $(BENCH_ARMS_REPS) repeats per target" > $(BUILD)/bench-arms.env
 	@if sh mk/deps.sh kdl >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
 	    $(MAKE) --no-print-directory $(KDL_POSE) >/dev/null; then \
 	    sh mk/bench_arms.sh $(CLI) $(KDL_POSE) $(BENCH_TARGETS) $(BENCH_SEED) $(BENCH_ARMS_REPS) > $(BUILD)/bench-arms.out; \

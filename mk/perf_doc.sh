@@ -7,7 +7,8 @@ set -eu
 F=${1:?usage: perf_doc.sh BENCH_ARMS_OUT [DOC]}
 DOC=${2:-docs/performance.md}
 [ -s "$F" ] || { echo "perf_doc.sh: $F is empty" >&2; exit 1; }
-awk -F, '
+ENV=$(cat "${F%.out}.env" 2>/dev/null || true) # the run's date, machine and load (make bench-tail)
+awk -F, -v env="$ENV" '
     NR == 1 { next }
     { k = $1 SUBSEP $2 SUBSEP $3; line[k] = $0; if (!($1 in seen)) { seen[$1] = 1; arm[++n] = $1 } }
     function f(a, s, solver, col,   v) { if (!((a SUBSEP s SUBSEP solver) in line)) return ""
@@ -17,6 +18,7 @@ awk -F, '
     function quad(a, s, solver, c0) { if (f(a, s, solver, c0) == "") return "skipped"
         return f(a, s, solver, c0) " / " f(a, s, solver, c0 + 1) " / " f(a, s, solver, c0 + 2) " / " f(a, s, solver, c0 + 3) }
     END {
+        if (env != "") { printf "Measured %s.\n\n", env }
         t = f(arm[1], "6d", "swarmik_hybrid", 4)
         printf "6-D targets (%s random reachable poses per arm), time per target in microseconds,\n", t
         print "median / mean / p99 / max; ratios are KDL over swarmik (higher: swarmik faster)."
