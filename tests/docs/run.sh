@@ -73,6 +73,24 @@ while [ "$i" -le "$n" ]; do
     i=$((i + 1))
 done
 
+# --- links ---------------------------------------------------------------------
+# Every relative link of the docs names a file of the checkout, and every #anchor a
+# heading of its page (GitHub's rule: lower case, punctuation dropped, blanks to -).
+for f in $docs; do
+    grep -o '\]([^)]*)' "$f" | sed 's/^](//; s/)$//' | grep -v '^[a-z]*://' | while read -r link; do
+        file=${link%%#*} anchor=
+        case $link in *'#'*) anchor=${link#*#} ;; esac
+        target=$f
+        [ -n "$file" ] && target=$(dirname "$f")/$file
+        if [ ! -e "$target" ]; then echo "$f: $link: no such file"; continue; fi
+        if [ -n "$anchor" ] && ! grep '^#' "$target" | sed 's/^#* //' | tr 'A-Z' 'a-z' |
+                sed 's/[^a-z0-9 _-]//g; s/ /-/g' | grep -qx -- "$anchor"; then
+            echo "$f: $link: no such heading"
+        fi
+    done
+done > "$T/links"
+if [ -s "$T/links" ]; then bad "broken links: $(head -c 600 "$T/links")"; else ok; fi
+
 # --- C programs --------------------------------------------------------------
 DEST=$T/dest
 PREFIX=/opt/swarmik
