@@ -7,7 +7,9 @@
  * the 3 x n position Jacobian, e the error vector and W masks the joints
  * that sit on a limit and would be pushed past it; the step is clamped to
  * the limits, kept only when it lowers |e| (lambda shrinks) and otherwise
- * retried with more damping.  q never leaves [qmin, qmax].  Stack only,
+ * retried with more damping.  No step turns a joint by more than 1 rad (a
+ * longer one is scaled down), and a revolute joint whose range spans a full
+ * turn that would step past an end takes the same angle a turn back.  q never leaves [qmin, qmax].  Stack only,
  * no heap; at most cfg->max_iterations iterations, each one FK pass.
  * It is the refine hook of the IK problem (ik.h) that the hybrid solver
  * (hybrid.h) and the solvers' refine option (solver.h) call.
@@ -39,10 +41,16 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
  * orientation to the target's (for an axis target: the rotation turning the
  * tool's z axis onto the axis, with the Jacobian's rotation rows projected
  * off the z axis, so the free rotation about it costs nothing), w = ik's
- * rot_weight.  The same damping, active set and limits as swarmik_refine.
- * out->error is the objective |p* - p| + w angle by the reference FK; the
- * stop rule is out->error <= cfg->tol.  A position target of ik is passed
- * to swarmik_refine.
+ * rot_weight.  The same active set and limits as swarmik_refine; a failed
+ * step raises the damping 20x, and the refinement also ends when |e| has not
+ * halved in 8 iterations while above 1e-3 of the arm's reach (stalled in a
+ * local minimum: a restart elsewhere costs less than the rest of the
+ * budget; below that, slow progress is the approach to a near-singular
+ * answer); steps capped and wrapped as there.  J J^T is formed once per
+ * Jacobian and reused by every damping and active-set round.  out->error is
+ * the objective |p* - p| + w angle by the reference FK; the stop rule is
+ * out->error <= cfg->tol.  A position target of ik is passed to
+ * swarmik_refine.
  */
 swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
                                    const swarmik_refine_config *cfg, swarmik_refine_result *out);
