@@ -13,8 +13,9 @@
  * objective calls plus refine.max_iterations + 2 FK passes) or
  * swarmik_hybrid_run; the answer is swarmik_hybrid_result().
  *
- * Paths: with has_start the first attempt refines start itself (no swarm:
- * a warm start costs a few FK passes).  With max_step, an answer within the
+ * Paths: with a start (start->has_start) the first attempt refines the
+ * start itself (no swarm: a warm start costs a few FK passes).  With
+ * max_step, an answer within the
  * tolerance but farther than max_step from start (in any variable) is kept
  * only until a nearer one is found: attempts 2..1+step_retries start from
  * start's neighbourhood, and if none is near, the solve ends with the
@@ -28,6 +29,10 @@
 
 #include "swarmik/abc.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct swarmik_hybrid_config {
     swarmik_abc_config swarm;     /* per attempt; default colony 10, 1 cycle */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
@@ -35,11 +40,13 @@ typedef struct swarmik_hybrid_config {
     long max_attempts;            /* swarm + refine rounds (its iterations); default 200 */
     long max_evaluations;         /* objective calls + refinement evaluations; 0 = none (default) */
     /* Paths (a start where the arm is, a preference, continuity): */
-    int has_start;                       /* 1: attempt 1 refines from start[]; default 0 */
-    swarmik_real start[SWARMIK_MAX_DIM]; /* within the bounds (init refuses others) */
-    swarmik_prefer prefer;               /* once converged (problem.h); default NONE;
-                                            NEAREST needs has_start */
-    swarmik_real max_step;               /* > 0 (needs has_start): an answer that moves a
+    const swarmik_start *start;          /* NULL (default): no start, no preference; else
+                                            read by pointer during the whole solve (keep it
+                                            alive): with start->has_start attempt 1 refines
+                                            from start->q, start->prefer once converged
+                                            (problem.h).  swarmik_solver sets it to its
+                                            config's start */
+    swarmik_real max_step;               /* > 0 (needs a start): an answer that moves a
                                             variable farther than this from start is a jump;
                                             default 0: no such rule */
     long step_retries;                   /* with max_step: attempts 2..1+step_retries refine
@@ -96,7 +103,11 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h);
 /* Attempts until done; returns SWARMIK_DONE, or an error for an uninitialised state. */
 swarmik_status swarmik_hybrid_run(swarmik_hybrid *h);
 
-/* The answer so far. */
+/* The answer so far (h->result); NULL for a NULL state. */
 const swarmik_result *swarmik_hybrid_result(const swarmik_hybrid *h);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_HYBRID_H */

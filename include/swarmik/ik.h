@@ -21,6 +21,10 @@
 #include "swarmik/problem.h"
 #include "swarmik/robot.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* What a target asks for. */
 typedef enum swarmik_ik_mode {
     SWARMIK_IK_POSITION = 0, /* the tool's position (3-D), the paper's */
@@ -36,6 +40,17 @@ typedef enum swarmik_ik_mode {
  * hide behind the other on an arm of about a metre.
  */
 #define SWARMIK_IK_ROT_WEIGHT 0.2
+
+/*
+ * The default acceptance tolerance, m for position and rad for rotation (the
+ * hybrid's default tol, the session's tol and tol_rot, the CLI's --tol and
+ * --tol-rot): 1e-9, or 1e-5 in float, about what its FK can resolve.
+ */
+#ifdef SWARMIK_REAL_FLOAT
+#define SWARMIK_IK_TOL 1e-5
+#else
+#define SWARMIK_IK_TOL 1e-9
+#endif
 
 /* IK of one target.  Size: a robot pointer and 2*MAX_JOINTS+16 reals. */
 typedef struct swarmik_ik {
@@ -64,8 +79,10 @@ swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
  * normalised here.  The objective is |p - p*| + rot_weight * (geodesic angle
  * between the tool's rotation and the target's), with libm; the refine hook
  * is Levenberg-Marquardt on the 6-D residual (refine.h).  No incremental
- * hook.  SWARMIK_EINVAL also for a zero or non-finite quaternion or a
- * rot_weight that is not finite and > 0.
+ * hook.  The errors of swarmik_ik_init, SWARMIK_ENOTFINITE also for a NaN or
+ * infinite component of quat, SWARMIK_EINVAL for a NULL or zero quat (or
+ * one whose length overflows) and for a rot_weight that is not finite and
+ * > 0.
  */
 swarmik_status swarmik_ik_init_pose(swarmik_ik *ik, const swarmik_robot *robot,
                                     const swarmik_real position[3], const swarmik_real quat[4],
@@ -73,8 +90,8 @@ swarmik_status swarmik_ik_init_pose(swarmik_ik *ik, const swarmik_robot *robot,
 
 /*
  * Tool-axis (5-D) IK: the tool's z axis must point along axis[3] (normalised
- * here), the rotation about it is free.  As swarmik_ik_init_pose, with the
- * angle between the axes.
+ * here), the rotation about it is free.  As swarmik_ik_init_pose (the same
+ * errors, for axis), with the angle between the axes.
  */
 swarmik_status swarmik_ik_init_axis(swarmik_ik *ik, const swarmik_robot *robot,
                                     const swarmik_real position[3], const swarmik_real axis[3],
@@ -107,7 +124,9 @@ swarmik_real swarmik_ik_objective_fast(void *ctx, const swarmik_real q[], int di
 typedef enum swarmik_ik_verdict {
     SWARMIK_IK_OK = 0,            /* error <= tol (or no tolerance given, tol = 0) */
     SWARMIK_IK_NOT_CONVERGED = 1, /* error > tol */
-    SWARMIK_IK_UNREACHABLE = 2    /* the target lies beyond swarmik_robot_reach */
+    SWARMIK_IK_UNREACHABLE = 2,   /* the target lies beyond swarmik_robot_reach */
+    SWARMIK_IK_JUMP = 3           /* ok, but a joint moved farther than the request's
+                                     max_step from its start (session.h) */
 } swarmik_ik_verdict;
 
 /* The verdict on an answer with this error (m) for ik's target, tol 0: no criterion. */
@@ -123,7 +142,11 @@ swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[
                                      swarmik_real tol, swarmik_real tol_rot,
                                      swarmik_real *position, swarmik_real *rotation);
 
-/* "ok", "not_converged", "unreachable". */
+/* "ok", "not_converged", "unreachable", "jump"; "unknown" for any other value. */
 const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_IK_H */

@@ -19,6 +19,10 @@
 #include "swarmik/robot.h"
 #include "swarmik/ik.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /*
  * Refine q[robot->n] (radians; clamped into the limits first) towards
  * target[3].  q is overwritten with the best point found; out->error is
@@ -62,13 +66,18 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
  * the limits; out->error is |FK(q) - target| by swarmik_fk_position when a
  * round moved q; when none did, q is returned as given (clamped into the
  * limits) and out->error is the first round's estimate of it (within a few
- * ulp).  The errors of swarmik_refine, and SWARMIK_EINVAL for a NULL ref or
- * scale or a scale that is not > 0.
+ * ulp).  The errors of swarmik_refine, SWARMIK_EINVAL for a NULL ref or
+ * scale or a scale that is not > 0, SWARMIK_ENOTFINITE for a NaN or
+ * infinite value in ref or scale.
  */
 #define SWARMIK_REFINE_TOWARD_ROUNDS 8
 swarmik_status swarmik_refine_toward(const swarmik_robot *robot, const swarmik_real target[3],
                                      swarmik_real q[], const swarmik_real ref[],
                                      const swarmik_real scale[], const swarmik_refine_config *cfg,
                                      swarmik_refine_result *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* SWARMIK_REFINE_H */
