@@ -38,3 +38,9 @@ golden-test: $(CLI)
 .PHONY: pose-cli-test
 pose-cli-test: $(CLI)
 	@sh tests/cli/pose.sh $(CLI) $(REAL)
+
+# reach-cli-test (in make test, both precisions): tests/cli/reach.sh, `swarmik reach`:
+# the grid, the orientations, every answer by fk, parts against one process, bad input.
+.PHONY: reach-cli-test
+reach-cli-test: $(CLI)
+	@sh tests/cli/reach.sh $(CLI) $(REAL)

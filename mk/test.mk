@@ -42,6 +42,7 @@ check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
 check-one: paths-test        # mk/cli.mk: tests/cli/paths.sh, warm starts and continuity
 check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
 check-one: pose-cli-test     # mk/cli.mk: pose and tool-axis targets (tests/cli/pose.sh)
+check-one: reach-cli-test    # mk/cli.mk: reachability maps (tests/cli/reach.sh)
 check-one: demo-test         # mk/demo.mk: a small make demo run
 check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
 check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)

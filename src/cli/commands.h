@@ -9,6 +9,7 @@
 
 #include <stdint.h>
 #include <stdio.h>
+#include "opts.h"
 
 #define CLI_PARSE_OK 0
 #define CLI_PARSE_HELP 1    /* --help was asked for */
@@ -22,11 +23,13 @@ int cli_cmd_sample(int argc, char **argv, FILE *msg);
 int cli_cmd_fk(int argc, char **argv, FILE *msg);
 int cli_cmd_solve(int argc, char **argv, FILE *msg);
 int cli_cmd_robot(int argc, char **argv, FILE *msg);
+int cli_cmd_reach(int argc, char **argv, FILE *msg);
 
 void cli_help_sample(FILE *out);
 void cli_help_fk(FILE *out);
 void cli_help_solve(FILE *out);
 void cli_help_robot(FILE *out);
+void cli_help_reach(FILE *out);
 
 typedef struct cli_sample_args {
     long n;
@@ -72,5 +75,37 @@ typedef struct cli_solve_args {
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);
+
+/*
+ * A command that takes every solve option and some of its own (reach): its
+ * options (ids >= CLI_SOLVE_EXTRA_ID, at most CLI_SOLVE_EXTRA_MAX, ended by
+ * a zero id), the handler of each (0, or -1 with the reason in err), and
+ * its own request defaults, set before the options are read.
+ */
+#define CLI_SOLVE_EXTRA_ID 1000
+#define CLI_SOLVE_EXTRA_MAX 16
+typedef struct cli_solve_extra {
+    const cli_option *options;
+    int (*take)(void *ctx, int id, const char *word, const char *arg, char *err, size_t errlen);
+    void (*defaults)(void *ctx, swarmik_ik_request *req);
+    void *ctx;
+} cli_solve_extra;
+
+int cli_solve_parse_with(int argc, char **argv, const cli_solve_extra *extra, cli_solve_args *a,
+                         char *err, size_t errlen);
+
+/* `swarmik reach`: the solve options (s; s.req.mode POSE or AXIS) and its own. */
+typedef struct cli_reach_args {
+    cli_solve_args s;
+    int has_box;
+    double box[6];              /* --box x0,y0,z0,x1,y1,z1 (m) */
+    double step;                /* --step (m) */
+    long orientations, rolls;   /* -k, --rolls */
+    int rolls_given, axis;      /* --rolls given; --axis */
+    const char *answers, *poses;
+    long part, parts;           /* --part I/N (1/1: the whole map) */
+} cli_reach_args;
+
+int cli_reach_parse(int argc, char **argv, cli_reach_args *r, char *err, size_t errlen);
 
 #endif

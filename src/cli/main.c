@@ -20,6 +20,7 @@ static const command commands[] = {
     {"solve", cli_cmd_solve, cli_help_solve, "targets (position, 6-D pose or tool axis) -> joint angles (ABC, PSO, hybrid)"},
     {"fk", cli_cmd_fk, cli_help_fk, "joint angles -> position, or every frame origin"},
     {"sample", cli_cmd_sample, cli_help_sample, "N reachable targets from uniform joint vectors"},
+    {"reach", cli_cmd_reach, cli_help_reach, "a reachability map: which tool orientations the arm reaches in each voxel"},
     {"robot", cli_cmd_robot, cli_help_robot, "print the DH table in use"},
     {NULL, NULL, NULL, NULL}
 };

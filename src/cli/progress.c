@@ -12,7 +12,7 @@ void cli_progress_begin(cli_progress *p, int mode, FILE *in, FILE *out)
     p->out = out;
     p->in = in;
     p->size = -1;
-    if (p->enabled && fstat(fileno(in), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+    if (p->enabled && in != NULL && fstat(fileno(in), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
         p->size = (long)st.st_size;
     p->t0 = cli_clock(NULL);
     p->last = p->t0;

@@ -558,26 +558,43 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
     return 0;
 }
 
-int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
+/* The table of solve's options followed by extra's (ended by a zero id) into opts. */
+static void option_table(const cli_solve_extra *extra, cli_option opts[])
 {
-    cli_option opts[N_OPTIONS + 1];
+    int k, m = 0;
+    for (k = 0; k < N_OPTIONS; k++)
+        opts[k] = solve_options[k].opt;
+    for (; extra != NULL && m < CLI_SOLVE_EXTRA_MAX && extra->options[m].id != 0; m++)
+        opts[N_OPTIONS + m] = extra->options[m];
+    opts[N_OPTIONS + m].name = NULL; /* the end of the table */
+    opts[N_OPTIONS + m].short_name = 0;
+    opts[N_OPTIONS + m].has_arg = 0;
+    opts[N_OPTIONS + m].id = 0;
+}
+
+int cli_solve_parse_with(int argc, char **argv, const cli_solve_extra *extra, cli_solve_args *a,
+                         char *err, size_t errlen)
+{
+    cli_option opts[N_OPTIONS + CLI_SOLVE_EXTRA_MAX + 1];
     const char *value[N_OPTIONS];
     cli_opts s;
     int id, k, rc = CLI_PARSE_OK;
     memset(a, 0, sizeof *a);
     a->seed = 1;
     swarmik_ik_request_default(&a->req, SWARMIK_SOLVER_ABC); /* --solver sets req.solver */
-    for (k = 0; k < N_OPTIONS; k++) {
-        opts[k] = solve_options[k].opt;
+    if (extra != NULL && extra->defaults != NULL)
+        extra->defaults(extra->ctx, &a->req);
+    for (k = 0; k < N_OPTIONS; k++)
         value[k] = NULL;
-    }
-    opts[N_OPTIONS].name = NULL; /* the end of the table */
-    opts[N_OPTIONS].short_name = 0;
-    opts[N_OPTIONS].has_arg = 0;
-    opts[N_OPTIONS].id = 0;
+    option_table(extra, opts);
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, opts)) != CLI_OPT_END) {
         const solve_option *o = option_with_id(id);
+        if (extra != NULL && id >= CLI_SOLVE_EXTRA_ID) {
+            if (extra->take(extra->ctx, id, s.word, s.arg, err, errlen) != 0)
+                return CLI_PARSE_USAGE;
+            continue;
+        }
         if (o != NULL && o->tune != NULL) {
             value[o - solve_options] = o->opt.has_arg ? s.arg : ""; /* the last one counts */
             continue;
@@ -593,4 +610,9 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         check_config(a, value, err, errlen) != 0)
         return CLI_PARSE_USAGE;
     return CLI_PARSE_OK;
+}
+
+int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
+{
+    return cli_solve_parse_with(argc, argv, NULL, a, err, errlen);
 }

@@ -83,7 +83,7 @@ run "--help" 0 $NUL "$S" --help
 out_has "usage: swarmik COMMAND"; out_has "solve"; err_empty
 run "help solve" 0 $NUL "$S" help solve
 out_has "--solver"; err_empty
-for c in solve fk sample robot; do
+for c in solve fk sample robot reach; do
     run "$c --help" 0 $NUL "$S" $c --help
     out_has "usage: swarmik $c"; err_empty
 done
@@ -522,7 +522,7 @@ fi
 
 # ---- the man page is in step with --help -----------------------------------
 sed 's/\\//g' "$ROOT/swarmik.1" >"$T/man.txt"
-for c in solve fk sample robot; do
+for c in solve fk sample robot reach; do
     for opt in $("$S" $c --help | grep -o -- '--[a-z][a-z0-9-]*' | sort -u); do
         current="man page lists $c $opt"; : >"$T/err"
         if grep -qF -- "$opt" "$T/man.txt"; then passed=$((passed + 1)); else fail "not in swarmik.1"; fi
@@ -536,7 +536,7 @@ if [ -n "$top" ] && "$S" --version | grep -q "^swarmik $top "; then passed=$((pa
 
 # ... and back: every option the man page names is one some --help lists, except
 # GNU parallel's, which it names in its sharding advice.
-{ "$S" --help; for c in solve fk sample robot; do "$S" $c --help; done; } |
+{ "$S" --help; for c in solve fk sample robot reach; do "$S" $c --help; done; } |
     grep -o -- '--[a-z][a-z0-9-]*' | sort -u >"$T/help-opts"
 sed 's/\\f[BIRP]//g; s/\\//g' "$ROOT/swarmik.1" | grep -o -- '--[a-z][a-z0-9-]*' | sort -u |
     grep -vx -e --pipe -e --header -e --group-by -e --block >"$T/man-opts"
