@@ -44,3 +44,12 @@ pose-cli-test: $(CLI)
 .PHONY: reach-cli-test
 reach-cli-test: $(CLI)
 	@sh tests/cli/reach.sh $(CLI) $(REAL)
+
+# reach-ssh-test (once per make test): tests/cli/reach_ssh.sh, a map over two "machines"
+# with GNU parallel -S and ssh to an sshd on 127.0.0.1 (openssh-server, rsync: mk/deps.sh
+# ssh), the same bytes as one process; the double build, as the docs use it.
+.PHONY: reach-ssh-test
+reach-ssh-test:
+	@$(MAKE) -s --no-print-directory REAL=double cli
+	@sh mk/deps.sh ssh >/dev/null 2>&1 || true
+	@sh tests/cli/reach_ssh.sh $(O)/swarmik

@@ -8,6 +8,9 @@
 #   riscv     gcc-riscv64-unknown-elf (the RISC-V build of firmware-test; optional)
 #   parallel  parallel               (GNU parallel: the docs' sharding, its check
 #                                    in make test; optional)
+#   ssh       openssh-server openssh-client rsync parallel
+#                                    (the many-machine reach test over ssh to
+#                                    127.0.0.1 in make test; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
@@ -27,6 +30,8 @@ test)     pkgs="check pkg-config libexpat1-dev"; probe='pkg-config --exists chec
 plots)    pkgs="gnuplot-nox";             probe='command -v gnuplot' ;;
 riscv)    pkgs="gcc-riscv64-unknown-elf"; probe='command -v riscv64-unknown-elf-gcc' ;;
 parallel) pkgs="parallel";                probe='parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
+ssh)      pkgs="openssh-server openssh-client rsync parallel"
+          probe='test -x /usr/sbin/sshd && command -v ssh && command -v rsync && parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
 firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
           probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
 fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInput(const char *d, unsigned long n) { return d[0] * (int)n; }" | clang -fsanitize=fuzzer -x c - -o /dev/null' ;;
@@ -35,7 +40,7 @@ kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
           probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
 memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, ssh, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
 esac
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0

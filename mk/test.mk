@@ -31,6 +31,7 @@ test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run
 test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 test: layout-test          # below: each folder includes only what its room may (tests/layout)
 test: docs-test            # below: every example of README.md and docs/ as pasted (tests/docs)
+test: reach-ssh-test       # mk/cli.mk: a reach map over ssh to two hosts on 127.0.0.1 with GNU parallel
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------

@@ -190,6 +190,25 @@ current="the same seed, the same bytes"
 "$S" reach $IIWA $m >"$T/again.csv" 2>"$T/err"
 same "$T/again.csv" "$T/whole.csv" "two runs"
 
+# ---- the Slurm job array of examples/slurm, each task run as Slurm would ------------------
+mkdir -p "$T/slurm"
+current="examples/slurm: 4 array tasks (1-4), merged, and one process"
+(cd "$T/slurm" && for id in 1 2 3 4; do
+    SLURM_ARRAY_TASK_ID=$id SLURM_ARRAY_TASK_COUNT=4 SLURM_ARRAY_TASK_MIN=1 SWARMIK="$S" \
+        REACH_ARGS="$IIWA $m" timeout 120 sh "$ROOT/examples/slurm/reach.sbatch" || echo "task $id failed" >&2
+done; sh "$ROOT/examples/slurm/merge.sh" reach-part.*.csv >merged.csv) 2>"$T/err"
+same "$T/slurm/merged.csv" "$T/whole.csv" "the array's merged parts and the map"
+current="examples/slurm: an array from 0 (0-3)"
+(cd "$T/slurm" && rm -f reach-part.* && for id in 0 1 2 3; do
+    SLURM_ARRAY_TASK_ID=$id SLURM_ARRAY_TASK_COUNT=4 SLURM_ARRAY_TASK_MIN=0 SWARMIK="$S" \
+        REACH_ARGS="$IIWA $m" timeout 120 sh "$ROOT/examples/slurm/reach.sbatch" || echo "task $id failed" >&2
+done; sh "$ROOT/examples/slurm/merge.sh" reach-part.*.csv >merged.csv) 2>"$T/err"
+same "$T/slurm/merged.csv" "$T/whole.csv" "the 0-based array's merged parts and the map"
+current="examples/slurm: outside an array"
+(cd "$T/slurm" && SWARMIK="$S" sh "$ROOT/examples/slurm/reach.sbatch") >/dev/null 2>"$T/err"
+rc=$?
+if [ $rc -ne 0 ] && grep -q "job array" "$T/err"; then passed=$((passed + 1)); else fail "exit $rc"; fi
+
 # ---- every preset arm ---------------------------------------------------------------------
 while IFS='|' read -r urdf base tip csv; do
     case $urdf in data/robots/*) ;; *) continue ;; esac

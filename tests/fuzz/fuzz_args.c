@@ -1,5 +1,5 @@
 /*
- * fuzz_args.c - the command-line options of sample, fk and solve: the option
+ * fuzz_args.c - the command-line options of sample, fk, solve and reach: the option
  * scanner (src/cli/opts.c) and each command's parse function.
  *
  * The input is one word per line; the first word picks the command (solve
@@ -79,6 +79,23 @@ static void check_sample(int argc, char **argv)
     fuzz_check(a.n >= 0 && a.n <= 1000000000L);
 }
 
+/* reach: a parsed command line is a pose (or axis) request the library accepts, and sane counts. */
+static void check_reach(int argc, char **argv)
+{
+    static cli_reach_args a;
+    char err[256];
+    err[0] = '\0';
+    if (cli_reach_parse(argc, argv, &a, err, sizeof err) != CLI_PARSE_OK) {
+        check_err(err, sizeof err);
+        return;
+    }
+    fuzz_check(swarmik_ik_request_check(&a.s.req, NULL) == SWARMIK_OK);
+    fuzz_check(a.s.req.mode == (a.axis ? SWARMIK_IK_AXIS : SWARMIK_IK_POSE));
+    fuzz_check(a.step > 0 && a.orientations >= 1 && a.rolls >= 1 && a.orientations * a.rolls <= 10000);
+    fuzz_check(a.part >= 1 && a.part <= a.parts);
+    fuzz_check(!a.has_box || (a.box[0] < a.box[3] && a.box[1] < a.box[4] && a.box[2] < a.box[5]));
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static char text[TEXT_MAX + 1];
@@ -98,7 +115,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     argv[argc] = NULL;
     if (strcmp(argv[0], "fk") == 0 || strcmp(argv[0], "sample") == 0 || strcmp(argv[0], "solve") == 0)
         first = 1;
-    if (first && argv[0][1] == 'k')
+    if (strcmp(argv[0], "reach") == 0)
+        check_reach(argc - 1, argv + 1);
+    else if (first && argv[0][1] == 'k')
         check_fk(argc - 1, argv + 1);
     else if (first && argv[0][1] == 'a')
         check_sample(argc - 1, argv + 1);
