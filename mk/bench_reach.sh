@@ -31,12 +31,13 @@ trap 'exit 143' TERM
 : >"$OUT"
 put() { echo "$1,$2" >>"$OUT"; echo "  $1: $2"; }
 now() { date +%s.%N; }
-# timed NAME CMD... : wall seconds and max RSS (KiB) of CMD into NAME_s, NAME_kb
+# timed NAME FILE CMD... : CMD's stdout into FILE; its wall seconds and max RSS (KiB)
+# into NAME_s, NAME_kb
 timed() {
-    name=$1
-    shift
+    name=$1 file=$2
+    shift 2
     t0=$(now)
-    /usr/bin/time -f %M -o "$T/rss" "$@"
+    /usr/bin/time -f %M -o "$T/rss" "$@" >"$file"
     t1=$(now)
     put "${name}_s" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')"
     put "${name}_kb" "$(tail -1 "$T/rss")"
@@ -48,7 +49,7 @@ put sample_every "$SAMPLE"
 put orientations "$K"
 put env "$(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== reach: the iiwa 14 at $STEP m, $K orientations"
-timed map "$S" reach $ARM --step "$STEP" -k "$K" -q >"$T/map.csv"
+timed map "$T/map.csv" "$S" reach $ARM --step "$STEP" -k "$K" -q
 IFS=, read -r vox solved tried reached <<EOF
 $(sums "$T/map.csv")
 EOF
@@ -72,18 +73,18 @@ else
 fi
 
 echo "== 4x budget (--iters 8)"
-timed budget4 "$S" reach $ARM --step "$STEP" -k "$K" -q --iters 8 >"$T/map4.csv"
+timed budget4 "$T/map4.csv" "$S" reach $ARM --step "$STEP" -k "$K" -q --iters 8
 put budget4_reached "$(sums "$T/map4.csv" | cut -d, -f4)"
 put budget4_voxels_changed "$(paste -d, "$T/map.csv" "$T/map4.csv" | awk -F, 'NR > 1 && $6 != $12 { n++ } END { print n + 0 }')"
 put budget4_largest_change "$(paste -d, "$T/map.csv" "$T/map4.csv" | awk -F, 'NR > 1 { d = $12 - $6; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.2f", m }')"
 
 echo "== memory: the map at twice the step"
 STEP2=$(awk -v s="$STEP" 'BEGIN { print 2 * s }')
-timed coarse "$S" reach $ARM --step "$STEP2" -k "$K" -q >"$T/coarse.csv"
+timed coarse "$T/coarse.csv" "$S" reach $ARM --step "$STEP2" -k "$K" -q
 put coarse_voxels "$(sums "$T/coarse.csv" | cut -d, -f1)"
 
 echo "== a sample: every ${SAMPLE}th voxel (--part 1/$SAMPLE), the same poses three ways"
-timed sample_reach "$S" reach $ARM --step "$STEP" -k "$K" -q --part 1/"$SAMPLE" --poses "$T/poses.csv" >"$T/sample.csv"
+timed sample_reach "$T/sample.csv" "$S" reach $ARM --step "$STEP" -k "$K" -q --part 1/"$SAMPLE" --poses "$T/poses.csv"
 put sample_poses "$(sums "$T/sample.csv" | cut -d, -f3)"
 put sample_reach_reached "$(sums "$T/sample.csv" | cut -d, -f4)"
 "$S" solve --solver hybrid --iters 2 $ARM "$T/poses.csv" >"$T/solve.csv"

@@ -391,6 +391,22 @@ static void pose_orientation(reach_run *run, long o)
         run->orient[o][k] = run->req.orientation[k];
 }
 
+/* Pose c as pose o's start, if reached and nearer than *best (by *most, the |dot|). */
+static void consider(const reach_run *run, long o, long c, long *best, swarmik_real *most)
+{
+    swarmik_real dot = 0;
+    int k;
+    if (!run->reached[c])
+        return;
+    for (k = 0; k < 4; k++)
+        dot += run->orient[c][k] * run->orient[o][k];
+    dot = dot < 0 ? -dot : dot;
+    if (dot > *most) {
+        *most = dot;
+        *best = c;
+    }
+}
+
 /*
  * Where pose o starts: the answer of the nearest pose of the voxel reached
  * so far, or none (cold).  On a Fibonacci sphere the nearest neighbours of
@@ -403,23 +419,10 @@ static void pose_start(reach_run *run, long o)
     long rolls = run->a->rolls, i = o / rolls, f0 = 1, f1 = 2, best = -1;
     swarmik_real most = -1;
     int k;
-    if (o > 0 && o % rolls != 0 && run->reached[o - 1]) {
-        best = o - 1;
-        most = 2; /* the same direction, one roll back: always a candidate first */
-    }
-    for (; f0 <= i && best != o - 1; f1 += f0, f0 = f1 - f0) {
-        long c = (i - f0) * rolls + o % rolls;
-        swarmik_real dot = 0;
-        if (!run->reached[c])
-            continue;
-        for (k = 0; k < 4; k++)
-            dot += run->orient[c][k] * run->orient[o][k];
-        dot = dot < 0 ? -dot : dot;
-        if (dot > most) {
-            most = dot;
-            best = c;
-        }
-    }
+    if (o % rolls != 0)
+        consider(run, o, o - 1, &best, &most);
+    for (; f0 <= i; f1 += f0, f0 = f1 - f0)
+        consider(run, o, (i - f0) * rolls + o % rolls, &best, &most);
     run->req.start.has_start = best >= 0;
     for (k = 0; k < run->robot->n && best >= 0; k++)
         run->req.start.q[k] = run->answer[best][k];

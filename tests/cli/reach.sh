@@ -209,6 +209,25 @@ current="examples/slurm: outside an array"
 rc=$?
 if [ $rc -ne 0 ] && grep -q "job array" "$T/err"; then passed=$((passed + 1)); else fail "exit $rc"; fi
 
+# ---- faults: a full disk, a signal mid-map ------------------------------------------------
+for target in "" --answers --poses; do
+    current="reach ${target:-stdout} on /dev/full"
+    if [ -n "$target" ]; then "$S" reach --step 0.5 -k 2 "$target" /dev/full >/dev/null 2>"$T/err"; rc=$?
+    else "$S" reach --step 0.5 -k 2 >/dev/full 2>"$T/err"; rc=$?; fi
+    if [ $rc -eq 74 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 74"; fi
+    err_has "No space left on device"
+done
+current="SIGTERM mid-map: whole lines, exit 143"
+"$S" reach $IIWA --step 0.05 -k 50 >"$T/sig.csv" 2>"$T/err" &
+pid=$!
+sleep 1
+kill -TERM $pid 2>/dev/null
+{ wait $pid; } 2>/dev/null
+rc=$?
+if [ $rc -eq 143 ]; then passed=$((passed + 1)); else fail "exit $rc, expected 143"; fi
+ok_if "$current: every line whole" "$(awk -F, 'NF != 6 { bad = 1 } END { print (NR > 0 && !bad) ? "ok" : "a partial line" }' "$T/sig.csv")"
+if [ -z "$(tail -c 1 "$T/sig.csv")" ]; then passed=$((passed + 1)); else fail "the output does not end in a newline"; fi
+
 # ---- every preset arm ---------------------------------------------------------------------
 while IFS='|' read -r urdf base tip csv; do
     case $urdf in data/robots/*) ;; *) continue ;; esac
