@@ -16,7 +16,7 @@
  *
  * The rules of a solve live here, once, for every caller:
  *  - acceptance: ok when error <= tol (m) and rot_error <= tol_rot (rad); a
- *    tolerance of 0 is no criterion for that error.  Defaults SWARMIK_IK_TOL;
+ *    tolerance of 0 is no criterion for that error.  Defaults SWARMIK_DEFAULT_TOL;
  *  - stopping: the hybrid stops once the answer is ok (its budget is one of
  *    restarts); ABC, PSO and GABC run their whole budget, as the paper does,
  *    unless stop_at_tol is 1.  The stop value is the objective value at
@@ -32,7 +32,8 @@
  *  - without a start the solve is cold: prefer NEAREST and max_step have
  *    nothing to act on and are ignored;
  *  - jump: with the hybrid, a start and max_step > 0, an answer within the
- *    tolerances that moves a joint farther than max_step from the start.
+ *    tolerances that moves a joint farther than its bound from the start
+ *    (max_step rad for a revolute joint, max_step_m m for a prismatic one).
  */
 #ifndef SWARMIK_SESSION_H
 #define SWARMIK_SESSION_H
@@ -46,9 +47,9 @@ extern "C" {
 
 /*
  * What a caller asks for, and how.  Fill it with swarmik_ik_request_default,
- * then set the target and whatever else differs.  Size: about 1 KiB in
- * double with the default limits (sizeof tells); the session copies what it
- * needs, so one request can serve many solves.
+ * then set the target and whatever else differs.  Size: under 1 KiB with
+ * the default limits (792 bytes in double; sizeof tells); the session
+ * copies what it needs, so one request can serve many solves.
  */
 typedef struct swarmik_ik_request {
     /* The target. */
@@ -58,8 +59,8 @@ typedef struct swarmik_ik_request {
                                       order); AXIS: [0..2] the direction of the tool's z
                                       axis; normalised at init; unused for POSITION */
     /* Acceptance and the swarm objective. */
-    swarmik_real tol;              /* ok: error <= tol, m; default SWARMIK_IK_TOL; 0: none */
-    swarmik_real tol_rot;          /* and rot_error <= tol_rot, rad; default SWARMIK_IK_TOL */
+    swarmik_real tol;              /* ok: error <= tol, m; default SWARMIK_DEFAULT_TOL; 0: none */
+    swarmik_real tol_rot;          /* and rot_error <= tol_rot, rad; default SWARMIK_DEFAULT_TOL */
     swarmik_real rot_weight;       /* POSE, AXIS: m per rad in the swarm objective;
                                       default SWARMIK_IK_ROT_WEIGHT */
     int stop_at_tol;               /* ABC, PSO, GABC: 1 stop once ok; 0 (default) run the
@@ -68,8 +69,11 @@ typedef struct swarmik_ik_request {
     swarmik_start start;                  /* has_start, q[] (rad; m for a prismatic joint)
                                              and prefer (problem.h); default: no start,
                                              NONE; a preference needs the hybrid or refine */
-    swarmik_real max_step;                /* hybrid with a start: > 0 bounds each joint's
-                                             move from the start (rad); 0 (default): none */
+    swarmik_real max_step;                /* hybrid with a start: > 0 bounds each revolute
+                                             joint's move from the start (rad); 0 (default):
+                                             no bound for any joint */
+    swarmik_real max_step_m;              /* with max_step > 0: the bound of a prismatic
+                                             joint (m); 0 (default): max_step's number */
     /* The solver: its kind and the settings of each kind (only the chosen one is read). */
     swarmik_solver_kind solver;          /* default ABC */
     swarmik_abc_config abc;              /* ABC and GABC (the variant follows solver) */
@@ -115,9 +119,9 @@ typedef struct swarmik_ik_result {
 } swarmik_ik_result;
 
 /*
- * One solve, caller-owned.  Large (it holds a swarmik_solver: about 250 KiB
- * in double with the default limits; sizeof tells): static or pooled
- * memory, not a small stack.  The robot is kept by pointer.
+ * One solve, caller-owned.  Large (it holds a swarmik_solver: 277 KiB in
+ * double, 139 KiB in float with the default limits; sizeof tells): static
+ * or pooled memory, not a small stack.  The robot is kept by pointer.
  */
 typedef struct swarmik_ik_session {
     const swarmik_robot *robot;
@@ -125,6 +129,8 @@ typedef struct swarmik_ik_session {
     swarmik_problem problem;
     swarmik_real tol, tol_rot;       /* the request's acceptance */
     swarmik_real max_step;           /* the jump rule's bound (0: none) */
+    int per_joint;                   /* 1: step_bound[] holds each joint's (prismatic ones) */
+    swarmik_real step_bound[SWARMIK_MAX_JOINTS];
     int phase;                       /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_result result;
     swarmik_solver solver;
