@@ -26,7 +26,7 @@ awk -F, '
         printf "The same poses three ways, on every %sth voxel (`--part 1/%s`: %s poses), time per pose in\n", v["sample_every"], v["sample_every"], v["sample_poses"]
         print "microseconds, median / mean / p99 / max (reach: its wall time over its poses, the whole run):"
         print ""
-        print "| solver | poses reached | us per pose | poses per s | poses per s over KDL's |"
+        print "| solver | poses reached | us per pose | poses per s | poses per s over KDL'\''s |"
         print "| --- | --- | --- | --- | --- |"
         rr = v["sample_reach_s"] > 0 ? v["sample_poses"] / v["sample_reach_s"] : 0
         kd = v["sample_kdl_mean_us"] > 0 ? 1e6 / v["sample_kdl_mean_us"] : 0
