@@ -9,6 +9,7 @@
 #   budget4   the map at 4x the budget (--iters 8): wall time, reached, and how many
 #             voxels' index differ from the 1x map
 #   memory    the map at 2 STEP: its peak memory beside the map's (flat in the size)
+#   fine      with REACH_FINE=1 also the map at STEP / 2, in two shards (minutes)
 #   sample    every SAMPLE-th voxel (--part 1/SAMPLE): its poses (--poses) solved by
 #             reach (the map's way), by `swarmik solve --solver hybrid --iters 2` (the
 #             same poses one at a time, cold: per-pose times) and by Orocos KDL's LMA
@@ -82,6 +83,18 @@ echo "== memory: the map at twice the step"
 STEP2=$(awk -v s="$STEP" 'BEGIN { print 2 * s }')
 timed coarse "$T/coarse.csv" "$S" reach $ARM --step "$STEP2" -k "$K" -q
 put coarse_voxels "$(sums "$T/coarse.csv" | cut -d, -f1)"
+
+if [ "${REACH_FINE:-0}" = 1 ]; then
+    STEPH=$(awk -v s="$STEP" 'BEGIN { print s / 2 }')
+    echo "== the map at $STEPH m, two shards"
+    t0=$(now)
+    parallel --will-cite -j2 "$S reach $ARM --step $STEPH -k $K -q --part {}/2 > $T/fine.{}.csv" ::: 1 2
+    t1=$(now)
+    put fine_step "$STEPH"
+    put fine_s "$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')"
+    put fine_poses "$(cat "$T/fine.1.csv" "$T/fine.2.csv" | awk -F, '$1 != "x" { t += $5 } END { print t }')"
+    rm -f "$T"/fine.*.csv
+fi
 
 echo "== a sample: every ${SAMPLE}th voxel (--part 1/$SAMPLE), the same poses three ways"
 timed sample_reach "$T/sample.csv" "$S" reach $ARM --step "$STEP" -k "$K" -q --part 1/"$SAMPLE" --poses "$T/poses.csv"

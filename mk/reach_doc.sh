@@ -20,6 +20,8 @@ awk -F, '
             printf "| two shards, `parallel -j2` (merged: %s bytes as one process) | %s | %s | %s | |\n", (v["shards_same_bytes"] == "yes" ? "the same" : "NOT the same"), v["shards_s"], v["shards_poses_per_s"], v["reached"]
         printf "| one process, 4x the budget (`--iters 8`) | %s | %s | %s (%s) | %s MiB |\n", v["budget4_s"], rate(v["poses"], v["budget4_s"]), v["budget4_reached"], pct(v["budget4_reached"], v["poses"]), sprintf("%.1f", v["budget4_kb"] / 1024)
         printf "| the map at %s m (%s voxels) | %s | | | %s MiB |\n", 2 * v["step"], v["coarse_voxels"], v["coarse_s"], sprintf("%.1f", v["coarse_kb"] / 1024)
+        if (v["fine_s"] != "")
+            printf "| the map at %s m, two shards (%s poses) | %s | %s | | |\n", v["fine_step"], v["fine_poses"], v["fine_s"], rate(v["fine_poses"], v["fine_s"])
         print ""
         printf "At 4x the budget %s of the %s solved voxels change their index (by at most %s); the\n", v["budget4_voxels_changed"], v["voxels_solved"], v["budget4_largest_change"]
         printf "map costs %.1fx the time.\n\n", v["budget4_s"] / v["map_s"]
