@@ -15,10 +15,10 @@ awk -F, '
         printf "%s voxels in the reach bound'\''s cube, %s of them within the bound and solved, %s poses.\n\n", v["voxels"], v["voxels_solved"], v["poses"]
         print "| run | wall s | poses per s | poses reached | peak memory |"
         print "| --- | --- | --- | --- | --- |"
-        printf "| one process, 2 attempts a pose (the default) | %s | %s | %s (%s) | %s MiB |\n", v["map_s"], v["map_poses_per_s"], v["reached"], pct(v["reached"], v["poses"]), sprintf("%.1f", v["map_kb"] / 1024)
+        printf "| one process, %s attempts a pose (`--iters`; reach'\''s default: 4) | %s | %s | %s (%s) | %s MiB |\n", v["attempts"], v["map_s"], v["map_poses_per_s"], v["reached"], pct(v["reached"], v["poses"]), sprintf("%.1f", v["map_kb"] / 1024)
         if (v["shards_s"] != "skipped")
             printf "| two shards, `parallel -j2` (merged: %s bytes as one process) | %s | %s | %s | |\n", (v["shards_same_bytes"] == "yes" ? "the same" : "NOT the same"), v["shards_s"], v["shards_poses_per_s"], v["reached"]
-        printf "| one process, 4x the budget (`--iters 8`) | %s | %s | %s (%s) | %s MiB |\n", v["budget4_s"], rate(v["poses"], v["budget4_s"]), v["budget4_reached"], pct(v["budget4_reached"], v["poses"]), sprintf("%.1f", v["budget4_kb"] / 1024)
+        printf "| one process, 4x the budget (`--iters %s`) | %s | %s | %s (%s) | %s MiB |\n", v["attempts4"], v["budget4_s"], rate(v["poses"], v["budget4_s"]), v["budget4_reached"], pct(v["budget4_reached"], v["poses"]), sprintf("%.1f", v["budget4_kb"] / 1024)
         printf "| the map at %s m (%s voxels) | %s | | | %s MiB |\n", 2 * v["step"], v["coarse_voxels"], v["coarse_s"], sprintf("%.1f", v["coarse_kb"] / 1024)
         if (v["fine_s"] != "")
             printf "| the map at %s m, two shards (%s poses) | %s | %s | | |\n", v["fine_step"], v["fine_poses"], v["fine_s"], rate(v["fine_poses"], v["fine_s"])
@@ -32,8 +32,8 @@ awk -F, '
         print "| --- | --- | --- | --- | --- |"
         rr = v["sample_reach_s"] > 0 ? v["sample_poses"] / v["sample_reach_s"] : 0
         kd = v["sample_kdl_mean_us"] > 0 ? 1e6 / v["sample_kdl_mean_us"] : 0
-        printf "| `swarmik reach` (warm starts within a voxel, 2 attempts) | %s | %.1f (mean, wall) | %.0f | %s |\n", v["sample_reach_reached"], 1e6 * v["sample_reach_s"] / v["sample_poses"], rr, (kd > 0 ? sprintf("%.1fx", rr / kd) : "")
-        printf "| `swarmik solve --solver hybrid --iters 2` (each pose cold) | %s | %s | %.0f | %s |\n", v["sample_solve_reached"], v["sample_solve_us"], 1e6 / v["sample_solve_mean_us"], (kd > 0 ? sprintf("%.1fx", (1e6 / v["sample_solve_mean_us"]) / kd) : "")
+        printf "| `swarmik reach` (warm starts within a voxel, %s attempts) | %s | %.1f (mean, wall) | %.0f | %s |\n", v["attempts"], v["sample_reach_reached"], 1e6 * v["sample_reach_s"] / v["sample_poses"], rr, (kd > 0 ? sprintf("%.1fx", rr / kd) : "")
+        printf "| `swarmik solve --solver hybrid --iters %s` (each pose cold) | %s | %s | %.0f | %s |\n", v["attempts"], v["sample_solve_reached"], v["sample_solve_us"], 1e6 / v["sample_solve_mean_us"], (kd > 0 ? sprintf("%.1fx", (1e6 / v["sample_solve_mean_us"]) / kd) : "")
         if (kd > 0)
             printf "| KDL LMA, random restarts, 5 ms budget | %s | %s | %.0f | 1x |\n", v["sample_kdl_reached"], v["sample_kdl_us"], kd
         else

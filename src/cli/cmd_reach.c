@@ -26,7 +26,7 @@
 /* Orientations times rolls per voxel, at most. */
 #define REACH_MAX_POSES 10000L
 /* The hybrid's budget per pose unless --iters says otherwise: attempts (session.h). */
-#define REACH_ATTEMPTS 2
+#define REACH_ATTEMPTS 4
 /* Voxel rows are handed on at least this often (seconds). */
 #define REACH_FLUSH_S 0.1
 
