@@ -64,7 +64,8 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
  * then swarmik_refine re-converges the position; the round is kept only if
  * h fell and the error stays at most max(the starting error, cfg->tol),
  * else the step is halved (at most 3 times).  At most
- * SWARMIK_REFINE_TOWARD_ROUNDS rounds, stopping when a step changes no
+ * SWARMIK_REFINE_TOWARD_ROUNDS rounds, stopping after a round that brought
+ * q less than 1e-3 of its scaled distance nearer (a crawl), or when a step changes no
  * joint by more than sqrt(epsilon) (relative) or would shorten the scaled
  * distance sqrt(h) by no more than sqrt(epsilon) (a converged LM answer
  * from a nearby start is already nearest to first order: its null-space
