@@ -101,8 +101,9 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
 
 /*
  * Start a solve (the initial population of ABC and PSO is evaluated here).
- * The config is copied, the problem too (its bounds and context are kept by
- * pointer); hooks may be NULL.  The errors of the checks, SWARMIK_EINVAL for
+ * The config is copied (of start.q the problem's dim values: only they are
+ * read), the problem too (its bounds and context are kept by pointer);
+ * hooks may be NULL.  The errors of the checks, SWARMIK_EINVAL for
  * refine without a refine hook in the problem.
  */
 swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_config *cfg,

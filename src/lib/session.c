@@ -84,9 +84,9 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
     cfg->refine = req->refine;
     cfg->refine_cfg = req->refine_cfg;
     cfg->start.has_start = req->start.has_start;
-    /* read only with a start (the checks read all SWARMIK_MAX_DIM: zeros past n) */
-    for (j = 0; j < SWARMIK_MAX_DIM && req->start.has_start; j++)
-        cfg->start.q[j] = j < n ? start[j] : 0;
+    /* the solver reads n values (the public check all of them: n SWARMIK_MAX_DIM there) */
+    for (j = 0; j < n && req->start.has_start; j++)
+        cfg->start.q[j] = start[j];
     cfg->start.prefer = req->start.has_start || req->start.prefer != SWARMIK_PREFER_NEAREST
                             ? req->start.prefer : SWARMIK_PREFER_NONE;
 }

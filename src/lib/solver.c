@@ -85,10 +85,11 @@ void swarmik_solver_config_default(swarmik_solver_config *cfg, swarmik_solver_ki
     cfg->start.prefer = SWARMIK_PREFER_NONE;
 }
 
-/* The start and the preference: what every kind shares. */
-static swarmik_status check_path(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
+/* The start (dim of its values) and the preference: what every kind shares. */
+static swarmik_status check_path(const swarmik_solver_config *cfg, int dim,
+                                 swarmik_config_fault *fault)
 {
-    swarmik_status st = swarmik_start_check(&cfg->start, SWARMIK_MAX_DIM, fault);
+    swarmik_status st = swarmik_start_check(&cfg->start, dim, fault);
     if (st != SWARMIK_OK)
         return st;
     if (cfg->start.prefer != SWARMIK_PREFER_NONE && cfg->kind != SWARMIK_SOLVER_HYBRID &&
@@ -114,15 +115,19 @@ static int start_length(const swarmik_solver_config *cfg, const swarmik_problem 
 }
 
 
-/* What the kinds' own checks do not see: refine, the path fields, the kind and the ABC variant. */
-static swarmik_status check_shared(const swarmik_solver_config *cfg, swarmik_config_fault *fault)
+/*
+ * What the kinds' own checks do not see: refine, the path fields (dim of the
+ * start's values), the kind and the ABC variant.
+ */
+static swarmik_status check_shared(const swarmik_solver_config *cfg, int dim,
+                                   swarmik_config_fault *fault)
 {
     swarmik_status st;
     if (cfg == NULL)
         return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
     if (cfg->refine != 0 && cfg->refine != 1)
         return swarmik_fault(fault, "refine", "0 or 1", SWARMIK_EINVAL);
-    st = check_path(cfg, fault);
+    st = check_path(cfg, dim, fault);
     if (st != SWARMIK_OK)
         return st;
     if (cfg->refine) {
@@ -153,7 +158,7 @@ swarmik_status swarmik_solver_config_check(const swarmik_solver_config *cfg,
                                            swarmik_config_fault *fault)
 {
     swarmik_hybrid_config hybrid;
-    swarmik_status st = check_shared(cfg, fault);
+    swarmik_status st = check_shared(cfg, SWARMIK_MAX_DIM, fault);
     if (st != SWARMIK_OK)
         return st;
     switch (cfg->kind) {
@@ -208,8 +213,9 @@ swarmik_status swarmik_solver_init(swarmik_solver *s, const swarmik_solver_confi
         return SWARMIK_EINVAL;
     s->phase = 0; /* unusable until init succeeds */
     /* The kind's own init checks its config (once: a warm solve per control tick
-     * is a few thousand instructions, and checks were a fifth of them). */
-    st = check_shared(cfg, NULL);
+     * is a few thousand instructions, and checks were a fifth of them); the
+     * start's values that the solve reads, the problem's dim. */
+    st = check_shared(cfg, cfg != NULL ? start_length(cfg, problem) : 0, NULL);
     if (st != SWARMIK_OK)
         return st;
     if (cfg->refine && problem != NULL && problem->refine == NULL)
