@@ -393,7 +393,7 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
  */
 static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real L[6][6], t[6];
+    swarmik_real L[6][6], t[6] = {0}; /* t: cppcheck cannot see the forward pass fill it in order */
     int i, j, k;
     for (i = 0; i < 6; i++)
         for (j = 0; j <= i; j++) {

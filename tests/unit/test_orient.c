@@ -74,7 +74,7 @@ START_TEST(tool_axis_along_direction_and_rolls_turn_about_it)
     long i, r;
     for (i = 0; i < n; i++) {
         swarmik_real d[3];
-        double x0[3];
+        double x0[3] = {0, 0, 0}; /* set at r = 0, read after */
         ck_assert_int_eq(swarmik_sphere_direction(i, n, d), SWARMIK_OK);
         ck_near(d[2], 1 - (2.0 * (double)i + 1) / (double)n, TOL_ORIENT);
         ck_near(sqrt((double)(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])), 1, TOL_ORIENT);
