@@ -6,11 +6,28 @@
 #include "rmath.h"
 #include "rotation.h"
 #include "fasttrig.h"
+#include "chain.h"
 
 #define LAMBDA_UP SWARMIK_R(4)
 #define LAMBDA_DOWN SWARMIK_R(0.25)
 #define LAMBDA_MAX SWARMIK_R(1e10) /* damped this hard, no step helps: a local minimum */
 #define LAMBDA_MIN SWARMIK_R(1e-12)
+/*
+ * The pose LM (swarmik_refine_pose), measured on 300 random 6-D targets of
+ * five arms (mk/bench_arms.sh): a failed step raises the damping 20x (4x:
+ * 18 % more FK passes at the median, 10 % more on the mean), and an attempt
+ * whose cost has not halved in POSE_STALL_WINDOW iterations has stalled in a
+ * local minimum and ends (the hybrid restarts it elsewhere): without that
+ * rule the mean was 2.7-4.8x the median, stuck attempts running their whole
+ * iteration budget; with it 1.5-1.9x, and the mean FK passes fall 45-60 %.
+ * Not below POSE_STALL_FLOOR times the arm's reach, though: there LM only
+ * crawls near a singular solution (a wrist at 0.06 degrees from straight),
+ * and that crawl ends at the answer.
+ */
+#define POSE_LAMBDA_UP SWARMIK_R(20)
+#define POSE_STALL_WINDOW 8
+#define POSE_STALL_RATIO SWARMIK_R(0.5)
+#define POSE_STALL_FLOOR SWARMIK_R(1e-3) /* of the reach: below it, a crawl is convergence */
 
 /* One FK pass in the state the Jacobian needs: every joint axis and origin. */
 typedef struct chain_state {
@@ -21,13 +38,17 @@ typedef struct chain_state {
     swarmik_real o[SWARMIK_MAX_JOINTS][3];   /* origin of frame i-1 */
 } chain_state;
 
-/* The same for a general robot (base, P_i, tool, modified or prismatic joints). */
+/*
+ * The same for a general robot (base, P_i, tool, modified or prismatic
+ * joints), with the fast sine and cosine: swarmik_refine reports the error
+ * of its answer by swarmik_fk_position, so its passes need not be libm's.
+ */
 static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
                          const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[12];
     int r;
-    swarmik_fk_axes(robot, q, T, cs->z, cs->o);
+    swarmik_fk_axes_fast(robot, q, T, cs->z, cs->o);
     for (r = 0; r < 3; r++) {
         cs->p[r] = T[4 * r + 3];
         cs->e[r] = target[r] - cs->p[r];
@@ -39,47 +60,13 @@ static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
  * T <- T A_i with A_i of Eq. 1 written out column by column: with
  * u = c T0 + s T1 and w = c T1 - s T0 (T0..T3 the columns of T),
  * A's columns give u, ca w + sa T2, ca T2 - sa w and T3 + a u + d T2.
+ * The fast sine and cosine (fasttrig.h, about 2 ulp of libm's): LM's step
+ * direction and its test of a step do not need libm's last bits, and the
+ * answer's error is the reference FK's (swarmik_refine reports
+ * swarmik_fk_position's; the null-space rounds re-converge).
  */
 static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
                          const swarmik_real target[3], chain_state *cs)
-{
-    swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
-    int i, r;
-    if (robot->general) {
-        general_pass(robot, q, target, cs);
-        return;
-    }
-    for (i = 0; i < robot->n; i++) {
-        const swarmik_dh *j = &robot->joint[i];
-        swarmik_real th = q[i] + j->theta_offset;
-        swarmik_real c = r_cos(th), s = r_sin(th);
-        swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
-        for (r = 0; r < 3; r++) {
-            swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
-            swarmik_real t2 = T[2][r];
-            cs->z[i][r] = t2;
-            cs->o[i][r] = T[3][r];
-            T[0][r] = u;
-            T[1][r] = ca * w + sa * t2;
-            T[2][r] = ca * t2 - sa * w;
-            T[3][r] = T[3][r] + j->a * u + j->d * t2;
-        }
-    }
-    for (r = 0; r < 3; r++) {
-        cs->p[r] = T[3][r];
-        cs->e[r] = target[r] - T[3][r];
-    }
-    cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
-}
-
-/*
- * forward_pass with the fast sine and cosine (fasttrig.h): for the
- * null-space rounds, whose step direction and bound do not need libm's
- * last bits (the re-convergence judges the answer).  A copy rather than a
- * flag: LM's own pass stays the code that gives its answers their bits.
- */
-static void forward_pass_fast(const swarmik_robot *robot, const swarmik_real q[],
-                              const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
     int i, r;
@@ -163,28 +150,47 @@ static int solve3(const swarmik_real A[3][3], const swarmik_real b[3], swarmik_r
     return 1;
 }
 
-/* The damped step dq = W J^T (J W J^T + lambda' I)^-1 e over the free joints. */
-static int damped_step(int n, swarmik_real J[][3], const unsigned char freej[],
-                       const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+/* The lower triangle of J W J^T over the free joints, and its trace. */
+static swarmik_real normal3(int n, const swarmik_real J[][3], const unsigned char freej[],
+                            swarmik_real A[3][3])
 {
-    swarmik_real A[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, y[3], trace;
-    int i, r, c;
+    swarmik_real a00 = 0, a10 = 0, a11 = 0, a20 = 0, a21 = 0, a22 = 0;
+    int i;
     for (i = 0; i < n; i++) {
+        const swarmik_real *j = J[i];
         if (!freej[i])
             continue;
-        for (r = 0; r < 3; r++)
-            for (c = 0; c <= r; c++)
-                A[r][c] += J[i][r] * J[i][c];
+        a00 += j[0] * j[0];
+        a10 += j[1] * j[0];
+        a11 += j[1] * j[1];
+        a20 += j[2] * j[0];
+        a21 += j[2] * j[1];
+        a22 += j[2] * j[2];
     }
-    trace = A[0][0] + A[1][1] + A[2][2];
+    A[0][0] = a00;
+    A[1][0] = a10;
+    A[1][1] = a11;
+    A[2][0] = a20;
+    A[2][1] = a21;
+    A[2][2] = a22;
+    return a00 + a11 + a22;
+}
+
+/* The damped step dq = W J^T (A + lambda' I)^-1 e, A = J W J^T of the free joints with its trace. */
+static int damped_step(int n, const swarmik_real J[][3], const unsigned char freej[],
+                       const swarmik_real A[3][3], swarmik_real trace, const swarmik_real e[3],
+                       swarmik_real lambda, swarmik_real dq[])
+{
+    swarmik_real D[3][3], y[3];
+    int i, r, c;
     if (!(trace > 0))
         return 0;
     for (r = 0; r < 3; r++) {
-        A[r][r] += lambda * trace / SWARMIK_R(3);
-        for (c = r + 1; c < 3; c++)
-            A[r][c] = A[c][r];
+        for (c = 0; c < r; c++)
+            D[r][c] = A[r][c];
+        D[r][r] = A[r][r] + lambda * trace / SWARMIK_R(3);
     }
-    if (!solve3((const swarmik_real(*)[3])A, e, y))
+    if (!solve3((const swarmik_real(*)[3])D, e, y))
         return 0;
     for (i = 0; i < n; i++)
         dq[i] = freej[i] ? J[i][0] * y[0] + J[i][1] * y[1] + J[i][2] * y[2] : SWARMIK_R(0);
@@ -218,18 +224,26 @@ static void free_all(int n, unsigned char freej[])
         freej[i] = 1;
 }
 
-/* The damped step within the limits (at most n + 1 rounds of the active set). */
-static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], swarmik_real J[][3],
-                        const swarmik_real e[3], swarmik_real lambda, swarmik_real dq[])
+/*
+ * The damped step within the limits (at most n + 1 rounds of the active
+ * set).  A0 and trace0 are J J^T over all joints, made once per Jacobian (a
+ * failed LM step changes only lambda); a round with a joint frozen builds
+ * its own.
+ */
+static int bounded_step(const swarmik_robot *robot, const swarmik_real q[], const swarmik_real J[][3],
+                        const swarmik_real A0[3][3], swarmik_real trace0, const swarmik_real e[3],
+                        swarmik_real lambda, swarmik_real dq[])
 {
     unsigned char freej[SWARMIK_MAX_JOINTS];
+    swarmik_real A[3][3], trace;
     int round, n = robot->n;
     free_all(n, freej);
-    for (round = 0; round <= n; round++) {
-        if (!damped_step(n, J, freej, e, lambda, dq))
+    if (!damped_step(n, J, freej, A0, trace0, e, lambda, dq))
+        return 0;
+    for (round = 1; round <= n && freeze_blocked(robot, q, dq, freej); round++) {
+        trace = normal3(n, J, freej, A);
+        if (!damped_step(n, J, freej, (const swarmik_real(*)[3])A, trace, e, lambda, dq))
             return 0;
-        if (!freeze_blocked(robot, q, dq, freej))
-            return 1;
     }
     return 1;
 }
@@ -249,6 +263,48 @@ static swarmik_real keep_in_range(const swarmik_robot *robot, int i, swarmik_rea
             v += SWARMIK_R(2) * R_PI;
     }
     return swarmik_solver_clamp(v, robot->joint[i].qmin, robot->joint[i].qmax);
+}
+
+/*
+ * LM's trial point: a revolute joint whose range spans a full turn that
+ * would step past an end takes the same angle a turn back (when that lies in
+ * range) rather than stopping at the end, where the active set would freeze
+ * it; the rest as keep_in_range.  Measured (mk/bench_arms.sh, 1000 targets):
+ * 6-D, the UR5's (+-2 pi) mean FK passes 40 -> 25, the IRB 2400's 34 -> 21;
+ * position, the UR5's 31 -> 27; no change on arms without such joints.
+ */
+static swarmik_real step_in_range(const swarmik_robot *robot, int i, swarmik_real v)
+{
+    const swarmik_dh *j = &robot->joint[i];
+    if (v >= j->qmin && v <= j->qmax) /* the common case, first: nothing to do */
+        return v;
+    if (!(robot->kind[i] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED)) &&
+        j->qmax - j->qmin >= SWARMIK_R(2) * R_PI) {
+        if (v > j->qmax && v - SWARMIK_R(2) * R_PI >= j->qmin)
+            v -= SWARMIK_R(2) * R_PI;
+        else if (v < j->qmin && v + SWARMIK_R(2) * R_PI <= j->qmax)
+            v += SWARMIK_R(2) * R_PI;
+    }
+    return keep_in_range(robot, i, v);
+}
+
+/*
+ * A step that turns some joint by more than STEP_CAP radians (or moves it
+ * that many metres) is scaled down to it: far from the answer the
+ * Gauss-Newton step of a linearisation overshoots by turns, and the damping
+ * would take several failed steps to learn that.  Measured as above: 6-D FK
+ * passes 5-13 % fewer at the median and on the mean of the 7-DOF arms.
+ */
+#define STEP_CAP SWARMIK_R(1)
+static void cap_step(int n, swarmik_real dq[])
+{
+    swarmik_real big = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        big = r_fabs(dq[i]) > big ? r_fabs(dq[i]) : big;
+    if (big > STEP_CAP)
+        for (i = 0; i < n; i++)
+            dq[i] *= STEP_CAP / big;
 }
 
 static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_real target[3],
@@ -275,7 +331,8 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
 {
     chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real lambda, p[3];
+    swarmik_real lambda, p[3], A[3][3], trace;
+    unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_status st = check_refine(robot, target, q, cfg);
     int i, n;
@@ -288,13 +345,17 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
+    free_all(n, all);
     jacobian(robot, cur, J);
+    trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
     while (cur->err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         res.iterations++;
-        if (!bounded_step(robot, q, J, cur->e, lambda, dq))
+        if (!bounded_step(robot, q, (const swarmik_real(*)[3])J, (const swarmik_real(*)[3])A, trace,
+                          cur->e, lambda, dq))
             break; /* every joint frozen on a limit, or J vanished: nothing moves */
+        cap_step(n, dq);
         for (i = 0; i < n; i++)
-            qt[i] = keep_in_range(robot, i, q[i] + dq[i]);
+            qt[i] = step_in_range(robot, i, q[i] + dq[i]);
         forward_pass(robot, qt, target, trial);
         res.evaluations++;
         if (trial->err < cur->err) {
@@ -304,6 +365,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
             cur = trial;
             trial = t;
             jacobian(robot, cur, J);
+            trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
             lambda *= LAMBDA_UP;
@@ -332,11 +394,15 @@ typedef struct pose_state {
     swarmik_real f;      /* |p* - p| + w angle: the objective */
 } pose_state;
 
-static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], pose_state *ps)
+/* fast: the fast sine and cosine (LM's own passes; the reference FK judges the answer). */
+static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], int fast, pose_state *ps)
 {
     swarmik_real w[3], angle, pe = 0, c = 0;
     int r;
-    swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
+    if (fast)
+        swarmik_fk_axes_fast(ik->robot, q, ps->T, ps->z, ps->o);
+    else
+        swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
     for (r = 0; r < 3; r++)
         ps->e[r] = ik->target[r] - ps->T[4 * r + 3];
     angle = ik->mode == SWARMIK_IK_POSE ? swarmik_rotation_error(ik->rot, ps->T, w)
@@ -388,38 +454,65 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
 
 /*
  * Solve the 6 x 6 SPD system A y = b by Cholesky (the lower triangle of A
- * read); 0 when A is not numerically positive definite.  The size is fixed
- * so that the compiler unrolls the loops.
+ * read); 0 when A is not numerically positive definite.  The textbook loops
+ * written out, each sum in their order: the solve runs once per LM step, and
+ * the loops' index work cost more than their arithmetic.
  */
 static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real L[6][6], t[6] = {0}; /* t: cppcheck cannot see the forward pass fill it in order */
-    int i, j, k;
-    for (i = 0; i < 6; i++)
-        for (j = 0; j <= i; j++) {
-            swarmik_real sum = A[i][j];
-            for (k = 0; k < j; k++)
-                sum -= L[i][k] * L[j][k];
-            if (i == j) {
-                if (!(sum > 0))
-                    return 0;
-                L[i][i] = r_sqrt(sum);
-            } else {
-                L[i][j] = sum / L[j][j];
-            }
-        }
-    for (i = 0; i < 6; i++) {
-        swarmik_real sum = b[i];
-        for (k = 0; k < i; k++)
-            sum -= L[i][k] * t[k];
-        t[i] = sum / L[i][i];
-    }
-    for (i = 5; i >= 0; i--) {
-        swarmik_real sum = t[i];
-        for (k = i + 1; k < 6; k++)
-            sum -= L[k][i] * y[k];
-        y[i] = sum / L[i][i];
-    }
+    swarmik_real l00, l10, l11, l20, l21, l22, l30, l31, l32, l33, l40, l41, l42, l43, l44, l50, l51, l52, l53, l54, l55, s;
+    swarmik_real t0, t1, t2, t3, t4, t5;
+    s = A[0][0];
+    if (!(s > 0))
+        return 0;
+    l00 = r_sqrt(s);
+    l10 = (A[1][0]) / l00;
+    s = A[1][1] - l10 * l10;
+    if (!(s > 0))
+        return 0;
+    l11 = r_sqrt(s);
+    l20 = (A[2][0]) / l00;
+    l21 = (A[2][1] - l20 * l10) / l11;
+    s = A[2][2] - l20 * l20 - l21 * l21;
+    if (!(s > 0))
+        return 0;
+    l22 = r_sqrt(s);
+    l30 = (A[3][0]) / l00;
+    l31 = (A[3][1] - l30 * l10) / l11;
+    l32 = (A[3][2] - l30 * l20 - l31 * l21) / l22;
+    s = A[3][3] - l30 * l30 - l31 * l31 - l32 * l32;
+    if (!(s > 0))
+        return 0;
+    l33 = r_sqrt(s);
+    l40 = (A[4][0]) / l00;
+    l41 = (A[4][1] - l40 * l10) / l11;
+    l42 = (A[4][2] - l40 * l20 - l41 * l21) / l22;
+    l43 = (A[4][3] - l40 * l30 - l41 * l31 - l42 * l32) / l33;
+    s = A[4][4] - l40 * l40 - l41 * l41 - l42 * l42 - l43 * l43;
+    if (!(s > 0))
+        return 0;
+    l44 = r_sqrt(s);
+    l50 = (A[5][0]) / l00;
+    l51 = (A[5][1] - l50 * l10) / l11;
+    l52 = (A[5][2] - l50 * l20 - l51 * l21) / l22;
+    l53 = (A[5][3] - l50 * l30 - l51 * l31 - l52 * l32) / l33;
+    l54 = (A[5][4] - l50 * l40 - l51 * l41 - l52 * l42 - l53 * l43) / l44;
+    s = A[5][5] - l50 * l50 - l51 * l51 - l52 * l52 - l53 * l53 - l54 * l54;
+    if (!(s > 0))
+        return 0;
+    l55 = r_sqrt(s);
+    t0 = (b[0]) / l00;
+    t1 = (b[1] - l10 * t0) / l11;
+    t2 = (b[2] - l20 * t0 - l21 * t1) / l22;
+    t3 = (b[3] - l30 * t0 - l31 * t1 - l32 * t2) / l33;
+    t4 = (b[4] - l40 * t0 - l41 * t1 - l42 * t2 - l43 * t3) / l44;
+    t5 = (b[5] - l50 * t0 - l51 * t1 - l52 * t2 - l53 * t3 - l54 * t4) / l55;
+    y[5] = (t5) / l55;
+    y[4] = (t4 - l54 * y[5]) / l44;
+    y[3] = (t3 - l43 * y[4] - l53 * y[5]) / l33;
+    y[2] = (t2 - l32 * y[3] - l42 * y[4] - l52 * y[5]) / l22;
+    y[1] = (t1 - l21 * y[2] - l31 * y[3] - l41 * y[4] - l51 * y[5]) / l11;
+    y[0] = (t0 - l10 * y[1] - l20 * y[2] - l30 * y[3] - l40 * y[4] - l50 * y[5]) / l00;
     return 1;
 }
 
@@ -427,21 +520,38 @@ static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarm
 static swarmik_real pose_normal(int n, const swarmik_real J[][6], const unsigned char freej[],
                                 swarmik_real A[6][6])
 {
-    swarmik_real trace = 0;
-    int i, r, c;
-    for (r = 0; r < 6; r++)
-        for (c = 0; c <= r; c++)
-            A[r][c] = 0;
+    swarmik_real a[21] = {0}; /* row-major lower triangle, in registers */
+    int i, r, c, k;
     for (i = 0; i < n; i++) {
+        const swarmik_real *j = J[i];
         if (!freej[i])
             continue;
-        for (r = 0; r < 6; r++)
-            for (c = 0; c <= r; c++)
-                A[r][c] += J[i][r] * J[i][c];
+        a[0] += j[0] * j[0];
+        a[1] += j[1] * j[0];
+        a[2] += j[1] * j[1];
+        a[3] += j[2] * j[0];
+        a[4] += j[2] * j[1];
+        a[5] += j[2] * j[2];
+        a[6] += j[3] * j[0];
+        a[7] += j[3] * j[1];
+        a[8] += j[3] * j[2];
+        a[9] += j[3] * j[3];
+        a[10] += j[4] * j[0];
+        a[11] += j[4] * j[1];
+        a[12] += j[4] * j[2];
+        a[13] += j[4] * j[3];
+        a[14] += j[4] * j[4];
+        a[15] += j[5] * j[0];
+        a[16] += j[5] * j[1];
+        a[17] += j[5] * j[2];
+        a[18] += j[5] * j[3];
+        a[19] += j[5] * j[4];
+        a[20] += j[5] * j[5];
     }
-    for (r = 0; r < 6; r++)
-        trace += A[r][r];
-    return trace;
+    for (r = 0, k = 0; r < 6; r++)
+        for (c = 0; c <= r; c++)
+            A[r][c] = a[k++];
+    return a[0] + a[2] + a[5] + a[9] + a[14] + a[20];
 }
 
 /*
@@ -502,7 +612,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
 {
     pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real A[6][6], trace;
+    swarmik_real A[6][6], trace, mark, floor;
     unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_real lambda;
@@ -518,21 +628,29 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     n = ik->robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(ik->robot, i, q[i]);
-    pose_pass(ik, q, &cur);
+    pose_pass(ik, q, 1, &cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
     free_all(n, all);
     pose_jacobian(ik, &cur, J);
     trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
+    mark = cur.cost;
+    floor = POSE_STALL_FLOOR * ik->robot->reach_radius;
     while (cur.f > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
+        if (res.iterations > 0 && res.iterations % POSE_STALL_WINDOW == 0) {
+            if (!(cur.cost <= POSE_STALL_RATIO * mark) && cur.cost > floor)
+                break; /* stalled: a local minimum, or a crawl no budget would finish */
+            mark = cur.cost;
+        }
         res.iterations++;
         if (!pose_bounded_step(ik->robot, q, (const swarmik_real(*)[6])J,
                                (const swarmik_real(*)[6])A, trace, cur.e, lambda, dq))
             break;
+        cap_step(n, dq);
         for (i = 0; i < n; i++)
-            qt[i] = keep_in_range(ik->robot, i, q[i] + dq[i]);
-        pose_pass(ik, qt, &trial);
+            qt[i] = step_in_range(ik->robot, i, q[i] + dq[i]);
+        pose_pass(ik, qt, 1, &trial);
         res.evaluations++;
         if (trial.cost < cur.cost) {
             for (i = 0; i < n; i++)
@@ -542,10 +660,12 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
-            lambda *= LAMBDA_UP;
+            lambda *= POSE_LAMBDA_UP;
         }
     }
-    res.error = cur.f;
+    pose_pass(ik, q, 0, &trial); /* the objective by the reference FK */
+    res.evaluations++;
+    res.error = trial.f;
     res.converged = res.error <= cfg->tol;
     if (out != NULL)
         *out = res;
@@ -617,7 +737,7 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
     int i, k, n = robot->n;
     /* Only the direction of the step and a bound come from this pass (the
      * re-convergence below judges the answer): the fast sine and cosine. */
-    forward_pass_fast(robot, q, target, &cs);
+    forward_pass(robot, q, target, &cs);
     res->evaluations++;
     if (*bound < 0) { /* the first round: never worse than the answer given, nor than cfg->tol */
         *bound = cs.err > cfg->tol ? cs.err : cfg->tol;
