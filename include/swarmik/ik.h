@@ -114,8 +114,10 @@ typedef enum swarmik_ik_verdict {
     SWARMIK_IK_OK = 0,            /* error <= tol (or no tolerance given, tol = 0) */
     SWARMIK_IK_NOT_CONVERGED = 1, /* error > tol */
     SWARMIK_IK_UNREACHABLE = 2,   /* the target lies beyond swarmik_robot_reach */
-    SWARMIK_IK_JUMP = 3           /* ok, but a joint moved farther than the request's
+    SWARMIK_IK_JUMP = 3,          /* ok, but a joint moved farther than the request's
                                      max_step from its start (session.h) */
+    SWARMIK_IK_TOO_FAST = 4       /* ok, but a joint moved farther than its velocity
+                                     limit times the request's dt (session.h) */
 } swarmik_ik_verdict;
 
 /* The verdict on an answer with this error (m) for ik's target, tol 0: no criterion. */
@@ -131,7 +133,7 @@ swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[
                                      swarmik_real tol, swarmik_real tol_rot,
                                      swarmik_real *position, swarmik_real *rotation);
 
-/* "ok", "not_converged", "unreachable", "jump"; "unknown" for any other value. */
+/* "ok", "not_converged", "unreachable", "jump", "too_fast"; "unknown" for any other value. */
 const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict);
 
 #ifdef __cplusplus

@@ -33,7 +33,15 @@
  *    nothing to act on and are ignored;
  *  - jump: with the hybrid, a start and max_step > 0, an answer within the
  *    tolerances that moves a joint farther than its bound from the start
- *    (max_step rad for a revolute joint, max_step_m m for a prismatic one).
+ *    (max_step rad for a revolute joint, max_step_m m for a prismatic one);
+ *  - too_fast: with the hybrid, a start and dt > 0 (a timed path: the arm
+ *    has dt seconds to get from the start to the answer), an answer within
+ *    the tolerances, not a jump, that moves some joint j farther than
+ *    vmax[j] * dt.  The hybrid looks for an answer within every bound (the
+ *    smaller of max_step's and the velocity's per joint) as for max_step,
+ *    retrying from the start's neighbourhood, and keeps the smallest
+ *    excess otherwise; speed_ratio is the largest |q_j - start_j| /
+ *    (vmax[j] dt) (at most 1 within the limits).
  */
 #ifndef SWARMIK_SESSION_H
 #define SWARMIK_SESSION_H
@@ -48,7 +56,7 @@ extern "C" {
 /*
  * What a caller asks for, and how.  Fill it with swarmik_ik_request_default,
  * then set the target and whatever else differs.  Size: under 1 KiB with
- * the default limits (792 bytes in double; sizeof tells); the session
+ * the default limits (928 bytes in double; sizeof tells); the session
  * copies what it needs, so one request can serve many solves.
  */
 typedef struct swarmik_ik_request {
@@ -74,6 +82,13 @@ typedef struct swarmik_ik_request {
                                              no bound for any joint */
     swarmik_real max_step_m;              /* with max_step > 0: the bound of a prismatic
                                              joint (m); 0 (default): max_step's number */
+    swarmik_real dt;                      /* hybrid with a start: > 0, the seconds the arm
+                                             has from the start to the answer (a timed
+                                             path); 0 (default): untimed */
+    swarmik_real vmax[SWARMIK_MAX_JOINTS]; /* with dt > 0: joint j's velocity limit, rad/s
+                                             (m/s for a prismatic joint), finite and > 0
+                                             for each of the robot's joints (checked at
+                                             init); default 0 */
     /* The solver: its kind and the settings of each kind (only the chosen one is read). */
     swarmik_solver_kind solver;          /* default ABC */
     swarmik_abc_config abc;              /* ABC and GABC (the variant follows solver) */
@@ -92,7 +107,8 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
  * Check a request without a robot: SWARMIK_OK, SWARMIK_EINVAL or
  * SWARMIK_ETOOBIG (SWARMIK_ENOTFINITE for a non-finite start); with fault
  * non-NULL, the field at fault and its rule: "mode", "tol", "tol_rot",
- * "rot_weight", "stop_at_tol", "has_start", "start", "max_step", or the
+ * "rot_weight", "stop_at_tol", "has_start", "start", "max_step", "dt",
+ * "vmax", or the
  * chosen solver's field as swarmik_solver_config_check names it ("colony",
  * "swarm.colony", "prefer", ...).
  */
@@ -106,10 +122,12 @@ typedef struct swarmik_ik_result {
     swarmik_real error;                  /* position error, m (Euclidean) */
     swarmik_real rot_error;              /* rad: the geodesic angle (POSE), the angle
                                             between the axes (AXIS), 0 (POSITION) */
-    swarmik_ik_verdict verdict;          /* ok, not_converged, unreachable, jump */
+    swarmik_ik_verdict verdict;          /* ok, not_converged, unreachable, jump, too_fast */
     int has_start;                       /* the solve had a start: */
     swarmik_real start[SWARMIK_MAX_JOINTS]; /* the start as used (within the limits) */
     swarmik_real step;                   /* the largest |q_j - start_j|; 0 without a start */
+    swarmik_real speed_ratio;            /* timed (dt > 0, a start): the largest
+                                            |q_j - start_j| / (vmax[j] dt); else 0 */
     long iterations;                     /* as swarmik_result (result.h) */
     long best_iteration;
     long evaluations;
@@ -129,8 +147,12 @@ typedef struct swarmik_ik_session {
     swarmik_problem problem;
     swarmik_real tol, tol_rot;       /* the request's acceptance */
     swarmik_real max_step;           /* the jump rule's bound (0: none) */
-    int per_joint;                   /* 1: step_bound[] holds each joint's (prismatic ones) */
-    swarmik_real step_bound[SWARMIK_MAX_JOINTS];
+    int per_joint;                   /* 1: step_bound[] holds each joint's (prismatic ones,
+                                        or timed: the smaller of jump_bound and vel_bound) */
+    swarmik_real step_bound[SWARMIK_MAX_JOINTS]; /* the hybrid's bounds */
+    swarmik_real jump_bound[SWARMIK_MAX_JOINTS]; /* max_step's, per joint (with max_step) */
+    int timed;                       /* 1: a start, the hybrid and dt > 0 */
+    swarmik_real vel_bound[SWARMIK_MAX_JOINTS];  /* timed: vmax[j] * dt */
     int phase;                       /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_result result;
     swarmik_solver solver;
@@ -141,7 +163,9 @@ typedef struct swarmik_ik_session {
  * session); the request is not kept.  The errors of swarmik_ik_request_check
  * and of the ik and solver inits: SWARMIK_EINVAL for NULLs or an empty
  * robot, SWARMIK_ETOOBIG for too many joints, SWARMIK_ENOTFINITE for a
- * non-finite target, SWARMIK_EINVAL for a zero or non-finite orientation.
+ * non-finite target, SWARMIK_EINVAL for a zero or non-finite orientation
+ * and, with dt > 0, for a vmax[j] of the robot's joints that is not
+ * finite and > 0.
  */
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
                                        const swarmik_ik_request *req);

@@ -43,6 +43,9 @@ typedef struct solve_run {
     int have_prev;
     swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
     char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
+    int timed;                /* a timed path (--dt or a t column): the speed_ratio column */
+    double prev_t, row_t;     /* the t of the last answer and of this row (a t column) */
+    const char *robot_name;   /* --robot, for messages */
     double flushed;           /* cli_clock when the rows were last handed on (--no-times) */
     double unflushed_s;       /* solving time since then */
     swarmik_ik_session session; /* the current row's solve */
@@ -129,10 +132,10 @@ static void write_headers(solve_run *run)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
-    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s,status\n",
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s,status\n",
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
-                         run->with_dq ? ",dq_deg" : "");
+                         run->with_dq ? ",dq_deg" : "", run->timed ? ",speed_ratio" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -141,7 +144,7 @@ static void write_headers(solve_run *run)
     (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
 }
 
-/* The dq_deg field (empty without a start) and the status. */
+/* The dq_deg field (empty without a start), speed_ratio (empty untimed) and the status. */
 static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, row_text *t)
 {
     double shown = 0;
@@ -154,6 +157,11 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
         t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
         if (r->has_start)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, shown);
+    }
+    if (run->timed) {
+        t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+        if (r->has_start && run->req.dt > 0)
+            t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, (double)r->speed_ratio);
     }
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, swarmik_ik_verdict_name(r->verdict));
@@ -228,7 +236,35 @@ static int solve_target(solve_run *run)
         for (k = 0; k < run->robot->n; k++)
             run->prev[k] = r->q[k];
         run->have_prev = 1;
+        run->prev_t = run->row_t;
     }
+    return 0;
+}
+
+/*
+ * A timed path's step for this row into req.dt: --dt's (with a start), or
+ * the row's t less the last answer's (after_prev: the start is that answer;
+ * the first row of a path has no step).  0, or -1 after a message.
+ */
+static int row_time(solve_run *run, int after_prev)
+{
+    run->req.dt = 0;
+    if (!run->timed)
+        return 0;
+    if (run->cols.t >= 0 && !(run->a->dt > 0)) {
+        if (cli_solve_row_time(&run->cols, &run->t, &run->row_t) != 0)
+            return -1;
+        if (after_prev && !(run->row_t > run->prev_t)) {
+            cli_reader_report(&run->t.in, run->t.in.line, "t %.17g is not after the previous "
+                              "answer's t %.17g (t increases within a path)", run->row_t,
+                              run->prev_t);
+            return -1;
+        }
+        if (after_prev)
+            run->req.dt = (swarmik_real)(run->row_t - run->prev_t);
+        return 0;
+    }
+    run->req.dt = (swarmik_real)run->a->dt;
     return 0;
 }
 
@@ -259,6 +295,8 @@ static int row_start(solve_run *run)
     }
     if (from == NULL && run->has_init)
         from = run->init;
+    if (row_time(run, from != NULL && from == run->prev) != 0)
+        return -1;
     run->req.start.has_start = from != NULL;
     for (j = 0; j < run->robot->n && from != NULL; j++)
         run->req.start.q[j] = from[j];
@@ -279,6 +317,35 @@ static int output_failed(const solve_run *run)
     return cli_out_failed(&run->out) || (run->tracing && cli_out_failed(&run->trace));
 }
 
+/*
+ * Whether the path is timed (--dt, or --follow with a t column) and, if so,
+ * that the robot states every joint's velocity limit: 0, or -1 after a message.
+ */
+static int timing(solve_run *run)
+{
+    const cli_solve_args *a = run->a;
+    int j;
+    run->timed = a->dt > 0 || run->cols.t >= 0;
+    if (!run->timed && a->velocity_scale > 0) {
+        cli_report(run->msg, run->t.in.name, run->t.header_line,
+                   "--velocity-scale: the path is not timed (give --dt or a t column)");
+        return -1;
+    }
+    if (run->timed && a->req.solver != SWARMIK_SOLVER_HYBRID) {
+        cli_report(run->msg, run->t.in.name, run->t.header_line,
+                   "a t column times the path: that needs --solver hybrid (its retries from the start)");
+        return -1;
+    }
+    for (j = 0; j < run->robot->n && run->timed; j++)
+        if (!(run->req.vmax[j] > 0)) {
+            cli_error(run->msg, "solve: %s: joint %d has no velocity limit (a URDF's <limit "
+                      "velocity>, a robot file's vmax column): a timed path needs one per joint",
+                      run->robot_name != NULL ? run->robot_name : "the built-in arm", j + 1);
+            return -1;
+        }
+    return 0;
+}
+
 static int solve_stream(solve_run *run, FILE *fp, const char *name)
 {
     cli_progress prog;
@@ -288,6 +355,8 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
                               run->a->row_starts) != 0)
         return CLI_EXIT_DATAERR;
     run->t.in.strict = run->a->strict; /* so the reader's messages do not say "skipped" */
+    if (timing(run) != 0)
+        return CLI_EXIT_DATAERR;
     write_headers(run);
     cli_progress_begin(&prog, run->a->progress, fp, run->msg);
     /* Stop at the first failed write (of the rows or of the trace): nobody gets the rest. */
@@ -343,8 +412,10 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
 {
     cli_solve_args a;
     swarmik_robot robot;
+    swarmik_real vmax[SWARMIK_MAX_JOINTS];
     solve_run *run;
     char err[200];
+    int j;
     int rc = cli_solve_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
         cli_help_solve(stdout);
@@ -360,7 +431,7 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
             fputs("usage: swarmik solve [options] [FILE]   (swarmik solve --help for more)\n", msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
+    rc = cli_robot_load_speeds(msg, a.robot, a.base, a.tip, &robot, vmax);
     if (rc != 0)
         return rc;
     /* Hundreds of KiB (the solver's state): once per command, zeroed, freed below. */
@@ -377,6 +448,9 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->req.hooks.trace = a.trace != NULL ? trace_row : watch_signals;
     run->req.hooks.trace_ctx = run;
     run->with_dq = a.req.start.has_start;
+    run->robot_name = a.robot;
+    for (j = 0; j < robot.n; j++) /* checked once the input says whether the path is timed */
+        run->req.vmax[j] = vmax[j] * (swarmik_real)(a.velocity_scale > 0 ? a.velocity_scale : 1);
     run->has_init = a.init != NULL;
     if (a.init != NULL && cli_solve_parse_init(&robot, a.init, run->init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);

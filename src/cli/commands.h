@@ -69,6 +69,8 @@ typedef struct cli_solve_args {
     int follow;            /* --follow: the previous answer is the next start */
     const char *prefer;    /* --prefer, as given (NULL: the default), in req.start.prefer */
     const char *max_step;  /* --max-step, as given, in req.max_step */
+    double dt;             /* --dt: seconds per row (0: none; a `t` column may time the rows) */
+    double velocity_scale; /* --velocity-scale: the share of each velocity limit (0: not given, 1) */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

@@ -22,7 +22,7 @@ enum {
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
-    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP
+    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -91,6 +91,8 @@ static const solve_option solve_options[] = {
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
     {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
+    {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
+    {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -167,6 +169,15 @@ void cli_help_solve(FILE *out)
             "                       (metres for a prismatic joint) from its start is retried\n"
             "                       from the start's neighbourhood; if still too far,\n"
             "                       status jump (the best answer written)\n"
+            "      --dt SECONDS     hybrid with --follow: a timed path, each row SECONDS\n"
+            "                       after the one before (without --dt, an input column t,\n"
+            "                       seconds increasing within a path, times the rows): each\n"
+            "                       joint moves at most its velocity limit times the step\n"
+            "                       (URDF <limit velocity>, a robot file's vmax column),\n"
+            "                       retried as for --max-step, else status too_fast; the\n"
+            "                       output has a column speed_ratio before status: the\n"
+            "                       largest |dq| / (vmax dt) of the row\n"
+            "      --velocity-scale F  use F times each velocity limit (default 1)\n"
             "      With a start, the output has a column dq_deg before status: the largest\n"
             "      joint change from the row's start (empty for a row without one).\n"
             "\n"
@@ -185,6 +196,8 @@ void cli_help_solve(FILE *out)
             "                       joints: no pose reaches it; solved best-effort anyway\n"
             "        jump           (--max-step) within the tolerance, but a joint moved\n"
             "                       more than --max-step from the row's start\n"
+            "        too_fast       (timed paths) within the tolerance, but a joint moved\n"
+            "                       faster than its velocity limit from the row's start\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
@@ -417,6 +430,16 @@ static int parse_setting(const cli_opts *s, int positive, swarmik_real *out, cha
     return 0;
 }
 
+/* A number of the paths' options (--dt, --velocity-scale): finite and > 0. */
+static int parse_positive(const cli_opts *s, double *out, char *err, size_t errlen)
+{
+    if (cli_parse_real(s->arg, out) != CLI_NUM_OK || !(*out > 0)) {
+        snprintf(err, errlen, "%.30s '%.40s': expected a finite number > 0", s->word, s->arg);
+        return -1;
+    }
+    return 0;
+}
+
 /*
  * PSO options the chosen variant ignores are refused (the output would be the
  * same bytes without them): the inertia weights under constriction, chi
@@ -473,6 +496,8 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_FOLLOW: a->follow = 1; return 0;
     case OPT_PREFER: a->prefer = s->arg; return 0;
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
+    case OPT_DT: return parse_positive(s, &a->dt, err, errlen);
+    case OPT_VSCALE: return parse_positive(s, &a->velocity_scale, err, errlen);
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
     case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
     case CLI_OPT_OPERAND:
@@ -499,6 +524,27 @@ static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t er
         *p = SWARMIK_PREFER_NONE;
     else {
         snprintf(err, errlen, "--prefer '%.40s': expected nearest, center or none", arg);
+        return -1;
+    }
+    return 0;
+}
+
+/*
+ * --dt and --velocity-scale: a timed path is followed (--follow) by the
+ * hybrid (its retries from the start).  The rows set req.dt, the robot's
+ * limits req.vmax (cmd_solve.c).
+ */
+static int timing_rules(const cli_solve_args *a, int hybrid, char *err, size_t errlen)
+{
+    const char *opt = a->dt > 0 ? "--dt" : "--velocity-scale";
+    if (!(a->dt > 0) && !(a->velocity_scale > 0))
+        return 0;
+    if (!a->follow) {
+        snprintf(err, errlen, "%s times a path that --follow follows: give --follow", opt);
+        return -1;
+    }
+    if (!hybrid) {
+        snprintf(err, errlen, "%s needs --solver hybrid (its retries from the start)", opt);
         return -1;
     }
     return 0;
@@ -555,6 +601,8 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         r->max_step = swarmik_deg2rad((swarmik_real)step); /* revolute joints: degrees */
         r->max_step_m = (swarmik_real)step;                 /* prismatic: metres, as --init */
     }
+    if (timing_rules(a, hybrid, err, errlen) != 0)
+        return -1;
     r->start.has_start = starts;
     r->start.prefer = p;
     return 0;

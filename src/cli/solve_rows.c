@@ -56,7 +56,9 @@ static int map_path_columns(cli_solve_columns *c, cli_table *t, FILE *msg, int n
     char name[16];
     int j;
     c->path = -1;
-    if (follow && (c->path = cli_table_column(t, "path")) == -2)
+    c->t = -1;
+    if (follow && ((c->path = cli_table_column(t, "path")) == -2 ||
+                   (c->t = cli_table_column(t, "t")) == -2))
         return -1;
     for (j = 0; j < n && row_starts; j++) {
         snprintf(name, sizeof name, "q%d", j + 1);
@@ -154,6 +156,17 @@ int cli_solve_row_target(const cli_solve_columns *c, cli_table *t, uint64_t *id,
     }
     req->mode = c->mode;
     return parse_orientation(c, t, req->orientation);
+}
+
+int cli_solve_row_time(const cli_solve_columns *c, cli_table *t, double *seconds)
+{
+    const char *f = t->fields[c->t];
+    cli_num r = cli_parse_real(f, seconds);
+    if (r != CLI_NUM_OK) {
+        cli_reader_report(&t->in, t->in.line, "t: '%s' %s", f, cli_num_phrase(r));
+        return -1;
+    }
+    return 0;
 }
 
 int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,

@@ -19,11 +19,12 @@ typedef struct cli_solve_columns {
     int orient[4];                /* the orientation's columns */
     int q[SWARMIK_MAX_JOINTS];    /* row_starts: the q1..qN columns */
     int path;                     /* follow: the `path` column, or -1 */
+    int t;                        /* follow: the `t` column (seconds), or -1 */
 } cli_solve_columns;
 
 /*
  * Find the columns in t's header for a robot of n joints (q1..qN only with
- * row_starts, path only with follow): 0, or -1 after a message on msg.
+ * row_starts, path and t only with follow): 0, or -1 after a message on msg.
  */
 int cli_solve_columns_map(cli_solve_columns *c, cli_table *t, FILE *msg, int n, int follow,
                           int row_starts);
@@ -35,6 +36,9 @@ int cli_solve_columns_map(cli_solve_columns *c, cli_table *t, FILE *msg, int n, 
  */
 int cli_solve_row_target(const cli_solve_columns *c, cli_table *t, uint64_t *id,
                          swarmik_ik_request *req);
+
+/* The current row's t (seconds, finite) into *t: 0, or -1 after a message. */
+int cli_solve_row_time(const cli_solve_columns *c, cli_table *t, double *seconds);
 
 /* The current row's start columns (degrees; metres for prismatic) into q: 0, or -1. */
 int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,

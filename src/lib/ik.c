@@ -400,6 +400,7 @@ const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict)
     case SWARMIK_IK_NOT_CONVERGED: return "not_converged";
     case SWARMIK_IK_UNREACHABLE: return "unreachable";
     case SWARMIK_IK_JUMP: return "jump";
+    case SWARMIK_IK_TOO_FAST: return "too_fast";
     }
     return "unknown";
 }

@@ -24,6 +24,9 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
     req->start = cfg.start; /* none, NONE */
     req->max_step = 0;
     req->max_step_m = 0;
+    req->dt = 0;
+    for (j = 0; j < SWARMIK_MAX_JOINTS; j++)
+        req->vmax[j] = 0;
     req->solver = cfg.kind;
     swarmik_abc_config_default(&req->abc);
     swarmik_pso_config_default(&req->pso);
@@ -91,6 +94,21 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
                             ? req->start.prefer : SWARMIK_PREFER_NONE;
 }
 
+/* dt and vmax: the joints' values are checked against the robot at init. */
+static swarmik_status check_timing(const swarmik_ik_request *req, swarmik_config_fault *fault)
+{
+    int j;
+    if (!valid_tol(req->dt))
+        return swarmik_fault(fault, "dt", "a finite number >= 0 (0: untimed)", SWARMIK_EINVAL);
+    if (req->dt > 0 && req->solver != SWARMIK_SOLVER_HYBRID)
+        return swarmik_fault(fault, "dt", "0 unless the solver is the hybrid", SWARMIK_EINVAL);
+    for (j = 0; j < SWARMIK_MAX_JOINTS; j++)
+        if (!valid_tol(req->vmax[j]))
+            return swarmik_fault(fault, "vmax", "finite numbers >= 0 (> 0 for the robot's "
+                                 "joints when dt > 0)", SWARMIK_EINVAL);
+    return SWARMIK_OK;
+}
+
 /* The request's own fields (the solver's are checked by swarmik_solver_config_check). */
 static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config_fault *fault)
 {
@@ -113,7 +131,7 @@ static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config
     if (!valid_tol(req->max_step_m))
         return swarmik_fault(fault, "max_step_m", "a finite number >= 0 (0: max_step)",
                              SWARMIK_EINVAL);
-    return SWARMIK_OK;
+    return check_timing(req, fault);
 }
 
 swarmik_status swarmik_ik_request_check(const swarmik_ik_request *req, swarmik_config_fault *fault)
@@ -168,18 +186,37 @@ static swarmik_real start_within(const swarmik_robot *robot, int j, swarmik_real
 }
 
 /*
- * Each joint's step bound into s->step_bound when they differ (a prismatic
- * joint with max_step_m): 1, or 0 when max_step alone bounds every joint.
+ * Each joint's bounds: max_step's (jump_bound; prismatic joints take
+ * max_step_m) and, timed, the velocity's (vel_bound = vmax dt); the
+ * hybrid's (step_bound) is the smaller.  1 when the hybrid needs them per
+ * joint (a prismatic joint's bound differs, or timed), 0 when max_step
+ * alone bounds every joint (or nothing does).  Timed: dt > 0 with a start.
  */
 static int step_bounds(swarmik_ik_session *s, const swarmik_ik_request *req)
 {
     int j, differ = 0;
-    for (j = 0; j < s->robot->n && req->max_step > 0 && req->max_step_m > 0; j++) {
+    for (j = 0; j < s->robot->n && req->max_step > 0; j++) {
         int prismatic = (s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC) != 0;
-        s->step_bound[j] = prismatic ? req->max_step_m : req->max_step;
-        differ |= prismatic && req->max_step_m != req->max_step;
+        s->jump_bound[j] = prismatic && req->max_step_m > 0 ? req->max_step_m : req->max_step;
+        s->step_bound[j] = s->jump_bound[j];
+        differ |= s->jump_bound[j] != req->max_step;
     }
-    return differ;
+    for (j = 0; j < s->robot->n && s->timed; j++) {
+        s->vel_bound[j] = req->vmax[j] * req->dt;
+        if (!(req->max_step > 0) || s->vel_bound[j] < s->step_bound[j])
+            s->step_bound[j] = s->vel_bound[j];
+    }
+    return differ || s->timed;
+}
+
+/* The largest joint bound of the hybrid's (its max_step: > 0 says "bounded"). */
+static swarmik_real largest_bound(const swarmik_ik_session *s)
+{
+    swarmik_real m = 0;
+    int j;
+    for (j = 0; j < s->robot->n; j++)
+        m = s->step_bound[j] > m ? s->step_bound[j] : m;
+    return m;
 }
 
 /* The jump rule: ok, but some joint moved farther than its bound from the start. */
@@ -191,8 +228,30 @@ static int jumped(const swarmik_ik_session *s, const swarmik_ik_result *r)
     if (!s->per_joint)
         return r->step > s->max_step;
     for (j = 0; j < r->n; j++)
-        far |= r_fabs(r->q[j] - r->start[j]) > s->step_bound[j];
+        far |= r_fabs(r->q[j] - r->start[j]) > s->jump_bound[j];
     return far;
+}
+
+/* Timed: the largest |q_j - start_j| / (vmax_j dt) of r (above 1: too fast). */
+static swarmik_real speed_ratio(const swarmik_ik_session *s, const swarmik_ik_result *r)
+{
+    swarmik_real m = 0;
+    int j;
+    for (j = 0; j < r->n && s->timed; j++) {
+        swarmik_real v = r_fabs(r->q[j] - r->start[j]) / s->vel_bound[j];
+        m = v > m ? v : m;
+    }
+    return m;
+}
+
+/* Timed: each of the robot's joints has a velocity limit (finite, > 0; dt checked before). */
+static swarmik_status check_vmax(const swarmik_robot *robot, const swarmik_ik_request *req)
+{
+    int j;
+    for (j = 0; j < robot->n && req->dt > 0 && req->start.has_start; j++)
+        if (!(req->vmax[j] > 0) || !r_finite(req->vmax[j] * req->dt))
+            return SWARMIK_EINVAL;
+    return SWARMIK_OK;
 }
 
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
@@ -207,6 +266,8 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     if (robot == NULL || req == NULL)
         return SWARMIK_EINVAL;
     st = check_fields(req, NULL);
+    if (st == SWARMIK_OK && robot->n >= 1 && robot->n <= SWARMIK_MAX_JOINTS)
+        st = check_vmax(robot, req);
     if (st != SWARMIK_OK)
         return st;
     s->robot = robot;
@@ -218,6 +279,7 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     s->result.has_start = req->start.has_start;
     for (j = 0; j < n; j++)
         s->result.start[j] = req->start.has_start ? start_within(robot, j, req->start.q[j]) : 0;
+    s->timed = req->dt > 0 && req->start.has_start && req->solver == SWARMIK_SOLVER_HYBRID;
     s->per_joint = step_bounds(s, req);
     solver_config(req, swarmik_ik_objective_tol(&s->ik, req->tol, req->tol_rot),
                   req->mode != SWARMIK_IK_POSITION, s->result.start, n,
@@ -225,6 +287,8 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     s->tol = req->tol;
     s->tol_rot = req->tol_rot;
     s->max_step = cfg.kind == SWARMIK_SOLVER_HYBRID ? cfg.u.hybrid.max_step : 0;
+    if (s->timed && !(s->max_step > 0))
+        cfg.u.hybrid.max_step = largest_bound(s); /* the bounds are max_steps' */
     st = swarmik_solver_init(&s->solver, &cfg, &s->problem, req->seed, &req->hooks);
     if (st == SWARMIK_OK)
         s->phase = 1;
@@ -243,8 +307,11 @@ static void judge(swarmik_ik_session *s)
     out->verdict = swarmik_ik_assess(&s->ik, r->x, r->f, s->tol, s->tol_rot, &out->error,
                                      &out->rot_error);
     out->step = out->has_start ? swarmik_max_change(r->x, out->start, out->n) : 0;
+    out->speed_ratio = speed_ratio(s, out);
     if (out->verdict == SWARMIK_IK_OK && jumped(s, out))
         out->verdict = SWARMIK_IK_JUMP;
+    else if (out->verdict == SWARMIK_IK_OK && out->speed_ratio > 1)
+        out->verdict = SWARMIK_IK_TOO_FAST;
     out->iterations = r->iterations;
     out->best_iteration = r->best_iteration;
     out->evaluations = r->evaluations;

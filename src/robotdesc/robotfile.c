@@ -9,13 +9,16 @@
 #include "urdf.h"
 
 #define ROBOT_COLUMNS 6
+/* and the optional seventh, the velocity limit vmax (degrees/s; m/s for a prismatic joint) */
+#define VMAX_COLUMN 6
 /* A robot has a few rows: past this many errors the file is not a robot file. */
 #define CLI_ROBOT_MAX_ERRORS 20
 /* Lengths beyond this (a, d, prismatic travel, frame offsets) are refused: the
  * positions of such an arm overflow (inf, nan); solve's targets have the same bound. */
 #define CLI_MAX_LENGTH 1e15
 
-static const char *const column_name[ROBOT_COLUMNS] = {"a", "alpha", "d", "theta", "min", "max"};
+static const char *const column_name[ROBOT_COLUMNS + 1] = {"a", "alpha", "d", "theta", "min", "max",
+                                                           "vmax"};
 
 /* The library's conversion of its Table 1 (robot.c's DEG), to the bit. */
 swarmik_real cli_table_deg2rad(double degrees)
@@ -25,7 +28,7 @@ swarmik_real cli_table_deg2rad(double degrees)
 
 typedef struct robot_reader {
     cli_reader in;
-    int order[ROBOT_COLUMNS]; /* order[k]: field holding column k */
+    int order[ROBOT_COLUMNS + 1]; /* order[k]: field holding column k (vmax: -1 for none) */
     int header_seen;
     int bad;
     int n;                    /* joint rows read, may exceed the table */
@@ -33,34 +36,35 @@ typedef struct robot_reader {
     int pending;              /* frame rows since the last joint */
     swarmik_real frame[12];   /* their product */
     swarmik_robot_def def;
+    swarmik_real vmax[SWARMIK_MAX_JOINTS]; /* rad/s (m/s), 0 where not given */
 } robot_reader;
 
 static void default_order(robot_reader *rr)
 {
     int k;
-    for (k = 0; k < ROBOT_COLUMNS; k++)
-        rr->order[k] = k;
+    for (k = 0; k <= ROBOT_COLUMNS; k++)
+        rr->order[k] = k; /* a seventh field is vmax */
 }
 
-/* A header: each of the six names exactly once, nothing else. */
+/* A header: each of the six names exactly once, maybe vmax, nothing else. */
 static int read_header(robot_reader *rr, char *fields[], int nf)
 {
     long line = rr->in.line;
     int i, k;
-    if (nf != ROBOT_COLUMNS) {
-        cli_reader_report(&rr->in, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)",
-                   nf, ROBOT_COLUMNS);
+    if (nf != ROBOT_COLUMNS && nf != ROBOT_COLUMNS + 1) {
+        cli_reader_report(&rr->in, line, "robot header has %d columns, expected %d (a,alpha,d,theta,min,max)"
+                   " or %d (and vmax)", nf, ROBOT_COLUMNS, ROBOT_COLUMNS + 1);
         return -1;
     }
-    for (k = 0; k < ROBOT_COLUMNS; k++)
+    for (k = 0; k <= ROBOT_COLUMNS; k++)
         rr->order[k] = -1;
     for (i = 0; i < nf; i++) {
-        for (k = 0; k < ROBOT_COLUMNS; k++)
+        for (k = 0; k <= ROBOT_COLUMNS; k++)
             if (strcmp(fields[i], column_name[k]) == 0)
                 break;
-        if (k == ROBOT_COLUMNS) {
-            cli_reader_report(&rr->in, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max)",
-                       fields[i]);
+        if (k > ROBOT_COLUMNS) {
+            cli_reader_report(&rr->in, line, "unknown robot column '%s' (expected a,alpha,d,theta,min,max"
+                       " and maybe vmax)", fields[i]);
             return -1;
         }
         if (rr->order[k] >= 0) {
@@ -69,6 +73,10 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
         }
         rr->order[k] = i;
     }
+    if (nf == ROBOT_COLUMNS + 1 && rr->order[VMAX_COLUMN] < 0) {
+        cli_reader_report(&rr->in, line, "robot header has 7 columns without vmax");
+        return -1;
+    }
     return 0;
 }
 
@@ -76,20 +84,49 @@ static int read_header(robot_reader *rr, char *fields[], int nf)
 enum { ROW_REVOLUTE, ROW_PRISMATIC, ROW_CONTINUOUS };
 static const char *const row_kind_name[] = {"revolute", "prismatic", "continuous"};
 
-/* Parse the six (or, continuous, four) numbers of a joint row into v. */
+/*
+ * The optional vmax field into v[VMAX_COLUMN]: a velocity limit > 0, or 0
+ * when the row has none (no such field, or it is empty).  0, or -1.
+ */
+static int vmax_number(robot_reader *rr, char *fields[], int nf, double v[])
+{
+    int col = rr->order[VMAX_COLUMN];
+    const char *f;
+    cli_num r;
+    v[VMAX_COLUMN] = 0;
+    if (col < 0 || col >= nf || fields[col][0] == '\0')
+        return 0;
+    f = fields[col];
+    r = cli_parse_real(f, &v[VMAX_COLUMN]);
+    if (r != CLI_NUM_OK || !(v[VMAX_COLUMN] > 0)) {
+        cli_reader_report(&rr->in, rr->in.line, "robot column 'vmax': '%s' %s", f,
+                          r != CLI_NUM_OK ? cli_num_phrase(r)
+                                          : "is not a velocity limit > 0 (degrees/s; m/s for a prismatic joint)");
+        return -1;
+    }
+    return 0;
+}
+
+/* The fields a joint row may have: six, or seven when the seventh is vmax. */
+static int row_fields_ok(const robot_reader *rr, int nf)
+{
+    return nf == ROBOT_COLUMNS || (nf == ROBOT_COLUMNS + 1 && rr->order[VMAX_COLUMN] >= 0);
+}
+
+/* Parse the six (or, continuous, four) numbers of a joint row into v, and its vmax. */
 static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, double v[])
 {
     long line = rr->in.line;
     int k, nk = ROBOT_COLUMNS;
     if (kind == ROW_CONTINUOUS && nf == 4 && rr->order[4] == 4 && rr->order[5] == 5) {
         nk = 4; /* continuous,a,alpha,d,theta: no limits to give */
-    } else if (kind == ROW_CONTINUOUS && nf == ROBOT_COLUMNS) {
+    } else if (kind == ROW_CONTINUOUS && row_fields_ok(rr, nf)) {
         if (fields[rr->order[4]][0] != '\0' || fields[rr->order[5]][0] != '\0') {
             cli_reader_report(&rr->in, line, "a continuous joint has no limits: leave min and max empty");
             return -1;
         }
         nk = 4;
-    } else if (nf != ROBOT_COLUMNS) {
+    } else if (!row_fields_ok(rr, nf)) {
         cli_reader_report(&rr->in, line, "%s fields in a %s%srobot row: %d, expected %d (a,alpha,d,theta,min,max)%s",
                    nf < ROBOT_COLUMNS ? "too few" : "too many", kind == ROW_REVOLUTE ? "" : row_kind_name[kind],
                    kind == ROW_REVOLUTE ? "" : " ", nf, ROBOT_COLUMNS,
@@ -104,7 +141,7 @@ static int joint_numbers(robot_reader *rr, char *fields[], int nf, int kind, dou
             return -1;
         }
     }
-    return 0;
+    return vmax_number(rr, fields, nf, v);
 }
 
 /* The pending frame rows become joint n's P (or the base before joint 1). */
@@ -136,7 +173,7 @@ static int length_ok(robot_reader *rr, const char *what, double v)
 static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
 {
     long line = rr->in.line;
-    double v[ROBOT_COLUMNS] = {0, 0, 0, 0, 0, 0};
+    double v[ROBOT_COLUMNS + 1] = {0, 0, 0, 0, 0, 0, 0};
     swarmik_joint_def *j;
     swarmik_dh *row;
     char what[40];
@@ -181,6 +218,8 @@ static int read_joint(robot_reader *rr, char *fields[], int nf, int kind)
     }
     if (rr->modified)
         j->kind |= SWARMIK_JOINT_MODIFIED;
+    rr->vmax[rr->n] = kind == ROW_PRISMATIC ? (swarmik_real)v[VMAX_COLUMN]
+                                            : cli_table_deg2rad(v[VMAX_COLUMN]);
     if (!isfinite((double)(row->qmax - row->qmin))) {
         cli_reader_report(&rr->in, line, "joint %d: the range from min %.9g to max %.9g is too large",
                    rr->n + 1, v[4], v[5]);
@@ -363,7 +402,8 @@ static void read_line(robot_reader *rr)
     rr->n++;
 }
 
-static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik_robot *robot)
+static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik_robot *robot,
+                      swarmik_real vmax[])
 {
     robot_reader rr; /* 4 KiB of line buffer, 3 KiB of def: fine on the CLI's stack, and reentrant */
     cli_line st;
@@ -403,12 +443,14 @@ static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik
         cli_report(msg, name, 0, "robot rejected: %s", swarmik_status_name(ss));
         return CLI_EXIT_DATAERR;
     }
+    if (vmax != NULL)
+        memcpy(vmax, rr.vmax, sizeof rr.vmax);
     return 0;
 }
 
 int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
 {
-    return robot_read(fp, name, msg, 0, robot);
+    return robot_read(fp, name, msg, 0, robot, NULL);
 }
 
 /*
@@ -434,13 +476,13 @@ static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len)
 }
 
 int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
-                       swarmik_robot *robot)
+                       swarmik_robot *robot, swarmik_real vmax[])
 {
     char prefix[256];
     size_t len, k;
     long lines = 0;
     if (looks_like_xml(fp, prefix, sizeof prefix, &len))
-        return cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot);
+        return cli_urdf_read(fp, name, msg, prefix, len, base, tip, robot, vmax);
     robot->n = 0;
     if (base != NULL || tip != NULL) {
         cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");
@@ -448,15 +490,23 @@ int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, 
     }
     for (k = 0; k < len; k++) /* the blank lines skipped still count */
         lines += prefix[k] == '\n';
-    return robot_read(fp, name, msg, lines, robot);
+    return robot_read(fp, name, msg, lines, robot, vmax);
 }
 
 int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
                          swarmik_robot *robot)
 {
+    return cli_robot_load_speeds(msg, path, base, tip, robot, NULL);
+}
+
+int cli_robot_load_speeds(FILE *msg, const char *path, const char *base, const char *tip,
+                          swarmik_robot *robot, swarmik_real vmax[])
+{
     const char *name;
     FILE *fp;
     int rc;
+    if (vmax != NULL)
+        memset(vmax, 0, SWARMIK_MAX_JOINTS * sizeof vmax[0]); /* the paper's arm states none */
     if (path == NULL) {
         if (base != NULL || tip != NULL) {
             cli_error(msg, "--base and --tip name links of a URDF given with --robot");
@@ -468,7 +518,7 @@ int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const ch
     rc = cli_open_input(msg, path, &name, &fp);
     if (rc != 0)
         return rc;
-    rc = cli_robot_read_any(fp, name, msg, base, tip, robot);
+    rc = cli_robot_read_any(fp, name, msg, base, tip, robot, vmax);
     cli_close_input(fp);
     return rc;
 }

@@ -13,6 +13,10 @@
  *   continuous,0,90,0.3,0          <- revolute without limits (-180..180 for
  *                                     sampling and solving); or six fields
  *                                     with min and max empty
+ *   0,-90,0.5,0,-180,180,90        <- a seventh field: the joint's velocity limit
+ *                                     vmax, degrees/s (m/s for a prismatic joint),
+ *                                     > 0; empty or absent: none stated (a header
+ *                                     names it vmax)
  *   dh,modified                    <- joint rows below are Craig's modified DH,
  *                                     Rx(alpha) Tx(a) Rz(theta) Tz(d); dh,standard
  *                                     goes back to Eq. 1, Rz(theta) Tz(d) Tx(a) Rx(alpha)
@@ -53,9 +57,17 @@ int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot);
 int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
                          swarmik_robot *robot);
 
+/*
+ * cli_robot_load_chain, and each joint's velocity limit as the file states
+ * it into vmax[SWARMIK_MAX_JOINTS] (NULL: not wanted): rad/s (m/s for a
+ * prismatic joint), 0 where none is stated (the paper's arm states none).
+ */
+int cli_robot_load_speeds(FILE *msg, const char *path, const char *base, const char *tip,
+                          swarmik_robot *robot, swarmik_real vmax[]);
+
 /* The same on an open stream fp (name for messages): what the loader does after opening. */
 int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
-                       swarmik_robot *robot);
+                       swarmik_robot *robot, swarmik_real vmax[]);
 
 /* cli_robot_load_chain without --base and --tip. */
 int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);

@@ -27,7 +27,7 @@ typedef struct u_joint {
     char *name, *parent, *child;
     long line, limit_line, axis_line;
     int type, mimic, has_limit, has_parent, has_child;
-    double xyz[3], rpy[3], axis[3], lower, upper;
+    double xyz[3], rpy[3], axis[3], lower, upper, velocity;
     int parent_link, child_link;
 } u_joint;
 
@@ -218,6 +218,20 @@ static void joint_link(u_doc *doc, const char *el, const char **atts, char **slo
     *has = 1;
 }
 
+/*
+ * A <limit velocity>: used only by timed paths, so an unusable one (not a
+ * number, not > 0, beyond URDF_HUGE) is read as none stated, 0, never as a
+ * fault of the chain.
+ */
+static double velocity_value(const char *text)
+{
+    char *end;
+    double v = strtod(text, &end);
+    while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r')
+        end++;
+    return end != text && *end == '\0' && v > 0 && v <= URDF_HUGE ? v : 0;
+}
+
 static void joint_child_element(u_doc *doc, const char *el, const char **atts)
 {
     u_joint *j = &doc->joints[doc->in_joint];
@@ -242,6 +256,8 @@ static void joint_child_element(u_doc *doc, const char *el, const char **atts)
             return;
         if ((v = attr(atts, "upper")) != NULL)
             (void)parse_numbers(doc, "limit", "upper", v, &j->upper, 1);
+        if ((v = attr(atts, "velocity")) != NULL)
+            j->velocity = velocity_value(v);
     } else if (strcmp(el, "mimic") == 0) {
         j->mimic = 1;
     }
@@ -622,7 +638,8 @@ static int chain_path(const u_doc *doc, int base, int tip, int path[])
 }
 
 /* The exact conversion of urdf.h into def. */
-static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def *def)
+static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def *def,
+                   swarmik_real vmax[])
 {
     swarmik_real acc[12], O[12], R[12], xyz[3], rpy[3];
     int k, m = 0, c;
@@ -658,6 +675,7 @@ static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def 
             jd->kind |= SWARMIK_JOINT_UNLIMITED;
         jd->dh.qmin = (swarmik_real)j->lower;
         jd->dh.qmax = (swarmik_real)j->upper;
+        vmax[m] = j->velocity > 0 ? (swarmik_real)j->velocity : 0;
         transform_transpose_rot(acc, R);
         m++;
     }
@@ -683,8 +701,10 @@ static void free_doc(u_doc *doc)
         XML_ParserFree(doc->parser);
 }
 
-static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_robot *robot)
+static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_robot *robot,
+                      swarmik_real vmax_out[])
 {
+    swarmik_real vmax[SWARMIK_MAX_JOINTS] = {0};
     swarmik_robot_def *def;
     int *path, b, t, n, rc = -1;
     swarmik_status st;
@@ -704,8 +724,10 @@ static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_rob
         return -1;
     }
     n = chain_path(doc, b, t, path);
-    if (n > 0 && convert(doc, path, n, def) == 0) {
+    if (n > 0 && convert(doc, path, n, def, vmax) == 0) {
         st = swarmik_robot_build(robot, def);
+        if (st == SWARMIK_OK && vmax_out != NULL)
+            memcpy(vmax_out, vmax, sizeof vmax);
         if (st == SWARMIK_OK)
             rc = 0;
         else
@@ -717,7 +739,7 @@ static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_rob
 }
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot)
+                  const char *base, const char *tip, swarmik_robot *robot, swarmik_real vmax[])
 {
     u_doc doc;
     int rc;
@@ -735,7 +757,7 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
     XML_SetElementHandler(doc.parser, on_start, on_end);
     rc = parse_stream(&doc, fp, prefix, len);
     if (rc == 0)
-        rc = read_chain(&doc, base, tip, robot);
+        rc = read_chain(&doc, base, tip, robot, vmax);
     if (rc != 0)
         robot->n = 0;
     rc = rc == 0 ? 0 : (doc.oom ? CLI_EXIT_OSERR : CLI_EXIT_DATAERR);
@@ -746,9 +768,10 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
 #else /* URDF=0: built without expat */
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot)
+                  const char *base, const char *tip, swarmik_robot *robot, swarmik_real vmax[])
 {
     (void)fp;
+    (void)vmax;
     (void)prefix;
     (void)len;
     (void)base;

@@ -36,11 +36,13 @@
 
 /*
  * Read a URDF from fp, whose first len bytes (blanks) were already read into
- * prefix.  base and tip may be NULL (the defaults).  Returns 0, or
+ * prefix.  base and tip may be NULL (the defaults).  vmax (NULL: not
+ * wanted) gets each joint's <limit velocity> (rad/s, m/s), 0 where it is
+ * not stated or not > 0.  Returns 0, or
  * CLI_EXIT_DATAERR after a message (robot->n is then 0), or CLI_EXIT_OSERR.
  * Built with URDF=0 (no expat): always CLI_EXIT_DATAERR with a message.
  */
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  const char *base, const char *tip, swarmik_robot *robot);
+                  const char *base, const char *tip, swarmik_robot *robot, swarmik_real vmax[]);
 
 #endif

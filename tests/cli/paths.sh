@@ -16,8 +16,9 @@ ROOT=$(cd "$HERE/../.." && pwd)
 ARM=$ROOT/data/paper_arm.csv
 T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-paths.XXXXXX")
 trap 'rm -rf "$T"' EXIT INT TERM
-# POS: FK of the printed angles against the target (m); DQ: degrees of slack
-if [ "$REAL" = float ]; then POS=1e-4 DQ=1e-3; else POS=2e-9 DQ=1e-7; fi
+# POS: FK of the printed angles against the target (m); DQ: degrees of slack; TOL: the
+# default --tol and --tol-rot
+if [ "$REAL" = float ]; then POS=1e-4 DQ=1e-3 TOL=1e-5; else POS=2e-9 DQ=1e-7 TOL=1e-9; fi
 passed=0 failed=0 current=""
 
 fail() {
@@ -224,6 +225,106 @@ run "continuous joint: --init 270" 0 "$S" solve --solver hybrid $MX --no-times \
 check "270 wrapped to -90: ok, no move" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     { if ($(c["status"]) != "ok" || $(c["dq_deg"]) + 0 > 1e-3) msg = $(c["status"]) " dq " $(c["dq_deg"]) }
     END { print msg ? msg : "ok" }' "$T/out")"
+
+# ---- timed paths: --dt or a t column, velocity limits, speed_ratio, too_fast ---------------------
+# The paper's arm with a vmax column (degrees/s).  The smooth path above moves a joint by at most
+# GEN (~0.63) degrees a row: at 0.01 s a row, at most ~63 degrees/s, within every limit here.
+VMAX="70,75,80,85,90,95,100"
+{ echo "a,alpha,d,theta,min,max,vmax"; grep -v '^#' "$ARM" | sed 1d | paste -d, - "$(printf '%s\n' $(echo "$VMAX" | tr , ' ') >"$T/vm"; echo "$T/vm")"; } >"$T/varm.csv"
+# ratios FILE DT: per row, the largest |q_j - start_j| / (vmax_j DT) from the printed angles (the
+# start: the previous answer, the first row's --init) against the printed speed_ratio and status
+ratios() {
+    awk -F, -v init="$INIT" -v vm="$VMAX" -v dt="$2" -v tol="$DQ" '
+        NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split(init, p, ","); split(vm, v, ","); next }
+        function bad(m) { if (!msg) msg = "row " NR - 1 ": " m }
+        { m = 0; for (j = 1; j <= 7; j++) { q = $(c["q" j]); d = q - p[j]; d = d < 0 ? -d : d
+              r = d / (v[j] * dt); if (r > m) m = r; p[j] = q }
+          s = $(c["speed_ratio"]); e = s - m; if ((e < 0 ? -e : e) > tol * 10 / (70 * dt)) bad("speed_ratio " s " vs " m)
+          st = $(c["status"]); if (st == "ok" && m > 1 + 1e-9) bad("ok at " m)
+          if (st == "too_fast" && m <= 1) bad("too_fast at " m)
+          if (st != "ok" && st != "too_fast") bad("status " st)
+          n[st]++; if (m > top) top = m }
+        END { if (msg) print msg; else printf "ok %d %d %.6f\n", n["ok"], n["too_fast"], top }' "$1"
+}
+run "timed: --dt 0.01" 0 "$S" solve $H --no-times -r "$T/varm.csv" --follow --init "$INIT" --dt 0.01 "$T/path.csv"
+cp "$T/out" "$T/timed"
+current="timed: header"
+if head -1 "$T/timed" | grep -q ',evaluations,dq_deg,speed_ratio,status$'; then pass; else fail "$(head -1 "$T/timed")"; fi
+check "timed rows (FK)" "$(rows_ok "$T/timed")"
+r=$(ratios "$T/timed" 0.01)
+check "timed: within the limits, speed_ratio as recomputed" "$(echo "$r" | awk '$1 == "ok" && $2 == 200 && $3 == 0 && $4 > 0.3 && $4 <= 1 { print "ok"; next } { print }')"
+# a quarter of the limits: the motion is faster than that, so rows are too_fast; each keeps its
+# answer (on target) and the next row follows it
+run "timed: --velocity-scale 0.25" 0 "$S" solve $H --no-times -r "$T/varm.csv" --follow --init "$INIT" \
+    --dt 0.01 --velocity-scale 0.25 "$T/path.csv"
+VMAX=$(echo "$VMAX" | awk -F, '{ for (j = 1; j <= NF; j++) printf "%s%.17g", (j > 1 ? "," : ""), $j * 0.25 }')
+r=$(ratios "$T/out" 0.01)
+check "quarter limits: too_fast rows, ratios as recomputed" "$(echo "$r" | awk '$1 == "ok" && $3 > 0 && $4 > 1 { print "ok"; next } { print }')"
+check "too_fast rows keep their answer (FK on target)" "$(awk -F, '{ sub(/,too_fast$/, ",ok") } 1' "$T/out" >"$T/j" && rows_ok "$T/j")"
+VMAX="70,75,80,85,90,95,100"
+# a t column times the rows instead: 0.01 s apart, the same answers and statuses (the first row,
+# from --init, has no time step: empty speed_ratio)
+awk -F, 'BEGIN { OFS = "," } NR == 1 { print "t", $0; next } { printf "%.2f,%s\n", (NR - 2) * 0.01, $0 }' "$T/path.csv" >"$T/tpath.csv"
+run "timed: a t column" 0 "$S" solve $H --no-times -r "$T/varm.csv" --follow --init "$INIT" "$T/tpath.csv"
+current="t column: the same statuses and angles as --dt (to 1e-6 degrees)"
+st=$(paste -d'|' "$T/timed" "$T/out" | awk -F'|' -v tol="$DQ" 'NR == 1 { n = split($1, h, ","); for (i = 1; i <= n; i++) c[h[i]] = i; next }
+    { split($1, a, ","); split($2, b, ","); if (a[c["status"]] != b[c["status"]]) bad = NR
+      for (j = 1; j <= 7; j++) { d = a[c["q" j]] - b[c["q" j]]; if ((d < 0 ? -d : d) > 1e-6) bad = NR } }
+    NR == 2 && b[c["speed_ratio"]] != "" { bad = "first row has a speed_ratio" }
+    END { print bad ? "row " bad : "ok" }')
+check "$current" "$st"
+# t decreasing within a path: that row is bad (exit 65, FILE:LINE), the others are solved
+awk -F, 'BEGIN { OFS = "," } NR == 5 { $1 = "0.001" } { print }' "$T/tpath.csv" >"$T/tback.csv"
+run "timed: t goes back" 65 "$S" solve $H --no-times -r "$T/varm.csv" --follow --init "$INIT" "$T/tback.csv"
+err_has "tback.csv:5: t 0.001 is not after the previous answer's t 0.02"
+check "the other rows solved" "$( [ "$(wc -l <"$T/out")" -eq 200 ] && echo ok || echo "$(wc -l <"$T/out") lines")"
+# a new path restarts the clock: t may start over
+{ echo "path,t,id,x,y,z"; sed -n '2,4p' "$T/path.csv" | awk '{ printf "a,%.2f,%s\n", NR * 0.01, $0 }'
+  sed -n '5,7p' "$T/path.csv" | awk '{ printf "b,%.2f,%s\n", NR * 0.01, $0 }'; } >"$T/tpaths.csv"
+run "timed: two paths, each its own clock" 0 "$S" solve $H --no-times -r "$T/varm.csv" --follow "$T/tpaths.csv"
+check "the first row of each path untimed" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $(c["speed_ratio"]) == ""; want = (NR == 2 || NR == 5); if (e != want && !msg) msg = "row " NR - 1 }
+    END { print msg ? msg : "ok" }' "$T/out")"
+# bad input
+for c in "--dt 0.01|--dt times a path that --follow follows: give --follow" \
+         "--follow --dt 0|--dt '0': expected a finite number > 0" \
+         "--follow --dt -1|--dt '-1': expected a finite number > 0" \
+         "--follow --dt nan|--dt 'nan': expected a finite number > 0" \
+         "--follow --dt 0.01 --velocity-scale 0|--velocity-scale '0': expected a finite number > 0" \
+         "--velocity-scale 2|--velocity-scale times a path that --follow follows"; do
+    args=${c%%|*} reason=${c#*|}
+    # shellcheck disable=SC2086
+    run "solve $H $args" 2 "$S" solve $H $args </dev/null
+    err_has "$reason"
+done
+run "--dt with abc" 2 "$S" solve --solver abc --follow --dt 0.01 </dev/null
+err_has "--dt needs --solver hybrid"
+run "--dt on an arm without velocity limits" 65 "$S" solve $H --follow --dt 0.01 "$T/path.csv"
+err_has "joint 1 has no velocity limit"
+run "--velocity-scale on an untimed path" 65 "$S" solve $H --follow --velocity-scale 2 "$T/path.csv"
+err_has "--velocity-scale: the path is not timed"
+for v in 0 -5 x; do
+    awk -F, -v v="$v" 'BEGIN { OFS = "," } NR == 4 { $7 = v } { print }' "$T/varm.csv" >"$T/badv.csv"
+    run "robot file vmax $v" 65 "$S" solve $H --follow --dt 0.01 -r "$T/badv.csv" "$T/path.csv"
+    err_has "badv.csv:4: robot column 'vmax': '$v'"
+done
+# a URDF's <limit velocity>: the iiwa 14 on a 1 kHz 6-D path (the limits read apart, from the file)
+IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
+awk 'BEGIN { pi = atan2(0, -1); split("10 40 -10 -60 20 50 30", c, " ")
+    printf "id"; for (j = 1; j <= 7; j++) printf ",q%d", j; print ""
+    for (i = 0; i < 300; i++) { printf "%d", i + 1
+        for (j = 1; j <= 7; j++) printf ",%.9f", c[j] + 5 * sin(2 * pi * i / 1000 * (1 + j / 7) + j); print "" } }' >"$T/iq.csv"
+# shellcheck disable=SC2086 # IIWA is a word list on purpose
+"$S" fk $IIWA --pose "$T/iq.csv" >"$T/ip.csv" || fail "fk of the iiwa path"
+INIT=$(sed -n 2p "$T/iq.csv" | cut -d, -f2-)
+VMAX=$(awk '/<joint .*type="revolute"/ { on = 1 } on && /velocity=/ { match($0, /velocity="[^"]*"/)
+    printf "%s%.17g", (n++ ? "," : ""), substr($0, RSTART + 10, RLENGTH - 11) * 45 / atan2(1, 1); on = 0 }' "$ROOT/data/robots/iiwa14.urdf")
+# shellcheck disable=SC2086
+run "timed: iiwa 14 at 1 kHz" 0 "$S" solve $H $IIWA --no-times --follow --init "$INIT" --dt 0.001 "$T/ip.csv"
+r=$(ratios "$T/out" 0.001)
+check "iiwa: every row ok within the URDF's velocities ($VMAX deg/s)" "$(echo "$r" | awk '$1 == "ok" && $2 == 300 && $4 > 0.1 && $4 <= 1 { print "ok"; next } { print }')"
+check "iiwa: within --tol and --tol-rot ($TOL)" "$(awk -F, -v tol="$TOL" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["error_m"]) > tol + 0 || $(c["rot_error_rad"]) > tol + 0 { if (!msg) msg = "row " NR - 1 } END { print msg ? msg : "ok" }' "$T/out")"
 
 echo "paths tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -46,7 +46,7 @@ static void try_load(const uint8_t *data, size_t size, const char *tip)
     if (fp == NULL)
         return;
     robot.n = 99;
-    rc = cli_robot_read_any(fp, "fuzz", NULL, NULL, tip, &robot);
+    rc = cli_robot_read_any(fp, "fuzz", NULL, NULL, tip, &robot, NULL);
     fclose(fp);
     if (rc != 0) {
         fuzz_check((rc == CLI_EXIT_DATAERR || rc == CLI_EXIT_OSERR || rc == CLI_EXIT_USAGE) &&

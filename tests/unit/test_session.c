@@ -261,6 +261,74 @@ START_TEST(test_jump_as_cli)
 }
 END_TEST
 
+/*
+ * Timed paths: a 3-joint spatial arm (isolated position solutions), the
+ * target 0.05 rad per joint from the start.  With 1 rad/s and dt 0.1 s the
+ * move is half the bound (ok, speed_ratio 0.5); with dt 0.02 s it is 2.5
+ * times the bound, and no answer is within it: too_fast, the answer kept.
+ */
+START_TEST(test_timed_too_fast)
+{
+    swarmik_robot_def def;
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_config_fault fault = {NULL, NULL};
+    const swarmik_ik_result *r;
+    swarmik_real q0[3] = {SWARMIK_R(0.2), SWARMIK_R(0.3), SWARMIK_R(0.4)}, q1[3];
+    int j;
+    memset(&def, 0, sizeof def);
+    def.n = 3;
+    for (j = 0; j < 3; j++) {
+        def.joint[j].dh.a = j == 0 ? 0 : SWARMIK_R(0.3);
+        def.joint[j].dh.qmin = SWARMIK_R(-2);
+        def.joint[j].dh.qmax = SWARMIK_R(2);
+        q1[j] = q0[j] + SWARMIK_R(0.05);
+    }
+    def.joint[0].dh.d = SWARMIK_R(0.3);
+    def.joint[0].dh.alpha = swarmik_deg2rad(SWARMIK_R(90));
+    ck_assert_int_eq(swarmik_robot_build(&robot, &def), SWARMIK_OK);
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    swarmik_fk_position(&robot, q1, req.position);
+    req.start.has_start = 1;
+    for (j = 0; j < 3; j++) {
+        req.start.q[j] = q0[j];
+        req.vmax[j] = 1;
+    }
+    r = solve(&robot, &req); /* untimed */
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+    ck_assert(r->speed_ratio == 0);
+    req.dt = SWARMIK_R(0.1);
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+    ck_near(r->speed_ratio, 0.5, 1e-4);
+    req.dt = SWARMIK_R(0.02);
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_TOO_FAST);
+    ck_assert(r->error <= req.tol && r->speed_ratio > 1);
+    ck_near(r->speed_ratio, (double)(r->step / (req.vmax[0] * req.dt)), 1e-4); /* one vmax for all */
+    ck_assert_str_eq(swarmik_ik_verdict_name(SWARMIK_IK_TOO_FAST), "too_fast");
+    /* a timed start needs every joint's limit; max_step's bound, when smaller, is a jump */
+    req.max_step = SWARMIK_R(0.01);
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_JUMP);
+    req.max_step = 0;
+    req.vmax[2] = 0;
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_OK); /* no robot: n unknown */
+    ck_assert_int_eq(swarmik_ik_session_init(&session, &robot, &req), SWARMIK_EINVAL);
+    req.vmax[2] = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "vmax");
+    req.vmax[2] = 1;
+    req.dt = -1;
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "dt");
+    req.dt = SWARMIK_R(0.02);
+    req.solver = SWARMIK_SOLVER_ABC; /* only the hybrid retries from a start */
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "dt");
+}
+END_TEST
+
 /* A continuous joint's start is wrapped (the same angle), a limited joint's clamped. */
 START_TEST(test_start_wrapped_or_clamped)
 {
@@ -422,6 +490,7 @@ Suite *session_suite(void)
     suite_add_tcase(s, tc);
     tc = tcase_create("rules");
     tcase_add_test(tc, test_start_wrapped_or_clamped);
+    tcase_add_test(tc, test_timed_too_fast);
     tcase_add_test(tc, test_cold_without_start);
     tcase_add_test(tc, test_request_checks);
     tcase_add_test(tc, test_status_codes_as_documented);
