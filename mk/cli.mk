@@ -27,6 +27,12 @@ uninstall-man:
 paths-test: $(CLI)
 	@sh tests/cli/paths.sh $(CLI) $(REAL)
 
+# solutions-test (in make test, both precisions): tests/cli/solutions.sh, solve --solutions
+# on the UR5 against the UR family's closed form (tests/cli/urik.awk).
+.PHONY: solutions-test
+solutions-test: $(CLI)
+	@sh tests/cli/solutions.sh $(CLI) $(REAL)
+
 # golden-test (in make test, both precisions): answers bit-identical to the
 # files in tests/golden/.
 .PHONY: golden-test

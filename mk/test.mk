@@ -40,6 +40,7 @@ check-one: cxx-test          # below: a C++ program on the headers and the libra
 check-one: cli-test          # mk/cli.mk: tests/cli/run.sh drives the binary
 check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
 check-one: paths-test        # mk/cli.mk: tests/cli/paths.sh, warm starts and continuity
+check-one: solutions-test    # mk/cli.mk: tests/cli/solutions.sh, --solutions vs a closed form
 check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
 check-one: pose-cli-test     # mk/cli.mk: pose and tool-axis targets (tests/cli/pose.sh)
 check-one: demo-test         # mk/demo.mk: a small make demo run

@@ -52,6 +52,9 @@
 #if defined(SWARMIK_MAX_EVALUATIONS) && SWARMIK_MAX_EVALUATIONS != SWARMIK_BUILD_MAX_EVALUATIONS
 #error "swarmik: SWARMIK_MAX_EVALUATIONS differs from the library's (swarmik/build_config.h)"
 #endif
+#if defined(SWARMIK_MAX_SOLUTIONS) && SWARMIK_MAX_SOLUTIONS != SWARMIK_BUILD_MAX_SOLUTIONS
+#error "swarmik: SWARMIK_MAX_SOLUTIONS differs from the library's (swarmik/build_config.h)"
+#endif
 #if defined(SWARMIK_ABC_INCREMENTAL) && SWARMIK_ABC_INCREMENTAL != SWARMIK_BUILD_ABC_INCREMENTAL
 #error "swarmik: SWARMIK_ABC_INCREMENTAL differs from the library's (swarmik/build_config.h)"
 #endif
@@ -72,6 +75,9 @@
 #endif
 #ifndef SWARMIK_ABC_INCREMENTAL
 #define SWARMIK_ABC_INCREMENTAL SWARMIK_BUILD_ABC_INCREMENTAL
+#endif
+#ifndef SWARMIK_MAX_SOLUTIONS
+#define SWARMIK_MAX_SOLUTIONS SWARMIK_BUILD_MAX_SOLUTIONS
 #endif
 #endif /* SWARMIK_BUILD_CONFIGURED */
 
@@ -115,12 +121,17 @@ typedef double swarmik_real;
 #define SWARMIK_MAX_EVALUATIONS 100000000L
 #endif
 
+/* Most answers of one solution set (solutions.h): the size of its table. */
+#ifndef SWARMIK_MAX_SOLUTIONS
+#define SWARMIK_MAX_SOLUTIONS 16
+#endif
+
 /* ABC's incremental evaluation cache (abc.h): 0 drops its memory and speed-up. */
 #ifndef SWARMIK_ABC_INCREMENTAL
 #define SWARMIK_ABC_INCREMENTAL 1
 #endif
 
-#if SWARMIK_MAX_JOINTS < 1 || SWARMIK_MAX_DIM < 1 || SWARMIK_MAX_POP < 4
+#if SWARMIK_MAX_JOINTS < 1 || SWARMIK_MAX_DIM < 1 || SWARMIK_MAX_POP < 4 || SWARMIK_MAX_SOLUTIONS < 1
 #error "swarmik limits must be positive (SWARMIK_MAX_POP at least 4)"
 #endif
 #if SWARMIK_MAX_DIM < SWARMIK_MAX_JOINTS

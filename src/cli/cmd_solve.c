@@ -49,6 +49,7 @@ typedef struct solve_run {
     double flushed;           /* cli_clock when the rows were last handed on (--no-times) */
     double unflushed_s;       /* solving time since then */
     swarmik_ik_session session; /* the current row's solve */
+    swarmik_solutions set;      /* --solutions: the current row's answers */
 } solve_run;
 
 /* An output line being built: bad once anything did not fit. */
@@ -71,10 +72,12 @@ static void put_long(row_text *t, long v)
     t->bad |= cli_put_long(t->buf, sizeof t->buf, &t->pos, v);
 }
 
-/* The id and the solver's name: the first two fields. */
-static void put_head(row_text *t, uint64_t id, const char *solver, int refine)
+/* The id, the solution's number (0: no such column) and the solver's name: the first fields. */
+static void put_head(row_text *t, uint64_t id, int solution, const char *solver, int refine)
 {
     t->bad |= cli_put_u64(t->buf, sizeof t->buf, &t->pos, id);
+    if (solution > 0)
+        put_long(t, solution);
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, solver);
     if (refine)
@@ -96,7 +99,7 @@ static int trace_row(void *ctx, const swarmik_result *r)
     row_text t;
     t.pos = 0;
     t.bad = 0;
-    put_head(&t, run->id, swarmik_solver_name(run->req.solver), 0);
+    put_head(&t, run->id, 0, swarmik_solver_name(run->req.solver), 0);
     put_long(&t, r->iterations);
     put_real(&t, (double)r->f);
     put_angles(&t, run->robot, r->x);
@@ -125,7 +128,7 @@ static int watch_signals(void *ctx, const swarmik_result *r)
 static void write_headers(solve_run *run)
 {
     int j, n = run->robot->n;
-    (void)cli_out_puts(&run->out, "id,solver,x,y,z");
+    (void)cli_out_puts(&run->out, run->a->solutions > 0 ? "id,solution,solver,x,y,z" : "id,solver,x,y,z");
     if (run->cols.mode == SWARMIK_IK_POSE)
         (void)cli_out_puts(&run->out, ",qx,qy,qz,qw");
     else if (run->cols.mode == SWARMIK_IK_AXIS)
@@ -190,25 +193,15 @@ static void hand_on(solve_run *run, double compute_time_s)
     run->unflushed_s = 0;
 }
 
-/* Solve the current row's request and write its output row. */
-static int solve_target(solve_run *run)
+/* One output row: answer r of the current row's request (solution 1..k, or 0: no column). */
+static int write_answer(solve_run *run, const swarmik_ik_result *r, int solution)
 {
     const swarmik_ik_request *q = &run->req;
-    const swarmik_ik_result *r;
     row_text t;
     int k, n_orient = q->mode == SWARMIK_IK_POSE ? 4 : q->mode == SWARMIK_IK_AXIS ? 3 : 0;
-    swarmik_status st = swarmik_ik_session_init(&run->session, run->robot, q);
-    if (st == SWARMIK_OK)
-        st = swarmik_ik_session_run(&run->session) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
-    if (st != SWARMIK_OK) {
-        cli_reader_report(&run->t.in, run->t.in.line, "cannot solve this target: %s",
-                   swarmik_status_name(st));
-        return -1;
-    }
-    r = swarmik_ik_session_result(&run->session);
     t.pos = 0;
     t.bad = 0;
-    put_head(&t, run->id, swarmik_solver_name(q->solver), q->refine);
+    put_head(&t, run->id, solution, swarmik_solver_name(q->solver), q->refine);
     for (k = 0; k < 3; k++)
         put_real(&t, (double)q->position[k]);
     for (k = 0; k < n_orient; k++)
@@ -232,6 +225,50 @@ static int solve_target(solve_run *run)
     }
     (void)cli_out_write(&run->out, t.buf, t.pos);
     hand_on(run, r->compute_time_s);
+    return 0;
+}
+
+/* --solutions: every answer of the current row, one output row each; the first, or NULL. */
+static const swarmik_ik_result *solve_set(solve_run *run)
+{
+    swarmik_status st = swarmik_solutions_init(&run->set, run->robot, &run->req, &run->a->sol);
+    int k, n;
+    if (st == SWARMIK_OK)
+        st = swarmik_solutions_run(&run->set) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
+    if (st != SWARMIK_OK) {
+        cli_reader_report(&run->t.in, run->t.in.line, "cannot solve this target: %s",
+                          swarmik_status_name(st));
+        return NULL;
+    }
+    n = swarmik_solutions_count(&run->set);
+    for (k = 0; k < n; k++)
+        if (write_answer(run, swarmik_solutions_get(&run->set, k), k + 1) != 0)
+            return NULL;
+    return swarmik_solutions_get(&run->set, 0);
+}
+
+/* Solve the current row's request and write its output row (rows, with --solutions). */
+static int solve_target(solve_run *run)
+{
+    const swarmik_ik_result *r;
+    int k;
+    if (run->a->solutions > 0) {
+        r = solve_set(run);
+        if (r == NULL)
+            return -1;
+    } else {
+        swarmik_status st = swarmik_ik_session_init(&run->session, run->robot, &run->req);
+        if (st == SWARMIK_OK)
+            st = swarmik_ik_session_run(&run->session) == SWARMIK_DONE ? SWARMIK_OK : SWARMIK_EINVAL;
+        if (st != SWARMIK_OK) {
+            cli_reader_report(&run->t.in, run->t.in.line, "cannot solve this target: %s",
+                       swarmik_status_name(st));
+            return -1;
+        }
+        r = swarmik_ik_session_result(&run->session);
+        if (write_answer(run, r, 0) != 0)
+            return -1;
+    }
     if (run->a->follow) {
         for (k = 0; k < run->robot->n; k++)
             run->prev[k] = r->q[k];

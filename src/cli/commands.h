@@ -71,6 +71,11 @@ typedef struct cli_solve_args {
     const char *max_step;  /* --max-step, as given, in req.max_step */
     double dt;             /* --dt: seconds per row (0: none; a `t` column may time the rows) */
     double velocity_scale; /* --velocity-scale: the share of each velocity limit (0: not given, 1) */
+    /* solution sets */
+    int solutions;         /* --solutions K: up to K answers per target (0: one, as always) */
+    const char *distinct;  /* --distinct DEG, as given, in sol */
+    int aliases;           /* --aliases */
+    swarmik_solutions_config sol; /* with solutions > 0 */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

@@ -22,7 +22,8 @@ enum {
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
-    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE
+    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -93,6 +94,10 @@ static const solve_option solve_options[] = {
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
     {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
     {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
+    /* solution sets: checked in solution_rules */
+    {{"solutions", 0, 1, OPT_SOLUTIONS}, 0, NULL, NULL},
+    {{"distinct", 0, 1, OPT_DISTINCT}, 0, NULL, NULL},
+    {{"aliases", 0, 0, OPT_ALIASES}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -178,6 +183,17 @@ void cli_help_solve(FILE *out)
             "                       output has a column speed_ratio before status: the\n"
             "                       largest |dq| / (vmax dt) of the row\n"
             "      --velocity-scale F  use F times each velocity limit (default 1)\n"
+            "\n"
+            "Solutions (hybrid, or --refine):\n"
+            "      --solutions K    up to K distinct answers per target, one row each, with a\n"
+            "                       column solution (1..k) after id: the first nearest to the\n"
+            "                       start with --prefer nearest, else the single solve's\n"
+            "                       answer first; rows of a target together, ids repeated\n"
+            "      --distinct DEG   answers differ by at least DEG degrees (metres for a\n"
+            "                       prismatic joint) in some joint, angles modulo 360\n"
+            "                       (default 10)\n"
+            "      --aliases        answers a whole turn apart are distinct, and each\n"
+            "                       answer's aliases within the limits are listed\n"
             "      With a start, the output has a column dq_deg before status: the largest\n"
             "      joint change from the row's start (empty for a row without one).\n"
             "\n"
@@ -471,6 +487,7 @@ static int check_variant(const cli_solve_args *a, const char *const value[], cha
 /* The non-tuning options: 0, 1 to stop with rc in *rc, or -1 for a usage error. */
 static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
 {
+    long count;
     switch (id) {
     case OPT_TOL: return parse_setting(s, 0, &a->req.tol, err, errlen);
     case OPT_TOL_ROT: return parse_setting(s, 0, &a->req.tol_rot, err, errlen);
@@ -498,6 +515,16 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
     case OPT_DT: return parse_positive(s, &a->dt, err, errlen);
     case OPT_VSCALE: return parse_positive(s, &a->velocity_scale, err, errlen);
+    case OPT_SOLUTIONS:
+        if (cli_parse_long(s->arg, 1, SWARMIK_MAX_SOLUTIONS, &count) != CLI_NUM_OK) {
+            snprintf(err, errlen, "--solutions '%.40s': expected a whole number from 1 to %d",
+                     s->arg, SWARMIK_MAX_SOLUTIONS);
+            return -1;
+        }
+        a->solutions = (int)count;
+        return 0;
+    case OPT_DISTINCT: a->distinct = s->arg; return 0;
+    case OPT_ALIASES: a->aliases = 1; return 0;
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
     case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
     case CLI_OPT_OPERAND:
@@ -547,6 +574,40 @@ static int timing_rules(const cli_solve_args *a, int hybrid, char *err, size_t e
         snprintf(err, errlen, "%s needs --solver hybrid (its retries from the start)", opt);
         return -1;
     }
+    return 0;
+}
+
+/*
+ * --solutions K, --distinct DEG (degrees for a revolute joint, metres for a
+ * prismatic one) and --aliases into a->sol: answers that are exact need a
+ * refinement (the hybrid, or --refine).
+ */
+static int solution_rules(cli_solve_args *a, int refines, char *err, size_t errlen)
+{
+    double deg;
+    swarmik_solutions_config_default(&a->sol);
+    if (a->solutions == 0) {
+        if (a->distinct != NULL || a->aliases) {
+            snprintf(err, errlen, "%s needs --solutions K", a->aliases ? "--aliases" : "--distinct");
+            return -1;
+        }
+        return 0;
+    }
+    if (!refines) {
+        snprintf(err, errlen, "--solutions: distinct answers are exact ones: use --solver hybrid "
+                 "or --refine");
+        return -1;
+    }
+    if (a->distinct != NULL) {
+        if (cli_parse_real(a->distinct, &deg) != CLI_NUM_OK || !(deg > 0)) {
+            snprintf(err, errlen, "--distinct '%.40s': expected a number of degrees > 0", a->distinct);
+            return -1;
+        }
+        a->sol.distinct = swarmik_deg2rad((swarmik_real)deg);
+        a->sol.distinct_m = (swarmik_real)deg;
+    }
+    a->sol.max_solutions = a->solutions;
+    a->sol.aliases = a->aliases;
     return 0;
 }
 
@@ -601,7 +662,7 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         r->max_step = swarmik_deg2rad((swarmik_real)step); /* revolute joints: degrees */
         r->max_step_m = (swarmik_real)step;                 /* prismatic: metres, as --init */
     }
-    if (timing_rules(a, hybrid, err, errlen) != 0)
+    if (timing_rules(a, hybrid, err, errlen) != 0 || solution_rules(a, refines, err, errlen) != 0)
         return -1;
     r->start.has_start = starts;
     r->start.prefer = p;

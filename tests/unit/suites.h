@@ -19,6 +19,7 @@ Suite *model_suite(void);
 Suite *solver_suite(void);
 Suite *pose_suite(void);
 Suite *paths_suite(void);
+Suite *solutions_suite(void);
 Suite *session_suite(void);
 Suite *orient_suite(void);
 

@@ -35,6 +35,7 @@ int main(void)
     srunner_add_suite(sr, solver_suite());
     srunner_add_suite(sr, pose_suite());
     srunner_add_suite(sr, paths_suite());
+    srunner_add_suite(sr, solutions_suite());
     srunner_add_suite(sr, session_suite());
     srunner_add_suite(sr, orient_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);

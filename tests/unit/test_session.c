@@ -274,7 +274,8 @@ START_TEST(test_timed_too_fast)
     swarmik_ik_request req;
     swarmik_config_fault fault = {NULL, NULL};
     const swarmik_ik_result *r;
-    swarmik_real q0[3] = {SWARMIK_R(0.2), SWARMIK_R(0.3), SWARMIK_R(0.4)}, q1[3];
+    const swarmik_real q0[3] = {SWARMIK_R(0.2), SWARMIK_R(0.3), SWARMIK_R(0.4)};
+    swarmik_real q1[3];
     int j;
     memset(&def, 0, sizeof def);
     def.n = 3;

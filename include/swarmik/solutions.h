@@ -1,0 +1,123 @@
+/*
+ * swarmik/solutions.h - every solution of one target: a table of distinct answers.
+ *
+ * A 6-DOF arm has up to 8 isolated solutions of a pose (elbow up or down,
+ * wrist flipped or not, shoulder left or right), and more where a joint
+ * spans more than a turn (its aliases, q + 2 pi k); a redundant arm has a
+ * family of them.  A solution set solves one IK request (session.h) many
+ * times and keeps the answers within the tolerances that are distinct:
+ *
+ *   static swarmik_solutions set;          large (a session): static
+ *   swarmik_solutions_config cfg;
+ *   swarmik_solutions_config_default(&cfg);
+ *   cfg.max_solutions = 8;
+ *   if (swarmik_solutions_init(&set, &robot, &req, &cfg) == SWARMIK_OK)
+ *       while (swarmik_solutions_step(&set) == SWARMIK_OK) ;   one solver step a call
+ *   for (k = 0; k < swarmik_solutions_count(&set); k++)
+ *       r = swarmik_solutions_get(&set, k);   the k-th answer, judged (session.h)
+ *
+ * The rules:
+ *  - solve 1 is the request itself (its seed, start and preference: the
+ *    answer a single solve gives); the later ones have no preference, no
+ *    max_step and no dt.  Each answer found is a start for more: the
+ *    refinement alone (hybrid.max_attempts 1) from it with one revolute
+ *    joint negated or turned by half a turn, for every joint (the other
+ *    branches of a 6-DOF arm lie a few such changes away); when none is
+ *    left, a cold solve (no start) with the seed
+ *    swarmik_seed_derive(req->seed, c) for its c-th cold solve;
+ *  - an answer joins the table when its verdict is ok and it is distinct
+ *    from every answer there: some joint differs by at least distinct (rad,
+ *    measured modulo 2 pi for a revolute joint unless aliases is 1) or
+ *    distinct_m (m, a prismatic joint);
+ *  - aliases 1: each new answer's aliases within the limits (revolute
+ *    joints moved by whole turns) join the table too, as distinct answers;
+ *  - the solves stop once the table holds max_solutions answers, after
+ *    patience cold solves in a row added none, or after max_solves cold
+ *    solves (the warm ones are bounded by the table: 2 n per answer);
+ *  - order: nearest to the start first (the largest joint change, as
+ *    result.step) when the request has a start and prefers NEAREST, else
+ *    in the order found (the request's own answer first);
+ *  - no ok answer at all: the table holds the solve with the least
+ *    objective value (its verdict says why), so there is always one.
+ * Redundant arms get answers from different seeds, which spread over the
+ * family only as the seeds do: no farthest-point sampling is made.
+ */
+#ifndef SWARMIK_SOLUTIONS_H
+#define SWARMIK_SOLUTIONS_H
+
+#include "swarmik/session.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* How distinct answers must be by default: 10 degrees (in rad), or 10 m for a prismatic joint. */
+#define SWARMIK_SOLUTIONS_DISTINCT 0.17453292519943295
+#define SWARMIK_SOLUTIONS_DISTINCT_M 10.0
+
+typedef struct swarmik_solutions_config {
+    int max_solutions;      /* 1..SWARMIK_MAX_SOLUTIONS; default SWARMIK_MAX_SOLUTIONS */
+    swarmik_real distinct;  /* > 0, rad: a revolute joint's least difference; default 10 deg */
+    swarmik_real distinct_m; /* > 0, m: a prismatic joint's; default 10 (the CLI's one number) */
+    int aliases;            /* 1: whole turns apart are distinct, and aliases are listed;
+                               0 (default): answers are compared modulo 2 pi */
+    long max_solves;        /* cold solves: 1..SWARMIK_MAX_ITERATIONS; default 64 */
+    long patience;          /* 1..SWARMIK_MAX_ITERATIONS: stop after this many cold solves
+                               in a row added nothing; default 24 */
+} swarmik_solutions_config;
+
+void swarmik_solutions_config_default(swarmik_solutions_config *cfg);
+
+/* SWARMIK_OK or SWARMIK_EINVAL, with the field and its rule in fault (may be NULL). */
+swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cfg,
+                                              swarmik_config_fault *fault);
+
+/*
+ * The state, caller-owned.  Large (a session, a copy of the request and
+ * SWARMIK_MAX_SOLUTIONS results; sizeof tells): static or pooled memory.
+ * The robot is kept by pointer.
+ */
+typedef struct swarmik_solutions {
+    const swarmik_robot *robot;
+    swarmik_ik_request req;            /* the request; each solve sets its seed and start */
+    swarmik_solutions_config cfg;
+    int count;                         /* answers in table */
+    int nearest;                       /* 1: ordered by the change from the start */
+    swarmik_ik_result table[SWARMIK_MAX_SOLUTIONS];
+    swarmik_ik_result fallback;        /* the least objective value so far (no ok answer) */
+    long solves, misses;               /* solves finished; cold ones in a row adding nothing */
+    long cold;                         /* cold solves started */
+    int from, variant, warm;           /* the next warm start's answer and variant; 1: warm */
+    int phase;                         /* 0 not initialised, 1 running, 2 finished */
+    swarmik_ik_session session;        /* the current solve */
+} swarmik_solutions;
+
+/*
+ * Set up the solves of req for robot (kept by pointer).  The errors of the
+ * config check and of swarmik_ik_session_init for the request.
+ */
+swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot *robot,
+                                      const swarmik_ik_request *req,
+                                      const swarmik_solutions_config *cfg);
+
+/*
+ * One step of the current solve (session.h); a solve's last step also
+ * files its answer.  SWARMIK_OK: more to do; SWARMIK_DONE: the table is
+ * final; SWARMIK_EINVAL for NULL or a state whose init failed.
+ */
+swarmik_status swarmik_solutions_step(swarmik_solutions *s);
+
+/* Steps until done: SWARMIK_DONE, or the error of a step. */
+swarmik_status swarmik_solutions_run(swarmik_solutions *s);
+
+/* The answers once done (at least 1); 0 for NULL or a set not finished. */
+int swarmik_solutions_count(const swarmik_solutions *s);
+
+/* Answer k (0: the first by the order above), or NULL when k is out of range. */
+const swarmik_ik_result *swarmik_solutions_get(const swarmik_solutions *s, int k);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* SWARMIK_SOLUTIONS_H */

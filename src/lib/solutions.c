@@ -1,0 +1,282 @@
+/* solutions.c - the distinct answers of one IK request (solutions.h). */
+#include <stddef.h>
+#include "swarmik/solutions.h"
+#include "rmath.h"
+#include "solver_internal.h"
+
+/* Whole turns tried per joint for aliases: more than any +-2 pi joint has within its limits. */
+#define ALIAS_TURNS 2
+
+void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
+{
+    cfg->max_solutions = SWARMIK_MAX_SOLUTIONS;
+    cfg->distinct = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT);
+    cfg->distinct_m = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT_M);
+    cfg->aliases = 0;
+    /* Measured on 200 random UR5 poses against the closed form (tests/cli/solutions.sh's
+     * way): 24 cold solves in a row without a new answer find every branch of 199 (12:
+     * 193, 6: 177) at about 4 ms a pose; at most 64 cold solves. */
+    cfg->max_solves = 64;
+    cfg->patience = 24;
+}
+
+swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cfg,
+                                              swarmik_config_fault *fault)
+{
+    if (cfg == NULL)
+        return swarmik_fault(fault, NULL, "a configuration", SWARMIK_EINVAL);
+    if (cfg->max_solutions < 1 || cfg->max_solutions > SWARMIK_MAX_SOLUTIONS)
+        return swarmik_fault(fault, "max_solutions", "1..SWARMIK_MAX_SOLUTIONS", SWARMIK_EINVAL);
+    if (!r_finite(cfg->distinct) || !(cfg->distinct > 0))
+        return swarmik_fault(fault, "distinct", "a finite number > 0", SWARMIK_EINVAL);
+    if (!r_finite(cfg->distinct_m) || !(cfg->distinct_m > 0))
+        return swarmik_fault(fault, "distinct_m", "a finite number > 0", SWARMIK_EINVAL);
+    if (cfg->aliases != 0 && cfg->aliases != 1)
+        return swarmik_fault(fault, "aliases", "0 or 1", SWARMIK_EINVAL);
+    if (cfg->max_solves < 1 || cfg->max_solves > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "max_solves", SWARMIK_RULE_COUNT(1, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    if (cfg->patience < 1 || cfg->patience > SWARMIK_MAX_ITERATIONS)
+        return swarmik_fault(fault, "patience", SWARMIK_RULE_COUNT(1, SWARMIK_MAX_ITERATIONS),
+                             SWARMIK_EINVAL);
+    return SWARMIK_OK;
+}
+
+/*
+ * The next warm start: answer `from` of the table with revolute joint j
+ * negated (variant 2j) or turned by half a turn (2j + 1), from the cursor;
+ * 1 and the start in q, or 0 when every answer's variants were tried.
+ */
+static int next_variant(swarmik_solutions *s, swarmik_real q[])
+{
+    const swarmik_robot *robot = s->robot;
+    int j;
+    for (; s->from < s->count; s->from++, s->variant = 0) {
+        for (; s->variant < 2 * robot->n; s->variant++) {
+            int k = s->variant / 2;
+            if (robot->kind[k] & SWARMIK_JOINT_PRISMATIC)
+                continue;
+            for (j = 0; j < robot->n; j++)
+                q[j] = s->table[s->from].q[j];
+            q[k] = s->variant % 2 == 0 ? -q[k] : q[k] + (q[k] > 0 ? -R_PI : R_PI);
+            s->variant++;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/*
+ * The next solve: the request itself first; then a refinement from a
+ * variant of an answer found (the other branches of a 6-DOF arm lie a
+ * joint's sign or half turn away), else a cold solve from a derived seed.
+ */
+static swarmik_status start_solve(swarmik_solutions *s)
+{
+    swarmik_ik_request req = s->req;
+    s->warm = 0;
+    if (s->solves > 0) {
+        req.start.prefer = SWARMIK_PREFER_NONE;
+        req.max_step = 0;
+        req.dt = 0;
+        s->warm = next_variant(s, req.start.q);
+        req.start.has_start = s->warm;
+        if (s->warm)
+            req.hybrid.max_attempts = 1; /* the refinement from the start alone */
+        else
+            req.seed = swarmik_seed_derive(s->req.seed, (uint64_t)++s->cold);
+    }
+    return swarmik_ik_session_init(&s->session, s->robot, &req);
+}
+
+swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot *robot,
+                                      const swarmik_ik_request *req,
+                                      const swarmik_solutions_config *cfg)
+{
+    swarmik_status st;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    s->phase = 0;
+    if (robot == NULL || req == NULL)
+        return SWARMIK_EINVAL;
+    st = swarmik_solutions_config_check(cfg, NULL);
+    if (st != SWARMIK_OK)
+        return st;
+    s->robot = robot;
+    s->req = *req;
+    s->cfg = *cfg;
+    s->count = 0;
+    s->nearest = req->start.has_start && req->start.prefer == SWARMIK_PREFER_NEAREST;
+    s->fallback.n = 0;
+    s->solves = 0;
+    s->misses = 0;
+    s->cold = 0;
+    s->from = 0;
+    s->variant = 0;
+    s->warm = 0;
+    st = start_solve(s);
+    if (st == SWARMIK_OK)
+        s->phase = 1;
+    return st;
+}
+
+/* |a - b| as the comparison measures it: modulo a turn for a revolute joint without aliases. */
+static swarmik_real joint_difference(const swarmik_solutions *s, int j, swarmik_real a,
+                                     swarmik_real b)
+{
+    swarmik_real d = r_fabs(a - b), turn = 2 * R_PI;
+    if (s->cfg.aliases || (s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC))
+        return d;
+    /* the joint values lie within limits of finite width: a few whole turns at most */
+    d -= turn * (swarmik_real)(long)(d / turn);
+    return d > R_PI ? turn - d : d;
+}
+
+/* Whether q is distinct from every answer in the table. */
+static int distinct(const swarmik_solutions *s, const swarmik_real q[])
+{
+    int k, j;
+    for (k = 0; k < s->count; k++) {
+        int differs = 0;
+        for (j = 0; j < s->robot->n && !differs; j++) {
+            int prismatic = (s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC) != 0;
+            differs = joint_difference(s, j, q[j], s->table[k].q[j]) >=
+                      (prismatic ? s->cfg.distinct_m : s->cfg.distinct);
+        }
+        if (!differs)
+            return 0;
+    }
+    return 1;
+}
+
+/* r into the table when it is distinct and there is room: 1 added, 0 not. */
+static int add(swarmik_solutions *s, const swarmik_ik_result *r)
+{
+    if (s->count >= s->cfg.max_solutions || !distinct(s, r->q))
+        return 0;
+    s->table[s->count++] = *r;
+    return 1;
+}
+
+/*
+ * The aliases of r within the limits: each revolute joint moved by -ALIAS_TURNS..
+ * ALIAS_TURNS whole turns, every combination (a mixed-radix count), as answers of
+ * their own (the same tool pose; the change from the start recomputed).  1 when any
+ * was added.
+ */
+static int add_aliases(swarmik_solutions *s, const swarmik_ik_result *r)
+{
+    const int radix = 2 * ALIAS_TURNS + 1;
+    const swarmik_robot *robot = s->robot;
+    int digit[SWARMIK_MAX_JOINTS], j, added = 0;
+    long combo, combos = 1;
+    swarmik_ik_result a = *r;
+    for (j = 0; j < robot->n; j++) {
+        digit[j] = 0;
+        /* joints whose limits are narrower than a turn have no alias: one digit value */
+        if (!(robot->kind[j] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED)) &&
+            robot->joint[j].qmax - robot->joint[j].qmin > 2 * R_PI && combos < 1000000L)
+            combos *= radix;
+    }
+    for (combo = 1; combo < combos && s->count < s->cfg.max_solutions; combo++) {
+        int ok = 1;
+        for (j = 0; j < robot->n; j++) { /* the next combination */
+            if (robot->kind[j] & (SWARMIK_JOINT_PRISMATIC | SWARMIK_JOINT_UNLIMITED) ||
+                !(robot->joint[j].qmax - robot->joint[j].qmin > 2 * R_PI))
+                continue;
+            if (++digit[j] < radix)
+                break;
+            digit[j] = 0;
+        }
+        for (j = 0; j < robot->n; j++) {
+            a.q[j] = r->q[j] + 2 * R_PI * (swarmik_real)(digit[j] - ALIAS_TURNS);
+            ok &= a.q[j] >= robot->joint[j].qmin && a.q[j] <= robot->joint[j].qmax;
+        }
+        if (!ok)
+            continue;
+        a.step = a.has_start ? swarmik_max_change(a.q, a.start, a.n) : 0;
+        added |= add(s, &a);
+    }
+    return added;
+}
+
+/* The finished solve's answer: filed, and whether to stop. */
+static int file_answer(swarmik_solutions *s)
+{
+    const swarmik_ik_result *r = swarmik_ik_session_result(&s->session);
+    int added = 0;
+    s->solves++;
+    if (r == NULL)
+        return 1;
+    if (r->verdict == SWARMIK_IK_OK) {
+        added = add(s, r);
+        if (added && s->cfg.aliases)
+            (void)add_aliases(s, r);
+    } else if (s->fallback.n == 0 || r->f < s->fallback.f) {
+        s->fallback = *r;
+    }
+    if (!s->warm)
+        s->misses = added ? 0 : s->misses + 1;
+    return s->count >= s->cfg.max_solutions || s->misses >= s->cfg.patience ||
+           s->cold >= s->cfg.max_solves;
+}
+
+/* Nearest first: a stable insertion sort by step (at most SWARMIK_MAX_SOLUTIONS answers). */
+static void order(swarmik_solutions *s)
+{
+    int i, k;
+    for (i = 1; i < s->count && s->nearest; i++) {
+        swarmik_ik_result t = s->table[i];
+        for (k = i; k > 0 && s->table[k - 1].step > t.step; k--)
+            s->table[k] = s->table[k - 1];
+        s->table[k] = t;
+    }
+}
+
+swarmik_status swarmik_solutions_step(swarmik_solutions *s)
+{
+    swarmik_status st;
+    if (s == NULL || s->phase == 0)
+        return SWARMIK_EINVAL;
+    if (s->phase == 2)
+        return SWARMIK_DONE;
+    st = swarmik_ik_session_step(&s->session);
+    if (st != SWARMIK_DONE)
+        return st;
+    if (!file_answer(s)) {
+        st = start_solve(s);
+        return st == SWARMIK_OK ? SWARMIK_OK : st;
+    }
+    if (s->count == 0 && s->fallback.n > 0)
+        s->table[s->count++] = s->fallback;
+    order(s);
+    s->phase = 2;
+    return SWARMIK_DONE;
+}
+
+swarmik_status swarmik_solutions_run(swarmik_solutions *s)
+{
+    swarmik_status st = SWARMIK_OK;
+    long n;
+    if (s == NULL)
+        return SWARMIK_EINVAL;
+    /* at most max_solves solves, each within its own budget (session.h): the guards
+     * only make the bounds visible */
+    for (n = 0; n <= SWARMIK_MAX_ITERATIONS && st == SWARMIK_OK; n++) {
+        long solves = s->solves, guard;
+        for (guard = 0; guard <= SWARMIK_MAX_ITERATIONS + 1 && st == SWARMIK_OK &&
+                        s->solves == solves; guard++)
+            st = swarmik_solutions_step(s);
+    }
+    return st;
+}
+
+int swarmik_solutions_count(const swarmik_solutions *s)
+{
+    return s != NULL && s->phase == 2 ? s->count : 0;
+}
+
+const swarmik_ik_result *swarmik_solutions_get(const swarmik_solutions *s, int k)
+{
+    return s != NULL && s->phase == 2 && k >= 0 && k < s->count ? &s->table[k] : NULL;
+}

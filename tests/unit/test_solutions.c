@@ -1,0 +1,182 @@
+/*
+ * test_solutions.c - the solution set (solutions.h) against answers derived apart.
+ *
+ * A planar two-link arm (links 0.3 m, joints about z) reaches (x, y) with exactly two
+ * answers, elbow up and down: q2 = +-acos((x^2 + y^2 - a1^2 - a2^2) / (2 a1 a2)),
+ * q1 = atan2(y, x) - atan2(a2 sin q2, a1 + a2 cos q2).  With a first joint of +-2 pi,
+ * each answer has one alias a whole turn away.
+ */
+#include <math.h>
+#include <string.h>
+#include "suites.h"
+
+static swarmik_solutions set; /* large: static */
+
+static void two_link(swarmik_robot *robot, double span)
+{
+    swarmik_robot_def def;
+    int j;
+    memset(&def, 0, sizeof def);
+    def.n = 2;
+    for (j = 0; j < 2; j++) {
+        def.joint[j].dh.a = SWARMIK_R(0.3);
+        def.joint[j].dh.qmin = (swarmik_real)(j == 0 ? -span : -3.0);
+        def.joint[j].dh.qmax = (swarmik_real)(j == 0 ? span : 3.0);
+    }
+    ck_assert_int_eq(swarmik_robot_build(robot, &def), SWARMIK_OK);
+}
+
+/* The closed form's answer k (0: elbow one way, 1: the other). */
+static void closed_form(double x, double y, int k, double q[2])
+{
+    double c2 = (x * x + y * y - 0.18) / 0.18;
+    q[1] = (k == 0 ? 1 : -1) * acos(c2);
+    q[0] = atan2(y, x) - atan2(0.3 * sin(q[1]), 0.3 + 0.3 * cos(q[1]));
+}
+
+/* Which closed-form answer r is, modulo whole turns of joint 1 (to 1e-6 rad): 0, 1 or -1. */
+static int which(const swarmik_ik_result *r, double x, double y)
+{
+    int k;
+    for (k = 0; k < 2; k++) {
+        double q[2], d0, d1;
+        closed_form(x, y, k, q);
+        d0 = fmod(fabs((double)r->q[0] - q[0]) + 3.14159265358979323846, 2 * 3.14159265358979323846) -
+             3.14159265358979323846;
+        d1 = (double)r->q[1] - q[1];
+        if (fabs(d0) < 1e-4 && fabs(d1) < 1e-4)
+            return k;
+    }
+    return -1;
+}
+
+static void request(swarmik_ik_request *req, double x, double y)
+{
+    swarmik_ik_request_default(req, SWARMIK_SOLVER_HYBRID);
+    req->position[0] = (swarmik_real)x;
+    req->position[1] = (swarmik_real)y;
+    req->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL) * 10;
+}
+
+START_TEST(test_both_elbows)
+{
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_solutions_config cfg;
+    int seen[2] = {0, 0}, k;
+    two_link(&robot, 3.0);
+    request(&req, 0.4, 0.2);
+    swarmik_solutions_config_default(&cfg);
+    cfg.max_solutions = 4;
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 0); /* not finished */
+    ck_assert_ptr_null(swarmik_solutions_get(&set, 0));
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 2);
+    for (k = 0; k < 2; k++) {
+        const swarmik_ik_result *r = swarmik_solutions_get(&set, k);
+        int w = which(r, 0.4, 0.2);
+        ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+        ck_assert_int_ge(w, 0);
+        seen[w]++;
+    }
+    ck_assert(seen[0] == 1 && seen[1] == 1);
+    ck_assert_ptr_null(swarmik_solutions_get(&set, 2));
+    ck_assert_int_eq(swarmik_solutions_step(&set), SWARMIK_DONE);
+}
+END_TEST
+
+/* Joint 1 spans +-2 pi: with aliases each elbow's answer and its alias, 4 in all. */
+START_TEST(test_aliases)
+{
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_solutions_config cfg;
+    int k, j;
+    two_link(&robot, 2 * 3.14159265358979323846);
+    request(&req, 0.4, 0.2);
+    swarmik_solutions_config_default(&cfg);
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 2); /* modulo a turn: the same two */
+    cfg.aliases = 1;
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 4);
+    for (k = 0; k < 4; k++) {
+        const swarmik_ik_result *r = swarmik_solutions_get(&set, k);
+        ck_assert_int_ge(which(r, 0.4, 0.2), 0);
+        ck_assert(swarmik_robot_within_limits(&robot, r->q));
+        for (j = 0; j < k; j++) /* pairwise a joint apart by >= 10 degrees, no modulo */
+            ck_assert(fabs((double)(r->q[0] - swarmik_solutions_get(&set, j)->q[0])) >= 0.17 ||
+                      fabs((double)(r->q[1] - swarmik_solutions_get(&set, j)->q[1])) >= 0.17);
+    }
+    cfg.max_solutions = 3; /* a table of 3: the fourth is left out */
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 3);
+}
+END_TEST
+
+/* Beyond reach: no answer is ok; the best one is the table's only entry, with its verdict. */
+START_TEST(test_unreachable_keeps_the_best)
+{
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_solutions_config cfg;
+    const swarmik_ik_result *r;
+    two_link(&robot, 3.0);
+    request(&req, 0.8, 0.0);
+    swarmik_solutions_config_default(&cfg);
+    cfg.patience = 2;
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 1);
+    r = swarmik_solutions_get(&set, 0);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_UNREACHABLE);
+    ck_near(r->error, 0.2, 1e-6); /* stretched out: 0.6 m of the 0.8 */
+}
+END_TEST
+
+START_TEST(test_config_checks)
+{
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_solutions_config cfg;
+    swarmik_config_fault fault = {NULL, NULL};
+    two_link(&robot, 3.0);
+    request(&req, 0.4, 0.2);
+    swarmik_solutions_config_default(&cfg);
+    ck_assert_int_eq(swarmik_solutions_config_check(&cfg, &fault), SWARMIK_OK);
+    cfg.max_solutions = SWARMIK_MAX_SOLUTIONS + 1;
+    ck_assert_int_eq(swarmik_solutions_config_check(&cfg, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "max_solutions");
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_solutions_step(&set), SWARMIK_EINVAL);
+    swarmik_solutions_config_default(&cfg);
+    cfg.distinct = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_solutions_config_check(&cfg, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "distinct");
+    swarmik_solutions_config_default(&cfg);
+    cfg.patience = 0;
+    ck_assert_int_eq(swarmik_solutions_config_check(&cfg, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "patience");
+    ck_assert_int_eq(swarmik_solutions_config_check(NULL, &fault), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_solutions_init(NULL, &robot, &req, &cfg), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_solutions_run(NULL), SWARMIK_EINVAL);
+    ck_assert_int_eq(swarmik_solutions_count(NULL), 0);
+    ck_assert_ptr_null(swarmik_solutions_get(NULL, 0));
+}
+END_TEST
+
+Suite *solutions_suite(void)
+{
+    Suite *s = suite_create("solutions");
+    TCase *tc = tcase_create("sets");
+    tcase_add_test(tc, test_both_elbows);
+    tcase_add_test(tc, test_aliases);
+    tcase_add_test(tc, test_unreachable_keeps_the_best);
+    tcase_add_test(tc, test_config_checks);
+    suite_add_tcase(s, tc);
+    return s;
+}
