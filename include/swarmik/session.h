@@ -21,11 +21,10 @@
  *    restarts); ABC, PSO and GABC run their whole budget, as the paper does,
  *    unless stop_at_tol is 1.  The stop value is the objective value at
  *    which both tolerances hold (swarmik_ik_objective_tol);
- *  - pose and axis targets with the hybrid: each attempt starts from the
- *    swarm's initial population (hybrid.swarm.max_cycles is set to 0: in
- *    6-D a cycle costs more than it finds) and refines for up to 200
- *    iterations (hybrid.refine.max_iterations is set to 200: near a wrist
- *    singularity Levenberg-Marquardt converges linearly);
+ *  - pose and axis targets with the hybrid: each attempt refines for up to
+ *    200 iterations (hybrid.refine.max_iterations is set to 200: near a
+ *    wrist singularity Levenberg-Marquardt converges linearly; a converging
+ *    attempt stops at the tolerance, a stuck one at the damping limit);
  *  - a start is taken into the joint limits: a joint with limits is clamped
  *    to them, a continuous joint (SWARMIK_JOINT_UNLIMITED) is wrapped into
  *    -pi..pi (the same angle, never clamped);

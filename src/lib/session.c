@@ -65,10 +65,8 @@ static void solver_config(const swarmik_ik_request *req, swarmik_real stop, int 
     case SWARMIK_SOLVER_HYBRID:
         cfg->u.hybrid = req->hybrid;
         cfg->u.hybrid.tol = stop; /* its budget is one of restarts: it always stops */
-        if (pose) {
-            cfg->u.hybrid.swarm.max_cycles = 0;
+        if (pose) /* near a wrist singularity LM converges linearly: give it room */
             cfg->u.hybrid.refine.max_iterations = POSE_REFINE_ITERATIONS;
-        }
         cfg->u.hybrid.max_step = req->start.has_start ? req->max_step : 0;
         cfg->u.hybrid.max_steps = req->start.has_start ? bounds : NULL;
         break;
