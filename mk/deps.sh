@@ -10,6 +10,9 @@
 #   riscv     gcc-riscv64-unknown-elf (the RISC-V build of firmware-test; optional)
 #   parallel  parallel               (GNU parallel: the docs' sharding, its check
 #                                    in make test; optional)
+#   ssh       openssh-server openssh-client rsync parallel
+#                                    (the many-machine reach test over ssh to
+#                                    127.0.0.1 in make test; optional)
 #   fuzz      clang libclang-rt-14-dev (make fuzz; optional)
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
@@ -39,6 +42,8 @@ info() {
               probe='command -v riscv64-unknown-elf-gcc' ;;
     parallel) pkgs="parallel"; why="GNU parallel, for the sharding check"
               probe='parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
+    ssh)      pkgs="openssh-server openssh-client rsync parallel"; why="the reach map over ssh (GNU parallel -S)"
+              probe='test -x /usr/sbin/sshd && command -v ssh && command -v rsync && parallel --version 2>/dev/null | grep -q "GNU parallel"' ;;
     firmware) pkgs="gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm"
               why="the Cortex-M4F image and its QEMU run"
               probe='command -v arm-none-eabi-gcc && command -v qemu-system-arm' ;;
@@ -93,7 +98,7 @@ if [ "$group" = plan ]; then
     done
     exit 0
 fi
-info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2; }
+info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, ssh, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2; }
 
 present "$group" && exit 0
 if absent "$group"; then

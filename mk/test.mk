@@ -52,6 +52,7 @@ test-all: firmware-test    # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run
 test-all: simd-test        # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 test-all: layout-test      # below: each folder includes only what its room may (tests/layout)
 test-all: docs-test        # below: every example of README.md and docs/ as pasted (tests/docs)
+test-all: reach-ssh-test   # mk/cli.mk: a reach map over ssh to two hosts on 127.0.0.1 with GNU parallel
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------
@@ -61,8 +62,10 @@ check-one: cxx-test          # below: a C++ program on the headers and the libra
 check-one: cli-test          # mk/cli.mk: tests/cli/run.sh drives the binary
 check-one: golden-test       # mk/cli.mk: answers bit-identical to tests/golden
 check-one: paths-test        # mk/cli.mk: tests/cli/paths.sh, warm starts and continuity
+check-one: solutions-test    # mk/cli.mk: tests/cli/solutions.sh, --solutions vs a closed form
 check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
 check-one: pose-cli-test     # mk/cli.mk: pose and tool-axis targets (tests/cli/pose.sh)
+check-one: reach-cli-test    # mk/cli.mk: reachability maps (tests/cli/reach.sh)
 check-one: demo-test         # mk/demo.mk: a small make demo run
 check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
 check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)

@@ -39,11 +39,14 @@
 /*
  * Read a URDF from fp, whose first len bytes (blanks) were already read into
  * prefix, after line0 more lines of blanks (skipped: messages count them).
- * base and tip may be NULL (the defaults).  Returns 0, or CLI_EXIT_DATAERR
- * after a message (robot->n is then 0), or CLI_EXIT_OSERR (out of memory).
+ * base and tip may be NULL (the defaults).  vmax (NULL: not wanted) gets
+ * each joint's <limit velocity> (rad/s, m/s), 0 where it is not stated or
+ * not > 0.  Returns 0, or CLI_EXIT_DATAERR after a message (robot->n is then
+ * 0), or CLI_EXIT_OSERR (out of memory).
  * Built with URDF=0 (no expat): always CLI_EXIT_DATAERR with a message.
  */
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
-                  long line0, const char *base, const char *tip, swarmik_robot *robot);
+                  long line0, const char *base, const char *tip, swarmik_robot *robot,
+                  swarmik_real vmax[]);
 
 #endif
