@@ -21,8 +21,8 @@
  *    answer a single solve gives); the later ones have no preference, no
  *    max_step and no dt.  Each answer found is a start for more: the
  *    refinement alone (hybrid.max_attempts 1) from it with one revolute
- *    joint negated or turned by half a turn, for every joint (the other
- *    branches of a 6-DOF arm lie a few such changes away); when none is
+ *    joint turned by half a turn, for every joint (the other branches of a
+ *    6-DOF arm lie a few such turns away); when none is
  *    left, a cold solve (no start) with the seed
  *    swarmik_seed_derive(req->seed, c) for its c-th cold solve;
  *  - an answer joins the table when its verdict is ok and it is distinct
@@ -33,7 +33,7 @@
  *    joints moved by whole turns) join the table too, as distinct answers;
  *  - the solves stop once the table holds max_solutions answers, after
  *    patience cold solves in a row added none, or after max_solves cold
- *    solves (the warm ones are bounded by the table: 2 n per answer);
+ *    solves (the warm ones are bounded by the table: n per answer);
  *  - order: nearest to the start first (the largest joint change, as
  *    result.step) when the request has a start and prefers NEAREST, else
  *    in the order found (the request's own answer first);

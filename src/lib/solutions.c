@@ -13,9 +13,9 @@ void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
     cfg->distinct = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT);
     cfg->distinct_m = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT_M);
     cfg->aliases = 0;
-    /* Measured on 200 random UR5 poses against the closed form (tests/cli/solutions.sh's
-     * way): 24 cold solves in a row without a new answer find every branch of 199 (12:
-     * 193, 6: 177) at about 4 ms a pose; at most 64 cold solves. */
+    /* Measured on 1000 random UR5 poses against the closed form (tests/cli/solutions.sh's
+     * way): 24 cold solves in a row without a new answer find every branch of 998 of
+     * them (16: 994; negated joints as the variants instead: 988); at most 64. */
     cfg->max_solves = 64;
     cfg->patience = 24;
 }
@@ -43,22 +43,22 @@ swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cf
 }
 
 /*
- * The next warm start: answer `from` of the table with revolute joint j
- * negated (variant 2j) or turned by half a turn (2j + 1), from the cursor;
- * 1 and the start in q, or 0 when every answer's variants were tried.
+ * The next warm start: answer `from` of the table with revolute joint k
+ * turned by half a turn (variant k), from the cursor; 1 and the start in q,
+ * or 0 when every answer's variants were tried.
  */
 static int next_variant(swarmik_solutions *s, swarmik_real q[])
 {
     const swarmik_robot *robot = s->robot;
     int j;
     for (; s->from < s->count; s->from++, s->variant = 0) {
-        for (; s->variant < 2 * robot->n; s->variant++) {
-            int k = s->variant / 2;
+        for (; s->variant < robot->n; s->variant++) {
+            int k = s->variant;
             if (robot->kind[k] & SWARMIK_JOINT_PRISMATIC)
                 continue;
             for (j = 0; j < robot->n; j++)
                 q[j] = s->table[s->from].q[j];
-            q[k] = s->variant % 2 == 0 ? -q[k] : q[k] + (q[k] > 0 ? -R_PI : R_PI);
+            q[k] += q[k] > 0 ? -R_PI : R_PI; /* the session takes it into the limits */
             s->variant++;
             return 1;
         }
@@ -68,8 +68,8 @@ static int next_variant(swarmik_solutions *s, swarmik_real q[])
 
 /*
  * The next solve: the request itself first; then a refinement from a
- * variant of an answer found (the other branches of a 6-DOF arm lie a
- * joint's sign or half turn away), else a cold solve from a derived seed.
+ * variant of an answer found (the other branches of a 6-DOF arm lie a few
+ * half turns away), else a cold solve from a derived seed.
  */
 static swarmik_status start_solve(swarmik_solutions *s)
 {
