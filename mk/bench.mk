@@ -152,6 +152,13 @@ bench-cli-ref: $(CLI) $(WALLTIME)
 bench-readme: bench
 	sh mk/readme_perf.sh $(BUILD) docs/performance.md
 
+# make bench-solutions (part of make bench): solve --solutions 16 on the UR5 (against the
+# closed form), the IRB 2400 and the iiwa 14, and timed 1 kHz paths (mk/bench_solutions.sh).
+.PHONY: bench-solutions
+bench: bench-solutions
+bench-solutions: $(CLI) $(WALLTIME)
+	@sh mk/bench_solutions.sh $(CLI) $(WALLTIME) $(BENCH_TARGETS)
+
 # make bench-paths (part of make bench): warm starts on a smooth joint path of
 # BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
 .PHONY: bench-paths

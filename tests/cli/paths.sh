@@ -230,7 +230,8 @@ check "270 wrapped to -90: ok, no move" "$(awk -F, 'NR == 1 { for (i = 1; i <= N
 # The paper's arm with a vmax column (degrees/s).  The smooth path above moves a joint by at most
 # GEN (~0.63) degrees a row: at 0.01 s a row, at most ~63 degrees/s, within every limit here.
 VMAX="70,75,80,85,90,95,100"
-{ echo "a,alpha,d,theta,min,max,vmax"; grep -v '^#' "$ARM" | sed 1d | paste -d, - "$(printf '%s\n' $(echo "$VMAX" | tr , ' ') >"$T/vm"; echo "$T/vm")"; } >"$T/varm.csv"
+echo "$VMAX" | tr , '\n' >"$T/vm"
+{ echo "a,alpha,d,theta,min,max,vmax"; grep -v '^#' "$ARM" | sed 1d | paste -d, - "$T/vm"; } >"$T/varm.csv"
 # ratios FILE DT: per row, the largest |q_j - start_j| / (vmax_j DT) from the printed angles (the
 # start: the previous answer, the first row's --init) against the printed speed_ratio and status
 ratios() {
