@@ -258,13 +258,14 @@ static void grid_step(reach_grid *g, double step)
     g->step = step;
     g->m = step;
     g->scale = 0;
-    for (d = 0; d <= 9; d++, scale *= 10) {
+    for (d = 0; d <= 9; d++) {
         double m = floor(step * scale + 0.5);
         if (m >= 1 && m < 9007199254740992.0 && m / scale == step) {
             g->m = m;
             g->scale = scale;
             return;
         }
+        scale *= 10;
     }
 }
 
