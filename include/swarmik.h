@@ -20,6 +20,7 @@
 #include "swarmik/ik.h"
 #include "swarmik/refine.h"
 #include "swarmik/session.h"
+#include "swarmik/collision.h"
 #include "swarmik/testfn.h"
 #include "swarmik/orient.h"
 

@@ -12,6 +12,7 @@
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
 #                                    (the KDL check of URDF chains in make test; optional)
+#   fcl       libfcl-dev g++         (the FCL check of collision distances in make test; optional)
 #   analyze   cppcheck clang-tidy    (make analyze; optional)
 #   memcheck  valgrind               (make memcheck; optional)
 #
@@ -33,9 +34,10 @@ fuzz)     pkgs="clang libclang-rt-14-dev"; probe='echo "int LLVMFuzzerTestOneInp
 bench)    pkgs="liborocos-kdl-dev g++";   probe='pkg-config --exists orocos-kdl' ;;
 kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
           probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
+fcl)      pkgs="libfcl-dev g++";         probe='pkg-config --exists fcl && command -v g++' ;;
 analyze)  pkgs="cppcheck clang-tidy";    probe='command -v cppcheck && command -v clang-tidy' ;;
 memcheck) pkgs="valgrind";              probe='command -v valgrind' ;;
-*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2 ;;
+*) echo "deps.sh: unknown group '$group' (test, plots, firmware, riscv, parallel, fuzz, bench, kdl, fcl, analyze, memcheck)" >&2; exit 2 ;;
 esac
 
 sh -c "$probe" >/dev/null 2>&1 && exit 0

@@ -31,6 +31,7 @@ test: firmware-test        # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run
 test: simd-test            # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 test: layout-test          # below: each folder includes only what its room may (tests/layout)
 test: docs-test            # below: every example of README.md and docs/ as pasted (tests/docs)
+test: fcl-test             # below: collision distances against FCL (tests/fcl; double)
 #     install-test         # below: run by the recipe above, after both precisions
 
 # --- per precision (check-one) -------------------------------------------------
@@ -60,6 +61,13 @@ docs-test:
 	@sh tests/docs/run.sh . $(O)/swarmik '$(CC)'
 
 # SWARMIK_CLI: the session suite runs the binary as the independent side.
+# The collision module's distances against FCL, in double whatever REAL this make has.
+.PHONY: fcl-test
+fcl-test:
+	@$(MAKE) -s --no-print-directory REAL=double lib
+	@sh mk/deps.sh fcl >/dev/null || true
+	@sh tests/fcl/run.sh '$(CXX)' $(O)/libswarmik.a $(O)/include $(O)/fcl/check
+
 unit-test: $(UNIT) $(CLI)
 	SWARMIK_CLI=$(CLI) $(UNIT)
 

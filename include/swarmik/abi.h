@@ -29,6 +29,16 @@
                                              SWARMIK_MAX_POP, SWARMIK_ABC_INCREMENTAL)
 
 /* The public functions (include/swarmik/). */
+#define swarmik_collision_init SWARMIK_ABI(swarmik_collision_init)
+#define swarmik_collision_add_sphere SWARMIK_ABI(swarmik_collision_add_sphere)
+#define swarmik_obstacle_sphere SWARMIK_ABI(swarmik_obstacle_sphere)
+#define swarmik_obstacle_capsule SWARMIK_ABI(swarmik_obstacle_capsule)
+#define swarmik_obstacle_box SWARMIK_ABI(swarmik_obstacle_box)
+#define swarmik_collision_add_obstacle SWARMIK_ABI(swarmik_collision_add_obstacle)
+#define swarmik_collision_ignore SWARMIK_ABI(swarmik_collision_ignore)
+#define swarmik_collision_check SWARMIK_ABI(swarmik_collision_check)
+#define swarmik_obstacle_distance SWARMIK_ABI(swarmik_obstacle_distance)
+#define swarmik_collision_clearance SWARMIK_ABI(swarmik_collision_clearance)
 #define swarmik_abc_config_check SWARMIK_ABI(swarmik_abc_config_check)
 #define swarmik_abc_config_default SWARMIK_ABI(swarmik_abc_config_default)
 #define swarmik_abc_init SWARMIK_ABI(swarmik_abc_init)

@@ -73,6 +73,18 @@
 #ifndef SWARMIK_ABC_INCREMENTAL
 #define SWARMIK_ABC_INCREMENTAL SWARMIK_BUILD_ABC_INCREMENTAL
 #endif
+#if defined(SWARMIK_MAX_SPHERES) && SWARMIK_MAX_SPHERES != SWARMIK_BUILD_MAX_SPHERES
+#error "swarmik: SWARMIK_MAX_SPHERES differs from the library's (swarmik/build_config.h)"
+#endif
+#if defined(SWARMIK_MAX_OBSTACLES) && SWARMIK_MAX_OBSTACLES != SWARMIK_BUILD_MAX_OBSTACLES
+#error "swarmik: SWARMIK_MAX_OBSTACLES differs from the library's (swarmik/build_config.h)"
+#endif
+#ifndef SWARMIK_MAX_SPHERES
+#define SWARMIK_MAX_SPHERES SWARMIK_BUILD_MAX_SPHERES
+#endif
+#ifndef SWARMIK_MAX_OBSTACLES
+#define SWARMIK_MAX_OBSTACLES SWARMIK_BUILD_MAX_OBSTACLES
+#endif
 #endif /* SWARMIK_BUILD_CONFIGURED */
 
 #if defined(SWARMIK_REAL_FLOAT) && defined(SWARMIK_REAL_DOUBLE)
@@ -115,6 +127,14 @@ typedef double swarmik_real;
 #define SWARMIK_MAX_EVALUATIONS 100000000L
 #endif
 
+/* The collision model (collision.h): spheres fixed to the arm's frames, obstacles. */
+#ifndef SWARMIK_MAX_SPHERES
+#define SWARMIK_MAX_SPHERES 64
+#endif
+#ifndef SWARMIK_MAX_OBSTACLES
+#define SWARMIK_MAX_OBSTACLES 16
+#endif
+
 /* ABC's incremental evaluation cache (abc.h): 0 drops its memory and speed-up. */
 #ifndef SWARMIK_ABC_INCREMENTAL
 #define SWARMIK_ABC_INCREMENTAL 1
@@ -122,6 +142,9 @@ typedef double swarmik_real;
 
 #if SWARMIK_MAX_JOINTS < 1 || SWARMIK_MAX_DIM < 1 || SWARMIK_MAX_POP < 4
 #error "swarmik limits must be positive (SWARMIK_MAX_POP at least 4)"
+#endif
+#if SWARMIK_MAX_SPHERES < 1 || SWARMIK_MAX_OBSTACLES < 1
+#error "swarmik collision limits must be positive (SWARMIK_MAX_SPHERES, SWARMIK_MAX_OBSTACLES)"
 #endif
 #if SWARMIK_MAX_DIM < SWARMIK_MAX_JOINTS
 #error "SWARMIK_MAX_DIM must be at least SWARMIK_MAX_JOINTS"

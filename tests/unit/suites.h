@@ -21,6 +21,7 @@ Suite *pose_suite(void);
 Suite *paths_suite(void);
 Suite *session_suite(void);
 Suite *orient_suite(void);
+Suite *collision_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

@@ -37,6 +37,7 @@ int main(void)
     srunner_add_suite(sr, paths_suite());
     srunner_add_suite(sr, session_suite());
     srunner_add_suite(sr, orient_suite());
+    srunner_add_suite(sr, collision_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);
