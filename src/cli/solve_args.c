@@ -22,7 +22,8 @@ enum {
     OPT_CHI, OPT_WSTART, OPT_WEND, OPT_VMAX, OPT_TOL, OPT_TOL_ROT, OPT_ROT_WEIGHT, OPT_STOP_AT_TOL,
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
-    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP
+    OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -91,6 +92,12 @@ static const solve_option solve_options[] = {
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
     {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
+    {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
+    {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
+    /* solution sets: checked in solution_rules */
+    {{"solutions", 0, 1, OPT_SOLUTIONS}, 0, NULL, NULL},
+    {{"distinct", 0, 1, OPT_DISTINCT}, 0, NULL, NULL},
+    {{"aliases", 0, 0, OPT_ALIASES}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -167,6 +174,26 @@ void cli_help_solve(FILE *out)
             "                       (metres for a prismatic joint) from its start is retried\n"
             "                       from the start's neighbourhood; if still too far,\n"
             "                       status jump (the best answer written)\n"
+            "      --dt SECONDS     hybrid with --follow: a timed path, each row SECONDS\n"
+            "                       after the one before (without --dt, an input column t,\n"
+            "                       seconds increasing within a path, times the rows): each\n"
+            "                       joint moves at most its velocity limit times the step\n"
+            "                       (URDF <limit velocity>, a robot file's vmax column),\n"
+            "                       retried as for --max-step, else status too_fast; the\n"
+            "                       output has a column speed_ratio before status: the\n"
+            "                       largest |dq| / (vmax dt) of the row\n"
+            "      --velocity-scale F  use F times each velocity limit (default 1)\n"
+            "\n"
+            "Solutions (hybrid, or --refine):\n"
+            "      --solutions K    up to K distinct answers per target, one row each, with a\n"
+            "                       column solution (1..k) after id: the first nearest to the\n"
+            "                       start with --prefer nearest, else the single solve's\n"
+            "                       answer first; rows of a target together, ids repeated\n"
+            "      --distinct DEG   answers differ by at least DEG degrees (metres for a\n"
+            "                       prismatic joint) in some joint, angles modulo 360\n"
+            "                       (default 10)\n"
+            "      --aliases        answers a whole turn apart are distinct, and each\n"
+            "                       answer's aliases within the limits are listed\n"
             "      With a start, the output has a column dq_deg before status: the largest\n"
             "      joint change from the row's start (empty for a row without one).\n"
             "\n"
@@ -185,6 +212,8 @@ void cli_help_solve(FILE *out)
             "                       joints: no pose reaches it; solved best-effort anyway\n"
             "        jump           (--max-step) within the tolerance, but a joint moved\n"
             "                       more than --max-step from the row's start\n"
+            "        too_fast       (timed paths) within the tolerance, but a joint moved\n"
+            "                       faster than its velocity limit from the row's start\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
@@ -417,6 +446,16 @@ static int parse_setting(const cli_opts *s, int positive, swarmik_real *out, cha
     return 0;
 }
 
+/* A number of the paths' options (--dt, --velocity-scale): finite and > 0. */
+static int parse_positive(const cli_opts *s, double *out, char *err, size_t errlen)
+{
+    if (cli_parse_real(s->arg, out) != CLI_NUM_OK || !(*out > 0)) {
+        snprintf(err, errlen, "%.30s '%.40s': expected a finite number > 0", s->word, s->arg);
+        return -1;
+    }
+    return 0;
+}
+
 /*
  * PSO options the chosen variant ignores are refused (the output would be the
  * same bytes without them): the inertia weights under constriction, chi
@@ -448,6 +487,7 @@ static int check_variant(const cli_solve_args *a, const char *const value[], cha
 /* The non-tuning options: 0, 1 to stop with rc in *rc, or -1 for a usage error. */
 static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, char *err, size_t errlen)
 {
+    long count;
     switch (id) {
     case OPT_TOL: return parse_setting(s, 0, &a->req.tol, err, errlen);
     case OPT_TOL_ROT: return parse_setting(s, 0, &a->req.tol_rot, err, errlen);
@@ -473,6 +513,18 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_FOLLOW: a->follow = 1; return 0;
     case OPT_PREFER: a->prefer = s->arg; return 0;
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
+    case OPT_DT: return parse_positive(s, &a->dt, err, errlen);
+    case OPT_VSCALE: return parse_positive(s, &a->velocity_scale, err, errlen);
+    case OPT_SOLUTIONS:
+        if (cli_parse_long(s->arg, 1, SWARMIK_MAX_SOLUTIONS, &count) != CLI_NUM_OK) {
+            snprintf(err, errlen, "--solutions '%.40s': expected a whole number from 1 to %d",
+                     s->arg, SWARMIK_MAX_SOLUTIONS);
+            return -1;
+        }
+        a->solutions = (int)count;
+        return 0;
+    case OPT_DISTINCT: a->distinct = s->arg; return 0;
+    case OPT_ALIASES: a->aliases = 1; return 0;
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
     case OPT_VERSION: *rc = CLI_PARSE_VERSION; return 1;
     case CLI_OPT_OPERAND:
@@ -501,6 +553,61 @@ static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t er
         snprintf(err, errlen, "--prefer '%.40s': expected nearest, center or none", arg);
         return -1;
     }
+    return 0;
+}
+
+/*
+ * --dt and --velocity-scale: a timed path is followed (--follow) by the
+ * hybrid (its retries from the start).  The rows set req.dt, the robot's
+ * limits req.vmax (cmd_solve.c).
+ */
+static int timing_rules(const cli_solve_args *a, int hybrid, char *err, size_t errlen)
+{
+    const char *opt = a->dt > 0 ? "--dt" : "--velocity-scale";
+    if (!(a->dt > 0) && !(a->velocity_scale > 0))
+        return 0;
+    if (!a->follow) {
+        snprintf(err, errlen, "%s times a path that --follow follows: give --follow", opt);
+        return -1;
+    }
+    if (!hybrid) {
+        snprintf(err, errlen, "%s needs --solver hybrid (its retries from the start)", opt);
+        return -1;
+    }
+    return 0;
+}
+
+/*
+ * --solutions K, --distinct DEG (degrees for a revolute joint, metres for a
+ * prismatic one) and --aliases into a->sol: answers that are exact need a
+ * refinement (the hybrid, or --refine).
+ */
+static int solution_rules(cli_solve_args *a, int refines, char *err, size_t errlen)
+{
+    double deg;
+    swarmik_solutions_config_default(&a->sol);
+    if (a->solutions == 0) {
+        if (a->distinct != NULL || a->aliases) {
+            snprintf(err, errlen, "%s needs --solutions K", a->aliases ? "--aliases" : "--distinct");
+            return -1;
+        }
+        return 0;
+    }
+    if (!refines) {
+        snprintf(err, errlen, "--solutions: distinct answers are exact ones: use --solver hybrid "
+                 "or --refine");
+        return -1;
+    }
+    if (a->distinct != NULL) {
+        if (cli_parse_real(a->distinct, &deg) != CLI_NUM_OK || !(deg > 0)) {
+            snprintf(err, errlen, "--distinct '%.40s': expected a number of degrees > 0", a->distinct);
+            return -1;
+        }
+        a->sol.distinct = swarmik_deg2rad((swarmik_real)deg);
+        a->sol.distinct_m = (swarmik_real)deg;
+    }
+    a->sol.max_solutions = a->solutions;
+    a->sol.aliases = a->aliases;
     return 0;
 }
 
@@ -555,31 +662,50 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         r->max_step = swarmik_deg2rad((swarmik_real)step); /* revolute joints: degrees */
         r->max_step_m = (swarmik_real)step;                 /* prismatic: metres, as --init */
     }
+    if (timing_rules(a, hybrid, err, errlen) != 0 || solution_rules(a, refines, err, errlen) != 0)
+        return -1;
     r->start.has_start = starts;
     r->start.prefer = p;
     return 0;
 }
 
-int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
+/* The table of solve's options followed by extra's (ended by a zero id) into opts. */
+static void option_table(const cli_solve_extra *extra, cli_option opts[])
 {
-    cli_option opts[N_OPTIONS + 1];
+    int k, m = 0;
+    for (k = 0; k < N_OPTIONS; k++)
+        opts[k] = solve_options[k].opt;
+    for (; extra != NULL && m < CLI_SOLVE_EXTRA_MAX && extra->options[m].id != 0; m++)
+        opts[N_OPTIONS + m] = extra->options[m];
+    opts[N_OPTIONS + m].name = NULL; /* the end of the table */
+    opts[N_OPTIONS + m].short_name = 0;
+    opts[N_OPTIONS + m].has_arg = 0;
+    opts[N_OPTIONS + m].id = 0;
+}
+
+int cli_solve_parse_with(int argc, char **argv, const cli_solve_extra *extra, cli_solve_args *a,
+                         char *err, size_t errlen)
+{
+    cli_option opts[N_OPTIONS + CLI_SOLVE_EXTRA_MAX + 1];
     const char *value[N_OPTIONS];
     cli_opts s;
     int id, k, rc = CLI_PARSE_OK;
     memset(a, 0, sizeof *a);
     a->seed = 1;
     swarmik_ik_request_default(&a->req, SWARMIK_SOLVER_ABC); /* --solver sets req.solver */
-    for (k = 0; k < N_OPTIONS; k++) {
-        opts[k] = solve_options[k].opt;
+    if (extra != NULL && extra->defaults != NULL)
+        extra->defaults(extra->ctx, &a->req);
+    for (k = 0; k < N_OPTIONS; k++)
         value[k] = NULL;
-    }
-    opts[N_OPTIONS].name = NULL; /* the end of the table */
-    opts[N_OPTIONS].short_name = 0;
-    opts[N_OPTIONS].has_arg = 0;
-    opts[N_OPTIONS].id = 0;
+    option_table(extra, opts);
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, opts)) != CLI_OPT_END) {
         const solve_option *o = option_with_id(id);
+        if (extra != NULL && id >= CLI_SOLVE_EXTRA_ID) {
+            if (extra->take(extra->ctx, id, s.word, s.arg, err, errlen) != 0)
+                return CLI_PARSE_USAGE;
+            continue;
+        }
         if (o != NULL && o->tune != NULL) {
             value[o - solve_options] = o->opt.has_arg ? s.arg : ""; /* the last one counts */
             continue;
@@ -595,4 +721,9 @@ int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t 
         check_config(a, value, err, errlen) != 0)
         return CLI_PARSE_USAGE;
     return CLI_PARSE_OK;
+}
+
+int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen)
+{
+    return cli_solve_parse_with(argc, argv, NULL, a, err, errlen);
 }
