@@ -17,6 +17,7 @@
 #   bench     liborocos-kdl-dev g++  (the KDL peer in make bench; optional)
 #   kdl       liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++
 #                                    (the KDL check of URDF chains in make test; optional)
+#   fcl       libfcl-dev g++         (the FCL check of collision distances in make test; optional)
 #   analyze   cppcheck clang-tidy    (make analyze; optional)
 #   memcheck  valgrind               (make memcheck; optional)
 #
@@ -54,6 +55,8 @@ info() {
     kdl)      pkgs="liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev g++"
               why="the check of URDF chains against Orocos KDL (optional; pulls in ROS libraries, boost and cmake)"
               probe='pkg-config --exists orocos-kdl && test -e /usr/include/kdl_parser/kdl_parser.hpp && command -v g++' ;;
+    fcl)      pkgs="libfcl-dev g++"; why="the check of collision distances against FCL"
+              probe='pkg-config --exists fcl && command -v g++' ;;
     analyze)  pkgs="cppcheck clang-tidy"; why="the static analysis"; probe='command -v cppcheck && command -v clang-tidy' ;;
     memcheck) pkgs="valgrind"; why="the valgrind run"; probe='command -v valgrind' ;;
     *) return 1 ;;
@@ -98,7 +101,7 @@ if [ "$group" = plan ]; then
     done
     exit 0
 fi
-info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, ssh, fuzz, bench, kdl, analyze, memcheck)" >&2; exit 2; }
+info "$group" || { echo "deps.sh: unknown group '$group' (test, urdf, plots, firmware, riscv, parallel, ssh, fuzz, bench, kdl, fcl, analyze, memcheck)" >&2; exit 2; }
 
 present "$group" && exit 0
 if absent "$group"; then

@@ -30,7 +30,7 @@ test-all: deps-test registry-test
 # First what make test needs and may install, one line per group, then the
 # required group (the optional ones install or skip in their own suites).
 deps-test:
-	@sh mk/deps.sh plan test kdl
+	@sh mk/deps.sh plan test kdl fcl
 	@sh mk/deps.sh test
 
 # Keeps this file the one list: a suite registered elsewhere fails make test;
@@ -52,6 +52,7 @@ test-all: firmware-test    # mk/firmware.mk: Cortex-M4F heap-free link, QEMU run
 test-all: simd-test        # mk/simd.mk: the SSE2 and microcontroller paths against tests/golden
 test-all: layout-test      # below: each folder includes only what its room may (tests/layout)
 test-all: docs-test        # below: every example of README.md and docs/ as pasted (tests/docs)
+test-all: fcl-test         # below: collision distances against FCL (tests/fcl; double)
 test-all: reach-ssh-test   # mk/cli.mk: a reach map over ssh to two hosts on 127.0.0.1 with GNU parallel
 #     install-test         # below: run by the recipe above, after both precisions
 
@@ -84,6 +85,13 @@ docs-test:
 	@sh tests/docs/run.sh . $(O)/swarmik '$(CC)'
 
 # SWARMIK_CLI: the session suite runs the binary as the independent side.
+# The collision module's distances against FCL, in double whatever REAL this make has.
+.PHONY: fcl-test
+fcl-test:
+	@$(MAKE) -s --no-print-directory REAL=double lib
+	@sh mk/deps.sh fcl >/dev/null || true
+	@sh tests/fcl/run.sh '$(CXX)' $(O)/libswarmik.a $(O)/include $(O)/fcl/check
+
 unit-test: $(UNIT) $(CLI)
 	@SWARMIK_CLI=$(CLI) $(UNIT)
 
