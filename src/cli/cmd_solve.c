@@ -38,13 +38,7 @@ typedef struct solve_run {
     uint64_t id;
     swarmik_ik_request req;   /* the command's request; each row sets its target, start, seed */
     int with_dq;              /* rows have starts: the dq_deg column */
-    int has_init;
-    swarmik_real init[SWARMIK_MAX_JOINTS];  /* --init (radians) */
-    int have_prev;
-    swarmik_real prev[SWARMIK_MAX_JOINTS];  /* --follow: the last answer */
-    char prev_path[CLI_LINE_MAX + 1];       /* and its path value */
-    int timed;                /* a timed path (--dt or a t column): the speed_ratio column */
-    double prev_t, row_t;     /* the t of the last answer and of this row (a t column) */
+    cli_solve_path path;      /* each row's start and time step (solve_rows.h) */
     const char *robot_name;   /* --robot, for messages */
     double flushed;           /* cli_clock when the rows were last handed on (--no-times) */
     double unflushed_s;       /* solving time since then */
@@ -139,7 +133,7 @@ static void write_headers(solve_run *run)
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          !run->with_dq ? "" : run->a->units == CLI_UNITS_RAD ? ",dq_rad" : ",dq_deg",
-                         run->timed ? ",speed_ratio" : "");
+                         run->path.timed ? ",speed_ratio" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -162,7 +156,7 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
         if (r->has_start)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, shown);
     }
-    if (run->timed) {
+    if (run->path.timed) {
         t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
         if (r->has_start && run->req.dt > 0)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, (double)r->speed_ratio);
@@ -252,7 +246,6 @@ static const swarmik_ik_result *solve_set(solve_run *run)
 static int solve_target(solve_run *run)
 {
     const swarmik_ik_result *r;
-    int k;
     if (run->a->solutions > 0) {
         r = solve_set(run);
         if (r == NULL)
@@ -270,81 +263,17 @@ static int solve_target(solve_run *run)
         if (write_answer(run, r, 0) != 0)
             return -1;
     }
-    if (run->a->follow) {
-        for (k = 0; k < run->robot->n; k++)
-            run->prev[k] = r->q[k];
-        run->have_prev = 1;
-        run->prev_t = run->row_t;
-    }
-    return 0;
-}
-
-/*
- * A timed path's step for this row into req.dt: --dt's (with a start), or
- * the row's t less the last answer's (after_prev: the start is that answer;
- * the first row of a path has no step).  0, or -1 after a message.
- */
-static int row_time(solve_run *run, int after_prev)
-{
-    run->req.dt = 0;
-    if (!run->timed)
-        return 0;
-    if (run->cols.t >= 0 && !(run->a->dt > 0)) {
-        if (cli_solve_row_time(&run->cols, &run->t, &run->row_t) != 0)
-            return -1;
-        if (after_prev && !(run->row_t > run->prev_t)) {
-            cli_reader_report(&run->t.in, run->t.in.line, "t %.17g is not after the previous "
-                              "answer's t %.17g (t increases within a path)", run->row_t,
-                              run->prev_t);
-            return -1;
-        }
-        if (after_prev)
-            run->req.dt = (swarmik_real)(run->row_t - run->prev_t);
-        return 0;
-    }
-    run->req.dt = (swarmik_real)run->a->dt;
-    return 0;
-}
-
-/*
- * The current row's start into the request: its q columns (--row-starts),
- * the previous answer (--follow, unless the `path` value changed), --init,
- * or none (the session takes it into the limits).  0, or -1 after a message.
- */
-static int row_start(solve_run *run)
-{
-    swarmik_real q[SWARMIK_MAX_JOINTS];
-    const swarmik_real *from = NULL;
-    int j;
-    if (!run->with_dq)
-        return 0;
-    if (run->a->row_starts) {
-        if (cli_solve_row_start(&run->cols, &run->t, run->robot, run->a->units, q) != 0)
-            return -1;
-        from = q;
-    } else if (run->a->follow) {
-        if (run->cols.path >= 0) {
-            const char *p = run->t.fields[run->cols.path];
-            if (strcmp(p, run->prev_path) != 0)
-                run->have_prev = 0; /* a new path: its chain starts afresh */
-            snprintf(run->prev_path, sizeof run->prev_path, "%s", p);
-        }
-        from = run->have_prev ? run->prev : NULL;
-    }
-    if (from == NULL && run->has_init)
-        from = run->init;
-    if (row_time(run, from != NULL && from == run->prev) != 0)
-        return -1;
-    run->req.start.has_start = from != NULL;
-    for (j = 0; j < run->robot->n && from != NULL; j++)
-        run->req.start.q[j] = from[j];
+    if (run->a->follow)
+        cli_solve_path_answer(&run->path, r->q, run->robot->n);
     return 0;
 }
 
 /* Parse the current row: 0 and solved, or -1 after a message. */
 static int solve_row(solve_run *run)
 {
-    if (cli_solve_row_target(&run->cols, &run->t, &run->id, &run->req) != 0 || row_start(run) != 0)
+    if (cli_solve_row_target(&run->cols, &run->t, &run->id, &run->req) != 0 ||
+        (run->with_dq && cli_solve_row_path(&run->path, &run->cols, &run->t, run->robot,
+                                            run->a->units, &run->req) != 0))
         return -1;
     run->req.seed = swarmik_seed_derive(run->a->seed, run->id);
     return solve_target(run);
@@ -363,18 +292,18 @@ static int timing(solve_run *run)
 {
     const cli_solve_args *a = run->a;
     int j;
-    run->timed = a->dt > 0 || run->cols.t >= 0;
-    if (!run->timed && a->velocity_scale > 0) {
+    run->path.timed = a->dt > 0 || run->cols.t >= 0;
+    if (!run->path.timed && a->velocity_scale > 0) {
         cli_report(run->msg, run->t.in.name, run->t.header_line,
                    "--velocity-scale: the path is not timed (give --dt or a t column)");
         return -1;
     }
-    if (run->timed && a->req.solver != SWARMIK_SOLVER_HYBRID) {
+    if (run->path.timed && a->req.solver != SWARMIK_SOLVER_HYBRID) {
         cli_report(run->msg, run->t.in.name, run->t.header_line,
                    "a t column times the path: that needs --solver hybrid (its retries from the start)");
         return -1;
     }
-    for (j = 0; j < run->robot->n && run->timed; j++)
+    for (j = 0; j < run->robot->n && run->path.timed; j++)
         if (!(run->req.vmax[j] > 0)) {
             cli_error(run->msg, "solve: %s: joint %d has no velocity limit (a URDF's <limit "
                       "velocity>, a robot file's vmax column): a timed path needs one per joint",
@@ -489,8 +418,9 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->robot_name = a.robot;
     for (j = 0; j < robot.n; j++) /* checked once the input says whether the path is timed */
         run->req.vmax[j] = vmax[j] * (swarmik_real)(a.velocity_scale > 0 ? a.velocity_scale : 1);
-    run->has_init = a.init != NULL;
-    if (a.init != NULL && cli_solve_parse_init(&robot, a.init, a.units, run->init, err, sizeof err) != 0) {
+    run->path.row_starts = a.row_starts, run->path.follow = a.follow, run->path.dt = a.dt;
+    run->path.has_init = a.init != NULL;
+    if (a.init != NULL && cli_solve_parse_init(&robot, a.init, a.units, run->path.init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);
         free(run);
         return CLI_EXIT_USAGE;

@@ -231,3 +231,65 @@ int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, cli_units 
     }
     return 0;
 }
+
+/* A timed path's step for this row into req->dt (after_prev: the start is the last answer). */
+static int row_time(cli_solve_path *p, const cli_solve_columns *c, cli_table *t, int after_prev,
+                    swarmik_ik_request *req)
+{
+    req->dt = 0;
+    if (!p->timed)
+        return 0;
+    if (c->t >= 0 && !(p->dt > 0)) {
+        if (cli_solve_row_time(c, t, &p->row_t) != 0)
+            return -1;
+        if (after_prev && !(p->row_t > p->prev_t)) {
+            cli_reader_report(&t->in, t->in.line, "t %.17g is not after the previous "
+                              "answer's t %.17g (t increases within a path)", p->row_t,
+                              p->prev_t);
+            return -1;
+        }
+        if (after_prev)
+            req->dt = (swarmik_real)(p->row_t - p->prev_t);
+        return 0;
+    }
+    req->dt = (swarmik_real)p->dt;
+    return 0;
+}
+
+int cli_solve_row_path(cli_solve_path *p, const cli_solve_columns *c, cli_table *t,
+                       const swarmik_robot *robot, cli_units u, swarmik_ik_request *req)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    const swarmik_real *from = NULL;
+    int j;
+    if (p->row_starts) {
+        if (cli_solve_row_start(c, t, robot, u, q) != 0)
+            return -1;
+        from = q;
+    } else if (p->follow) {
+        if (c->path >= 0) {
+            const char *v = t->fields[c->path];
+            if (strcmp(v, p->prev_path) != 0)
+                p->have_prev = 0; /* a new path: its chain starts afresh */
+            snprintf(p->prev_path, sizeof p->prev_path, "%s", v);
+        }
+        from = p->have_prev ? p->prev : NULL;
+    }
+    if (from == NULL && p->has_init)
+        from = p->init;
+    if (row_time(p, c, t, from != NULL && from == p->prev, req) != 0)
+        return -1;
+    req->start.has_start = from != NULL;
+    for (j = 0; j < robot->n && from != NULL; j++)
+        req->start.q[j] = from[j];
+    return 0;
+}
+
+void cli_solve_path_answer(cli_solve_path *p, const swarmik_real q[], int n)
+{
+    int j;
+    for (j = 0; j < n; j++)
+        p->prev[j] = q[j];
+    p->have_prev = 1;
+    p->prev_t = p->row_t;
+}

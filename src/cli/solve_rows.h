@@ -44,6 +44,31 @@ int cli_solve_row_time(const cli_solve_columns *c, cli_table *t, double *seconds
 int cli_solve_row_start(const cli_solve_columns *c, cli_table *t, const swarmik_robot *robot,
                         cli_units u, swarmik_real q[]);
 
+/*
+ * A row's start and time step along a path: its q columns (row_starts), the
+ * previous answer (follow, unless the `path` value changed), --init, or none;
+ * and a timed path's step (--dt with a start, or the row's t less the last
+ * answer's; the first row of a path has none).  The caller fills the options.
+ */
+typedef struct cli_solve_path {
+    int row_starts, follow;                /* the options */
+    double dt;                             /* --dt, or 0 */
+    int timed;                             /* --dt or a t column: the speed_ratio column */
+    int has_init;
+    swarmik_real init[SWARMIK_MAX_JOINTS]; /* --init (radians) */
+    int have_prev;
+    swarmik_real prev[SWARMIK_MAX_JOINTS]; /* follow: the last answer */
+    char prev_path[CLI_LINE_MAX + 1];      /* and its path value */
+    double prev_t, row_t;                  /* the t of the last answer and of this row */
+} cli_solve_path;
+
+/* The current row's start and step into req (start, dt): 0, or -1 after a message. */
+int cli_solve_row_path(cli_solve_path *p, const cli_solve_columns *c, cli_table *t,
+                       const swarmik_robot *robot, cli_units u, swarmik_ik_request *req);
+
+/* follow: q (n values) is the answer the next row starts from. */
+void cli_solve_path_answer(cli_solve_path *p, const swarmik_real q[], int n);
+
 /* --init Q1,...,QN: one value per joint, within the limits, into q.  0, or -1 with err. */
 int cli_solve_parse_init(const swarmik_robot *robot, const char *arg, cli_units u, swarmik_real q[],
                          char *err, size_t errlen);
