@@ -37,7 +37,8 @@ deps-test:
 # and every shell suite uses the one harness, tests/lib.sh.
 SHELL_SUITES = tests/cli/run.sh tests/cli/urdf.sh tests/cli/paths.sh tests/cli/pose.sh \
     tests/cli/refine.sh tests/demo/test_demo.sh tests/determinism/run.sh tests/faults/run.sh \
-    tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh tests/docs/run.sh tests/layout/run.sh
+    tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh tests/docs/run.sh tests/layout/run.sh \
+    tests/fcl/run.sh
 registry-test:
 	@if grep -n '^\(check-one\|test\|test-all\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
 	    echo "registry-test: FAIL: register the suites above in mk/test.mk instead" >&2; exit 1; fi

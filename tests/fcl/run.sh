@@ -6,12 +6,19 @@
 set -u
 CXX=${1:?usage: run.sh CXX LIB BUILD_INCLUDE OUT}
 LIB=${2:?} INC=${3:?} OUT=${4:?}
+ROOT=$(pwd)
+. "$ROOT/tests/lib.sh"
+t_begin "fcl tests" fcl
 if ! command -v "$CXX" >/dev/null 2>&1 || ! pkg-config --exists fcl 2>/dev/null; then
-    echo "fcl-test: skipped: FCL (libfcl-dev) or $CXX is not installed: sh mk/deps.sh fcl"
+    echo "fcl tests: skipped: FCL (libfcl-dev) or $CXX is not installed: sh mk/deps.sh fcl"
     exit 0
 fi
 mkdir -p "$(dirname "$OUT")"
+current="check.cpp builds against FCL and the library"
 # shellcheck disable=SC2046 # pkg-config prints word lists
-"$CXX" -std=c++14 -O2 -Wall -Wextra -Werror -Iinclude -I"$INC" $(pkg-config --cflags fcl) \
-    -o "$OUT" tests/fcl/check.cpp "$LIB" $(pkg-config --libs fcl) || exit 1
-timeout 120 "$OUT" 3000
+check "$current" "$CXX" -std=c++14 -O2 -Wall -Wextra -Werror -Iinclude -I"$INC" \
+    $(pkg-config --cflags fcl) -o "$OUT" tests/fcl/check.cpp "$LIB" $(pkg-config --libs fcl)
+current="sphere-obstacle distances agree with FCL's"
+if [ -x "$OUT" ] && timeout 120 "$OUT" 3000 > "$T/out" 2> "$T/err"; then pass; else fail "check.cpp: $(tail -c 400 "$T/out")"; fi
+head -c 400 "$T/out"
+t_end
