@@ -103,10 +103,10 @@ merge() { # PARTS... : one header, the rows sorted by voxel
     { head -1 "$1"; for f in "$@"; do sed 1d "$f"; done | LC_ALL=C sort -t, -k1,1g -k2,2g -k3,3g; }
 }
 
-mkdir -p "$T/work" "$T/remote"
-cp "$S" "$T/work/swarmik"
-cp "$ROOT/data/robots/iiwa14.urdf" "$T/work/"
-cd "$T/work" || exit 1
+mkdir -p "$T/local" "$T/remote"
+cp "$S" "$T/local/swarmik"
+cp "$ROOT/data/robots/iiwa14.urdf" "$T/local/"
+cd "$T/local" || exit 1
 MAP="--robot iiwa14.urdf --tip iiwa_link_ee --step 0.4 -k 4 --rolls 2 --seed 5"
 ./swarmik reach $MAP >one.csv 2>"$T/err" || { echo "FAIL: reach ssh: one process: $(head -c 300 "$T/err")" >&2; exit 1; }
 P="parallel --will-cite --ssh 'ssh -F $T/ssh_config' -S 2/ssh-a,2/ssh-b"

@@ -17,7 +17,7 @@ case $R in /*) ;; *) R=$(pwd)/$R ;; esac
 . "$(cd "$(dirname "$0")/.." && pwd)/lib.sh"
 t_begin "install-test" install
 rm -rf "$T"
-T=$R/work
+T=$R/scratch
 mkdir -p "$T"
 SRC=$(dirname "$0")/prog.c
 
