@@ -11,8 +11,9 @@
 # Each set is solved by `swarmik solve --solver hybrid` with default options REPS times
 # (the answers are the same bits every time; a target's time is the least of the REPS
 # compute_time_s, the solve alone) and, when KDL_POSE is built, by src/tools/kdl_pose.cpp
-# (LMA, random restarts, 5 ms budget per target, KDL::epsilon 1e-15, exact errors; its
-# time per target also the least of REPS runs that repeat the same starts).  Success:
+# (LMA, random restarts, 5 ms budget per target, KDL::epsilon 1e-15, exact errors; each
+# restart runs REPS times from its start and counts its least time, the budget is checked
+# after every restart against the sum of these, and the sum is the target's time).  Success:
 # 1e-9 m and 1e-9 rad (3d: 1e-9 m) within the limits (swarmik: status ok; KDL: exact
 # errors).  swarmik's 6d and near answers are checked again by KDL's FK (kdl_check rows).
 # FK passes: swarmik's evaluations column; KDL's iterations + 1 per restart.

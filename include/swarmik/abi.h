@@ -60,6 +60,8 @@
 #define swarmik_fk_position_fast SWARMIK_ABI(swarmik_fk_position_fast)
 #define swarmik_fk_trig SWARMIK_ABI(swarmik_fk_trig)
 #define swarmik_fk_trig_fast SWARMIK_ABI(swarmik_fk_trig_fast)
+#define swarmik_fold_build SWARMIK_ABI(swarmik_fold_build)
+#define swarmik_fold_pass SWARMIK_ABI(swarmik_fold_pass)
 #define swarmik_ft_table SWARMIK_ABI(swarmik_ft_table)
 #define swarmik_griewank SWARMIK_ABI(swarmik_griewank)
 #define swarmik_hybrid_config_check SWARMIK_ABI(swarmik_hybrid_config_check)

@@ -37,7 +37,7 @@ extern "C" {
 /*
  * The default budget: at most SWARMIK_HYBRID_BUDGET FK passes, then the
  * attempt under way finishes (so a solve costs at most the budget plus one
- * attempt's bound above: 20,000 + 213 passes for a 6-D target at the
+ * attempt's bound above: 20,000 + 209 passes for a 6-D target at the
  * command line's settings), and at most SWARMIK_HYBRID_MAX_ATTEMPTS
  * attempts (the pass budget binds first for attempts of 3 passes or more).
  */
@@ -45,7 +45,7 @@ extern "C" {
 #define SWARMIK_HYBRID_MAX_ATTEMPTS 10000L
 
 typedef struct swarmik_hybrid_config {
-    swarmik_abc_config swarm;     /* per attempt; default colony 10, 0 cycles (its initial
+    swarmik_abc_config swarm;     /* per attempt; default colony 6, 0 cycles (its initial
                                      population alone) */
     swarmik_refine_config refine; /* default as swarmik_refine_config_default */
     swarmik_real tol;             /* success: f <= tol; default SWARMIK_DEFAULT_TOL (config.h) */

@@ -43,7 +43,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
  * off the z axis, so the free rotation about it costs nothing), w = ik's
  * rot_weight.  The same active set and limits as swarmik_refine; a failed
  * step raises the damping 20x, and the refinement also ends when |e| has not
- * halved in 8 iterations while above 1e-3 of the arm's reach (stalled in a
+ * fallen to 0.7 of itself in 4 iterations while above 1e-3 of the arm's reach (stalled in a
  * local minimum: a restart elsewhere costs less than the rest of the
  * budget; below that, slow progress is the approach to a near-singular
  * answer); steps capped and wrapped as there.  J J^T is formed once per

@@ -7,12 +7,15 @@
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
     swarmik_abc_config_default(&cfg->swarm);
-    /* 5 food sources, and the best of them refined: measured on 1000 position
+    /* 3 food sources, and the best of them refined: measured on 1000 position
      * targets of the paper's arm and of three URDF arms (mk/bench_arms.sh), a
      * swarm cycle on top (10 more FK passes) gave LM no better start: mean FK
      * passes per target 27 -> 17 on the paper's arm, 27-32 -> 15-21 on the
-     * others, without it; longer swarms only add time. */
-    cfg->swarm.colony = 10;
+     * others, without it; longer swarms only add time.  And 3 sources instead
+     * of 5 (1000 6-D targets on each of five arms): mean FK passes 3-8 % fewer
+     * (iiwa 14 23.4 -> 21.8, IRB 2400 19.6 -> 18.0), position medians 14 -> 12;
+     * 2 sources: more passes on the Panda and Baxter. */
+    cfg->swarm.colony = 6;
     cfg->swarm.max_cycles = 0;
     swarmik_refine_config_default(&cfg->refine);
     cfg->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL);

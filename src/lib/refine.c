@@ -7,6 +7,7 @@
 #include "rotation.h"
 #include "fasttrig.h"
 #include "chain.h"
+#include "refine_fold.h"
 
 #define LAMBDA_UP SWARMIK_R(4)
 #define LAMBDA_DOWN SWARMIK_R(0.25)
@@ -16,17 +17,21 @@
  * The pose LM (swarmik_refine_pose), measured on 300 random 6-D targets of
  * five arms (mk/bench_arms.sh): a failed step raises the damping 20x (4x:
  * 18 % more FK passes at the median, 10 % more on the mean), and an attempt
- * whose cost has not halved in POSE_STALL_WINDOW iterations has stalled in a
- * local minimum and ends (the hybrid restarts it elsewhere): without that
- * rule the mean was 2.7-4.8x the median, stuck attempts running their whole
- * iteration budget; with it 1.5-1.9x, and the mean FK passes fall 45-60 %.
+ * whose cost has not fallen to POSE_STALL_RATIO of itself in
+ * POSE_STALL_WINDOW iterations has stalled in a local minimum and ends (the
+ * hybrid restarts it elsewhere): without that rule the mean was 2.7-4.8x the
+ * median, stuck attempts running their whole iteration budget.  Halving in
+ * 8 iterations gave 1.5-1.9x; 0.7 in 4, on 1000 targets an arm, mean FK
+ * passes 1-11 % fewer again (iiwa 14 24.7 -> 23.4, Panda 40.6 -> 36.3,
+ * Baxter 37.1 -> 34.1), the medians the same; 0.5 in 4, 0.5 or 0.7 in 3 and
+ * in 2 were worse on some arm.
  * Not below POSE_STALL_FLOOR times the arm's reach, though: there LM only
  * crawls near a singular solution (a wrist at 0.06 degrees from straight),
  * and that crawl ends at the answer.
  */
 #define POSE_LAMBDA_UP SWARMIK_R(20)
-#define POSE_STALL_WINDOW 8
-#define POSE_STALL_RATIO SWARMIK_R(0.5)
+#define POSE_STALL_WINDOW 4
+#define POSE_STALL_RATIO SWARMIK_R(0.7)
 #define POSE_STALL_FLOOR SWARMIK_R(1e-3) /* of the reach: below it, a crawl is convergence */
 
 /* One FK pass in the state the Jacobian needs: every joint axis and origin. */
@@ -43,12 +48,15 @@ typedef struct chain_state {
  * joints), with the fast sine and cosine: swarmik_refine reports the error
  * of its answer by swarmik_fk_position, so its passes need not be libm's.
  */
-static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
-                         const swarmik_real target[3], chain_state *cs)
+static void general_pass(const swarmik_robot *robot, const swarmik_fold *fold,
+                         const swarmik_real q[], const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[12];
     int r;
-    swarmik_fk_axes_fast(robot, q, T, cs->z, cs->o);
+    if (fold != NULL && fold->n > 0)
+        swarmik_fold_pass(fold, robot, q, 0, T, cs->z, cs->o);
+    else
+        swarmik_fk_axes_fast(robot, q, T, cs->z, cs->o);
     for (r = 0; r < 3; r++) {
         cs->p[r] = T[4 * r + 3];
         cs->e[r] = target[r] - cs->p[r];
@@ -65,13 +73,13 @@ static void general_pass(const swarmik_robot *robot, const swarmik_real q[],
  * answer's error is the reference FK's (swarmik_refine reports
  * swarmik_fk_position's; the null-space rounds re-converge).
  */
-static void forward_pass(const swarmik_robot *robot, const swarmik_real q[],
-                         const swarmik_real target[3], chain_state *cs)
+static void forward_pass(const swarmik_robot *robot, const swarmik_fold *fold,
+                         const swarmik_real q[], const swarmik_real target[3], chain_state *cs)
 {
     swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
     int i, r;
     if (robot->general) {
-        general_pass(robot, q, target, cs);
+        general_pass(robot, fold, q, target, cs);
         return;
     }
     for (i = 0; i < robot->n; i++) {
@@ -120,35 +128,44 @@ static void jacobian(const swarmik_robot *robot, const chain_state *cs,
 }
 
 /*
- * Solve the 3 x 3 SPD system A y = b by Cholesky (A is J W J^T + lambda I,
- * positive definite for lambda > 0).  Returns 0 when A is not numerically
- * positive definite.
+ * Solve the 3 x 3 SPD system A y = b by its LDL^T factors (A is J W J^T +
+ * lambda I, positive definite for lambda > 0): no square root, and one
+ * division a pivot, the rest multiplications by its reciprocal (a
+ * Cholesky's roots and divisions make one long chain of slow operations
+ * on every LM step).  Returns 0 when A is not numerically positive
+ * definite (a pivot not above 0).
  */
 static int solve3(const swarmik_real A[3][3], const swarmik_real b[3], swarmik_real y[3])
 {
-    swarmik_real l00, l10, l20, l11, l21, l22, t0, t1, t2;
-    if (!(A[0][0] > 0))
+    swarmik_real l10, l20, l21, d0, d1, d2, r0, r1, r2, z0, z1, z2;
+    swarmik_real u10, u20, u21;
+    d0 = A[0][0];
+    if (!(d0 > 0))
         return 0;
-    l00 = r_sqrt(A[0][0]);
-    l10 = A[1][0] / l00;
-    l20 = A[2][0] / l00;
-    t1 = A[1][1] - l10 * l10;
-    if (!(t1 > 0))
+    r0 = SWARMIK_R(1) / d0;
+    u10 = A[1][0];
+    l10 = u10 * r0;
+    u20 = A[2][0];
+    l20 = u20 * r0;
+    d1 = A[1][1] - u10 * l10;
+    if (!(d1 > 0))
         return 0;
-    l11 = r_sqrt(t1);
-    l21 = (A[2][1] - l20 * l10) / l11;
-    t2 = A[2][2] - l20 * l20 - l21 * l21;
-    if (!(t2 > 0))
+    r1 = SWARMIK_R(1) / d1;
+    u21 = A[2][1] - u20 * l10;
+    l21 = u21 * r1;
+    d2 = A[2][2] - u20 * l20 - u21 * l21;
+    if (!(d2 > 0))
         return 0;
-    l22 = r_sqrt(t2);
-    t0 = b[0] / l00;
-    t1 = (b[1] - l10 * t0) / l11;
-    t2 = (b[2] - l20 * t0 - l21 * t1) / l22;
-    y[2] = t2 / l22;
-    y[1] = (t1 - l21 * y[2]) / l11;
-    y[0] = (t0 - l10 * y[1] - l20 * y[2]) / l00;
+    r2 = SWARMIK_R(1) / d2;
+    z0 = b[0];
+    z1 = b[1] - l10 * z0;
+    z2 = b[2] - l20 * z0 - l21 * z1;
+    y[2] = z2 * r2;
+    y[1] = z1 * r1 - l21 * y[2];
+    y[0] = z0 * r0 - l10 * y[1] - l20 * y[2];
     return 1;
 }
+
 
 /* The lower triangle of J W J^T over the free joints, and its trace. */
 static swarmik_real normal3(int n, const swarmik_real J[][3], const unsigned char freej[],
@@ -330,6 +347,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
                               swarmik_refine_result *out)
 {
     chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
+    swarmik_fold fold;
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
     swarmik_real lambda, p[3], A[3][3], trace;
     unsigned char all[SWARMIK_MAX_JOINTS];
@@ -341,7 +359,10 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     n = robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(robot, i, q[i]);
-    forward_pass(robot, q, target, cur);
+    fold.n = 0;
+    if (robot->general)
+        swarmik_fold_build(&fold, robot);
+    forward_pass(robot, &fold, q, target, cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
@@ -356,7 +377,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
         cap_step(n, dq);
         for (i = 0; i < n; i++)
             qt[i] = step_in_range(robot, i, q[i] + dq[i]);
-        forward_pass(robot, qt, target, trial);
+        forward_pass(robot, &fold, qt, target, trial);
         res.evaluations++;
         if (trial->err < cur->err) {
             for (i = 0; i < n; i++)
@@ -394,12 +415,18 @@ typedef struct pose_state {
     swarmik_real f;      /* |p* - p| + w angle: the objective */
 } pose_state;
 
-/* fast: the fast sine and cosine (LM's own passes; the reference FK judges the answer). */
-static void pose_pass(const swarmik_ik *ik, const swarmik_real q[], int fast, pose_state *ps)
+/*
+ * fast: the fast sine and cosine (LM's own passes; the reference FK judges
+ * the answer), on the folded chain when there is one (refine_fold.h).
+ */
+static void pose_pass(const swarmik_ik *ik, const swarmik_fold *fold, const swarmik_real q[],
+                      int fast, pose_state *ps)
 {
     swarmik_real w[3], angle, pe = 0, c = 0;
     int r;
-    if (fast)
+    if (fast && fold->n > 0)
+        swarmik_fold_pass(fold, ik->robot, q, 1, ps->T, ps->z, ps->o);
+    else if (fast)
         swarmik_fk_axes_fast(ik->robot, q, ps->T, ps->z, ps->o);
     else
         swarmik_fk_axes(ik->robot, q, ps->T, ps->z, ps->o);
@@ -453,68 +480,86 @@ static void pose_jacobian(const swarmik_ik *ik, const pose_state *ps, swarmik_re
 }
 
 /*
- * Solve the 6 x 6 SPD system A y = b by Cholesky (the lower triangle of A
- * read); 0 when A is not numerically positive definite.  The textbook loops
- * written out, each sum in their order: the solve runs once per LM step, and
- * the loops' index work cost more than their arithmetic.
+ * Solve the 6 x 6 SPD system A y = b by its LDL^T factors, as solve3 (the
+ * lower triangle of A read); 0 when A is not numerically positive definite.
+ * The textbook loops written out: the solve runs once per LM step, and the
+ * loops' index work cost more than their arithmetic.
  */
 static int solve_spd6(const swarmik_real A[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
-    swarmik_real l00, l10, l11, l20, l21, l22, l30, l31, l32, l33, l40, l41, l42, l43, l44, l50, l51, l52, l53, l54, l55, s;
-    swarmik_real t0, t1, t2, t3, t4, t5;
-    s = A[0][0];
-    if (!(s > 0))
+    swarmik_real l10, l20, l21, l30, l31, l32, l40, l41, l42, l43, l50, l51;
+    swarmik_real l52, l53, l54, d0, d1, d2, d3, d4, d5, r0, r1, r2;
+    swarmik_real r3, r4, r5, z0, z1, z2, z3, z4, z5, u10, u20, u21;
+    swarmik_real u30, u31, u32, u40, u41, u42, u43, u50, u51, u52, u53, u54;
+    d0 = A[0][0];
+    if (!(d0 > 0))
         return 0;
-    l00 = r_sqrt(s);
-    l10 = (A[1][0]) / l00;
-    s = A[1][1] - l10 * l10;
-    if (!(s > 0))
+    r0 = SWARMIK_R(1) / d0;
+    u10 = A[1][0];
+    l10 = u10 * r0;
+    u20 = A[2][0];
+    l20 = u20 * r0;
+    u30 = A[3][0];
+    l30 = u30 * r0;
+    u40 = A[4][0];
+    l40 = u40 * r0;
+    u50 = A[5][0];
+    l50 = u50 * r0;
+    d1 = A[1][1] - u10 * l10;
+    if (!(d1 > 0))
         return 0;
-    l11 = r_sqrt(s);
-    l20 = (A[2][0]) / l00;
-    l21 = (A[2][1] - l20 * l10) / l11;
-    s = A[2][2] - l20 * l20 - l21 * l21;
-    if (!(s > 0))
+    r1 = SWARMIK_R(1) / d1;
+    u21 = A[2][1] - u20 * l10;
+    l21 = u21 * r1;
+    u31 = A[3][1] - u30 * l10;
+    l31 = u31 * r1;
+    u41 = A[4][1] - u40 * l10;
+    l41 = u41 * r1;
+    u51 = A[5][1] - u50 * l10;
+    l51 = u51 * r1;
+    d2 = A[2][2] - u20 * l20 - u21 * l21;
+    if (!(d2 > 0))
         return 0;
-    l22 = r_sqrt(s);
-    l30 = (A[3][0]) / l00;
-    l31 = (A[3][1] - l30 * l10) / l11;
-    l32 = (A[3][2] - l30 * l20 - l31 * l21) / l22;
-    s = A[3][3] - l30 * l30 - l31 * l31 - l32 * l32;
-    if (!(s > 0))
+    r2 = SWARMIK_R(1) / d2;
+    u32 = A[3][2] - u30 * l20 - u31 * l21;
+    l32 = u32 * r2;
+    u42 = A[4][2] - u40 * l20 - u41 * l21;
+    l42 = u42 * r2;
+    u52 = A[5][2] - u50 * l20 - u51 * l21;
+    l52 = u52 * r2;
+    d3 = A[3][3] - u30 * l30 - u31 * l31 - u32 * l32;
+    if (!(d3 > 0))
         return 0;
-    l33 = r_sqrt(s);
-    l40 = (A[4][0]) / l00;
-    l41 = (A[4][1] - l40 * l10) / l11;
-    l42 = (A[4][2] - l40 * l20 - l41 * l21) / l22;
-    l43 = (A[4][3] - l40 * l30 - l41 * l31 - l42 * l32) / l33;
-    s = A[4][4] - l40 * l40 - l41 * l41 - l42 * l42 - l43 * l43;
-    if (!(s > 0))
+    r3 = SWARMIK_R(1) / d3;
+    u43 = A[4][3] - u40 * l30 - u41 * l31 - u42 * l32;
+    l43 = u43 * r3;
+    u53 = A[5][3] - u50 * l30 - u51 * l31 - u52 * l32;
+    l53 = u53 * r3;
+    d4 = A[4][4] - u40 * l40 - u41 * l41 - u42 * l42 - u43 * l43;
+    if (!(d4 > 0))
         return 0;
-    l44 = r_sqrt(s);
-    l50 = (A[5][0]) / l00;
-    l51 = (A[5][1] - l50 * l10) / l11;
-    l52 = (A[5][2] - l50 * l20 - l51 * l21) / l22;
-    l53 = (A[5][3] - l50 * l30 - l51 * l31 - l52 * l32) / l33;
-    l54 = (A[5][4] - l50 * l40 - l51 * l41 - l52 * l42 - l53 * l43) / l44;
-    s = A[5][5] - l50 * l50 - l51 * l51 - l52 * l52 - l53 * l53 - l54 * l54;
-    if (!(s > 0))
+    r4 = SWARMIK_R(1) / d4;
+    u54 = A[5][4] - u50 * l40 - u51 * l41 - u52 * l42 - u53 * l43;
+    l54 = u54 * r4;
+    d5 = A[5][5] - u50 * l50 - u51 * l51 - u52 * l52 - u53 * l53 - u54 * l54;
+    if (!(d5 > 0))
         return 0;
-    l55 = r_sqrt(s);
-    t0 = (b[0]) / l00;
-    t1 = (b[1] - l10 * t0) / l11;
-    t2 = (b[2] - l20 * t0 - l21 * t1) / l22;
-    t3 = (b[3] - l30 * t0 - l31 * t1 - l32 * t2) / l33;
-    t4 = (b[4] - l40 * t0 - l41 * t1 - l42 * t2 - l43 * t3) / l44;
-    t5 = (b[5] - l50 * t0 - l51 * t1 - l52 * t2 - l53 * t3 - l54 * t4) / l55;
-    y[5] = (t5) / l55;
-    y[4] = (t4 - l54 * y[5]) / l44;
-    y[3] = (t3 - l43 * y[4] - l53 * y[5]) / l33;
-    y[2] = (t2 - l32 * y[3] - l42 * y[4] - l52 * y[5]) / l22;
-    y[1] = (t1 - l21 * y[2] - l31 * y[3] - l41 * y[4] - l51 * y[5]) / l11;
-    y[0] = (t0 - l10 * y[1] - l20 * y[2] - l30 * y[3] - l40 * y[4] - l50 * y[5]) / l00;
+    r5 = SWARMIK_R(1) / d5;
+    z0 = b[0];
+    z1 = b[1] - l10 * z0;
+    z2 = b[2] - l20 * z0 - l21 * z1;
+    z3 = b[3] - l30 * z0 - l31 * z1 - l32 * z2;
+    z4 = b[4] - l40 * z0 - l41 * z1 - l42 * z2 - l43 * z3;
+    z5 = b[5] - l50 * z0 - l51 * z1 - l52 * z2 - l53 * z3 - l54 * z4;
+    y[5] = z5 * r5;
+    y[4] = z4 * r4 - l54 * y[5];
+    y[3] = z3 * r3 - l43 * y[4] - l53 * y[5];
+    y[2] = z2 * r2 - l32 * y[3] - l42 * y[4] - l52 * y[5];
+    y[1] = z1 * r1 - l21 * y[2] - l31 * y[3] - l41 * y[4] - l51 * y[5];
+    y[0] = z0 * r0 - l10 * y[1] - l20 * y[2] - l30 * y[3] - l40 * y[4] - l50 * y[5];
     return 1;
 }
+
 
 /* The lower triangle of J W J^T over the free joints, and its trace. */
 static swarmik_real pose_normal(int n, const swarmik_real J[][6], const unsigned char freej[],
@@ -611,6 +656,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
                                    const swarmik_refine_config *cfg, swarmik_refine_result *out)
 {
     pose_state cur, trial; /* about 1 KiB each in double: stack, no heap */
+    swarmik_fold fold;     /* about 1.7 KiB in double */
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
     swarmik_real A[6][6], trace, mark, floor;
     unsigned char all[SWARMIK_MAX_JOINTS];
@@ -628,7 +674,10 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     n = ik->robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(ik->robot, i, q[i]);
-    pose_pass(ik, q, 1, &cur);
+    fold.n = 0;
+    if (ik->robot->general)
+        swarmik_fold_build(&fold, ik->robot);
+    pose_pass(ik, &fold, q, 1, &cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
@@ -650,7 +699,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
         cap_step(n, dq);
         for (i = 0; i < n; i++)
             qt[i] = step_in_range(ik->robot, i, q[i] + dq[i]);
-        pose_pass(ik, qt, 1, &trial);
+        pose_pass(ik, &fold, qt, 1, &trial);
         res.evaluations++;
         if (trial.cost < cur.cost) {
             for (i = 0; i < n; i++)
@@ -663,7 +712,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             lambda *= POSE_LAMBDA_UP;
         }
     }
-    pose_pass(ik, q, 0, &trial); /* the objective by the reference FK */
+    pose_pass(ik, &fold, q, 0, &trial); /* the objective by the reference FK */
     res.evaluations++;
     res.error = trial.f;
     res.converged = res.error <= cfg->tol;
@@ -745,7 +794,7 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
     int i, k, n = robot->n;
     /* Only the direction of the step and a bound come from this pass (the
      * re-convergence below judges the answer): the fast sine and cosine. */
-    forward_pass(robot, q, target, &cs);
+    forward_pass(robot, NULL, q, target, &cs);
     res->evaluations++;
     if (*bound < 0) { /* the first round: never worse than the answer given, nor than cfg->tol */
         *bound = cs.err > cfg->tol ? cs.err : cfg->tol;

@@ -12,11 +12,12 @@
 // (default 1e-9) m and T rad (--position: the position alone) with every joint
 // (revolute ones wrapped to (-pi, pi]) within its limits, or the budget (default
 // 5 ms per target) is spent: the way KDL users run it.  Set KDL::epsilon = 1e-15
-// first and compute the errors exactly, as the brief says: KDL's Norm() and diff()
-// are blind below 1e-6 otherwise.  Each target's random starts come from its own
-// stream (seed, target index), so the R repetitions (--reps, default 1) do the same
-// work, and a target's time is the least of them (the run least disturbed by other
-// load).  FK passes: LMA computes the pose and the Jacobian once per iteration, so
+// first and compute the errors exactly: KDL's Norm() and diff() are blind below 1e-6
+// otherwise.  Each target's random starts come from its own stream (seed, target
+// index); each restart runs R times (--reps, default 1) from its start, the same work
+// each time, and counts the least of its R times (the run least disturbed by other
+// load); the budget is checked after every restart against the sum of these times
+// (a restart under way finishes), and that sum is the target's time.  FK passes: LMA computes the pose and the Jacobian once per iteration, so
 // a target costs the sum over its restarts of (iterations + 1).  Prints
 //   kdl_lma_restarts_6d,targets,ok,median_us,mean_us,p99_us,max_us,
 //       median_passes,mean_passes,p99_passes,max_passes
@@ -160,19 +161,29 @@ struct Options {
     const char *targets = nullptr, *times = nullptr, *check = nullptr;
 };
 
+// Each restart runs o.reps times from the same start (the same iterations, the same
+// answer) and counts its least time: the budget is spent by the restarts' own times, not
+// by the wall clock across them, so another process preempting a run neither cuts KDL's
+// restarts short nor lengthens its time.  The budget is checked after every restart (a
+// restart under way finishes: the time can pass the budget by that restart's).
 Outcome solve_one(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &ik,
                   KDL::ChainFkSolverPos_recursive &fk, const KDL::Frame &goal, size_t index) {
     const unsigned n = arm.chain.getNrOfJoints();
     std::seed_seq sq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
     std::mt19937_64 rng(sq);
-    auto t0 = std::chrono::steady_clock::now();
     Outcome r{0, 0, false};
     double spent = 0;
     KDL::JntArray q0(n), q(n);
     while (!r.ok && spent < o.budget) {
         for (unsigned j = 0; j < n; j++)
             q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
-        ik.CartToJnt(q0, goal, q);
+        double least = 0;
+        for (int rep = 0; rep < o.reps; rep++) {
+            auto t0 = std::chrono::steady_clock::now();
+            ik.CartToJnt(q0, goal, q);
+            double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            least = rep == 0 || t < least ? t : least;
+        }
         r.passes += ik.lastNrOfIter + 1;
         if (wrap_within_limits(arm, q)) {
             KDL::Frame f;
@@ -181,7 +192,7 @@ Outcome solve_one(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &i
             errors(goal, f, pe, re);
             r.ok = pe <= o.tol && (o.position || re <= o.tol);
         }
-        spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        spent += least;
     }
     r.us = spent * 1e6;
     return r;
@@ -305,12 +316,8 @@ int main(int argc, char **argv) {
     KDL::ChainIkSolverPos_LMA ik(arm.chain, L, 1e-15, 500, 1e-15);
     KDL::ChainFkSolverPos_recursive fk(arm.chain);
     std::vector<Outcome> best(goals.size());
-    for (int rep = 0; rep < o.reps; rep++)
-        for (size_t k = 0; k < goals.size(); k++) {
-            Outcome r = solve_one(arm, o, ik, fk, goals[k], k);
-            if (rep == 0 || r.us < best[k].us)
-                best[k] = r;
-        }
+    for (size_t k = 0; k < goals.size(); k++)
+        best[k] = solve_one(arm, o, ik, fk, goals[k], k);
     std::vector<double> us, passes;
     int ok = 0;
     FILE *tf = o.times != nullptr ? std::fopen(o.times, "w") : nullptr;
