@@ -82,7 +82,7 @@ void cli_help_reach(FILE *out)
             "\n"
             "Solve options (swarmik solve --help): --solver (default hybrid), --pop,\n"
             "--iters (the hybrid's attempts per pose, default %d here: a pose not reached\n"
-            "within them counts as not reached), --tol, --tol-rot, --rot-weight,\n"
+            "within them counts as not reached), --budget, --tol, --tol-rot, --rot-weight,\n"
             "--stop-at-tol, --refine, --seed, --robot, --base, --tip and the swarm\n"
             "tunings; --progress, -q/--quiet; -h/--help, -V/--version.\n"
             "\n"

@@ -25,7 +25,7 @@ enum {
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
     OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
-    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_BUDGET
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -48,6 +48,7 @@ typedef struct solve_option {
 
 static int tune_pop(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_iters(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
+static int tune_budget(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_limit(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_selection(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
 static int tune_variant(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen);
@@ -63,6 +64,7 @@ static const solve_option solve_options[] = {
     {{"solver", 'a', 1, OPT_SOLVER}, 0, NULL, NULL},
     {{"pop", 'p', 1, OPT_POP}, K_ALL, tune_pop, "colony particles swarm.colony"},
     {{"iters", 'i', 1, OPT_ITERS}, K_ALL, tune_iters, "max_cycles max_iterations max_attempts"},
+    {{"budget", 0, 1, OPT_BUDGET}, K_HYBRID, tune_budget, "max_evaluations"},
     {{"limit", 0, 1, OPT_LIMIT}, K_SWARMS, tune_limit, "limit"},
     {{"selection", 0, 1, OPT_SELECTION}, K_SWARMS, tune_selection, "selection"},
     {{"pso-variant", 0, 1, OPT_VARIANT}, K_PSO, tune_variant, "variant"},
@@ -133,6 +135,9 @@ void cli_help_solve(FILE *out)
             "  -p, --pop N          ABC colony size NP (even; NP/2 food sources) or PSO\n"
             "                       particles; default 100 (abc, gabc), 300 (pso); at most %d\n"
             "  -i, --iters N        iterations (ABC cycles), default 500; at most %ld\n"
+            "      --budget N       hybrid: FK passes per row (objective and refinement\n"
+            "                       evaluations), default %ld, then the attempt under way\n"
+            "                       finishes; 0: none (--iters attempts alone)\n"
             "      --limit N        ABC abandonment limit, default (NP/2) * joints\n"
             "      --selection S    ABC onlookers: karaboga (0.9 fit/max + 0.1, default) or\n"
             "                       roulette (the paper's Eq. 10, fit/sum fit)\n"
@@ -159,7 +164,7 @@ void cli_help_solve(FILE *out)
             "  -T, --trace FILE     write id,solver,iteration,best_error_m,q1..qN,elapsed_s\n"
             "                       for every iteration (0 = initial population; the\n"
             "                       hybrid: one row per attempt) to FILE\n",
-            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, SWARMIK_DEFAULT_TOL, SWARMIK_DEFAULT_TOL, SWARMIK_IK_ROT_WEIGHT);
+            SWARMIK_MAX_POP, (long)SWARMIK_MAX_ITERATIONS, (long)SWARMIK_HYBRID_BUDGET, SWARMIK_DEFAULT_TOL, SWARMIK_DEFAULT_TOL, SWARMIK_IK_ROT_WEIGHT);
     fputs(
             "\n"
             "Paths (each row starts where the arm is; see swarmik(1), PATHS):\n"
@@ -318,6 +323,11 @@ static int tune_iters(swarmik_ik_request *req, const char *word, const char *arg
     else
         req->abc.max_cycles = v;
     return 0;
+}
+
+static int tune_budget(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)
+{
+    return parse_count(word, arg, 0, &req->hybrid.max_evaluations, err, errlen);
 }
 
 static int tune_limit(swarmik_ik_request *req, const char *word, const char *arg, char *err, size_t errlen)

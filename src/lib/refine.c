@@ -76,33 +76,53 @@ static void general_pass(const swarmik_robot *robot, const swarmik_fold *fold,
 static void forward_pass(const swarmik_robot *robot, const swarmik_fold *fold,
                          const swarmik_real q[], const swarmik_real target[3], chain_state *cs)
 {
-    swarmik_real T[4][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 0}};
-    int i, r;
+    /* T's columns in scalars (x, y, z axes and origin o), so that the stores to
+     * cs do not make the compiler reload them and the robot (the same
+     * arithmetic as the loop over rows, in the same order: the same bits) */
+    swarmik_real x0 = 1, x1 = 0, x2 = 0, y0 = 0, y1 = 1, y2 = 0, z0 = 0, z1 = 0, z2 = 1;
+    swarmik_real o0 = 0, o1 = 0, o2 = 0;
+    int i;
     if (robot->general) {
         general_pass(robot, fold, q, target, cs);
         return;
     }
     for (i = 0; i < robot->n; i++) {
         const swarmik_dh *j = &robot->joint[i];
-        swarmik_real th = q[i] + j->theta_offset;
-        swarmik_real c, s;
+        swarmik_real th = q[i] + j->theta_offset, a = j->a, d = j->d;
+        swarmik_real c, s, u0, u1, u2, w0, w1, w2;
         swarmik_real ca = robot->cos_alpha[i], sa = robot->sin_alpha[i];
         swarmik_sincos_fast(th, &s, &c);
-        for (r = 0; r < 3; r++) {
-            swarmik_real u = c * T[0][r] + s * T[1][r], w = c * T[1][r] - s * T[0][r];
-            swarmik_real t2 = T[2][r];
-            cs->z[i][r] = t2;
-            cs->o[i][r] = T[3][r];
-            T[0][r] = u;
-            T[1][r] = ca * w + sa * t2;
-            T[2][r] = ca * t2 - sa * w;
-            T[3][r] = T[3][r] + j->a * u + j->d * t2;
-        }
+        cs->z[i][0] = z0;
+        cs->z[i][1] = z1;
+        cs->z[i][2] = z2;
+        cs->o[i][0] = o0;
+        cs->o[i][1] = o1;
+        cs->o[i][2] = o2;
+        u0 = c * x0 + s * y0;
+        u1 = c * x1 + s * y1;
+        u2 = c * x2 + s * y2;
+        w0 = c * y0 - s * x0;
+        w1 = c * y1 - s * x1;
+        w2 = c * y2 - s * x2;
+        x0 = u0;
+        x1 = u1;
+        x2 = u2;
+        y0 = ca * w0 + sa * z0;
+        y1 = ca * w1 + sa * z1;
+        y2 = ca * w2 + sa * z2;
+        o0 = o0 + a * u0 + d * z0;
+        o1 = o1 + a * u1 + d * z1;
+        o2 = o2 + a * u2 + d * z2;
+        z0 = ca * z0 - sa * w0;
+        z1 = ca * z1 - sa * w1;
+        z2 = ca * z2 - sa * w2;
     }
-    for (r = 0; r < 3; r++) {
-        cs->p[r] = T[3][r];
-        cs->e[r] = target[r] - T[3][r];
-    }
+    cs->p[0] = o0;
+    cs->p[1] = o1;
+    cs->p[2] = o2;
+    cs->e[0] = target[0] - o0;
+    cs->e[1] = target[1] - o1;
+    cs->e[2] = target[2] - o2;
     cs->err = r_sqrt(cs->e[0] * cs->e[0] + cs->e[1] * cs->e[1] + cs->e[2] * cs->e[2]);
 }
 
@@ -775,7 +795,10 @@ static int null_space_step(int n, const swarmik_real J[][3], const swarmik_real 
 
 /* Measured on a 1000-point path of 0.7-degree steps (--follow, prefer nearest): without
  * this rule 19.1 FK passes per row, with it 12.1, the answers as near the start (the
- * mean largest joint change 0.54293 degrees both ways). */
+ * mean largest joint change 0.54293 degrees both ways).  A round whose predicted gain
+ * (the step's first-order shortening of the distance) is below it is not made: 7.8
+ * passes a row there, the mean largest joint change 0.54593 degrees (prefer none:
+ * 0.54594). */
 #define TOWARD_GAIN SWARMIK_R(1e-3)
 /*
  * One round: a null-space step (halved up to 3 times), re-converged.  0: q
@@ -816,6 +839,8 @@ static int toward_round(const swarmik_robot *robot, const swarmik_real target[3]
     gain = r_sqrt(h0) - r_sqrt(h0 > gain ? h0 - gain : 0);
     if (!(big > r_sqrt(SWARMIK_REAL_EPSILON)) || !(gain > r_sqrt(SWARMIK_REAL_EPSILON)))
         return 0; /* at the preferred point already, as far as the precision tells */
+    if (!(gain > TOWARD_GAIN * r_sqrt(h0)))
+        return 0; /* the round would be a crawl: not worth its re-convergence */
     for (k = 0; k < 4; k++) {
         if (k > 0)
             alpha *= SWARMIK_R(0.5); /* halve the step for the next try */

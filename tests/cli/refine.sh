@@ -95,6 +95,22 @@ ok_if "pso+refine no worse, within limits" "$(awk -F, '
 ok_if "hybrid --limit refused" "$( [ $? -eq 2 ] && grep -q 'limit' "$T/err" && echo ok || echo "$(cat "$T/err")")"
 "$S" solve --solver hybrid --pop 5 "$T/xyz" >/dev/null 2>"$T/err"
 ok_if "hybrid odd --pop refused" "$( [ $? -eq 2 ] && grep -q 'even' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+# --budget N: a row's FK passes; a target out of reach spends them all, then the attempt
+# under way finishes (a position attempt: at most 3 + 3 + 1 swarm evaluations and 60 + 2 LM
+# passes); 0: no budget, --iters attempts alone.
+printf 'id,x,y,z\n1,3,0,0\n' >"$T/far"
+"$S" solve --solver hybrid --budget 100 --no-times "$T/far" >"$T/b100" 2>"$T/err"
+ok_if "hybrid --budget 100" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $(c["evaluations"]); st = $(c["status"]) }
+    END { print (e >= 100 && e <= 169 && st != "ok") ? "ok" : "evaluations " e " status " st }' "$T/b100")"
+"$S" solve --solver hybrid --budget 0 --iters 3 --no-times "$T/far" >"$T/b0" 2>"$T/err"
+ok_if "hybrid --budget 0: --iters attempts" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { a = $(c["iterations"]); e = $(c["evaluations"]) }
+    END { print (a == 3 && e < 3 * 69) ? "ok" : "attempts " a " evaluations " e }' "$T/b0")"
+"$S" solve --solver hybrid --budget -1 "$T/far" >/dev/null 2>"$T/err"
+ok_if "hybrid --budget -1 refused" "$( [ $? -eq 2 ] && grep -q 'budget' "$T/err" && echo ok || echo "$(cat "$T/err")")"
+"$S" solve --solver abc --budget 100 "$T/far" >/dev/null 2>"$T/err"
+ok_if "abc --budget refused" "$( [ $? -eq 2 ] && grep -q 'budget' "$T/err" && echo ok || echo "$(cat "$T/err")")"
 "$S" solve --help >"$T/help" 2>&1
 ok_if "help lists hybrid and --refine" "$(grep -q hybrid "$T/help" && grep -q -- --refine "$T/help" && echo ok || echo missing)"
 
