@@ -33,6 +33,13 @@ paths-test: $(CLI)
 solutions-test: $(CLI)
 	@sh tests/cli/solutions.sh $(CLI) $(REAL)
 
+# keepout-cli-test (in make test, both precisions): tests/cli/keepout.sh, the collision
+# model's files (--collision, --obstacles, --srdf, ignore rows, URDF <collision> shapes) and
+# fk --clearance against distances worked apart; every bad input with its message.
+.PHONY: keepout-cli-test
+keepout-cli-test: $(CLI)
+	@sh tests/cli/keepout.sh $(CLI) $(REAL)
+
 # golden-test (in make test, both precisions): answers bit-identical to the
 # files in tests/golden/.
 .PHONY: golden-test

@@ -38,7 +38,7 @@ deps-test:
 SHELL_SUITES = tests/cli/run.sh tests/cli/urdf.sh tests/cli/paths.sh tests/cli/pose.sh \
     tests/cli/refine.sh tests/demo/test_demo.sh tests/determinism/run.sh tests/faults/run.sh \
     tests/golden/run.sh tests/install/run.sh tests/kdl/run.sh tests/docs/run.sh tests/layout/run.sh \
-    tests/fcl/run.sh
+    tests/fcl/run.sh tests/cli/keepout.sh
 registry-test:
 	@if grep -n '^\(check-one\|test\|test-all\) *:' Makefile $(filter-out mk/test.mk,$(wildcard mk/*.mk)); then \
 	    echo "registry-test: FAIL: register the suites above in mk/test.mk instead" >&2; exit 1; fi
@@ -68,6 +68,7 @@ check-one: solutions-test    # mk/cli.mk: tests/cli/solutions.sh, --solutions vs
 check-one: refine-cli-test   # mk/bench.mk: the hybrid solver and --refine
 check-one: pose-cli-test     # mk/cli.mk: pose and tool-axis targets (tests/cli/pose.sh)
 check-one: reach-cli-test    # mk/cli.mk: reachability maps (tests/cli/reach.sh)
+check-one: keepout-cli-test  # mk/cli.mk: collision model files, fk --clearance (tests/cli/keepout.sh)
 check-one: demo-test         # mk/demo.mk: a small make demo run
 check-one: determinism-test  # mk/hardening.mk: same seed, same bits; shards
 check-one: limits-test       # mk/hardening.mk: bounded work (tests/limits)

@@ -28,6 +28,8 @@ static const cli_option fk_options[] = {
     {"no-limits", 0, 0, OPT_NO_LIMITS},
     {"units", 0, 1, OPT_UNITS},
     {"robot", 'r', 1, OPT_ROBOT},
+    {"clearance", 0, 0, CLI_KO_CLEARANCE},
+    CLI_KEEPOUT_FILE_OPTIONS,
     {"help", 'h', 0, OPT_HELP},
     {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
@@ -56,6 +58,16 @@ void cli_help_fk(FILE *out)
             "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
             "      --base LINK  URDF: the chain's first link (default: the root)\n"
             "      --tip LINK   URDF: its last link (default: the only leaf)\n"
+            "      --clearance  a column clearance_m after the position: the least signed\n"
+            "                   distance (m, negative when penetrating) of the arm's\n"
+            "                   spheres to the obstacles and to each other (inf: no pair)\n"
+            "      --collision FILE  the arm's spheres, rows FRAME,x,y,z,r (FRAME a URDF\n"
+            "                   link or a frame number as --frames numbers them), and\n"
+            "                   ignore,FRAME,FRAME rows (default: the URDF's <collision>)\n"
+            "      --obstacles FILE  rows sphere,x,y,z,r  capsule,x1,y1,z1,x2,y2,z2,r\n"
+            "                   box,x,y,z,hx,hy,hz,qx,qy,qz,qw (base frame, metres)\n"
+            "      --srdf FILE  pairs of links never checked (<disable_collisions>)\n"
+            "                   (any of these three implies --clearance)\n"
             "  -h, --help       this help\n"
             "  -V, --version    the version\n"
             "\n"
@@ -84,6 +96,10 @@ int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen
             }
             break;
         case OPT_ROBOT: a->robot = s.arg; break;
+        case CLI_KO_CLEARANCE:
+        case CLI_KO_COLLISION:
+        case CLI_KO_OBSTACLES:
+        case CLI_KO_SRDF: (void)cli_keepout_take(&a->ko, id, s.arg, 0, err, errlen); break;
         case OPT_HELP: return CLI_PARSE_HELP;
         case OPT_VERSION: return CLI_PARSE_VERSION;
         case CLI_OPT_OPERAND:
@@ -126,33 +142,43 @@ int cli_joint_value(const swarmik_robot *robot, int j, double v, int no_limits, 
     return 0;
 }
 
-/* Append one pose: x,y,z and, with quat, qx,qy,qz,qw. */
-static int put_pose(char *row, size_t cap, size_t *pos, const swarmik_real T[12], int quat)
+/* Append one pose: x,y,z and, with quat, qx,qy,qz,qw; then tail (the clearance) and the line end. */
+static int put_pose(char *row, size_t cap, size_t *pos, const swarmik_real T[12], int quat,
+                    const char *tail)
 {
     swarmik_real qv[4];
     int bad = 0, k;
     for (k = 0; k < 3; k++) {
         bad |= cli_put_real(row, cap, pos, (double)T[4 * k + 3]);
-        bad |= cli_put_str(row, cap, pos, k < 2 || quat ? "," : "\n");
+        if (k < 2 || quat)
+            bad |= cli_put_char(row, cap, pos, ',');
     }
-    if (!quat)
-        return bad;
-    swarmik_transform_quat(T, qv);
-    for (k = 0; k < 4; k++) {
-        bad |= cli_put_real(row, cap, pos, (double)qv[k]);
-        bad |= cli_put_str(row, cap, pos, k < 3 ? "," : "\n");
+    if (quat) {
+        swarmik_transform_quat(T, qv);
+        for (k = 0; k < 4; k++) {
+            bad |= cli_put_real(row, cap, pos, (double)qv[k]);
+            if (k < 3)
+                bad |= cli_put_char(row, cap, pos, ',');
+        }
     }
-    return bad;
+    bad |= cli_put_str(row, cap, pos, tail);
+    return bad | cli_put_char(row, cap, pos, '\n');
 }
 
 /* One output row (the end effector, or every frame), built whole before it is written. */
 static int write_position(cli_out *out, const swarmik_robot *robot, const swarmik_real q[],
-                          int frames, int pose, const char *id)
+                          int frames, int pose, const char *id, const swarmik_collision *model)
 {
-    char row[8192];
+    char row[8192], tail[48];
     swarmik_real F[SWARMIK_MAX_JOINTS + 1][12], P[16], p[3];
-    size_t pos = 0;
+    size_t pos = 0, tpos = 0;
     int bad = 0, f, k, nf = frames ? robot->n + 1 : 1;
+    tail[0] = '\0';
+    if (model != NULL) {
+        bad |= cli_put_char(tail, sizeof tail, &tpos, ',');
+        bad |= cli_put_clearance(tail, sizeof tail, &tpos,
+                                 swarmik_collision_clearance(model, robot, q, NULL));
+    }
     if (frames) {
         swarmik_fk_frame_poses(robot, q, F);
         /* The tip row says what fk without --frames says, to the bit. */
@@ -187,7 +213,7 @@ static int write_position(cli_out *out, const swarmik_robot *robot, const swarmi
             bad |= cli_put_long(row, sizeof row, &pos, f);
             bad |= cli_put_char(row, sizeof row, &pos, ',');
         }
-        bad |= put_pose(row, sizeof row, &pos, F[f], pose);
+        bad |= put_pose(row, sizeof row, &pos, F[f], pose, tail);
     }
     if (bad)
         return -1;
@@ -195,14 +221,15 @@ static int write_position(cli_out *out, const swarmik_robot *robot, const swarmi
     return 0;
 }
 
-static void write_header(cli_out *out, int with_id, int frames, int pose)
+static void write_header(cli_out *out, int with_id, int frames, int pose, int clearance)
 {
-    (void)cli_out_printf(out, "%s%sx,y,z%s\n", with_id ? "id," : "", frames ? "frame," : "",
-                         pose ? ",qx,qy,qz,qw" : "");
+    (void)cli_out_printf(out, "%s%sx,y,z%s%s\n", with_id ? "id," : "", frames ? "frame," : "",
+                         pose ? ",qx,qy,qz,qw" : "", clearance ? ",clearance_m" : "");
 }
 
 /* fk Q1 ... QN */
-static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, FILE *msg)
+static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, FILE *msg,
+                             const swarmik_collision *model)
 {
     swarmik_real q[SWARMIK_MAX_JOINTS];
     cli_out out;
@@ -221,8 +248,8 @@ static int fk_from_arguments(const swarmik_robot *robot, const cli_fk_args *a, F
         }
     }
     cli_out_stdout(&out);
-    write_header(&out, 0, a->frames, a->pose);
-    j = write_position(&out, robot, q, a->frames, a->pose, NULL);
+    write_header(&out, 0, a->frames, a->pose, model != NULL);
+    j = write_position(&out, robot, q, a->frames, a->pose, NULL, model);
     return cli_out_close(&out, msg) != 0 ? CLI_EXIT_IOERR : (j != 0 ? CLI_EXIT_DATAERR : CLI_EXIT_OK);
 }
 
@@ -270,6 +297,7 @@ static int map_joint_columns(cli_table *t, const swarmik_robot *robot, int col[]
 typedef struct fk_stream {
     cli_table t;
     cli_out out;
+    const swarmik_collision *model; /* NULL: no clearance column */
     int col[SWARMIK_MAX_JOINTS];
     int id_col;
 } fk_stream;
@@ -305,7 +333,7 @@ static int fk_row(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *a
             return -1;
         }
     }
-    if (write_position(&s->out, robot, q, a->frames, a->pose, id) != 0) {
+    if (write_position(&s->out, robot, q, a->frames, a->pose, id, s->model) != 0) {
         cli_reader_report(&s->t.in, s->t.in.line, "output row too long");
         return -1;
     }
@@ -321,7 +349,7 @@ static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *
     s->id_col = cli_table_column(&s->t, "id");
     if (s->id_col == -2)
         return CLI_EXIT_DATAERR;
-    write_header(&s->out, s->id_col >= 0 || a->frames, a->frames, a->pose);
+    write_header(&s->out, s->id_col >= 0 || a->frames, a->frames, a->pose, s->model != NULL);
     /* Stop at the first failed write: nobody receives the rows after it. */
     while (!cli_out_failed(&s->out) && (r = cli_table_next(&s->t)) != 0)
         if (r < 0 || fk_row(s, robot, a) != 0)
@@ -331,7 +359,8 @@ static int fk_rows(fk_stream *s, const swarmik_robot *robot, const cli_fk_args *
     return bad ? CLI_EXIT_DATAERR : CLI_EXIT_OK;
 }
 
-static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path, FILE *msg)
+static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, const char *path, FILE *msg,
+                          const swarmik_collision *model)
 {
     fk_stream *s;
     const char *name;
@@ -349,6 +378,7 @@ static int fk_from_stream(const swarmik_robot *robot, const cli_fk_args *a, cons
         return rc;
     }
     cli_out_stdout(&s->out);
+    s->model = model;
     rc = cli_table_begin(&s->t, fp, name, msg);
     if (rc == 0)
         rc = fk_rows(s, robot, a);
@@ -369,6 +399,7 @@ int cli_cmd_fk(int argc, char **argv, FILE *msg)
 {
     cli_fk_args a;
     swarmik_robot robot;
+    swarmik_collision *model;
     char err[200];
     int rc = cli_fk_parse(argc, argv, &a, err, sizeof err);
     if (rc == CLI_PARSE_HELP) {
@@ -385,16 +416,20 @@ int cli_cmd_fk(int argc, char **argv, FILE *msg)
             cli_help_fk(msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load_chain(msg, a.robot, a.base, a.tip, &robot);
+    rc = cli_keepout_load(msg, &a.ko, a.robot, a.base, a.tip, &robot, NULL, &model);
     if (rc != 0)
         return rc;
     /* N angles, unless N is 1 and the one operand reads as a file name. */
     if (a.noperands == robot.n && (robot.n > 1 || looks_numeric(a.operands[0])))
-        return fk_from_arguments(&robot, &a, msg);
-    if (a.noperands <= 1)
-        return fk_from_stream(&robot, &a, a.noperands == 1 ? a.operands[0] : NULL, msg);
-    cli_error(msg, "fk: expected %d joint angles or one FILE, got %d operands", robot.n, a.noperands);
-    if (msg != NULL)
-        cli_help_fk(msg);
-    return CLI_EXIT_USAGE;
+        rc = fk_from_arguments(&robot, &a, msg, model);
+    else if (a.noperands <= 1)
+        rc = fk_from_stream(&robot, &a, a.noperands == 1 ? a.operands[0] : NULL, msg, model);
+    else {
+        cli_error(msg, "fk: expected %d joint angles or one FILE, got %d operands", robot.n, a.noperands);
+        if (msg != NULL)
+            cli_help_fk(msg);
+        rc = CLI_EXIT_USAGE;
+    }
+    free(model);
+    return rc;
 }

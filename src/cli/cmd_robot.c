@@ -16,7 +16,7 @@
 #include "opts.h"
 #include "robotfile.h"
 
-enum { OPT_ROBOT = 1, OPT_BASE, OPT_TIP, OPT_EXACT, OPT_FORMAT, OPT_HELP, OPT_VERSION };
+enum { OPT_ROBOT = 1, OPT_BASE, OPT_TIP, OPT_EXACT, OPT_FORMAT, OPT_SPHERES, OPT_HELP, OPT_VERSION };
 
 static const cli_option robot_options[] = {
     {"robot", 'r', 1, OPT_ROBOT},
@@ -24,6 +24,8 @@ static const cli_option robot_options[] = {
     {"tip", 0, 1, OPT_TIP},
     {"exact", 0, 0, OPT_EXACT},
     {"format", 0, 1, OPT_FORMAT},
+    {"spheres", 0, 0, OPT_SPHERES},
+    CLI_KEEPOUT_FILE_OPTIONS,
     {"help", 'h', 0, OPT_HELP},
     {"version", 'V', 0, OPT_VERSION},
     {NULL, 0, 0, 0}
@@ -33,6 +35,7 @@ void cli_help_robot(FILE *out)
 {
     fprintf(out,
             "usage: swarmik robot [--robot FILE [--base LINK] [--tip LINK]] [--exact | --format c]\n"
+            "       swarmik robot --spheres [--robot FILE ...] [--collision FILE] [--srdf FILE]\n"
             "\n"
             "Print the robot in use as a robot file (README \"Robot files\"): frame rows for\n"
             "the base, tool and fixed transforms, dh,modified where Craig's convention is\n"
@@ -44,6 +47,14 @@ void cli_help_robot(FILE *out)
             "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
             "      --exact      the values as the library holds them: radians, hex floats\n"
             "      --format c   a C initializer of swarmik_robot_def (swarmik_robot_build)\n"
+            "      --spheres    the collision model instead, as a --collision file: rows\n"
+            "                   frame,x,y,z,r (the frame fk --frames numbers, centre in it,\n"
+            "                   metres), each URDF <collision> shape's spheres after a\n"
+            "                   comment with the shape and its overshoot (the farthest a\n"
+            "                   point of the spheres lies outside it), then ignore,A,B rows\n"
+            "                   for the frame pairs never checked (robot file, --srdf)\n"
+            "      --collision FILE, --srdf FILE  the model's files, as fk and solve read\n"
+            "                   them (--obstacles FILE: read and checked, not printed)\n"
             "  -h, --help       this help\n"
             "  -V, --version    the version\n");
 }
@@ -249,16 +260,86 @@ static void print_c(const swarmik_robot *robot, const char *source)
     printf("    },\n};\n");
 }
 
+static const char *const shape_name[] = {"sphere", "box", "cylinder", "capsule", "mesh"};
+
+/* The model as a --collision file (robot --spheres). */
+static void print_spheres(const swarmik_collision *c, const cli_robot_parts *p, int from_urdf)
+{
+    int i, k, a, b;
+    printf("# collision model: %d spheres (reads back with --collision)\nframe,x,y,z,r\n", c->n_spheres);
+    for (i = 0; from_urdf && i < p->nshapes; i++) {
+        const cli_shape *sh = &p->shape[i];
+        printf("# link %s: %s", p->link[sh->link].name, shape_name[sh->kind]);
+        if (sh->kind == CLI_SHAPE_BOX)
+            printf(" size %.9g %.9g %.9g", sh->dims[0], sh->dims[1], sh->dims[2]);
+        else
+            printf(" radius %.9g", sh->dims[0]);
+        if (sh->kind == CLI_SHAPE_CYLINDER || sh->kind == CLI_SHAPE_CAPSULE)
+            printf(" length %.9g", sh->dims[1]);
+        printf(": %d sphere%s, overshoot %.3g m\n", sh->count, sh->count == 1 ? "" : "s", sh->overshoot);
+        for (k = sh->first; k < sh->first + sh->count; k++) {
+            printf("%d,", c->sphere[k].frame);
+            print_len(c->sphere[k].c[0], ",");
+            print_len(c->sphere[k].c[1], ",");
+            print_len(c->sphere[k].c[2], ",");
+            print_len(c->sphere[k].r, "\n");
+        }
+    }
+    for (k = 0; !from_urdf && k < c->n_spheres; k++) {
+        printf("%d,", c->sphere[k].frame);
+        print_len(c->sphere[k].c[0], ",");
+        print_len(c->sphere[k].c[1], ",");
+        print_len(c->sphere[k].c[2], ",");
+        print_len(c->sphere[k].r, "\n");
+    }
+    for (a = 0; a <= SWARMIK_MAX_JOINTS; a++)
+        for (b = a + 1; b <= SWARMIK_MAX_JOINTS; b++)
+            if (c->ignore[a][b])
+                printf("ignore,%d,%d\n", a, b);
+}
+
+/* robot --spheres: 0 or an exit code. */
+static int spheres_command(FILE *msg, const char *path, const char *base, const char *tip,
+                           const cli_keepout *ko)
+{
+    cli_robot_parts parts;
+    swarmik_collision *c = malloc(sizeof *c);
+    swarmik_robot robot;
+    int rc;
+    if (c == NULL) {
+        cli_error(msg, "robot: out of memory");
+        return CLI_EXIT_OSERR;
+    }
+    cli_robot_parts_init(&parts);
+    rc = cli_robot_load_parts(msg, path, base, tip, &robot, NULL, &parts);
+    if (rc == 0)
+        rc = cli_collision_load(msg, &ko->files, &robot, &parts, c);
+    if (rc == 0) {
+        print_spheres(c, &parts, ko->files.spheres == NULL);
+        rc = cli_finish_output(msg);
+    }
+    cli_robot_parts_free(&parts);
+    free(c);
+    return rc;
+}
+
 int cli_cmd_robot(int argc, char **argv, FILE *msg)
 {
     swarmik_robot robot;
     cli_opts s;
     const char *path = NULL, *base = NULL, *tip = NULL, *format = NULL;
     swarmik_real center[3], radius;
-    int id, exact = 0, rc;
+    cli_keepout ko;
+    char err[160];
+    int id, exact = 0, spheres = 0, rc;
+    memset(&ko, 0, sizeof ko);
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, robot_options)) != CLI_OPT_END) {
-        if (id == OPT_ROBOT) {
+        if (cli_keepout_take(&ko, id, s.arg, 0, err, sizeof err) == 1) {
+            continue;
+        } else if (id == OPT_SPHERES) {
+            spheres = 1;
+        } else if (id == OPT_ROBOT) {
             path = s.arg;
         } else if (id == OPT_BASE) {
             base = s.arg;
@@ -282,6 +363,16 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
             return CLI_EXIT_USAGE;
         }
     }
+    if (cli_keepout_wanted(&ko) && !spheres) {
+        cli_error(msg, "robot: --collision and --srdf go with --spheres");
+        return CLI_EXIT_USAGE;
+    }
+    if (spheres && (exact || format != NULL)) {
+        cli_error(msg, "robot: --spheres prints the collision model, not the chain (no --exact, --format)");
+        return CLI_EXIT_USAGE;
+    }
+    if (spheres)
+        return spheres_command(msg, path, base, tip, &ko);
     rc = cli_robot_load_chain(msg, path, base, tip, &robot);
     if (rc != 0)
         return rc;

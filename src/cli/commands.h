@@ -10,6 +10,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include "robotfile.h"
+#include "keepout.h"
 #include "opts.h"
 
 #define CLI_PARSE_OK 0
@@ -54,6 +55,7 @@ typedef struct cli_fk_args {
     const char *robot;
     const char *base, *tip; /* --base, --tip (URDF) */
     cli_units units;        /* --units: the joint values in degrees or radians */
+    cli_keepout ko;         /* --clearance, --collision, --obstacles, --srdf */
     int noperands;
     char *operands[CLI_FK_MAX_OPERANDS]; /* angles, or one FILE */
 } cli_fk_args;
@@ -85,6 +87,7 @@ typedef struct cli_solve_args {
     const char *distinct;  /* --distinct DEG, as given, in sol */
     int aliases;           /* --aliases */
     swarmik_solutions_config sol; /* with solutions > 0 */
+    cli_keepout ko;        /* --clearance M, --collision, --obstacles, --srdf */
 } cli_solve_args;
 
 int cli_solve_parse(int argc, char **argv, cli_solve_args *a, char *err, size_t errlen);

@@ -1,6 +1,7 @@
 /* robotfile.c - read a robot from a robot file or a URDF (see robotfile.h). */
 #include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include "input.h"
 #include "numtext.h"
@@ -8,6 +9,7 @@
 #include "csv.h"
 #include "output.h"
 #include "robotfile.h"
+#include "robotparts.h"
 #include "urdf.h"
 
 #define ROBOT_COLUMNS 6
@@ -39,6 +41,8 @@ typedef struct robot_reader {
     swarmik_real frame[12];   /* their product */
     swarmik_robot_def def;
     swarmik_real vmax[SWARMIK_MAX_JOINTS]; /* rad/s (m/s), 0 where not given */
+    int nignore;
+    cli_ignore_row ignore[CLI_MAX_IGNORE]; /* ignore rows, checked against the joints at the end */
 } robot_reader;
 
 static void default_order(robot_reader *rr)
@@ -323,6 +327,49 @@ static int read_convention(robot_reader *rr, char *fields[], int nf)
     return -1;
 }
 
+/* ignore,FRAME,FRAME: two frame numbers (fk --frames'), checked against the chain at the end. */
+static int read_ignore(robot_reader *rr, char *fields[], int nf)
+{
+    long line = rr->in.line;
+    int k, f[2];
+    if (nf != 2) {
+        cli_reader_report(&rr->in, line, "an ignore row names two frames (ignore,FRAME,FRAME), not %d", nf);
+        return -1;
+    }
+    for (k = 0; k < 2; k++) {
+        double v;
+        if (cli_parse_real(fields[k], &v) != CLI_NUM_OK || v != floor(v) || v < 0 ||
+            v > SWARMIK_MAX_JOINTS) {
+            cli_reader_report(&rr->in, line, "ignore: '%s' is not a frame number 0..%d (fk --frames)",
+                              fields[k], SWARMIK_MAX_JOINTS);
+            return -1;
+        }
+        f[k] = (int)v;
+    }
+    if (rr->nignore >= CLI_MAX_IGNORE) {
+        cli_reader_report(&rr->in, line, "more than %d ignore rows", CLI_MAX_IGNORE);
+        return -1;
+    }
+    rr->ignore[rr->nignore].fa = f[0];
+    rr->ignore[rr->nignore].fb = f[1];
+    rr->ignore[rr->nignore++].line = line;
+    return 0;
+}
+
+/* The ignore rows name frames of the chain: 0, or -1 after a message per row. */
+static int ignores_fit(robot_reader *rr)
+{
+    int i, bad = 0;
+    for (i = 0; i < rr->nignore; i++)
+        if (rr->ignore[i].fa > rr->n || rr->ignore[i].fb > rr->n) {
+            cli_reader_report(&rr->in, rr->ignore[i].line,
+                              "ignore: frame %d is beyond the chain (frames 0..%d)",
+                              rr->ignore[i].fa > rr->n ? rr->ignore[i].fa : rr->ignore[i].fb, rr->n);
+            bad = 1;
+        }
+    return bad ? -1 : 0;
+}
+
 /* The first field is not a number: the line is a header. */
 static int looks_like_header(char *fields[], int nf)
 {
@@ -347,17 +394,19 @@ static void cut_comment(char *s)
 /* A keyword row: 0 done (or bad, then rr->bad is set), -1 not a keyword row. */
 static int read_keyword_row(robot_reader *rr, char *fields[], int nf)
 {
-    static const char *const words[] = {"revolute", "prismatic", "continuous", "frame", "dh"};
+    static const char *const words[] = {"revolute", "prismatic", "continuous", "frame", "dh", "ignore"};
     int w, rc;
-    for (w = 0; w < 5; w++)
+    for (w = 0; w < 6; w++)
         if (strcmp(fields[0], words[w]) == 0)
             break;
-    if (w == 5)
+    if (w == 6)
         return -1;
     if (w < 3)
         rr->header_seen = 1; /* a header, if any, comes before the first joint */
     if (w == 3)
         rc = read_frame(rr, fields + 1, nf - 1);
+    else if (w == 5)
+        rc = read_ignore(rr, fields + 1, nf - 1);
     else if (w == 4)
         rc = read_convention(rr, fields + 1, nf - 1);
     else {
@@ -405,7 +454,7 @@ static void read_line(robot_reader *rr)
 }
 
 static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik_robot *robot,
-                      swarmik_real vmax[])
+                      swarmik_real vmax[], cli_robot_parts *parts)
 {
     robot_reader rr; /* 4 KiB of line buffer, 3 KiB of def: fine on the CLI's stack, and reentrant */
     cli_line st;
@@ -428,6 +477,8 @@ static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik
             break;
         }
     }
+    if (!rr.bad && rr.n > 0 && ignores_fit(&rr) != 0)
+        rr.bad = 1;
     cli_reader_summary(&rr.in);
     if (rr.n == 0 && !rr.bad) {
         cli_report(msg, name, 0, "robot file has no joints");
@@ -447,12 +498,16 @@ static int robot_read(FILE *fp, const char *name, FILE *msg, long line0, swarmik
     }
     if (vmax != NULL)
         memcpy(vmax, rr.vmax, sizeof rr.vmax);
+    if (parts != NULL) {
+        parts->nignore = rr.nignore;
+        memcpy(parts->ignore, rr.ignore, sizeof rr.ignore);
+    }
     return 0;
 }
 
 int cli_robot_read(FILE *fp, const char *name, FILE *msg, swarmik_robot *robot)
 {
-    return robot_read(fp, name, msg, 0, robot, NULL);
+    return robot_read(fp, name, msg, 0, robot, NULL, NULL);
 }
 
 /*
@@ -489,11 +544,17 @@ static int looks_like_xml(FILE *fp, char prefix[], size_t cap, size_t *len, long
 int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
                        swarmik_robot *robot, swarmik_real vmax[])
 {
+    return cli_robot_read_parts(fp, name, msg, base, tip, robot, vmax, NULL);
+}
+
+int cli_robot_read_parts(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
+                         swarmik_robot *robot, swarmik_real vmax[], cli_robot_parts *parts)
+{
     char prefix[256];
     size_t len, k;
     long lines;
     if (looks_like_xml(fp, prefix, sizeof prefix, &len, &lines))
-        return cli_urdf_read(fp, name, msg, prefix, len, lines, base, tip, robot, vmax);
+        return cli_urdf_read(fp, name, msg, prefix, len, lines, base, tip, robot, vmax, parts);
     robot->n = 0;
     if (base != NULL || tip != NULL) {
         cli_report(msg, name, 0, "--base and --tip need a URDF; this is a robot file");
@@ -501,7 +562,7 @@ int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, 
     }
     for (k = 0; k < len; k++) /* the blank lines skipped still count */
         lines += prefix[k] == '\n';
-    return robot_read(fp, name, msg, lines, robot, vmax);
+    return robot_read(fp, name, msg, lines, robot, vmax, parts);
 }
 
 int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const char *tip,
@@ -512,6 +573,12 @@ int cli_robot_load_chain(FILE *msg, const char *path, const char *base, const ch
 
 int cli_robot_load_speeds(FILE *msg, const char *path, const char *base, const char *tip,
                           swarmik_robot *robot, swarmik_real vmax[])
+{
+    return cli_robot_load_parts(msg, path, base, tip, robot, vmax, NULL);
+}
+
+int cli_robot_load_parts(FILE *msg, const char *path, const char *base, const char *tip,
+                         swarmik_robot *robot, swarmik_real vmax[], cli_robot_parts *parts)
 {
     const char *name;
     FILE *fp;
@@ -529,7 +596,17 @@ int cli_robot_load_speeds(FILE *msg, const char *path, const char *base, const c
     rc = cli_open_input(msg, path, &name, &fp);
     if (rc != 0)
         return rc;
-    rc = cli_robot_read_any(fp, name, msg, base, tip, robot, vmax);
+    if (parts != NULL) {
+        size_t n = strlen(name) + 1;
+        parts->name = malloc(n);
+        if (parts->name == NULL) {
+            cli_close_input(fp);
+            cli_error(msg, "out of memory");
+            return CLI_EXIT_OSERR;
+        }
+        memcpy(parts->name, name, n);
+    }
+    rc = cli_robot_read_parts(fp, name, msg, base, tip, robot, vmax, parts);
     cli_close_input(fp);
     return rc;
 }

@@ -24,6 +24,9 @@
  *                                     Trans(x,y,z) Rz(yaw) Ry(pitch) Rx(roll) (URDF's
  *                                     origin; metres, degrees); or
  *   frame,x,y,z,qx,qy,qz,qw        <- the same with a unit quaternion (normalised)
+ *   ignore,2,4                     <- frames 2 and 4 (fk --frames' numbers, 0 the
+ *                                     base) are never checked against each other
+ *                                     for self-collision (robotparts.h)
  *
  * Frame rows before the first joint are the base transform, between two
  * joints a fixed transform before the next one, after the last joint the
@@ -41,6 +44,7 @@
 
 #include <stdio.h>
 #include "swarmik.h"
+#include "robotparts.h"
 
 /*
  * Read a robot file from fp (name is for messages, which go to msg; NULL: none).
@@ -68,6 +72,17 @@ int cli_robot_load_speeds(FILE *msg, const char *path, const char *base, const c
 /* The same on an open stream fp (name for messages): what the loader does after opening. */
 int cli_robot_read_any(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
                        swarmik_robot *robot, swarmik_real vmax[]);
+
+/*
+ * cli_robot_load_speeds, and what the description says beside the chain
+ * into parts (NULL: not wanted; else from cli_robot_parts_init, freed by the
+ * caller): the URDF's links and collision spheres, the robot file's ignore
+ * rows.  The paper's arm has none.
+ */
+int cli_robot_load_parts(FILE *msg, const char *path, const char *base, const char *tip,
+                         swarmik_robot *robot, swarmik_real vmax[], cli_robot_parts *parts);
+int cli_robot_read_parts(FILE *fp, const char *name, FILE *msg, const char *base, const char *tip,
+                         swarmik_robot *robot, swarmik_real vmax[], cli_robot_parts *parts);
 
 /* cli_robot_load_chain without --base and --tip. */
 int cli_robot_load(FILE *msg, const char *path, swarmik_robot *robot);

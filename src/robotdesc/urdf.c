@@ -5,6 +5,7 @@
 #include <string.h>
 #include "output.h"
 #include "report.h"
+#include "robotparts.h"
 #include "urdf.h"
 
 #if !defined(SWARMIK_URDF) || SWARMIK_URDF
@@ -33,6 +34,13 @@ typedef struct u_joint {
     int parent_link, child_link;
 } u_joint;
 
+/* One <collision> of a link: its origin and geometry. */
+typedef struct u_coll {
+    int link, kind; /* kind: a cli_shape_kind, or -1 before its <geometry> names one */
+    long line;
+    double xyz[3], rpy[3], dims[3];
+} u_coll;
+
 typedef struct u_doc {
     XML_Parser parser;
     const char *name;
@@ -41,9 +49,13 @@ typedef struct u_doc {
     long robot_line;
     long line0; /* lines skipped before the bytes the parser sees */
     int in_joint; /* index of the <joint> being read, or -1 */
+    int in_link;  /* a <link> is being read */
+    int in_coll;  /* index of the <collision> being read, or -1 */
+    int want_colls; /* read <collision> elements (robotparts.h) */
     u_link *links;
     u_joint *joints;
-    int nlinks, njoints, caplinks, capjoints;
+    u_coll *colls;
+    int nlinks, njoints, caplinks, capjoints, ncolls, capcolls;
 } u_doc;
 
 static char *dup_str(const char *s)
@@ -266,6 +278,77 @@ static void joint_child_element(u_doc *doc, const char *el, const char **atts)
     }
 }
 
+/* A shape's size attribute: n numbers, each >= 0; 0 or -1 after a message. */
+static int shape_dims(u_doc *doc, const char *el, const char **atts, const char *key, double v[], int n)
+{
+    const char *text = attr(atts, key);
+    char what[160];
+    int k;
+    if (text == NULL) {
+        snprintf(what, sizeof what, "<%s>: the %s attribute is missing", el, key);
+        fail_here(doc, what, "");
+        return -1;
+    }
+    if (parse_numbers(doc, el, key, text, v, n) != 0)
+        return -1;
+    for (k = 0; k < n; k++)
+        if (v[k] < 0) {
+            snprintf(what, sizeof what, "<%s %s=\"%.60s\">: a negative %s", el, key, text, key);
+            fail_here(doc, what, "");
+            return -1;
+        }
+    return 0;
+}
+
+/* <sphere radius>, <box size>, <cylinder radius length>, <capsule radius length>, <mesh> */
+static void collision_shape(u_doc *doc, u_coll *c, const char *el, const char **atts)
+{
+    static const char *const shapes[] = {"sphere", "box", "cylinder", "capsule", "mesh"};
+    int k;
+    for (k = 0; k < 5; k++)
+        if (strcmp(el, shapes[k]) == 0)
+            break;
+    if (k == 5)
+        return;
+    c->kind = k;
+    if (k == CLI_SHAPE_BOX)
+        (void)shape_dims(doc, el, atts, "size", c->dims, 3);
+    else if (k != CLI_SHAPE_MESH && shape_dims(doc, el, atts, "radius", c->dims, 1) == 0 &&
+             k != CLI_SHAPE_SPHERE)
+        (void)shape_dims(doc, el, atts, "length", &c->dims[1], 1);
+}
+
+/* Inside a <link>: <collision> (3), its <origin> and <geometry> (4), the shape (5). */
+static void collision_element(u_doc *doc, const char *el, const char **atts)
+{
+    u_coll *c;
+    const char *v;
+    if (doc->depth == 3) {
+        if (strcmp(el, "collision") != 0)
+            return;
+        if (grow(doc, (void **)&doc->colls, &doc->capcolls, doc->ncolls, sizeof *doc->colls) != 0)
+            return;
+        c = &doc->colls[doc->ncolls];
+        memset(c, 0, sizeof *c);
+        c->link = doc->nlinks - 1;
+        c->kind = -1;
+        c->line = cur_line(doc);
+        doc->in_coll = doc->ncolls++;
+        return;
+    }
+    if (doc->in_coll < 0)
+        return;
+    c = &doc->colls[doc->in_coll];
+    if (doc->depth == 4 && strcmp(el, "origin") == 0) {
+        if ((v = attr(atts, "xyz")) != NULL && parse_numbers(doc, "origin", "xyz", v, c->xyz, 3) != 0)
+            return;
+        if ((v = attr(atts, "rpy")) != NULL)
+            (void)parse_numbers(doc, "origin", "rpy", v, c->rpy, 3);
+    } else if (doc->depth == 5) {
+        collision_shape(doc, c, el, atts);
+    }
+}
+
 static void XMLCALL on_start(void *ud, const XML_Char *el, const XML_Char **atts)
 {
     u_doc *doc = (u_doc *)ud;
@@ -279,10 +362,13 @@ static void XMLCALL on_start(void *ud, const XML_Char *el, const XML_Char **atts
         doc->robot_line = cur_line(doc);
     } else if (doc->depth == 2 && strcmp(el, "link") == 0) {
         start_link(doc, atts);
+        doc->in_link = 1;
     } else if (doc->depth == 2 && strcmp(el, "joint") == 0) {
         start_joint(doc, atts);
     } else if (doc->depth == 3 && doc->in_joint >= 0) {
         joint_child_element(doc, el, atts);
+    } else if (doc->want_colls && doc->in_link && doc->depth >= 3 && doc->depth <= 5) {
+        collision_element(doc, el, atts);
     }
 }
 
@@ -290,8 +376,12 @@ static void XMLCALL on_end(void *ud, const XML_Char *el)
 {
     u_doc *doc = (u_doc *)ud;
     (void)el;
-    if (doc->depth == 2)
+    if (doc->depth == 2) {
         doc->in_joint = -1;
+        doc->in_link = 0;
+    }
+    if (doc->depth == 3)
+        doc->in_coll = -1;
     doc->depth--;
 }
 
@@ -728,13 +818,19 @@ static int chain_path(const u_doc *doc, int base, int tip, int path[])
 }
 
 /* The exact conversion of urdf.h into def. */
+/* (lf, lT: NULL, or each chain link's frame and pose in it before fix_link_poses.) */
 static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def *def,
-                   swarmik_real vmax[])
+                   swarmik_real vmax[], int lf[], swarmik_real lT[][12])
 {
     swarmik_real acc[12], O[12], R[12], xyz[3], rpy[3];
     int k, m = 0, c;
     transform_identity(acc);
     memset(def, 0, sizeof *def);
+    if (lf != NULL) {
+        int b = doc->joints[path[0]].parent_link;
+        lf[b] = 0;
+        transform_identity(lT[b]);
+    }
     for (k = 0; k < n; k++) {
         const u_joint *j = &doc->joints[path[k]];
         swarmik_joint_def *jd;
@@ -745,8 +841,13 @@ static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def 
         }
         swarmik_transform_rpy(O, xyz, rpy);
         swarmik_transform_mul(acc, acc, O);
-        if (j->type == J_FIXED) /* a leftover <mimic> cannot move it */
+        if (j->type == J_FIXED) { /* a leftover <mimic> cannot move it */
+            if (lf != NULL) {
+                lf[j->child_link] = m;
+                memcpy(lT[j->child_link], acc, sizeof acc);
+            }
             continue;
+        }
         if (check_moving(doc, j, u) != 0)
             return -1;
         axis_frame(u, R);
@@ -768,10 +869,129 @@ static int convert(const u_doc *doc, const int path[], int n, swarmik_robot_def 
         vmax[m] = j->velocity > 0 ? (swarmik_real)j->velocity : 0;
         transform_transpose_rot(acc, R);
         m++;
+        if (lf != NULL) {
+            lf[j->child_link] = m;
+            memcpy(lT[j->child_link], acc, sizeof acc);
+        }
     }
     def->n = m;
     def->has_tool = 1;
     memcpy(def->tool, acc, sizeof acc);
+    return 0;
+}
+
+/* Inverse of a rigid transform. */
+static void rigid_inverse(swarmik_real D[12], const swarmik_real T[12])
+{
+    int r;
+    transform_transpose_rot(D, T);
+    for (r = 0; r < 3; r++)
+        D[4 * r + 3] = -(D[4 * r] * T[3] + D[4 * r + 1] * T[7] + D[4 * r + 2] * T[11]);
+}
+
+/*
+ * The chain links' poses from convert made poses in the library's frames
+ * (robotparts.h): frame 0 is B, frame n ends with the tool transform.  Then
+ * every other link behind fixed joints only takes its chain link's frame.
+ */
+static void fix_link_poses(const u_doc *doc, const swarmik_robot_def *def, int lf[],
+                           swarmik_real lT[][12])
+{
+    swarmik_real Binv[12], Einv[12], O[12], xyz[3], rpy[3];
+    int i, c;
+    rigid_inverse(Binv, def->base);
+    rigid_inverse(Einv, def->tool);
+    for (i = 0; i < doc->nlinks; i++)
+        if (lf[i] == 0)
+            swarmik_transform_mul(lT[i], Binv, lT[i]);
+        else if (lf[i] == def->n)
+            swarmik_transform_mul(lT[i], Einv, lT[i]);
+    for (i = 0; i < doc->nlinks; i++) {
+        int l = i, steps, top;
+        if (lf[i] >= 0)
+            continue;
+        for (steps = 0; steps < doc->nlinks && lf[l] < 0; steps++) {
+            int jp = doc->links[l].parent;
+            if (jp < 0 || doc->joints[jp].type != J_FIXED)
+                break;
+            l = doc->joints[jp].parent_link;
+        }
+        if (lf[l] < 0 || l == i)
+            continue;
+        /* down again from the chain link top, joint by joint (each walk is short) */
+        top = l;
+        while (top != i) {
+            int below = i, jb = -1;
+            while (below != top) {
+                jb = doc->links[below].parent;
+                if (doc->joints[jb].parent_link == top)
+                    break;
+                below = doc->joints[jb].parent_link;
+            }
+            for (c = 0; c < 3; c++) {
+                xyz[c] = (swarmik_real)doc->joints[jb].xyz[c];
+                rpy[c] = (swarmik_real)doc->joints[jb].rpy[c];
+            }
+            swarmik_transform_rpy(O, xyz, rpy);
+            swarmik_transform_mul(lT[below], lT[top], O);
+            lf[below] = lf[top];
+            top = below;
+        }
+    }
+}
+
+/* The links and their collision spheres into parts; 0, or -1 out of memory. */
+static int collect_parts(u_doc *doc, const int lf[], swarmik_real lT[][12], cli_robot_parts *p)
+{
+    cli_part_sphere cover[CLI_COVER_MAX];
+    swarmik_real O[12], S[12], xyz[3], rpy[3];
+    int i, k, c;
+    p->link = calloc((size_t)doc->nlinks + 1, sizeof *p->link);
+    p->shape = calloc((size_t)doc->ncolls + 1, sizeof *p->shape);
+    if (p->link == NULL || p->shape == NULL)
+        return -1;
+    for (i = 0; i < doc->nlinks; i++) {
+        cli_link *l = &p->link[i];
+        l->name = dup_str(doc->links[i].name);
+        if (l->name == NULL)
+            return -1;
+        p->nlinks++;
+        l->frame = lf[i];
+        l->line = doc->links[i].line;
+        memcpy(l->T, lT[i], sizeof l->T);
+    }
+    for (i = 0; i < doc->ncolls; i++) {
+        const u_coll *uc = &doc->colls[i];
+        cli_shape *sh = &p->shape[p->nshapes];
+        void *grown;
+        int n;
+        if (uc->kind < 0 || lf[uc->link] < 0)
+            continue;
+        for (c = 0; c < 3; c++) {
+            xyz[c] = (swarmik_real)uc->xyz[c];
+            rpy[c] = (swarmik_real)uc->rpy[c];
+        }
+        swarmik_transform_rpy(O, xyz, rpy);
+        swarmik_transform_mul(S, lT[uc->link], O);
+        sh->link = uc->link;
+        sh->line = uc->line;
+        sh->kind = (cli_shape_kind)uc->kind;
+        memcpy(sh->dims, uc->dims, sizeof sh->dims);
+        n = cli_cover_shape(sh->kind, sh->dims, S, cover, &sh->overshoot);
+        sh->first = p->nspheres;
+        sh->count = n;
+        p->nshapes++;
+        if (n == 0)
+            continue;
+        grown = realloc(p->sphere, ((size_t)p->nspheres + (size_t)n) * sizeof *p->sphere);
+        if (grown == NULL)
+            return -1;
+        p->sphere = grown;
+        for (k = 0; k < n; k++) {
+            cover[k].frame = lf[uc->link];
+            p->sphere[p->nspheres++] = cover[k];
+        }
+    }
     return 0;
 }
 
@@ -787,12 +1007,36 @@ static void free_doc(u_doc *doc)
     }
     free(doc->links);
     free(doc->joints);
+    free(doc->colls);
     if (doc->parser != NULL)
         XML_ParserFree(doc->parser);
 }
 
+/* Each link's frame and pose (robotparts.h) into parts: 0, or -1 after a message. */
+static int read_parts(u_doc *doc, const int path[], int n, cli_robot_parts *parts)
+{
+    swarmik_robot_def *def = malloc(sizeof *def);
+    swarmik_real vmax[SWARMIK_MAX_JOINTS], (*lT)[12] = malloc(((size_t)doc->nlinks + 1) * sizeof *lT);
+    int *lf = malloc(((size_t)doc->nlinks + 1) * sizeof *lf), i, rc = -1;
+    if (def != NULL && lT != NULL && lf != NULL) {
+        for (i = 0; i < doc->nlinks; i++)
+            lf[i] = -1;
+        (void)convert(doc, path, n, def, vmax, lf, lT); /* it passed once already */
+        fix_link_poses(doc, def, lf, lT);
+        rc = collect_parts(doc, lf, lT, parts);
+    }
+    if (rc != 0) {
+        doc->oom = 1;
+        cli_report(doc->msg, doc->name, 0, "out of memory");
+    }
+    free(def);
+    free(lT);
+    free(lf);
+    return rc;
+}
+
 static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_robot *robot,
-                      swarmik_real vmax_out[])
+                      swarmik_real vmax_out[], cli_robot_parts *parts)
 {
     swarmik_real vmax[SWARMIK_MAX_JOINTS] = {0};
     swarmik_robot_def *def;
@@ -814,12 +1058,12 @@ static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_rob
         return -1;
     }
     n = chain_path(doc, b, t, path);
-    if (n > 0 && convert(doc, path, n, def, vmax) == 0) {
+    if (n > 0 && convert(doc, path, n, def, vmax, NULL, NULL) == 0) {
         st = swarmik_robot_build(robot, def);
         if (st == SWARMIK_OK && vmax_out != NULL)
             memcpy(vmax_out, vmax, sizeof vmax);
         if (st == SWARMIK_OK)
-            rc = 0;
+            rc = parts != NULL ? read_parts(doc, path, n, parts) : 0;
         else
             cli_report(doc->msg, doc->name, doc->robot_line, "robot rejected: %s", swarmik_status_name(st));
     }
@@ -830,7 +1074,7 @@ static int read_chain(u_doc *doc, const char *base, const char *tip, swarmik_rob
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
                   long line0, const char *base, const char *tip, swarmik_robot *robot,
-                  swarmik_real vmax[])
+                  swarmik_real vmax[], cli_robot_parts *parts)
 {
     u_doc doc;
     int rc;
@@ -838,6 +1082,8 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
     doc.name = name;
     doc.msg = msg;
     doc.in_joint = -1;
+    doc.in_coll = -1;
+    doc.want_colls = parts != NULL;
     doc.line0 = line0;
     robot->n = 0;
     doc.parser = XML_ParserCreate(NULL);
@@ -849,7 +1095,7 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
     XML_SetElementHandler(doc.parser, on_start, on_end);
     rc = parse_stream(&doc, fp, prefix, len);
     if (rc == 0)
-        rc = read_chain(&doc, base, tip, robot, vmax);
+        rc = read_chain(&doc, base, tip, robot, vmax, parts);
     if (rc != 0)
         robot->n = 0;
     rc = rc == 0 ? 0 : (doc.oom ? CLI_EXIT_OSERR : CLI_EXIT_DATAERR);
@@ -861,8 +1107,9 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
 
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
                   long line0, const char *base, const char *tip, swarmik_robot *robot,
-                  swarmik_real vmax[])
+                  swarmik_real vmax[], cli_robot_parts *parts)
 {
+    (void)parts;
     (void)fp;
     (void)line0;
     (void)vmax;

@@ -27,26 +27,31 @@
  * infinite or huge (beyond 1e6) numbers, an axis of length 0 (any other
  * finite axis is normalised, however small), more moving joints than
  * SWARMIK_MAX_JOINTS.  Side branches off the
- * chain, <visual>, <collision>, <inertial>, <gazebo>, <transmission> and
- * xacro leftovers are ignored.
+ * chain, <visual>, <inertial>, <gazebo>, <transmission> and xacro leftovers
+ * are ignored; so is <collision> unless parts are wanted (robotparts.h):
+ * then each link's frame and its <collision> shapes (<sphere radius>, <box
+ * size>, <cylinder radius length>, <capsule radius length>, <mesh>; a
+ * negative or missing size is refused) covered by spheres.
  */
 #ifndef SWARMIK_CLI_URDF_H
 #define SWARMIK_CLI_URDF_H
 
 #include <stdio.h>
 #include "swarmik.h"
+#include "robotparts.h"
 
 /*
  * Read a URDF from fp, whose first len bytes (blanks) were already read into
  * prefix, after line0 more lines of blanks (skipped: messages count them).
  * base and tip may be NULL (the defaults).  vmax (NULL: not wanted) gets
  * each joint's <limit velocity> (rad/s, m/s), 0 where it is not stated or
- * not > 0.  Returns 0, or CLI_EXIT_DATAERR after a message (robot->n is then
+ * not > 0.  parts (NULL: not wanted; else empty, robotparts.h) gets the
+ * links, their frames and collision spheres.  Returns 0, or CLI_EXIT_DATAERR after a message (robot->n is then
  * 0), or CLI_EXIT_OSERR (out of memory).
  * Built with URDF=0 (no expat): always CLI_EXIT_DATAERR with a message.
  */
 int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, size_t len,
                   long line0, const char *base, const char *tip, swarmik_robot *robot,
-                  swarmik_real vmax[]);
+                  swarmik_real vmax[], cli_robot_parts *parts);
 
 #endif
