@@ -116,8 +116,11 @@ typedef enum swarmik_ik_verdict {
     SWARMIK_IK_UNREACHABLE = 2,   /* the target lies beyond swarmik_robot_reach */
     SWARMIK_IK_JUMP = 3,          /* ok, but a joint moved farther than the request's
                                      max_step from its start (session.h) */
-    SWARMIK_IK_TOO_FAST = 4       /* ok, but a joint moved farther than its velocity
+    SWARMIK_IK_TOO_FAST = 4,      /* ok, but a joint moved farther than its velocity
                                      limit times the request's dt (session.h) */
+    SWARMIK_IK_COLLISION = 5      /* within the tolerances, but closer to an obstacle or
+                                     to the arm itself than the request's clearance
+                                     (session.h, collision.h) */
 } swarmik_ik_verdict;
 
 /* The verdict on an answer with this error (m) for ik's target, tol 0: no criterion. */
@@ -133,7 +136,8 @@ swarmik_ik_verdict swarmik_ik_assess(const swarmik_ik *ik, const swarmik_real q[
                                      swarmik_real tol, swarmik_real tol_rot,
                                      swarmik_real *position, swarmik_real *rotation);
 
-/* "ok", "not_converged", "unreachable", "jump", "too_fast"; "unknown" for any other value. */
+/* "ok", "not_converged", "unreachable", "jump", "too_fast", "collision"; "unknown" for
+ * any other value. */
 const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict);
 
 #ifdef __cplusplus

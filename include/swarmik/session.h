@@ -40,13 +40,21 @@
  *    smaller of max_step's and the velocity's per joint) as for max_step,
  *    retrying from the start's neighbourhood, and keeps the smallest
  *    excess otherwise; speed_ratio is the largest |q_j - start_j| /
- *    (vmax[j] dt) (at most 1 within the limits).
+ *    (vmax[j] dt) (at most 1 within the limits);
+ *  - keep-out: with a collision model (collision, collision.h; checked
+ *    against the robot at init) every answer's clearance_m is its least
+ *    signed distance (swarmik_collision_clearance); an answer within the
+ *    tolerances whose clearance_m is below the request's clearance is a
+ *    collision (before the jump and too_fast rules: an answer through an
+ *    obstacle is no answer however near it is).  Without a model
+ *    clearance_m is SWARMIK_CLEARANCE_NONE and nothing else changes.
  */
 #ifndef SWARMIK_SESSION_H
 #define SWARMIK_SESSION_H
 
 #include "swarmik/solver.h"
 #include "swarmik/ik.h"
+#include "swarmik/collision.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -55,7 +63,7 @@ extern "C" {
 /*
  * What a caller asks for, and how.  Fill it with swarmik_ik_request_default,
  * then set the target and whatever else differs.  Size: under 1 KiB with
- * the default limits (928 bytes in double; sizeof tells); the session
+ * the default limits (944 bytes in double; sizeof tells); the session
  * copies what it needs, so one request can serve many solves.
  */
 typedef struct swarmik_ik_request {
@@ -88,6 +96,12 @@ typedef struct swarmik_ik_request {
                                              (m/s for a prismatic joint), finite and > 0
                                              for each of the robot's joints (checked at
                                              init); default 0 */
+    /* Keep-out: the arm's spheres and the obstacles, and the distance to keep. */
+    const swarmik_collision *collision;   /* NULL (default): none; else read by pointer
+                                             during the solve (keep it alive), checked with
+                                             swarmik_collision_check at init */
+    swarmik_real clearance;               /* m, finite >= 0 (default 0): the least signed
+                                             distance an answer must keep */
     /* The solver: its kind and the settings of each kind (only the chosen one is read). */
     swarmik_solver_kind solver;          /* default ABC */
     swarmik_abc_config abc;              /* ABC and GABC (the variant follows solver) */
@@ -107,7 +121,7 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
  * SWARMIK_ETOOBIG (SWARMIK_ENOTFINITE for a non-finite start); with fault
  * non-NULL, the field at fault and its rule: "mode", "tol", "tol_rot",
  * "rot_weight", "stop_at_tol", "has_start", "start", "max_step", "dt",
- * "vmax", or the
+ * "vmax", "clearance", or the
  * chosen solver's field as swarmik_solver_config_check names it ("colony",
  * "swarm.colony", "prefer", ...).
  */
@@ -121,12 +135,16 @@ typedef struct swarmik_ik_result {
     swarmik_real error;                  /* position error, m (Euclidean) */
     swarmik_real rot_error;              /* rad: the geodesic angle (POSE), the angle
                                             between the axes (AXIS), 0 (POSITION) */
-    swarmik_ik_verdict verdict;          /* ok, not_converged, unreachable, jump, too_fast */
+    swarmik_ik_verdict verdict;          /* ok, not_converged, unreachable, jump, too_fast,
+                                            collision */
     int has_start;                       /* the solve had a start: */
     swarmik_real start[SWARMIK_MAX_JOINTS]; /* the start as used (within the limits) */
     swarmik_real step;                   /* the largest |q_j - start_j|; 0 without a start */
     swarmik_real speed_ratio;            /* timed (dt > 0, a start): the largest
                                             |q_j - start_j| / (vmax[j] dt); else 0 */
+    swarmik_real clearance_m;            /* with a collision model: the answer's least
+                                            signed distance (m, negative when penetrating);
+                                            SWARMIK_CLEARANCE_NONE without one */
     long iterations;                     /* as swarmik_result (result.h) */
     long best_iteration;
     long evaluations;
@@ -152,6 +170,8 @@ typedef struct swarmik_ik_session {
     swarmik_real jump_bound[SWARMIK_MAX_JOINTS]; /* max_step's, per joint (with max_step) */
     int timed;                       /* 1: a start, the hybrid and dt > 0 */
     swarmik_real vel_bound[SWARMIK_MAX_JOINTS];  /* timed: vmax[j] * dt */
+    const swarmik_collision *collision; /* the request's model (NULL: none) */
+    swarmik_real clearance;          /* the request's clearance (m) */
     int phase;                       /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_result result;
     swarmik_solver solver;
@@ -162,9 +182,10 @@ typedef struct swarmik_ik_session {
  * session); the request is not kept.  The errors of swarmik_ik_request_check
  * and of the ik and solver inits: SWARMIK_EINVAL for NULLs or an empty
  * robot, SWARMIK_ETOOBIG for too many joints, SWARMIK_ENOTFINITE for a
- * non-finite target, SWARMIK_EINVAL for a zero or non-finite orientation
- * and, with dt > 0, for a vmax[j] of the robot's joints that is not
- * finite and > 0.
+ * non-finite target, SWARMIK_EINVAL for a zero or non-finite orientation,
+ * with dt > 0 for a vmax[j] of the robot's joints that is not finite and
+ * > 0, and for a collision model that does not fit the robot
+ * (swarmik_collision_check).
  */
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
                                        const swarmik_ik_request *req);

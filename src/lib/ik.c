@@ -401,6 +401,7 @@ const char *swarmik_ik_verdict_name(swarmik_ik_verdict verdict)
     case SWARMIK_IK_UNREACHABLE: return "unreachable";
     case SWARMIK_IK_JUMP: return "jump";
     case SWARMIK_IK_TOO_FAST: return "too_fast";
+    case SWARMIK_IK_COLLISION: return "collision";
     }
     return "unknown";
 }

@@ -27,6 +27,8 @@ void swarmik_ik_request_default(swarmik_ik_request *req, swarmik_solver_kind kin
     req->dt = 0;
     for (j = 0; j < SWARMIK_MAX_JOINTS; j++)
         req->vmax[j] = 0;
+    req->collision = NULL;
+    req->clearance = 0;
     req->solver = cfg.kind;
     swarmik_abc_config_default(&req->abc);
     swarmik_pso_config_default(&req->pso);
@@ -129,6 +131,8 @@ static swarmik_status check_fields(const swarmik_ik_request *req, swarmik_config
     if (!valid_tol(req->max_step_m))
         return swarmik_fault(fault, "max_step_m", "a finite number >= 0 (0: max_step)",
                              SWARMIK_EINVAL);
+    if (!valid_tol(req->clearance))
+        return swarmik_fault(fault, "clearance", "a finite number >= 0 (m)", SWARMIK_EINVAL);
     return check_timing(req, fault);
 }
 
@@ -266,6 +270,8 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     st = check_fields(req, NULL);
     if (st == SWARMIK_OK && robot->n >= 1 && robot->n <= SWARMIK_MAX_JOINTS)
         st = check_vmax(robot, req);
+    if (st == SWARMIK_OK && req->collision != NULL)
+        st = swarmik_collision_check(req->collision, robot);
     if (st != SWARMIK_OK)
         return st;
     s->robot = robot;
@@ -284,6 +290,8 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
                   s->per_joint ? s->step_bound : NULL, &cfg);
     s->tol = req->tol;
     s->tol_rot = req->tol_rot;
+    s->collision = req->collision;
+    s->clearance = req->clearance;
     s->max_step = cfg.kind == SWARMIK_SOLVER_HYBRID ? cfg.u.hybrid.max_step : 0;
     if (s->timed && !(s->max_step > 0))
         cfg.u.hybrid.max_step = largest_bound(s); /* the bounds are max_steps' */
@@ -306,7 +314,12 @@ static void judge(swarmik_ik_session *s)
                                      &out->rot_error);
     out->step = out->has_start ? swarmik_max_change(r->x, out->start, out->n) : 0;
     out->speed_ratio = speed_ratio(s, out);
-    if (out->verdict == SWARMIK_IK_OK && jumped(s, out))
+    out->clearance_m = s->collision != NULL
+                           ? swarmik_collision_clearance(s->collision, s->robot, out->q, NULL)
+                           : SWARMIK_CLEARANCE_NONE;
+    if (out->verdict == SWARMIK_IK_OK && out->clearance_m < s->clearance)
+        out->verdict = SWARMIK_IK_COLLISION;
+    else if (out->verdict == SWARMIK_IK_OK && jumped(s, out))
         out->verdict = SWARMIK_IK_JUMP;
     else if (out->verdict == SWARMIK_IK_OK && out->speed_ratio > 1)
         out->verdict = SWARMIK_IK_TOO_FAST;

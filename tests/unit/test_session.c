@@ -427,6 +427,69 @@ START_TEST(test_request_checks)
 }
 END_TEST
 
+/*
+ * Keep-out rules: without a model clearance_m is SWARMIK_CLEARANCE_NONE and
+ * the answer the same bits; with one it is the model's clearance of the
+ * answer; a sphere on the base inside a ball (no joint moves it) makes
+ * every answer within the tolerance a collision; the checks name the field.
+ */
+START_TEST(test_keepout_rules)
+{
+    static swarmik_collision c;
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_ik_result plain;
+    const swarmik_ik_result *r;
+    swarmik_config_fault fault = {NULL, NULL};
+    swarmik_obstacle o;
+    const swarmik_real base[3] = {0, 0, 0}, far[3] = {5, 0, 0};
+    swarmik_robot_paper(&robot);
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    ck_assert_ptr_null(req.collision);
+    ck_assert(req.clearance == 0);
+    paper_target(req.position);
+    plain = *solve(&robot, &req);
+    ck_assert_int_eq(plain.verdict, SWARMIK_IK_OK);
+    ck_assert(plain.clearance_m == SWARMIK_CLEARANCE_NONE);
+    /* a model with nothing near: measured, judged ok */
+    swarmik_collision_init(&c);
+    ck_assert_int_eq(swarmik_collision_add_sphere(&c, robot.n, base, SWARMIK_R(0.05)), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_obstacle_sphere(&o, far, SWARMIK_R(0.5)), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_collision_add_obstacle(&c, &o), SWARMIK_OK);
+    req.collision = &c;
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+    ck_assert(r->clearance_m == swarmik_collision_clearance(&c, &robot, r->q, NULL));
+    ck_assert(r->clearance_m > 0 && r->clearance_m < 5);
+    /* the sphere is the tool's point: more clearance than the target allows is a collision */
+    req.clearance = r->clearance_m + SWARMIK_R(0.01);
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_COLLISION);
+    ck_assert(r->error <= req.tol);
+    ck_assert(r->clearance_m < req.clearance);
+    /* a sphere on the base inside a ball: every answer collides, whatever the solver */
+    swarmik_collision_init(&c);
+    ck_assert_int_eq(swarmik_collision_add_sphere(&c, 0, base, SWARMIK_R(0.05)), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_obstacle_sphere(&o, base, SWARMIK_R(0.1)), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_collision_add_obstacle(&c, &o), SWARMIK_OK);
+    req.clearance = 0;
+    r = solve(&robot, &req);
+    ck_assert_int_eq(r->verdict, SWARMIK_IK_COLLISION);
+    ck_assert(fabs((double)r->clearance_m + 0.15) < 1e-6);
+    ck_assert_str_eq(swarmik_ik_verdict_name(SWARMIK_IK_COLLISION), "collision");
+    /* the checks: a clearance that is not finite and >= 0, a model beyond the chain */
+    req.clearance = -SWARMIK_R(0.01);
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_EINVAL);
+    ck_assert_str_eq(fault.field, "clearance");
+    ck_assert_int_eq(swarmik_ik_session_init(&session, &robot, &req), SWARMIK_EINVAL);
+    req.clearance = (swarmik_real)NAN;
+    ck_assert_int_eq(swarmik_ik_request_check(&req, &fault), SWARMIK_EINVAL);
+    req.clearance = 0;
+    c.sphere[0].frame = robot.n + 1;
+    ck_assert_int_eq(swarmik_ik_session_init(&session, &robot, &req), SWARMIK_EINVAL);
+}
+END_TEST
+
 /* The status codes the headers promise (ik.h, refine.h), and NULL states for the getters. */
 START_TEST(test_status_codes_as_documented)
 {
@@ -494,6 +557,7 @@ Suite *session_suite(void)
     tcase_add_test(tc, test_timed_too_fast);
     tcase_add_test(tc, test_cold_without_start);
     tcase_add_test(tc, test_request_checks);
+    tcase_add_test(tc, test_keepout_rules);
     tcase_add_test(tc, test_status_codes_as_documented);
     suite_add_tcase(s, tc);
     return s;
