@@ -23,7 +23,7 @@ void swarmik_fk_position(const swarmik_robot *robot, const swarmik_real q[], swa
 /*
  * The same with a fast sine/cosine (within 2 ulp of libm; the bound and its
  * test are in src/lib/fasttrig.h and tests/unit/test_fastfk.c): what the IK
- * objective uses by default (ik.h).  Bench numbers in README "Performance".
+ * objective uses by default (ik.h).  Bench numbers in docs/performance.md.
  */
 void swarmik_fk_position_fast(const swarmik_robot *robot, const swarmik_real q[], swarmik_real p[3]);
 

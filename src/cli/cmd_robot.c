@@ -34,11 +34,12 @@ void cli_help_robot(FILE *out)
     fprintf(out,
             "usage: swarmik robot [--robot FILE [--base LINK] [--tip LINK]] [--exact | --format c]\n"
             "\n"
-            "Print the robot in use as a robot file (README \"Robot files\"): frame rows for\n"
-            "the base, tool and fixed transforms, dh,modified where Craig's convention is\n"
-            "used, and one row per joint, a,alpha,d,theta,min,max (metres and degrees;\n"
-            "min and max in metres for a prismatic joint), with its reach bound as a\n"
-            "comment.  It reads back with --robot and gives the same poses.\n"
+            "Print the robot in use as a robot file (docs/cli.md, \"Robot files\"): frame\n"
+            "rows for the base, tool and fixed transforms, dh,modified where Craig's\n"
+            "convention is used, and one row per joint, a,alpha,d,theta,min,max (metres\n"
+            "and degrees; min and max in metres for a prismatic joint), and vmax\n"
+            "(degrees/s, m/s) when the robot states velocity limits, with its reach bound\n"
+            "as a comment.  It reads back with --robot and gives the same poses and limits.\n"
             "\n"
             "  -r, --robot FILE robot file or URDF (default: the paper's 7-DOF arm)\n"
             "      --base LINK, --tip LINK  URDF: the chain (default: root, only leaf)\n"
@@ -106,7 +107,21 @@ static void print_frame(const swarmik_real T[12], const char *why)
     printf("  # %s\n", why);
 }
 
-static void print_joint(const swarmik_robot *robot, int i)
+/* A joint's velocity limit as the vmax column has it (degrees/s, m/s), or nothing. */
+static void print_vmax(const swarmik_robot *robot, int i, const swarmik_real vmax[])
+{
+    if (vmax == NULL)
+        return;
+    printf(",");
+    if (vmax[i] > 0) {
+        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC)
+            print_len(vmax[i], "");
+        else
+            print_deg(vmax[i], "");
+    }
+}
+
+static void print_joint(const swarmik_robot *robot, int i, const swarmik_real vmax[])
 {
     const swarmik_dh *j = &robot->joint[i];
     unsigned kind = robot->kind[i];
@@ -118,24 +133,27 @@ static void print_joint(const swarmik_robot *robot, int i)
     print_deg(j->alpha, ",");
     print_len(j->d, ",");
     if (kind & SWARMIK_JOINT_UNLIMITED) {
-        print_deg(j->theta_offset, "\n");
-        return;
-    }
-    print_deg(j->theta_offset, ",");
-    if (kind & SWARMIK_JOINT_PRISMATIC) {
-        print_len(j->qmin, ",");
-        print_len(j->qmax, "\n");
+        print_deg(j->theta_offset, vmax != NULL ? ",," : "");
     } else {
-        print_deg(j->qmin, ",");
-        print_deg(j->qmax, "\n");
+        print_deg(j->theta_offset, ",");
+        if (kind & SWARMIK_JOINT_PRISMATIC) {
+            print_len(j->qmin, ",");
+            print_len(j->qmax, "");
+        } else {
+            print_deg(j->qmin, ",");
+            print_deg(j->qmax, "");
+        }
     }
+    print_vmax(robot, i, vmax);
+    printf("\n");
 }
 
-static void print_file(const swarmik_robot *robot)
+/* The robot file; vmax (NULL: no joint has a velocity limit) as a seventh column. */
+static void print_file(const swarmik_robot *robot, const swarmik_real vmax[])
 {
     int i, modified = 0;
-    printf("# a_m,alpha_deg,d_m,theta_deg,min_deg,max_deg\n");
-    printf("a,alpha,d,theta,min,max\n");
+    printf("# a_m,alpha_deg,d_m,theta_deg,min_deg,max_deg%s\n", vmax != NULL ? ",vmax_deg_s" : "");
+    printf("a,alpha,d,theta,min,max%s\n", vmax != NULL ? ",vmax" : "");
     if (robot->has_base)
         print_frame(robot->base, "base");
     for (i = 0; i < robot->n; i++) {
@@ -145,7 +163,7 @@ static void print_file(const swarmik_robot *robot)
         if (m != modified)
             printf("dh,%s\n", m ? "modified" : "standard");
         modified = m;
-        print_joint(robot, i);
+        print_joint(robot, i, vmax);
     }
     if (robot->has_tool)
         print_frame(robot->tool, "tool");
@@ -254,8 +272,8 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     swarmik_robot robot;
     cli_opts s;
     const char *path = NULL, *base = NULL, *tip = NULL, *format = NULL;
-    swarmik_real center[3], radius;
-    int id, exact = 0, rc;
+    swarmik_real center[3], radius, vmax[SWARMIK_MAX_JOINTS];
+    int id, exact = 0, rc, i, timed = 0;
     cli_opts_init(&s, argc, argv);
     while ((id = cli_opts_next(&s, robot_options)) != CLI_OPT_END) {
         if (id == OPT_ROBOT) {
@@ -282,9 +300,11 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
             return CLI_EXIT_USAGE;
         }
     }
-    rc = cli_robot_load_chain(msg, path, base, tip, &robot);
+    rc = cli_robot_load_speeds(msg, path, base, tip, &robot, vmax);
     if (rc != 0)
         return rc;
+    for (i = 0; i < robot.n; i++)
+        timed |= vmax[i] > 0;
     if (format != NULL && strcmp(format, "c") == 0) {
         print_c(&robot, path);
         return cli_finish_output(msg);
@@ -300,6 +320,6 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     if (exact)
         print_exact(&robot);
     else
-        print_file(&robot);
+        print_file(&robot, timed ? vmax : NULL);
     return cli_finish_output(msg);
 }

@@ -129,6 +129,31 @@ run "fk --frames --pose" 0 "$S" fk --frames --pose --robot "$IIWA" --base iiwa_l
 ok_if "frames --pose rows" "$(awk -F, 'NR == 1 && $0 != "frame,x,y,z,qx,qy,qz,qw" { print "header " $0; exit } END { print NR == 9 ? "ok" : NR " lines" }' "$T/out")"
 # iiwa straight up: flange at 0.1575 + 0.2025 + 0.2045 + 0.2155 + 0.1845 + 0.2155 + 0.081 + 0.045 = 1.306
 ok_if "iiwa straight up" "$(awk -F, 'NR == 9 { d = $4 - 1.306; print (d < 1e-5 && d > -1e-5) ? "ok" : $0 }' "$T/out")"
+# robot writes the URDF's velocity limits as the vmax column (degrees/s), and they read back:
+# a timed solve from the printed file moves as the URDF's limits allow.
+run "robot iiwa14 with vmax" 0 "$S" robot --robot "$IIWA" --tip iiwa_link_ee
+cp "$T/out" "$T/iiwa_v.csv"
+grep -o 'velocity="[^"]*"' "$IIWA" | sed 's/[^0-9.]//g' >"$T/urdf_v"
+ok_if "vmax column: the URDF's limits in degrees/s" "$(grep -v '^#' "$T/iiwa_v.csv" | grep -v '^frame' |
+    awk -F, -v f="$T/urdf_v" -v rel="$FKTOL" 'NR == 1 { if ($7 != "vmax") { print "header " $0; exit }; next }
+        { getline v <f; d = $7 - v * 45 / atan2(1, 1); if (d < 0) d = -d; if (d > rel * v * 57.3) { print "row " NR ": " $7 " vs " v " rad/s"; bad = 1; exit }; n++ }
+        END { if (!bad) print n == 7 ? "ok" : n " joints" }')"
+printf 'q1,q2,q3,q4,q5,q6,q7\n0,10,20,30,40,50,60\n0.05,10,20,30,40,50,60.1\n0.1,10,20,30,40,50,60.2\n' >"$T/vq.csv"
+run "fk the timed path" 0 "$S" fk --robot "$IIWA" --tip iiwa_link_ee "$T/vq.csv"
+cp "$T/out" "$T/vpath.csv"
+k=0
+for r in "$T/iiwa_v.csv" "$IIWA --tip iiwa_link_ee"; do
+    # shellcheck disable=SC2086
+    run "timed solve ($r)" 0 "$S" solve --solver hybrid --no-times -r $r --follow \
+        --init 0,10,20,30,40,50,60 --dt 0.001 "$T/vpath.csv"
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $c["speed_ratio"], $c["status"] }' "$T/out" >"$T/v.$k"
+    k=$((k + 1))
+done
+# Each row moves within 1 ms at most as far as the limits allow (speed_ratio in (0, 1]).
+ok_if "the printed file's limits act as the URDF's" "$(awk -v f="$T/v.1" '{ getline o <f; split(o, a, " ")
+    d = a[1] - $1; if (d < 0) d = -d; if (d > 1e-6 || a[2] != $2 || $2 != "ok") { print "row " NR ": " o " vs " $0; bad = 1; exit }
+    if (NR > 1 && !($1 > 0 && $1 <= 1)) { print "row " NR " speed_ratio " $1; bad = 1; exit } }
+    END { if (!bad) print NR == 3 ? "ok" : NR " rows" }' "$T/v.0")"
 run "two leaves" 65 "$S" fk --robot "$PANDA" 0 0 0 0 0 0 0
 err_has "panda.urdf:6: 2 leaf links below 'panda_link0': give --tip ('panda_leftfinger', 'panda_rightfinger')"
 run "no such base" 65 "$S" fk --robot "$PANDA" --base nowhere 0
