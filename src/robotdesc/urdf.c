@@ -921,21 +921,21 @@ static void fix_link_poses(const u_doc *doc, const swarmik_robot_def *def, int l
         /* down again from the chain link top, joint by joint (each walk is short) */
         top = l;
         while (top != i) {
-            int below = i, jb = -1;
-            while (below != top) {
-                jb = doc->links[below].parent;
+            int down = i, jb = -1;
+            while (down != top) {
+                jb = doc->links[down].parent;
                 if (doc->joints[jb].parent_link == top)
                     break;
-                below = doc->joints[jb].parent_link;
+                down = doc->joints[jb].parent_link;
             }
             for (c = 0; c < 3; c++) {
                 xyz[c] = (swarmik_real)doc->joints[jb].xyz[c];
                 rpy[c] = (swarmik_real)doc->joints[jb].rpy[c];
             }
             swarmik_transform_rpy(O, xyz, rpy);
-            swarmik_transform_mul(lT[below], lT[top], O);
-            lf[below] = lf[top];
-            top = below;
+            swarmik_transform_mul(lT[down], lT[top], O);
+            lf[down] = lf[top];
+            top = down;
         }
     }
 }
