@@ -255,6 +255,8 @@ static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarm
     return err < res->f;
 }
 
+#define NEAR_ENOUGH (R_PI / SWARMIK_R(180)) /* a degree (or 17 mm): see prefer_answer */
+
 /*
  * The preference on a converged answer (problem.h), kept only when the
  * answer stays converged and, with max_step, no farther from the start.
@@ -268,13 +270,15 @@ static void prefer_answer(swarmik_hybrid *h)
     const swarmik_start *start = h->cfg.start;
     if (start == NULL || start->prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
         return;
-    /* An answer that LM reached from the start itself (attempt 1) is the nearest
-     * to first order: LM's damped least-squares steps are the least joint motion
-     * that removes the error.  Measured with --follow on a 1000-point path of
-     * 0.7-degree steps: null-space rounds on such answers made the mean largest
-     * joint change 0.5435 degrees instead of 0.5459 (0.45 % nearer) at 2.1x the
-     * FK passes of the solve itself, so they are not made. */
-    if (start->prefer == SWARMIK_PREFER_NEAREST && has_start(&h->cfg) && res->best_iteration == 1)
+    /* An answer that LM reached from the start itself (attempt 1) and close to it
+     * is the nearest to first order: LM's damped least-squares steps are the least
+     * joint motion that removes the error, and what null-space rounds could add is
+     * second order in the distance.  Measured with --follow on a 1000-point path of
+     * 0.7-degree steps: the rounds made the mean largest joint change 0.5435
+     * degrees instead of 0.5459 (0.45 % nearer) at 2.1x the FK passes of the solve
+     * itself, so within NEAR_ENOUGH of the start they are not made. */
+    if (start->prefer == SWARMIK_PREFER_NEAREST && has_start(&h->cfg) && res->best_iteration == 1 &&
+        swarmik_max_change(res->x, start->q, n) <= NEAR_ENOUGH)
         return;
     for (i = 0; i < n; i++)
         x[i] = res->x[i];
