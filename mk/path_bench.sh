@@ -3,8 +3,9 @@
 #
 #   SWARMIK=build/swarmik sh mk/path_bench.sh [POINTS]
 #
-# A smooth joint motion of POINTS rows (default 1000; q_j = c_j + 20 sin(2 pi t + j)
-# degrees, inside the paper arm's limits), its targets by `swarmik fk`, then
+# A smooth joint motion of POINTS rows (default 1000; q_j = c_j + 20 sin(2 pi k t + j)
+# degrees, inside the paper arm's limits, k = PATH_CYCLES, default 1: steps up to 0.126
+# degrees between rows at 1000 points; PATH_CYCLES=5.57 makes them up to 0.7 degrees), its targets by `swarmik fk`, then
 # solve --solver hybrid cold, with --follow (default preference: nearest) and
 # with --follow --prefer none, each --follow run starting at the motion's
 # first joint vector.  Prints per mode: rows ok at 1e-9 m, rows within the
@@ -18,13 +19,14 @@ set -eu
 SWARMIK=${SWARMIK:-build/swarmik}
 N=${1:-1000}
 REPS=${PATH_REPS:-5}
+CYCLES=${PATH_CYCLES:-1}
 T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-pathbench.XXXXXX")
 trap 'rm -rf "$T"' EXIT INT TERM
 export LC_ALL=C
-awk -v n="$N" 'BEGIN { pi = atan2(0, -1); split("40 -30 40 20 30 20 30", c, " ")
+awk -v n="$N" -v k="$CYCLES" 'BEGIN { pi = atan2(0, -1); split("40 -30 40 20 30 20 30", c, " ")
     printf "id"; for (j = 1; j <= 7; j++) printf ",q%d", j; print ""
     for (i = 0; i < n; i++) { printf "%d", i + 1
-        for (j = 1; j <= 7; j++) printf ",%.9f", c[j] + 20 * sin(2 * pi * i / n + j); print "" } }' >"$T/q.csv"
+        for (j = 1; j <= 7; j++) printf ",%.9f", c[j] + 20 * sin(2 * pi * k * i / n + j); print "" } }' >"$T/q.csv"
 "$SWARMIK" fk "$T/q.csv" >"$T/targets.csv"
 INIT=$(sed -n 2p "$T/q.csv" | cut -d, -f2-)
 GEN=$(awk -F, 'NR > 2 { for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d < 0 ? -d : d; if (d > m) m = d } }

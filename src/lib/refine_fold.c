@@ -30,10 +30,17 @@ static void before_rotation(const swarmik_robot *robot, int i, swarmik_real X[12
     }
 }
 
-/* X <- the fixed part after joint i's rotation: Tz(d) Tx(a) Rx(alpha), or Tz(d) (modified DH). */
-static void after_rotation(const swarmik_robot *robot, int i, swarmik_real X[12])
+/*
+ * X <- the fixed part after joint i's rotation: Tz(d) Tx(a) Rx(alpha), or
+ * Tz(d) (modified DH).  0 when that is the identity (a URDF joint's).
+ */
+static int after_rotation(const swarmik_robot *robot, int i, swarmik_real X[12])
 {
     set_identity(X);
+    if (robot->joint[i].d == 0 && (robot->kind[i] & SWARMIK_JOINT_MODIFIED ||
+                                   (robot->joint[i].a == 0 && robot->sin_alpha[i] == 0 &&
+                                    robot->cos_alpha[i] == 1)))
+        return 0;
     X[11] = robot->joint[i].d;
     if (!(robot->kind[i] & SWARMIK_JOINT_MODIFIED)) {
         X[3] = robot->joint[i].a;
@@ -42,6 +49,7 @@ static void after_rotation(const swarmik_robot *robot, int i, swarmik_real X[12]
         X[9] = robot->sin_alpha[i];
         X[10] = robot->cos_alpha[i];
     }
+    return 1;
 }
 
 static void set_link(swarmik_fold_link *g, const swarmik_real X[12])
@@ -68,7 +76,16 @@ void swarmik_fold_build(swarmik_fold *f, const swarmik_robot *robot)
     for (r = 0; r < 12; r++)
         f->g0[r] = X[r];
     for (i = 0; i < robot->n; i++) {
-        after_rotation(robot, i, X);
+        int fixed = after_rotation(robot, i, X), last = i + 1 == robot->n;
+        const swarmik_real *next = NULL; /* the one factor after the rotation, if it is one */
+        if (!last && (robot->kind[i + 1] & (SWARMIK_JOINT_PRE | SWARMIK_JOINT_MODIFIED)) == SWARMIK_JOINT_PRE)
+            next = robot->pre[i + 1];
+        else if (last && robot->has_tool)
+            next = robot->tool;
+        if (!fixed && next != NULL) {
+            set_link(&f->g[i], next); /* I P: P itself, without the product */
+            continue;
+        }
         if (i + 1 < robot->n)
             before_rotation(robot, i + 1, X);
         else if (robot->has_tool)

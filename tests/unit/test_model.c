@@ -8,6 +8,7 @@
 #include <math.h>
 #include <string.h>
 #include "suites.h"
+#include "../../src/lib/refine_fold.h"
 
 #define PI 3.14159265358979323846
 
@@ -224,6 +225,60 @@ START_TEST(general_chain_matches_matrix_products)
                 ck_near(w[r0], v[r0], 1e-4);
         }
     }
+}
+END_TEST
+
+/*
+ * The LM's folded pass (refine_fold.h) on the mixed chain made all revolute
+ * (base, tool, a P_i, modified and standard DH, a URDF-style bare joint
+ * after a P_i): the end transform, every axis and point as the reference
+ * products'; a prismatic joint leaves the chain unfolded (n = 0).
+ */
+START_TEST(folded_pass_matches_matrix_products)
+{
+    static swarmik_robot_def def;
+    static swarmik_robot r;
+    static swarmik_fold f;
+    static const double qs[3][5] = {
+        {0, 0, 0, 0, 0}, {0.3, 0.2, -2.5, 0.1, 1.0}, {-1.9, -0.05, 3.0, -0.15, -0.4}};
+    swarmik_real q[5], T12[12], Tp[12], axis[5][3], point[5][3], ax2[5][3], pt2[5][3];
+    m4 m;
+    int k, i, c;
+    mixed_def(&def);
+    swarmik_robot_build(&r, &def);
+    swarmik_fold_build(&f, &r);
+    ck_assert_int_eq(f.n, 0); /* prismatic joints: not folded */
+    def.joint[1].kind = 0;
+    def.joint[3].kind = SWARMIK_JOINT_MODIFIED;
+    def.joint[4].kind = SWARMIK_JOINT_PRE; /* a bare rotation after a fixed frame */
+    def.joint[4].dh.a = 0;
+    def.joint[4].dh.d = 0;
+    m_id(m);
+    rpy(m, 0.02, -0.03, 0.11, PI / 2, 0, PI);
+    to12(m, def.joint[4].pre);
+    ck_assert_int_eq(swarmik_robot_build(&r, &def), SWARMIK_OK);
+    swarmik_fold_build(&f, &r);
+    ck_assert_int_eq(f.n, 5);
+    for (k = 0; k < 3; k++) {
+        m4 T;
+        for (i = 0; i < 5; i++)
+            q[i] = (swarmik_real)qs[k][i];
+        reference(&def, qs[k], T);
+        swarmik_fold_pass(&f, &r, q, 1, T12, axis, point);
+        swarmik_fk_axes(&r, q, Tp, ax2, pt2);
+        for (i = 0; i < 3; i++) {
+            for (c = 0; c < 4; c++)
+                ck_near(T12[4 * i + c], T[i][c], 4 * TOL_POS);
+        }
+        for (i = 0; i < 5; i++)
+            for (c = 0; c < 3; c++) {
+                ck_near(axis[i][c], ax2[i][c], 4 * TOL_POS);
+                ck_near(point[i][c], pt2[i][c], 4 * TOL_POS);
+            }
+    }
+    swarmik_fold_pass(&f, &r, q, 0, Tp, ax2, pt2); /* the position pass: the end point alone */
+    for (i = 0; i < 3; i++)
+        ck_near(Tp[4 * i + 3], T12[4 * i + 3], 0);
 }
 END_TEST
 
@@ -446,6 +501,7 @@ Suite *model_suite(void)
     Suite *s = suite_create("model");
     TCase *tc = tcase_create("general");
     tcase_add_test(tc, general_chain_matches_matrix_products);
+    tcase_add_test(tc, folded_pass_matches_matrix_products);
     tcase_add_test(tc, refine_on_general_chain);
     tcase_add_test(tc, reach_of_general_chains);
     tcase_add_test(tc, build_rejects_bad_parts);
