@@ -90,9 +90,9 @@ docs-test:
 # The collision module's distances against FCL, in double whatever REAL this make has.
 .PHONY: fcl-test
 fcl-test:
-	@$(MAKE) -s --no-print-directory REAL=double lib
+	@$(MAKE) -s --no-print-directory REAL=double lib cli
 	@sh mk/deps.sh fcl >/dev/null || true
-	@sh tests/fcl/run.sh '$(CXX)' $(O)/libswarmik.a $(O)/include $(O)/fcl/check
+	@sh tests/fcl/run.sh '$(CXX)' $(O)/libswarmik.a $(O)/include $(O)/fcl/check $(O)/swarmik
 
 unit-test: $(UNIT) $(CLI)
 	@SWARMIK_CLI=$(CLI) $(UNIT)

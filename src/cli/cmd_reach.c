@@ -84,7 +84,9 @@ void cli_help_reach(FILE *out)
             "--iters (the hybrid's attempts per pose, default %d here: a pose not reached\n"
             "within them counts as not reached), --tol, --tol-rot, --rot-weight,\n"
             "--stop-at-tol, --refine, --seed, --robot, --base, --tip and the swarm\n"
-            "tunings; --progress, -q/--quiet; -h/--help, -V/--version.\n"
+            "tunings; the keep-out options --collision, --obstacles, --srdf, --clearance\n"
+            "(a pose counts as reached only when its answer keeps the clearance);\n"
+            "--progress, -q/--quiet; -h/--help, -V/--version.\n"
             "\n"
             "Example: swarmik reach --robot data/robots/iiwa14.urdf --tip iiwa_link_ee > map.csv\n"
             "Exit status: 0 done, 2 usage error, 65 a bad robot file, 74 a failed write.\n",
@@ -632,6 +634,7 @@ int cli_cmd_reach(int argc, char **argv, FILE *msg)
 {
     cli_reach_args a;
     swarmik_robot robot;
+    swarmik_collision *model;
     reach_run *run;
     double box[6];
     char err[200];
@@ -650,19 +653,21 @@ int cli_cmd_reach(int argc, char **argv, FILE *msg)
             fputs("usage: swarmik reach [options]   (swarmik reach --help for more)\n", msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load_chain(msg, a.s.robot, a.s.base, a.s.tip, &robot);
+    rc = cli_keepout_load(msg, &a.s.ko, a.s.robot, a.s.base, a.s.tip, &robot, NULL, &model);
     if (rc != 0)
         return rc;
     /* Hundreds of KiB (the session's state): once per command, zeroed, freed below. */
     run = calloc(1, sizeof *run);
     if (run == NULL) {
         cli_error(msg, "reach: out of memory (%lu bytes)", (unsigned long)sizeof *run);
+        free(model);
         return CLI_EXIT_OSERR;
     }
     map_box(&a, &robot, box);
     if (grid_make(&run->g, &a, box, err, sizeof err) != 0) {
         cli_error(msg, "reach: %s", err);
         free(run);
+        free(model);
         return CLI_EXIT_USAGE;
     }
     run->a = &a;
@@ -671,7 +676,10 @@ int cli_cmd_reach(int argc, char **argv, FILE *msg)
     run->poses = a.orientations * a.rolls;
     run->req = a.s.req;
     run->req.hooks.trace = watch_signals;
+    run->req.collision = model; /* keep-out: a pose is reached only when its answer is clear */
+    run->req.clearance = (swarmik_real)a.s.ko.clearance;
     rc = reach_map(run);
     free(run);
+    free(model);
     return rc;
 }

@@ -129,11 +129,11 @@ static void write_headers(solve_run *run)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
-    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s,status\n",
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s%s,status\n",
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          !run->with_dq ? "" : run->a->units == CLI_UNITS_RAD ? ",dq_rad" : ",dq_deg",
-                         run->path.timed ? ",speed_ratio" : "");
+                         run->path.timed ? ",speed_ratio" : "", run->req.collision ? ",clearance_m" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -160,6 +160,10 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
         t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
         if (r->has_start && run->req.dt > 0)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, (double)r->speed_ratio);
+    }
+    if (run->req.collision != NULL) { /* keep-out: the answer's clearance */
+        t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+        t->bad |= cli_put_clearance(t->buf, sizeof t->buf, &t->pos, r->clearance_m);
     }
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, swarmik_ik_verdict_name(r->verdict));
@@ -380,6 +384,7 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     cli_solve_args a;
     swarmik_robot robot;
     swarmik_real vmax[SWARMIK_MAX_JOINTS];
+    swarmik_collision *model;
     solve_run *run;
     char err[200];
     int j;
@@ -398,19 +403,22 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
             fputs("usage: swarmik solve [options] [FILE]   (swarmik solve --help for more)\n", msg);
         return CLI_EXIT_USAGE;
     }
-    rc = cli_robot_load_speeds(msg, a.robot, a.base, a.tip, &robot, vmax);
+    rc = cli_keepout_load(msg, &a.ko, a.robot, a.base, a.tip, &robot, vmax, &model);
     if (rc != 0)
         return rc;
     /* Hundreds of KiB (the solver's state): once per command, zeroed, freed below. */
     run = calloc(1, sizeof *run);
     if (run == NULL) {
         cli_error(msg, "solve: out of memory (%lu bytes)", (unsigned long)sizeof *run);
+        free(model);
         return CLI_EXIT_OSERR;
     }
     run->a = &a;
     run->robot = &robot;
     run->msg = msg;
     run->req = a.req; /* the mode from the columns, then each row's target, start and seed */
+    run->req.collision = model; /* keep-out (keepout.h): NULL without a model */
+    run->req.clearance = (swarmik_real)a.ko.clearance;
     run->req.hooks.clock = a.no_times ? NULL : cli_clock;
     run->req.hooks.trace = a.trace != NULL ? trace_row : watch_signals;
     run->req.hooks.trace_ctx = run;
@@ -422,10 +430,10 @@ int cli_cmd_solve(int argc, char **argv, FILE *msg)
     run->path.has_init = a.init != NULL;
     if (a.init != NULL && cli_solve_parse_init(&robot, a.init, a.units, run->path.init, err, sizeof err) != 0) {
         cli_error(msg, "solve: %s", err);
-        free(run);
-        return CLI_EXIT_USAGE;
-    }
-    rc = solve_file(run);
+        rc = CLI_EXIT_USAGE;
+    } else
+        rc = solve_file(run);
     free(run);
+    free(model);
     return rc;
 }

@@ -101,6 +101,11 @@ static const solve_option solve_options[] = {
     {{"distinct", 0, 1, OPT_DISTINCT}, 0, NULL, NULL},
     {{"aliases", 0, 0, OPT_ALIASES}, 0, NULL, NULL},
     {{"units", 0, 1, OPT_UNITS}, 0, NULL, NULL},
+    /* keep-out (keepout.h) */
+    {{"clearance", 0, 1, CLI_KO_CLEARANCE}, 0, NULL, NULL},
+    {{"collision", 0, 1, CLI_KO_COLLISION}, 0, NULL, NULL},
+    {{"obstacles", 0, 1, CLI_KO_OBSTACLES}, 0, NULL, NULL},
+    {{"srdf", 0, 1, CLI_KO_SRDF}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -204,6 +209,18 @@ void cli_help_solve(FILE *out)
             "      a row without one).\n"
             "      --units U        joint values in and out - q1..qN, --init, start columns,\n"
             "                       --max-step, the trace - in deg (default) or rad\n"
+            "\n",
+          out);
+    fputs(
+            "Keep-out (see swarmik(1), KEEP-OUT; any of these adds a column clearance_m before\n"
+            "status: the answer's least signed distance in metres, inf when nothing is checked):\n"
+            "      --clearance M    the least distance an answer must keep (m, default 0)\n"
+            "      --collision FILE the arm's spheres: rows FRAME,x,y,z,r (FRAME a frame number,\n"
+            "                       0 the base, N the end effector, or a URDF link) and\n"
+            "                       ignore,FRAME,FRAME (default: the URDF's <collision> shapes)\n"
+            "      --obstacles FILE rows sphere,x,y,z,r  capsule,x1,y1,z1,x2,y2,z2,r\n"
+            "                       box,x,y,z,hx,hy,hz,qx,qy,qz,qw (base frame, metres)\n"
+            "      --srdf FILE      link pairs never checked (MoveIt's <disable_collisions>)\n"
             "\n"
             "      --no-times       leave out solution_time_s and compute_time_s (and the\n"
             "                       trace's elapsed_s), so that runs compare byte for byte\n"
@@ -222,6 +239,8 @@ void cli_help_solve(FILE *out)
             "                       more than --max-step from the row's start\n"
             "        too_fast       (timed paths) within the tolerance, but a joint moved\n"
             "                       faster than its velocity limit from the row's start\n"
+            "        collision      (keep-out) within the tolerance, but clearance_m is below\n"
+            "                       --clearance: the best answer found, written\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
@@ -586,6 +605,8 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
         a->input = s->arg;
         return 0;
     default:
+        if (id > 0 && (count = cli_keepout_take(&a->ko, id, s->arg, 1, err, errlen)) != 0)
+            return count > 0 ? 0 : -1;
         snprintf(err, errlen, "%s", s->err);
         return -1;
     }

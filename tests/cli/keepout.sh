@@ -9,7 +9,8 @@
 # (robot --spheres): every sampled point of each shape inside a sphere, and
 # every sampled point of the spheres within the stated overshoot of the
 # shape; a mesh link's message; every bad input with its FILE:LINE message
-# and exit 65.
+# and exit 65; solve's clearance_m against fk --clearance of its answers, the status
+# collision, --follow.
 set -u
 S=${1:?usage: keepout.sh SWARMIK [double|float]}
 REAL=${2:-double}
@@ -287,5 +288,40 @@ err_has "--srdf names the links of a URDF"
 run "bad: a model with no spheres" 65 "$S" fk -r "$T/planar.csv" --obstacles "$T/ball.csv" 0 0 0
 err_has "no collision spheres: give them with --collision FILE"
 run "bad: missing file" 66 "$S" fk -r "$T/planar.csv" --collision "$T/nothing.csv" 0 0 0
+
+# ---- solve: clearance_m and the status collision ----------------------------------------------
+IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
+KEEP="--collision $ROOT/examples/keepout/iiwa14_spheres.csv --obstacles $ROOT/examples/keepout/scene.csv"
+# shellcheck disable=SC2086 # option lists
+"$S" sample -n 20 --seed 5 $IIWA >"$T/targets.csv" 2>"$T/err"
+# shellcheck disable=SC2086
+run "solve with a model" 0 "$S" solve $IIWA $KEEP --solver hybrid --no-times "$T/targets.csv"
+cp "$T/out" "$T/solved.csv"
+ok_if "$current: clearance_m before status" "$(awk -F, 'NR == 1 { print ($(NF - 1) == "clearance_m" && $NF == "status" ? "ok" : $0); exit }' "$T/solved.csv")"
+# each answer's clearance_m is what fk --clearance says of its joint values
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; printf "id"; for (j = 1; j <= 7; j++) printf ",q%d", j; print ""; next }
+    { printf "%s", $c["id"]; for (j = 1; j <= 7; j++) printf ",%s", $c["q" j]; print "" }' "$T/solved.csv" >"$T/answers.csv"
+# shellcheck disable=SC2086
+run "fk --clearance of the answers" 0 "$S" fk $IIWA $KEEP "$T/answers.csv"
+ok_if "solve's clearance_m is fk's" "$(awk -F, -v t="$TOL" 'NR == FNR { if (FNR > 1) w[$1] = $(NF - 1); next }
+    FNR > 1 { d = $NF - w[$1]; if (d < 0) d = -d; if (d > t) { print "id " $1 ": " $NF " vs " w[$1]; bad = 1; exit } n++ }
+    END { if (!bad) print (n == 20 ? "ok" : n " rows") }' "$T/solved.csv" "$T/out")"
+# A clearance no answer keeps: no row is ok; within the tolerance is a collision, else not converged.
+# shellcheck disable=SC2086
+run "solve --clearance 10" 0 "$S" solve $IIWA $KEEP --clearance 10 --solver hybrid --no-times "$T/targets.csv"
+ok_if "$current: collision or not_converged, never ok" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { e = $c["error_m"] + 0; s = $NF; if (s == "ok" || (s == "collision") != (e <= 1e-6) || $c["clearance_m"] >= 10) { print "row " NR ": " s " " e " " $c["clearance_m"]; bad = 1; exit } if (s == "collision") k++ }
+    END { if (!bad) print (k > 0 ? "ok" : "no collision status") }' "$T/out")"
+# --follow: the column on every row of the path
+# shellcheck disable=SC2086
+run "solve --follow with a model" 0 "$S" solve $IIWA $KEEP --clearance 0.01 --follow --solver hybrid --no-times "$T/targets.csv"
+ok_if "$current" "$(awk -F, 'NR == 1 { n = NF; ok = $(NF - 1) == "clearance_m"; next } NF != n || $(NF - 1) == "" { ok = 0 } END { print (ok && NR == 21 ? "ok" : "bad rows") }' "$T/out")"
+# solve without keep-out options: no column (the output of before)
+# shellcheck disable=SC2086
+run "solve without a model" 0 "$S" solve $IIWA --solver hybrid --no-times "$T/targets.csv"
+ok_if "$current: no clearance_m" "$(head -1 "$T/out" | grep -q clearance_m && echo "has the column" || echo ok)"
+run "bad: --clearance -1" 2 "$S" solve --clearance -1 "$T/targets.csv"
+err_has "--clearance '-1': expected metres, 0 or more"
+run "bad: --clearance x" 2 "$S" solve --clearance x "$T/targets.csv"
 
 t_end
