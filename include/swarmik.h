@@ -19,6 +19,7 @@
 #include "swarmik/solver.h"
 #include "swarmik/ik.h"
 #include "swarmik/refine.h"
+#include "swarmik/nullspace.h"
 #include "swarmik/session.h"
 #include "swarmik/collision.h"
 #include "swarmik/solutions.h"

@@ -159,6 +159,14 @@ bench: bench-solutions
 bench-solutions: $(CLI) $(WALLTIME)
 	@sh mk/bench_solutions.sh $(CLI) $(WALLTIME) $(BENCH_TARGETS)
 
+# make bench-prefer (part of make bench): --prefer nearest against none on 6-D targets of
+# the iiwa 14 and the Panda started 30 degrees off (mk/bench_prefer.sh); the docs' copy by
+# mk/readme_prefer_block.sh.
+.PHONY: bench-prefer
+bench: bench-prefer
+bench-prefer: $(CLI)
+	@sh mk/bench_prefer.sh $(CLI) $(BENCH_TARGETS)
+
 # make bench-paths (part of make bench): warm starts on a smooth joint path of
 # BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
 .PHONY: bench-paths

@@ -93,7 +93,10 @@ typedef swarmik_status (*swarmik_refine_fn)(void *ctx, swarmik_real x[], int dim
 typedef enum swarmik_prefer {
     SWARMIK_PREFER_NONE = 0,    /* whatever the solver finds (default) */
     SWARMIK_PREFER_NEAREST = 1, /* nearest to the start: smallest sum (x_j - start_j)^2 */
-    SWARMIK_PREFER_CENTER = 2   /* away from the limits: smallest sum ((x_j - mid_j) / range_j)^2 */
+    SWARMIK_PREFER_CENTER = 2,  /* away from the limits: smallest sum ((x_j - mid_j) / range_j)^2 */
+    SWARMIK_PREFER_MANIPULABILITY = 3 /* away from singularities: the problem's own measure,
+                                         larger the better (IK: Yoshikawa's sqrt(det(J J^T)),
+                                         nullspace.h) */
 } swarmik_prefer;
 
 /*
@@ -110,16 +113,20 @@ typedef struct swarmik_start {
 } swarmik_start;
 
 /*
- * Optional: move a converged x[dim] towards ref[] (smaller
- * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0) while the objective stays at
- * most max(its value at x, cfg->tol), never leaving the bounds; for IK,
- * null-space steps with LM re-convergence (refine.h).  out may not be NULL;
+ * Optional: move a converged x[dim] along the answers while the objective
+ * stays at most max(its value at x, cfg->tol), never leaving the bounds:
+ * for NEAREST and CENTER towards ref[] (smaller
+ * sum ((x_j - ref_j) / scale_j)^2, scale_j > 0), for MANIPULABILITY to a
+ * larger value of the problem's measure (ref and scale NULL); for IK,
+ * null-space steps with LM re-convergence (refine.h, nullspace.h).  A hook
+ * that knows no such measure returns SWARMIK_EINVAL.  out may not be NULL;
  * out->error is the objective at the new x (when x is left unchanged it may
  * be an estimate: swarmik_problem_prefer then keeps the caller's value).
  * SWARMIK_OK, or an error.
  */
 typedef swarmik_status (*swarmik_prefer_fn)(void *ctx, swarmik_real x[], int dim,
-                                            const swarmik_real ref[], const swarmik_real scale[],
+                                            swarmik_prefer prefer, const swarmik_real ref[],
+                                            const swarmik_real scale[],
                                             const swarmik_refine_config *cfg,
                                             swarmik_refine_result *out);
 
@@ -152,7 +159,8 @@ swarmik_status swarmik_problem_check(const swarmik_problem *problem);
  * Apply a preference to a converged x[dim] with value *f (nothing for
  * SWARMIK_PREFER_NONE or a problem without a prefer hook): NEAREST towards
  * start[] (may be NULL otherwise) in plain units, CENTER towards the middle
- * of the bounds in units of each range.  *f and x are updated, *evaluations
+ * of the bounds in units of each range, MANIPULABILITY up the problem's
+ * measure.  *f and x are updated, *evaluations
  * grows by the work done.  SWARMIK_OK, or the hook's error (x, *f unchanged).
  */
 swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_prefer prefer,

@@ -129,11 +129,12 @@ static void write_headers(solve_run *run)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
-    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s,status\n",
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s%s,status\n",
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          !run->with_dq ? "" : run->a->units == CLI_UNITS_RAD ? ",dq_rad" : ",dq_deg",
-                         run->path.timed ? ",speed_ratio" : "");
+                         run->path.timed ? ",speed_ratio" : "",
+                         run->a->print_preference ? ",preference_value" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -142,7 +143,45 @@ static void write_headers(solve_run *run)
     (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
 }
 
-/* The dq_deg field (empty without a start), speed_ratio (empty untimed) and the status. */
+/*
+ * --print-preference: the preference's value of the answer (nullspace.h), the
+ * distance from the start in the output's joint units (empty without one).
+ */
+static void put_preference(const solve_run *run, const swarmik_ik_result *r, row_text *t)
+{
+    const swarmik_ik_request *q = &run->req;
+    swarmik_prefer p = q->start.prefer;
+    double v = 0;
+    int j;
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    if (p == SWARMIK_PREFER_NEAREST) {
+        if (!r->has_start)
+            return;
+        for (j = 0; j < run->robot->n; j++) {
+            double d = cli_joint_to_user(run->robot, j, r->q[j], run->a->units) -
+                       cli_joint_to_user(run->robot, j, r->start[j], run->a->units);
+            v += d * d;
+        }
+        v = sqrt(v);
+    } else {
+        swarmik_ik ik;
+        swarmik_problem pb;
+        const swarmik_robot *rb = run->robot;
+        swarmik_status st =
+            q->mode == SWARMIK_IK_POSE
+                ? swarmik_ik_init_pose(&ik, rb, q->position, q->orientation, q->rot_weight, &pb)
+            : q->mode == SWARMIK_IK_AXIS
+                ? swarmik_ik_init_axis(&ik, rb, q->position, q->orientation, q->rot_weight, &pb)
+                : swarmik_ik_init(&ik, rb, q->position, &pb);
+        if (st != SWARMIK_OK)
+            return;
+        v = (double)swarmik_preference_value(&ik, p, NULL, r->q);
+    }
+    t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
+}
+
+/* The dq_deg field (empty without a start), speed_ratio (empty untimed), the
+ * preference's value (--print-preference) and the status. */
 static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, row_text *t)
 {
     double shown = 0;
@@ -161,6 +200,8 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
         if (r->has_start && run->req.dt > 0)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, (double)r->speed_ratio);
     }
+    if (run->a->print_preference)
+        put_preference(run, r, t);
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, swarmik_ik_verdict_name(r->verdict));
 }

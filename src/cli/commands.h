@@ -76,6 +76,7 @@ typedef struct cli_solve_args {
     int row_starts;        /* --row-starts: q1..qN columns are the rows' starts */
     int follow;            /* --follow: the previous answer is the next start */
     const char *prefer;    /* --prefer, as given (NULL: the default), in req.start.prefer */
+    int print_preference;  /* --print-preference: the preference_value column */
     const char *max_step;  /* --max-step, as given, in req.max_step */
     cli_units units;       /* --units: joint values in and out in degrees or radians */
     double dt;             /* --dt: seconds per row (0: none; a `t` column may time the rows) */

@@ -25,7 +25,7 @@ enum {
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
     OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
-    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_PRINT_PREFERENCE
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -93,6 +93,7 @@ static const solve_option solve_options[] = {
     {{"row-starts", 0, 0, OPT_ROW_STARTS}, 0, NULL, NULL},
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
     {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
+    {{"print-preference", 0, 0, OPT_PRINT_PREFERENCE}, 0, NULL, NULL},
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
     {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
     {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
@@ -173,7 +174,14 @@ void cli_help_solve(FILE *out)
             "                       where its value changes\n"
             "      --prefer P       among exact answers: nearest (to the start; default\n"
             "                       with a start and the hybrid or --refine), center (away\n"
-            "                       from the limits) or none (default otherwise)\n"
+            "                       from the limits), manipulability (away from\n"
+            "                       singularities: Yoshikawa's sqrt(det(J J^T)) of the\n"
+            "                       target's rows) or none (default otherwise)\n"
+            "      --print-preference  a column preference_value before status: the\n"
+            "                       preference's value of the answer (nearest: the distance\n"
+            "                       from the start in the joint units, center: from the\n"
+            "                       middle of the limits in units of each range,\n"
+            "                       manipulability: sqrt(det(J J^T)))\n"
             "      --max-step DEG   hybrid: an answer moving a joint more than DEG degrees\n"
             "                       (radians with --units rad; metres for a prismatic joint)\n"
             "                       from its start is retried\n"
@@ -187,7 +195,9 @@ void cli_help_solve(FILE *out)
             "                       retried as for --max-step, else status too_fast; the\n"
             "                       output has a column speed_ratio before status: the\n"
             "                       largest |dq| / (vmax dt) of the row\n"
-            "      --velocity-scale F  use F times each velocity limit (default 1)\n"
+            "      --velocity-scale F  use F times each velocity limit (default 1)\n",
+          out);
+    fputs(
             "\n"
             "Solutions (hybrid, or --refine):\n"
             "      --solutions K    up to K distinct answers per target, one row each, with a\n"
@@ -557,6 +567,7 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_ROW_STARTS: a->row_starts = 1; return 0;
     case OPT_FOLLOW: a->follow = 1; return 0;
     case OPT_PREFER: a->prefer = s->arg; return 0;
+    case OPT_PRINT_PREFERENCE: a->print_preference = 1; return 0;
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
     case OPT_UNITS:
         if (cli_parse_units(s->arg, &a->units) != 0) {
@@ -598,10 +609,13 @@ static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t er
         *p = SWARMIK_PREFER_NEAREST;
     else if (strcmp(arg, "center") == 0)
         *p = SWARMIK_PREFER_CENTER;
+    else if (strcmp(arg, "manipulability") == 0)
+        *p = SWARMIK_PREFER_MANIPULABILITY;
     else if (strcmp(arg, "none") == 0)
         *p = SWARMIK_PREFER_NONE;
     else {
-        snprintf(err, errlen, "--prefer '%.40s': expected nearest, center or none", arg);
+        snprintf(err, errlen, "--prefer '%.40s': expected nearest, center, manipulability or none",
+                 arg);
         return -1;
     }
     return 0;
@@ -728,6 +742,11 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         }
         r->max_step = rad;                  /* revolute joints: degrees, or radians (--units rad) */
         r->max_step_m = (swarmik_real)step; /* prismatic: metres, as --init */
+    }
+    if (a->print_preference && p == SWARMIK_PREFER_NONE) {
+        snprintf(err, errlen, "--print-preference: the solve prefers none (give --prefer nearest, "
+                 "center or manipulability)");
+        return -1;
     }
     if (timing_rules(a, hybrid, err, errlen) != 0 || solution_rules(a, refines, err, errlen) != 0)
         return -1;

@@ -3,6 +3,7 @@
 #include <stdint.h>
 #include "swarmik/ik.h"
 #include "swarmik/kinematics.h"
+#include "swarmik/nullspace.h"
 #include "swarmik/refine.h"
 #include "rmath.h"
 #include "chain.h"
@@ -328,14 +329,26 @@ static swarmik_status ik_refine(void *ctx, swarmik_real q[], int dim, const swar
     return swarmik_refine(ik->robot, ik->target, q, cfg, out);
 }
 
-/* The prefer hook: null-space steps towards ref (refine.c). */
-static swarmik_status ik_prefer(void *ctx, swarmik_real q[], int dim, const swarmik_real ref[],
-                                const swarmik_real scale[], const swarmik_refine_config *cfg,
-                                swarmik_refine_result *out)
+/* The prefer hook: null-space steps towards ref (refine.c), or up the manipulability
+ * (nullspace.c). */
+static swarmik_status ik_prefer(void *ctx, swarmik_real q[], int dim, swarmik_prefer prefer,
+                                const swarmik_real ref[], const swarmik_real scale[],
+                                const swarmik_refine_config *cfg, swarmik_refine_result *out)
 {
     const swarmik_ik *ik = (const swarmik_ik *)ctx;
     (void)dim;
+    if (prefer == SWARMIK_PREFER_MANIPULABILITY)
+        return swarmik_nullspace_prefer(ik, q, prefer, ref, scale, cfg, out);
     return swarmik_refine_toward(ik->robot, ik->target, q, ref, scale, cfg, out);
+}
+
+/* The prefer hook of pose and axis targets: null-space steps of the 6- or 5-row task. */
+static swarmik_status pose_prefer(void *ctx, swarmik_real q[], int dim, swarmik_prefer prefer,
+                                  const swarmik_real ref[], const swarmik_real scale[],
+                                  const swarmik_refine_config *cfg, swarmik_refine_result *out)
+{
+    (void)dim;
+    return swarmik_nullspace_prefer((const swarmik_ik *)ctx, q, prefer, ref, scale, cfg, out);
 }
 
 swarmik_status swarmik_ik_init(swarmik_ik *ik, const swarmik_robot *robot,
@@ -479,7 +492,7 @@ static swarmik_status init_oriented(swarmik_ik *ik, const swarmik_robot *robot, 
     problem->incremental = NULL;
     problem->batch = NULL; /* the batch hook is position error only */
     problem->refine = pose_refine;
-    problem->prefer = NULL; /* the null-space steps are position-only (refine.h): no preference */
+    problem->prefer = pose_prefer;
     return SWARMIK_OK;
 }
 

@@ -39,7 +39,9 @@ swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_pr
     int j, n = problem->dim;
     if (prefer == SWARMIK_PREFER_NONE || problem->prefer == NULL)
         return SWARMIK_OK;
-    if ((prefer == SWARMIK_PREFER_NEAREST && start == NULL) || n < 1 || n > SWARMIK_MAX_DIM)
+    if ((prefer == SWARMIK_PREFER_NEAREST && start == NULL) || n < 1 || n > SWARMIK_MAX_DIM ||
+        (prefer != SWARMIK_PREFER_NEAREST && prefer != SWARMIK_PREFER_CENTER &&
+         prefer != SWARMIK_PREFER_MANIPULABILITY))
         return SWARMIK_EINVAL;
     for (j = 0; j < n; j++) {
         swarmik_real w = problem->hi[j] - problem->lo[j];
@@ -53,7 +55,9 @@ swarmik_status swarmik_problem_prefer(const swarmik_problem *problem, swarmik_pr
         }
         y[j] = x[j];
     }
-    st = problem->prefer(problem->ctx, y, n, ref, scale, cfg, &rr);
+    st = prefer == SWARMIK_PREFER_MANIPULABILITY
+             ? problem->prefer(problem->ctx, y, n, prefer, NULL, NULL, cfg, &rr)
+             : problem->prefer(problem->ctx, y, n, prefer, ref, scale, cfg, &rr);
     if (st != SWARMIK_OK)
         return st;
     *evaluations += rr.evaluations;

@@ -95,7 +95,7 @@ static inline swarmik_status swarmik_start_check(const swarmik_start *st, int di
     if (!(zero == SWARMIK_R(0)))
         return swarmik_fault(fault, "start", "finite numbers", SWARMIK_ENOTFINITE);
     if (st->prefer != SWARMIK_PREFER_NONE && st->prefer != SWARMIK_PREFER_NEAREST &&
-        st->prefer != SWARMIK_PREFER_CENTER)
+        st->prefer != SWARMIK_PREFER_CENTER && st->prefer != SWARMIK_PREFER_MANIPULABILITY)
         return swarmik_fault(fault, "prefer", "a swarmik_prefer", SWARMIK_EINVAL);
     if (st->prefer == SWARMIK_PREFER_NEAREST && !st->has_start)
         return swarmik_fault(fault, "prefer", "NEAREST only with a start (has_start 1)",

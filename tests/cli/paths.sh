@@ -41,7 +41,7 @@ for c in "--init 1,2,3|--init: 3 values for a robot of 7 joints" \
          "--follow --max-step x|--max-step 'x': expected" \
          "--follow --prefer center|--prefer center with --follow" \
          "--prefer nearest|--prefer nearest needs a start" \
-         "--follow --prefer sideways|--prefer 'sideways': expected nearest, center or none" \
+         "--follow --prefer sideways|--prefer 'sideways': expected nearest, center, manipulability or none" \
          "--max-step 2|--max-step needs a start" \
          "--follow --row-starts|--row-starts and --follow both choose"; do
     args=${c%%|*} reason=${c#*|}

@@ -82,6 +82,38 @@ judge "$T/out" "fk --pose | solve --solver hybrid"
 "$S" sample --pose --axis >/dev/null 2>"$T/err"
 ok_if "sample --pose --axis refused" "$( [ $? -eq 2 ] && grep -q "give one of them" "$T/err" && echo ok || cat "$T/err")"
 
+# ---- preferences on pose and axis targets: steps in the null space of the 6- or 5-row task ----
+# Each row starts 30 degrees off its sampled angles in every joint (towards 0: within the
+# paper arm's limits); nearest never ends farther from the start than none (the distance
+# computed here from the printed angles), ends nearer on most rows, and every answer is
+# judged by pose.awk.  preference_value is that distance; manipulability's is > 0.
+for kind in pose axis; do
+    awk -F, 'BEGIN { OFS = "," } NR == FNR { if (FNR > 1) { s = ""; for (j = 5; j <= 11; j++) s = s "," ($j > 0 ? $j - 30 : $j + 30); st[FNR] = s }; next }
+        FNR == 1 { h = $0; for (j = 1; j <= 7; j++) h = h ",q" j; print h; next } { print $0 st[FNR] }' "$T/s" "$T/$kind.csv" >"$T/st_$kind.csv"
+    for p in none nearest; do
+        if [ $p = nearest ]; then set -- --print-preference; else set --; fi
+        "$S" solve --solver hybrid --no-times --row-starts --prefer $p "$@" \
+            "$T/st_$kind.csv" >"$T/pref_$p" 2>"$T/err" || ok_if "$kind --prefer $p exit" "$(head -2 "$T/err")"
+        judge "$T/pref_$p" "$kind --row-starts --prefer $p: every row within the tolerances (FK written apart)"
+    done
+    ok_if "$kind: nearest no farther from the start than none, nearer on most rows; preference_value its distance" \
+        "$(awk -F, 'function d(   s, j, x) { s = 0; for (j = 1; j <= 7; j++) { x = $(c["q" j]) - st[$1, j]; s += x * x } return sqrt(s) }
+        NR == FNR { if (FNR == 1) for (i = 1; i <= NF; i++) h[$i] = i; else for (j = 1; j <= 7; j++) st[$1, j] = $(h["q" j]); next }
+        FNR == 1 { f++; delete c; for (i = 1; i <= NF; i++) c[$i] = i; next }
+        f == 1 { d0[$1] = d(); next }
+        { d1 = d(); n++; if (d1 > d0[$1] + 1e-6) bad = "row " $1 " farther: " d1 " > " d0[$1]; nearer += d1 < d0[$1] - 0.1
+          v = $(c["preference_value"]); if ((v - d1) ^ 2 > (1e-6 * d1 + 1e-9) ^ 2) bad = "row " $1 " preference_value " v ", distance " d1 }
+        END { print bad ? bad : (n == 25 && nearer >= 13 ? "ok" : n " rows, nearer on " nearer) }' \
+            "$T/st_$kind.csv" "$T/pref_none" "$T/pref_nearest")"
+    "$S" solve --solver hybrid --no-times --prefer manipulability --print-preference "$T/$kind.csv" >"$T/pref_m" 2>"$T/err"
+    judge "$T/pref_m" "$kind --prefer manipulability: every row within the tolerances"
+    ok_if "$kind: a preference_value column > 0 before status" "$(awk -F, 'NR == 1 { ok = $(NF - 1) == "preference_value"; next }
+        !($(NF - 1) + 0 > 0) { ok = 0 } END { print ok ? "ok" : "bad column" }' "$T/pref_m")"
+done
+"$S" solve --solver hybrid --print-preference "$T/pose.csv" >"$T/out" 2>"$T/err"
+rc=$?
+ok_if "--print-preference without a preference refused" "$( [ $rc -eq 2 ] && grep -q -- "--print-preference: the solve prefers none" "$T/err" && echo ok || echo "exit $rc")"
+
 # Bad orientations: the row is reported with file and line and skipped, exit 65.
 printf 'id,x,y,z,qx,qy,qz,qw\n1,0.3,0.2,0.9,0,0,0,1\n2,0.3,0.2,0.9,0,0,0.1,1\n3,0.3,0.2,0.9,0,0,0,0\n4,0.3,0.2,0.9,0,0,x,1\n' >"$T/bad.csv"
 "$S" solve --solver hybrid --iters 2 --no-times "$T/bad.csv" >"$T/out" 2>"$T/err"

@@ -1,0 +1,8 @@
+#!/bin/sh
+# mk/readme_prefer_block.sh LOG [README] - the docs' copy of `make bench-prefer`, from a real
+# run: `make bench-prefer > build/bench-prefer.out && sh mk/readme_prefer_block.sh build/bench-prefer.out`.
+set -eu
+LOG=${1:?usage: readme_prefer_block.sh LOG [README]}
+README=${2:-docs/cli.md}
+awk '/^== preferences/ { on = 1 } /^== / && !/^== preferences/ { on = 0 } on { print }' "$LOG" |
+    sh "$(dirname "$0")/readme_block.sh" bench-prefer - "$README"
