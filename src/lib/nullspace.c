@@ -91,6 +91,8 @@ static swarmik_real gram(int n, int m, const swarmik_real J[][6], swarmik_real A
 static int cholesky(int m, const swarmik_real A[6][6], swarmik_real L[6][6])
 {
     int r, c, k;
+    if (m < 1 || m > 6)
+        return 0;
     for (r = 0; r < m; r++)
         for (c = 0; c <= r; c++) {
             swarmik_real s = A[r][c];
@@ -111,6 +113,8 @@ static int cholesky(int m, const swarmik_real A[6][6], swarmik_real L[6][6])
 static void cholesky_solve(int m, const swarmik_real L[6][6], const swarmik_real b[6], swarmik_real y[6])
 {
     int r, k;
+    if (m < 1 || m > 6)
+        return;
     for (r = 0; r < m; r++) {
         swarmik_real s = b[r];
         for (k = 0; k < r; k++)
@@ -270,13 +274,12 @@ static int ascent_step(const nullspace_job *job, swarmik_real w0, const swarmik_
     swarmik_real Jh[SWARMIK_MAX_JOINTS][6], g[SWARMIK_MAX_JOINTS] = {0}, qh[SWARMIK_MAX_JOINTS];
     swarmik_real h = r_sqrt(SWARMIK_REAL_EPSILON), big = 0;
     int i, n = ik->robot->n;
-    for (i = 0; i < n; i++)
-        qh[i] = q[i];
     for (i = 0; i < n; i++) {
-        qh[i] = q[i] + h;
+        int k;
+        for (k = 0; k < n; k++)
+            qh[k] = k == i ? q[k] + h : q[k];
         (void)jacobian_at(ik, qh, 1, Jh, NULL);
         g[i] = (measure(n, m, (const swarmik_real(*)[6])Jh) - w0) / h;
-        qh[i] = q[i];
     }
     *evaluations += n;
     if (!project(n, m, J, g, dq))
@@ -307,14 +310,14 @@ static int nullspace_round(nullspace_job *job, swarmik_real q[], swarmik_refine_
 {
     const swarmik_robot *robot = job->ik->robot;
     swarmik_real J[SWARMIK_MAX_JOINTS][6], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
-    swarmik_real alpha = 1, v0, v1;
+    swarmik_real alpha = 1, v0 = 0, v1, f = 0;
     swarmik_refine_result rr;
-    int i, k, n = robot->n, m;
-    m = jacobian_at(job->ik, q, 1, J, job->bound < 0 ? &v0 : NULL);
+    int i, k, n = robot->n, first = job->bound < 0;
+    int m = jacobian_at(job->ik, q, 1, J, first ? &f : NULL);
     res->evaluations++;
-    if (job->bound < 0) { /* never worse than the answer given, nor than the tolerance */
-        res->error = v0;
-        job->bound = v0 > job->cfg->tol ? v0 : job->cfg->tol;
+    if (first) { /* never worse than the answer given, nor than the tolerance */
+        res->error = f;
+        job->bound = f > job->cfg->tol ? f : job->cfg->tol;
     }
     if (n <= m)
         return 0; /* no null space */
@@ -405,6 +408,7 @@ swarmik_status swarmik_nullspace_prefer(const swarmik_ik *ik, swarmik_real q[],
     res.error = 0; /* the first round sets it */
     res.evaluations = 0;
     res.iterations = 0;
+    res.converged = 0;
     for (round = 0; round < SWARMIK_NULLSPACE_ROUNDS; round++)
         if (nullspace_round(&job, q, &res) != 1)
             break;

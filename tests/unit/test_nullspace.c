@@ -384,7 +384,6 @@ START_TEST(no_null_space_and_arguments)
     ref[1] = (swarmik_real)NAN;
     ck_assert_int_eq(swarmik_nullspace_prefer(&ik, q, SWARMIK_PREFER_CENTER, ref, scale, &cfg, &rr),
                      SWARMIK_ENOTFINITE);
-    ref[1] = 0;
     q[3] = (swarmik_real)INFINITY;
     ck_assert_int_eq(swarmik_nullspace_prefer(&ik, q, SWARMIK_PREFER_MANIPULABILITY, NULL, NULL,
                                               &cfg, &rr), SWARMIK_ENOTFINITE);
