@@ -21,6 +21,7 @@
 #include "swarmik/refine.h"
 #include "swarmik/session.h"
 #include "swarmik/collision.h"
+#include "swarmik/keepout.h"
 #include "swarmik/solutions.h"
 #include "swarmik/testfn.h"
 #include "swarmik/orient.h"

@@ -114,6 +114,13 @@ swarmik_status swarmik_collision_ignore(swarmik_collision *c, int fa, int fb);
 swarmik_status swarmik_collision_check(const swarmik_collision *c, const swarmik_robot *robot);
 
 /*
+ * 1 when arm spheres i and j (indices into c->sphere, valid) are kept
+ * apart: self is on, they differ and their frames are neither neighbours
+ * nor ignored; else 0.
+ */
+int swarmik_collision_self_pair(const swarmik_collision *c, int i, int j);
+
+/*
  * The signed distance (m) from a sphere (centre p, radius r) to an obstacle:
  * negative when they overlap.
  */

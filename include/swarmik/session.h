@@ -42,19 +42,25 @@
  *    excess otherwise; speed_ratio is the largest |q_j - start_j| /
  *    (vmax[j] dt) (at most 1 within the limits);
  *  - keep-out: with a collision model (collision, collision.h; checked
- *    against the robot at init) every answer's clearance_m is its least
- *    signed distance (swarmik_collision_clearance); an answer within the
- *    tolerances whose clearance_m is below the request's clearance is a
- *    collision (before the jump and too_fast rules: an answer through an
- *    obstacle is no answer however near it is).  Without a model
- *    clearance_m is SWARMIK_CLEARANCE_NONE and nothing else changes.
+ *    against the robot at init) every solver solves the problem that
+ *    keeps the clearance (keepout.h): ABC, PSO and GABC with the penalty
+ *    in their objective, the hybrid with the constraint its refinement
+ *    keeps (null-space steps on redundant arms, restarts otherwise), the
+ *    same with a start (paths) and for the refine option.  Every
+ *    answer's clearance_m is its least signed distance
+ *    (swarmik_collision_clearance) and f, error and rot_error are the
+ *    target's alone; an answer within the tolerances whose clearance_m is
+ *    below the request's clearance is a collision (before the jump and
+ *    too_fast rules: an answer through an obstacle is no answer however
+ *    near it is).  Without a model clearance_m is SWARMIK_CLEARANCE_NONE
+ *    and the solve is the same bits as before.
  */
 #ifndef SWARMIK_SESSION_H
 #define SWARMIK_SESSION_H
 
 #include "swarmik/solver.h"
 #include "swarmik/ik.h"
-#include "swarmik/collision.h"
+#include "swarmik/keepout.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -172,6 +178,7 @@ typedef struct swarmik_ik_session {
     swarmik_real vel_bound[SWARMIK_MAX_JOINTS];  /* timed: vmax[j] * dt */
     const swarmik_collision *collision; /* the request's model (NULL: none) */
     swarmik_real clearance;          /* the request's clearance (m) */
+    swarmik_keepout keepout;         /* with a model: the problem the solver solves */
     int phase;                       /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_result result;
     swarmik_solver solver;

@@ -227,6 +227,13 @@ static void sphere_centres(const swarmik_collision *c, const swarmik_robot *robo
     }
 }
 
+int swarmik_collision_self_pair(const swarmik_collision *c, int i, int j)
+{
+    int fa = c->sphere[i].frame, fb = c->sphere[j].frame, gap = fa - fb;
+    /* neighbours in the chain share a joint: they always touch */
+    return c->self && i != j && (gap >= 2 || gap <= -2) && !c->ignore[fa][fb];
+}
+
 static void keep_least(swarmik_real d, int i, int j, int obstacle, swarmik_real *least,
                        swarmik_clearance_pair *where)
 {
@@ -256,17 +263,19 @@ swarmik_real swarmik_collision_clearance(const swarmik_collision *c, const swarm
         for (j = 0; j < c->n_obstacles; j++)
             keep_least(swarmik_obstacle_distance(&c->obstacle[j], centre[i], si->r), i, j, 1,
                        &least, &pair);
-        if (!c->self)
-            continue;
         for (j = i + 1; j < c->n_spheres; j++) {
             const swarmik_collision_sphere *sj = &c->sphere[j];
-            int gap = si->frame - sj->frame;
-            if (gap < 2 && gap > -2)
-                continue; /* neighbours in the chain share a joint: they always touch */
-            if (c->ignore[si->frame][sj->frame])
+            swarmik_real d[3], d2, reach = least + si->r + sj->r;
+            if (!swarmik_collision_self_pair(c, i, j))
                 continue;
-            keep_least(segment_distance(centre[i], centre[i], centre[j]) - si->r - sj->r, i, j,
-                       0, &least, &pair);
+            d[0] = centre[j][0] - centre[i][0];
+            d[1] = centre[j][1] - centre[i][1];
+            d[2] = centre[j][2] - centre[i][2];
+            d2 = dot3(d, d);
+            /* farther apart than the least so far (with room for rounding): no sqrt */
+            if (reach > 0 && d2 > reach * reach * SWARMIK_R(1.001))
+                continue;
+            keep_least(r_sqrt(d2) - si->r - sj->r, i, j, 0, &least, &pair);
         }
     }
     if (where != NULL)

@@ -256,6 +256,26 @@ static swarmik_status check_vmax(const swarmik_robot *robot, const swarmik_ik_re
     return SWARMIK_OK;
 }
 
+/*
+ * The solver on the target's problem, or with a collision model on the one
+ * that keeps the clearance (keepout.h: the swarms' objective carries the
+ * penalty; the hybrid's swarm only seeds its refinement, which keeps it).
+ */
+static swarmik_status solver_init(swarmik_ik_session *s, const swarmik_solver_config *cfg,
+                                  const swarmik_ik_request *req)
+{
+    swarmik_problem kept;
+    swarmik_status st;
+    if (s->collision == NULL)
+        return swarmik_solver_init(&s->solver, cfg, &s->problem, req->seed, &req->hooks);
+    st = swarmik_keepout_init(&s->keepout, &s->problem, &s->ik, s->collision, s->clearance,
+                              swarmik_ik_objective_tol(&s->ik, req->tol, req->tol_rot),
+                              cfg->kind != SWARMIK_SOLVER_HYBRID, &kept);
+    if (st != SWARMIK_OK)
+        return st;
+    return swarmik_solver_init(&s->solver, cfg, &kept, req->seed, &req->hooks);
+}
+
 swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robot *robot,
                                        const swarmik_ik_request *req)
 {
@@ -295,10 +315,23 @@ swarmik_status swarmik_ik_session_init(swarmik_ik_session *s, const swarmik_robo
     s->max_step = cfg.kind == SWARMIK_SOLVER_HYBRID ? cfg.u.hybrid.max_step : 0;
     if (s->timed && !(s->max_step > 0))
         cfg.u.hybrid.max_step = largest_bound(s); /* the bounds are max_steps' */
-    st = swarmik_solver_init(&s->solver, &cfg, &s->problem, req->seed, &req->hooks);
+    st = solver_init(s, &cfg, req);
     if (st == SWARMIK_OK)
         s->phase = 1;
     return st;
+}
+
+/*
+ * The answer's objective value for the target alone: the solver's own when
+ * it carries no penalty (no model, or an answer that keeps the clearance),
+ * else the target's objective at it.
+ */
+static swarmik_real target_value(const swarmik_ik_session *s, const swarmik_result *r,
+                                 swarmik_real clearance_m)
+{
+    if (s->collision == NULL || !(clearance_m < s->clearance))
+        return r->f;
+    return swarmik_problem_eval(&s->problem, r->x);
 }
 
 /* The solver's answer, judged: the verdict, both errors, the move from the start. */
@@ -309,14 +342,14 @@ static void judge(swarmik_ik_session *s)
     int j;
     for (j = 0; j < out->n; j++)
         out->q[j] = r->x[j];
-    out->f = r->f;
-    out->verdict = swarmik_ik_assess(&s->ik, r->x, r->f, s->tol, s->tol_rot, &out->error,
+    out->clearance_m = s->collision != NULL
+                           ? swarmik_collision_clearance(s->collision, s->robot, r->x, NULL)
+                           : SWARMIK_CLEARANCE_NONE;
+    out->f = target_value(s, r, out->clearance_m);
+    out->verdict = swarmik_ik_assess(&s->ik, r->x, out->f, s->tol, s->tol_rot, &out->error,
                                      &out->rot_error);
     out->step = out->has_start ? swarmik_max_change(r->x, out->start, out->n) : 0;
     out->speed_ratio = speed_ratio(s, out);
-    out->clearance_m = s->collision != NULL
-                           ? swarmik_collision_clearance(s->collision, s->robot, out->q, NULL)
-                           : SWARMIK_CLEARANCE_NONE;
     if (out->verdict == SWARMIK_IK_OK && out->clearance_m < s->clearance)
         out->verdict = SWARMIK_IK_COLLISION;
     else if (out->verdict == SWARMIK_IK_OK && jumped(s, out))

@@ -23,6 +23,7 @@ Suite *solutions_suite(void);
 Suite *session_suite(void);
 Suite *orient_suite(void);
 Suite *collision_suite(void);
+Suite *keepout_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

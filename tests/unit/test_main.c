@@ -39,6 +39,7 @@ int main(void)
     srunner_add_suite(sr, session_suite());
     srunner_add_suite(sr, orient_suite());
     srunner_add_suite(sr, collision_suite());
+    srunner_add_suite(sr, keepout_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);

@@ -1,0 +1,333 @@
+/*
+ * keepout_bench.c - keep-out IK on a scene (make bench-keepout, tests/fcl).
+ *
+ *   keepout_bench --robot FILE --spheres FILE --obstacles FILE [--targets N] [--seed S]
+ *                 [--solver KIND] [--mode position|pose] [--tol M] [--clearance M]
+ *                 [--refine] [--out FILE] [--targets-out FILE]
+ *
+ * Samples joint vectors uniformly within the limits, keeps those whose
+ * clearance (the arm's spheres against the obstacles and each other) is at
+ * least --clearance, and takes their FK as targets (each known to have a
+ * collision-free solution).  Solves each target twice with the session:
+ * with the collision model and the clearance, and without any model (the
+ * same targets, the obstacle-free time), alternating, and prints one line
+ * per run: ok share (the session's verdict), median/mean/p99/max us.
+ * --out writes the keep-out answers as id,status,clearance_m,error_m,
+ * rot_error_rad,us,q1..qN (rad) for an outside check (FCL); --targets-out
+ * the targets as id,x,y,z,qx,qy,qz,qw,q1..qN (the sampled joints, rad).
+ *
+ * Files: spheres: rows frame,x,y,z,r (frame as swarmik_fk_frame_poses
+ * numbers it, metres) and ignore,FRAME,FRAME; obstacles: sphere,x,y,z,r /
+ * capsule,x1,y1,z1,x2,y2,z2,r / box,x,y,z,hx,hy,hz,qx,qy,qz,qw; '#' starts
+ * a comment, blank lines are skipped.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "swarmik.h"
+#include "robotfile.h"
+
+#define MAX_TARGETS 20000
+#define SAMPLE_TRIES 1000 /* joint samples per kept target, at most */
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Up to max comma-separated numbers after the first field of line; the count. */
+static int numbers(char *line, double v[], int max)
+{
+    int n = 0;
+    char *p = strchr(line, ','), *end;
+    while (p != NULL && n < max) {
+        v[n++] = strtod(p + 1, &end);
+        p = strchr(end, ',');
+    }
+    return n;
+}
+
+static void die(const char *path, int line, const char *what)
+{
+    fprintf(stderr, "keepout_bench: %s:%d: %s\n", path, line, what);
+    exit(65);
+}
+
+static void read_spheres(const char *path, swarmik_collision *c)
+{
+    char line[512];
+    int no = 0;
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL)
+        die(path, 0, "cannot open");
+    while (fgets(line, sizeof line, fp) != NULL) {
+        double v[4] = {0};
+        char *hash = strchr(line, '#');
+        no++;
+        if (hash != NULL)
+            *hash = '\0';
+        if (strspn(line, " \t\r\n") == strlen(line) || strncmp(line, "frame,", 6) == 0)
+            continue;
+        if (strncmp(line, "ignore,", 7) == 0) {
+            if (numbers(line, v, 2) != 2 || swarmik_collision_ignore(c, (int)v[0], (int)v[1]) != SWARMIK_OK)
+                die(path, no, "ignore needs two frame numbers");
+            continue;
+        }
+        {
+            char *end;
+            double f = strtod(line, &end);
+            swarmik_real centre[3];
+            if (end == line || *end != ',' || numbers(line, v, 4) != 4)
+                die(path, no, "a sphere row is frame,x,y,z,r");
+            centre[0] = (swarmik_real)v[0], centre[1] = (swarmik_real)v[1], centre[2] = (swarmik_real)v[2];
+            if (swarmik_collision_add_sphere(c, (int)f, centre, (swarmik_real)v[3]) != SWARMIK_OK)
+                die(path, no, "a bad sphere (frame, radius, or too many)");
+        }
+    }
+    fclose(fp);
+}
+
+static void read_obstacles(const char *path, swarmik_collision *c)
+{
+    char line[512];
+    int no = 0;
+    FILE *fp = fopen(path, "r");
+    if (fp == NULL)
+        die(path, 0, "cannot open");
+    while (fgets(line, sizeof line, fp) != NULL) {
+        double v[10] = {0};
+        swarmik_real a[3], b[3], q[4];
+        swarmik_obstacle o;
+        swarmik_status st = SWARMIK_EINVAL;
+        int k, n;
+        char *hash = strchr(line, '#');
+        no++;
+        if (hash != NULL)
+            *hash = '\0';
+        if (strspn(line, " \t\r\n") == strlen(line))
+            continue;
+        n = numbers(line, v, 10);
+        for (k = 0; k < 3; k++)
+            a[k] = (swarmik_real)v[k], b[k] = (swarmik_real)(n > 5 ? v[3 + k] : 0);
+        if (strncmp(line, "sphere,", 7) == 0 && n == 4)
+            st = swarmik_obstacle_sphere(&o, a, (swarmik_real)v[3]);
+        else if (strncmp(line, "capsule,", 8) == 0 && n == 7)
+            st = swarmik_obstacle_capsule(&o, a, b, (swarmik_real)v[6]);
+        else if (strncmp(line, "box,", 4) == 0 && n == 10) {
+            for (k = 0; k < 4; k++)
+                q[k] = (swarmik_real)v[6 + k];
+            st = swarmik_obstacle_box(&o, a, b, q);
+        }
+        if (st != SWARMIK_OK || swarmik_collision_add_obstacle(c, &o) != SWARMIK_OK)
+            die(path, no, "an obstacle row is sphere,x,y,z,r / capsule,x1,y1,z1,x2,y2,z2,r / "
+                          "box,x,y,z,hx,hy,hz,qx,qy,qz,qw");
+    }
+    fclose(fp);
+}
+
+typedef struct target {
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    swarmik_real p[3], quat[4];
+} target;
+
+/* Targets: FK of joint samples whose clearance is at least the clearance. */
+static int sample_targets(const swarmik_robot *robot, const swarmik_collision *c, swarmik_real clearance,
+                          uint64_t seed, int count, target t[])
+{
+    swarmik_rng rng;
+    long tries;
+    int n = 0, j;
+    swarmik_rng_seed(&rng, seed, 0x5851f42d4c957f2dULL);
+    for (tries = 0; n < count && tries < (long)count * SAMPLE_TRIES; tries++) {
+        swarmik_real P[16];
+        for (j = 0; j < robot->n; j++)
+            t[n].q[j] = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
+        if (swarmik_collision_clearance(c, robot, t[n].q, NULL) < clearance)
+            continue;
+        swarmik_fk_pose(robot, t[n].q, P);
+        t[n].p[0] = P[3], t[n].p[1] = P[7], t[n].p[2] = P[11];
+        swarmik_transform_quat(P, t[n].quat);
+        n++;
+    }
+    return n;
+}
+
+typedef struct options {
+    const char *robot, *spheres, *obstacles, *out, *targets_out;
+    int targets, refine;
+    uint64_t seed;
+    swarmik_solver_kind solver;
+    swarmik_ik_mode mode;
+    double tol, clearance;
+} options;
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: keepout_bench --robot FILE --spheres FILE --obstacles FILE [--targets N] "
+                    "[--seed S] [--solver KIND] [--mode position|pose] [--tol M] [--clearance M] "
+                    "[--refine] [--out FILE] [--targets-out FILE]\n");
+    exit(64);
+}
+
+static void parse(int argc, char **argv, options *o)
+{
+    int i;
+    o->robot = o->spheres = o->obstacles = o->out = o->targets_out = NULL;
+    o->targets = 1000, o->refine = 0, o->seed = 1;
+    o->solver = SWARMIK_SOLVER_HYBRID, o->mode = SWARMIK_IK_POSE;
+    o->tol = SWARMIK_DEFAULT_TOL, o->clearance = 0;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "--refine") == 0) {
+            o->refine = 1;
+            continue;
+        }
+        if (v == NULL)
+            usage();
+        i++;
+        if (strcmp(a, "--robot") == 0) o->robot = v;
+        else if (strcmp(a, "--spheres") == 0) o->spheres = v;
+        else if (strcmp(a, "--obstacles") == 0) o->obstacles = v;
+        else if (strcmp(a, "--out") == 0) o->out = v;
+        else if (strcmp(a, "--targets-out") == 0) o->targets_out = v;
+        else if (strcmp(a, "--targets") == 0) o->targets = (int)strtol(v, NULL, 10);
+        else if (strcmp(a, "--seed") == 0) o->seed = strtoull(v, NULL, 10);
+        else if (strcmp(a, "--tol") == 0) o->tol = strtod(v, NULL);
+        else if (strcmp(a, "--clearance") == 0) o->clearance = strtod(v, NULL);
+        else if (strcmp(a, "--mode") == 0) o->mode = strcmp(v, "position") == 0 ? SWARMIK_IK_POSITION : SWARMIK_IK_POSE;
+        else if (strcmp(a, "--solver") == 0) {
+            if (swarmik_solver_find(v, &o->solver) != SWARMIK_OK)
+                usage();
+        } else
+            usage();
+    }
+    if (o->robot == NULL || o->spheres == NULL || o->obstacles == NULL || o->targets < 1 ||
+        o->targets > MAX_TARGETS)
+        usage();
+}
+
+static swarmik_ik_session session;
+
+/* One solve of target t: its time (s), the result in *out. */
+static double solve(const swarmik_robot *robot, const options *o, const target *t,
+                    const swarmik_collision *c, swarmik_ik_result *out)
+{
+    swarmik_ik_request req;
+    double t0;
+    int k;
+    swarmik_ik_request_default(&req, o->solver);
+    req.mode = o->mode;
+    for (k = 0; k < 3; k++)
+        req.position[k] = t->p[k];
+    for (k = 0; k < 4; k++)
+        req.orientation[k] = t->quat[k];
+    req.tol = req.tol_rot = (swarmik_real)o->tol;
+    req.refine = o->refine;
+    req.collision = c;
+    req.clearance = (swarmik_real)o->clearance;
+    t0 = now_s();
+    if (swarmik_ik_session_init(&session, robot, &req) != SWARMIK_OK ||
+        swarmik_ik_session_run(&session) != SWARMIK_DONE) {
+        fprintf(stderr, "keepout_bench: the session failed\n");
+        exit(70);
+    }
+    t0 = now_s() - t0;
+    *out = *swarmik_ik_session_result(&session);
+    return t0;
+}
+
+static void summary(const char *name, double us[], int n, int ok)
+{
+    double sum = 0;
+    int i;
+    for (i = 0; i < n; i++)
+        sum += us[i];
+    qsort(us, (size_t)n, sizeof us[0], cmp_double);
+    printf("%s,%d,%.2f,%.1f,%.1f,%.1f,%.1f\n", name, n, 100.0 * ok / n, us[n / 2], sum / n,
+           us[(int)(0.99 * (n - 1) + 0.5)], us[n - 1]);
+}
+
+static target tgt[MAX_TARGETS];
+static double us_keep[MAX_TARGETS], us_free[MAX_TARGETS];
+static swarmik_collision model;
+
+int main(int argc, char **argv)
+{
+    swarmik_robot robot;
+    options o;
+    FILE *out = NULL, *tout = NULL;
+    int n, i, j, ok_keep = 0, ok_free = 0, clear_keep = 0;
+    parse(argc, argv, &o);
+    if (cli_robot_load(stderr, o.robot, &robot) != 0)
+        return 66;
+    swarmik_collision_init(&model);
+    read_spheres(o.spheres, &model);
+    read_obstacles(o.obstacles, &model);
+    if (swarmik_collision_check(&model, &robot) != SWARMIK_OK)
+        die(o.spheres, 0, "a sphere's frame is beyond the robot's chain");
+    n = sample_targets(&robot, &model, (swarmik_real)o.clearance, o.seed, o.targets, tgt);
+    if (n < o.targets)
+        fprintf(stderr, "keepout_bench: only %d clear samples\n", n);
+    if (o.out != NULL && (out = fopen(o.out, "w")) == NULL)
+        die(o.out, 0, "cannot write");
+    if (o.targets_out != NULL && (tout = fopen(o.targets_out, "w")) == NULL)
+        die(o.targets_out, 0, "cannot write");
+    if (out != NULL) {
+        fprintf(out, "id,status,clearance_m,error_m,rot_error_rad,us");
+        for (j = 0; j < robot.n; j++)
+            fprintf(out, ",q%d", j + 1);
+        fprintf(out, "\n");
+    }
+    if (tout != NULL) {
+        fprintf(tout, "id,x,y,z,qx,qy,qz,qw");
+        for (j = 0; j < robot.n; j++)
+            fprintf(tout, ",q%d", j + 1);
+        fprintf(tout, "\n");
+    }
+    for (i = 0; i < n; i++) {
+        swarmik_ik_result r, f;
+        us_keep[i] = 1e6 * solve(&robot, &o, &tgt[i], &model, &r);
+        us_free[i] = 1e6 * solve(&robot, &o, &tgt[i], NULL, &f);
+        ok_keep += r.verdict == SWARMIK_IK_OK;
+        clear_keep += r.clearance_m >= (swarmik_real)o.clearance;
+        ok_free += f.verdict == SWARMIK_IK_OK;
+        if (out != NULL) {
+            fprintf(out, "%d,%s,%.17g,%.17g,%.17g,%.2f", i + 1, swarmik_ik_verdict_name(r.verdict),
+                    (double)r.clearance_m, (double)r.error, (double)r.rot_error, us_keep[i]);
+            for (j = 0; j < robot.n; j++)
+                fprintf(out, ",%.17g", (double)r.q[j]);
+            fprintf(out, "\n");
+        }
+        if (tout != NULL) {
+            fprintf(tout, "%d", i + 1);
+            for (j = 0; j < 3; j++)
+                fprintf(tout, ",%.17g", (double)tgt[i].p[j]);
+            for (j = 0; j < 4; j++)
+                fprintf(tout, ",%.17g", (double)tgt[i].quat[j]);
+            for (j = 0; j < robot.n; j++)
+                fprintf(tout, ",%.17g", (double)tgt[i].q[j]);
+            fprintf(tout, "\n");
+        }
+    }
+    printf("run,targets,ok_pct,median_us,mean_us,p99_us,max_us\n");
+    summary("keepout", us_keep, n, ok_keep);
+    summary("free", us_free, n, ok_free);
+    printf("keepout answers clear: %d of %d; spheres %d, obstacles %d\n", clear_keep, n,
+           model.n_spheres, model.n_obstacles);
+    if (out != NULL)
+        fclose(out);
+    if (tout != NULL)
+        fclose(tout);
+    return 0;
+}
