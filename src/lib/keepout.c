@@ -182,7 +182,7 @@ static int task_jacobian(const swarmik_keepout *k, const arm_state *a, swarmik_r
 /* N = I - J^T (J J^T + damping)^-1 J: the task's null-space projector (n x n). */
 static int null_projector(const swarmik_real J[], int rows, int n, swarmik_real N[])
 {
-    swarmik_real A[36] = {0}, X[6 * SWARMIK_MAX_JOINTS], b[6];
+    swarmik_real A[36], X[6 * SWARMIK_MAX_JOINTS], b[6];
     int i, j, r, s;
     for (r = 0; r < rows; r++)
         for (s = 0; s < rows; s++) {
