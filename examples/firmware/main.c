@@ -329,6 +329,83 @@ static int solve_pose(const swarmik_real q[])
 }
 
 /*
+ * Keep-out: the target among two obstacles.  The arm's volume is spheres of
+ * KEEPOUT_ARM_R on its frames (every origin, and the middle of each link
+ * without an offset d); the obstacles are two balls of KEEPOUT_BALL_R put
+ * at the elbow and the wrist (frames 3 and 5) of the obstacle-free answer,
+ * which therefore collides.  The hybrid with the model (keepout.h: LM, then
+ * null-space steps that push the arm clear, restarts otherwise) must answer
+ * ok with its clearance at least KEEPOUT_CLEARANCE; the instructions of the
+ * keep-out solve are metered.
+ */
+#define KEEPOUT_ARM_R 0.04
+#define KEEPOUT_BALL_R 0.06
+#define KEEPOUT_CLEARANCE 0.01
+static swarmik_collision keepout_model; /* about 2 KiB with the default tables: static */
+
+static int solve_keepout(const swarmik_real target[3])
+{
+    struct meter m = {0, 0, 0, 0};
+    const swarmik_ik_result *r;
+    swarmik_real origin[SWARMIK_PAPER_JOINTS + 1][3];
+    swarmik_obstacle o;
+    int i, ok;
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    for (i = 0; i < 3; i++)
+        req.position[i] = target[i];
+    req.tol = SWARMIK_R(HYBRID_BOUND_M);
+    req.seed = swarmik_seed_derive(SEED, 2);
+    r = solve_stepwise(&m);
+    if (r == NULL)
+        return 0;
+    swarmik_fk_frames(&robot, r->q, origin);
+    swarmik_collision_init(&keepout_model);
+    for (i = 1; i <= robot.n; i++) {
+        swarmik_real at[3] = {0, 0, 0}, mid[3] = {0, 0, 0};
+        mid[0] = -robot.joint[i - 1].a / 2;
+        ok = swarmik_collision_add_sphere(&keepout_model, i, at, SWARMIK_R(KEEPOUT_ARM_R));
+        if (ok == SWARMIK_OK && robot.joint[i - 1].d == 0 && robot.joint[i - 1].a != 0)
+            ok = swarmik_collision_add_sphere(&keepout_model, i, mid, SWARMIK_R(KEEPOUT_ARM_R));
+        if (ok != SWARMIK_OK)
+            return 0;
+    }
+    for (i = 3; i <= 5; i += 2)
+        if (swarmik_obstacle_sphere(&o, origin[i], SWARMIK_R(KEEPOUT_BALL_R)) != SWARMIK_OK ||
+            swarmik_collision_add_obstacle(&keepout_model, &o) != SWARMIK_OK)
+            return 0;
+    put_vector("keep-out: balls at the obstacle-free answer's elbow", origin[3], 3, 0);
+    put_vector("  and wrist", origin[5], 3, 0);
+    fw_puts("  the obstacle-free answer's clearance_m: ");
+    fw_put_sci(swarmik_collision_clearance(&keepout_model, &robot, r->q, NULL), 3);
+    fw_puts("\n");
+    req.collision = &keepout_model;
+    req.clearance = SWARMIK_R(KEEPOUT_CLEARANCE);
+    m.steps = 0, m.init = m.max = 0, m.sum = 0;
+    r = solve_stepwise(&m);
+    if (r == NULL)
+        return 0;
+    ok = r->verdict == SWARMIK_IK_OK && r->clearance_m >= req.clearance &&
+         swarmik_robot_within_limits(&robot, r->q);
+    fw_puts("hybrid, keep-out: ");
+    fw_put_long(r->iterations);
+    fw_puts(" attempts, ");
+    fw_put_long(r->evaluations);
+    fw_puts(" evaluations\n");
+    put_vector("  q (deg):", r->q, robot.n, 1);
+    put_meter(&m);
+    fw_puts("  " METER_UNIT " of the whole keep-out solve (init and steps): ");
+    fw_put_long((long)(m.init + m.sum) * METER_UNITS_PER_TICK);
+    fw_puts("\n  error_m: ");
+    fw_put_sci(r->error, 3);
+    fw_puts(", clearance_m: ");
+    fw_put_sci(r->clearance_m, 3);
+    fw_puts(ok ? " >= " : " < ");
+    fw_put_sci((float)KEEPOUT_CLEARANCE, 1);
+    fw_puts(ok ? " ok\n" : " FAIL\n");
+    return ok;
+}
+
+/*
  * Streaming IK: a closed path of `points` targets, the FK of a
  * smooth joint motion around q0 (amplitude 0.1 rad per joint), one
  * warm-started hybrid solve per control tick: the start is the previous
@@ -468,6 +545,7 @@ int main(void)
     ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M) && ok;
     ok = solve_pose(q) && ok;
+    ok = solve_keepout(target) && ok;
     ok = solve_path(q, 400) && ok; /* within real arms' joint speeds at 1 kHz */
     ok = solve_path(q, 100) && ok; /* 4x faster: beyond them, the harder case */
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
