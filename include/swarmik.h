@@ -22,6 +22,7 @@
 #include "swarmik/nullspace.h"
 #include "swarmik/session.h"
 #include "swarmik/collision.h"
+#include "swarmik/keepout.h"
 #include "swarmik/solutions.h"
 #include "swarmik/testfn.h"
 #include "swarmik/orient.h"
