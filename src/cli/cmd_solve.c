@@ -17,6 +17,7 @@
 #include "output.h"
 #include "progress.h"
 #include "robotfile.h"
+#include "solve_fields.h"
 #include "solve_rows.h"
 #include "table.h"
 
@@ -129,11 +130,13 @@ static void write_headers(solve_run *run)
         (void)cli_out_puts(&run->out, ",ax,ay,az");
     for (j = 0; j < n; j++)
         (void)cli_out_printf(&run->out, ",q%d", j + 1);
-    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s%s,status\n",
+    (void)cli_out_printf(&run->out, ",error_m%s,iterations,best_iteration,evaluations%s%s%s%s%s,status\n",
                          run->cols.mode == SWARMIK_IK_POSITION ? "" : ",rot_error_rad",
                          run->a->no_times ? "" : ",solution_time_s,compute_time_s",
                          !run->with_dq ? "" : run->a->units == CLI_UNITS_RAD ? ",dq_rad" : ",dq_deg",
-                         run->path.timed ? ",speed_ratio" : "", run->req.collision ? ",clearance_m" : "");
+                         run->path.timed ? ",speed_ratio" : "",
+                         run->a->print_preference ? ",preference_value" : "",
+                         run->req.collision ? ",clearance_m" : "");
     if (!run->tracing)
         return;
     (void)cli_out_puts(&run->trace, "id,solver,iteration,best_error_m");
@@ -142,7 +145,8 @@ static void write_headers(solve_run *run)
     (void)cli_out_puts(&run->trace, run->a->no_times ? "\n" : ",elapsed_s\n");
 }
 
-/* The dq_deg field (empty without a start), speed_ratio (empty untimed) and the status. */
+/* The dq_deg field (empty without a start), speed_ratio (empty untimed), the
+ * preference's value (--print-preference) and the status. */
 static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, row_text *t)
 {
     double shown = 0;
@@ -161,10 +165,13 @@ static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, ro
         if (r->has_start && run->req.dt > 0)
             t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, (double)r->speed_ratio);
     }
-    if (run->req.collision != NULL) { /* keep-out: the answer's clearance */
+    if (run->a->print_preference) { /* empty without a value (solve_fields.h) */
+        double v;
         t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
-        t->bad |= cli_put_clearance(t->buf, sizeof t->buf, &t->pos, r->clearance_m);
+        if (cli_preference_value(run->robot, &run->req, r, run->a->units, &v) == 0)
+            t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
     }
+    t->bad |= cli_put_clearance_field(t->buf, sizeof t->buf, &t->pos, run->req.collision, r->clearance_m);
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, swarmik_ik_verdict_name(r->verdict));
 }

@@ -66,3 +66,11 @@ int cli_put_clearance(char *row, size_t cap, size_t *pos, swarmik_real clearance
         return cli_put_str(row, cap, pos, "inf");
     return cli_put_real(row, cap, pos, (double)clearance);
 }
+
+int cli_put_clearance_field(char *row, size_t cap, size_t *pos, const swarmik_collision *model,
+                            swarmik_real clearance)
+{
+    if (model == NULL)
+        return 0;
+    return cli_put_char(row, cap, pos, ',') | cli_put_clearance(row, cap, pos, clearance);
+}
