@@ -36,6 +36,7 @@ awk -F, 'NR == FNR { if (FNR > 1) { f = $2; x[f] = $3; y[f] = $4; z[f] = $5; qx[
       printf "%.9g %.9g %.9g %.9g\n", X, Y, Z, $5 }' "$W/frames.csv" "$W/spheres.csv" >"$W/arm.dat"
 awk -F, 'NR > 1 { printf "%.9g %.9g %.9g\n", $3, $4, $5 }' "$W/frames.csv" >"$W/chain.dat"
 # obstacles as outlines in the two views (xz, xy): circles (x y r) and line segments
+rm -f "$W/xz" "$W/xy" "$W/xz_c" "$W/xy_c"
 awk -F, -v W="$W" 'function seg(f, a1, b1, a2, b2) { printf "%.9g %.9g\n%.9g %.9g\n\n", a1, b1, a2, b2 >> f }
     function capsule(f, a1, b1, a2, b2, r,   dx, dy, l, nx, ny) {
         printf "%.9g %.9g %.9g\n%.9g %.9g %.9g\n", a1, b1, r, a2, b2, r >> (f "_c"); dx = a2 - a1; dy = b2 - b1; l = sqrt(dx * dx + dy * dy)
