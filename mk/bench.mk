@@ -167,6 +167,14 @@ bench: bench-prefer
 bench-prefer: $(CLI)
 	@sh mk/bench_prefer.sh $(CLI) $(BENCH_TARGETS)
 
+# make bench-singular (part of make bench): a smooth 6-D path of the iiwa 14 near its
+# upright stretched pose followed with --follow (mk/bench_singular.sh, mk/singular_path.sh);
+# the docs' copy by mk/readme_singular_block.sh.
+.PHONY: bench-singular
+bench: bench-singular
+bench-singular: $(CLI)
+	@sh mk/bench_singular.sh $(CLI)
+
 # make bench-paths (part of make bench): warm starts on a smooth joint path of
 # BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
 .PHONY: bench-paths

@@ -717,9 +717,10 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         snprintf(err, errlen, "--prefer nearest needs a start: --init, --follow or --row-starts");
         return -1;
     }
-    if (p == SWARMIK_PREFER_CENTER && a->follow) {
-        snprintf(err, errlen, "--prefer center with --follow: the preference would pull each row "
-                 "away from the previous answer that --follow starts from (use nearest or none)");
+    if ((p == SWARMIK_PREFER_CENTER || p == SWARMIK_PREFER_MANIPULABILITY) && a->follow) {
+        snprintf(err, errlen, "--prefer %s with --follow: the preference would pull each row "
+                 "away from the previous answer that --follow starts from (use nearest or none)",
+                 p == SWARMIK_PREFER_CENTER ? "center" : "manipulability");
         return -1;
     }
     if (a->max_step != NULL) {

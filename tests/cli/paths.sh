@@ -40,6 +40,7 @@ for c in "--init 1,2,3|--init: 3 values for a robot of 7 joints" \
          "--follow --max-step nan|--max-step 'nan': expected" \
          "--follow --max-step x|--max-step 'x': expected" \
          "--follow --prefer center|--prefer center with --follow" \
+         "--follow --prefer manipulability|--prefer manipulability with --follow" \
          "--prefer nearest|--prefer nearest needs a start" \
          "--follow --prefer sideways|--prefer 'sideways': expected nearest, center, manipulability or none" \
          "--max-step 2|--max-step needs a start" \
@@ -332,5 +333,36 @@ r=$(ratios "$T/out" 0.001)
 ok_if "iiwa: every row ok within the URDF's velocities ($VMAX deg/s)" "$(echo "$r" | awk '$1 == "ok" && $2 == 300 && $4 > 0.1 && $4 <= 1 { print "ok"; next } { print }')"
 ok_if "iiwa: within --tol and --tol-rot ($TOL)" "$(awk -F, -v tol="$TOL" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
     $(c["error_m"]) > tol + 0 || $(c["rot_error_rad"]) > tol + 0 { if (!msg) msg = "row " NR - 1 } END { print msg ? msg : "ok" }' "$T/out")"
+
+
+# ---- a 6-D path near the iiwa 14's upright stretched pose (mk/singular_path.sh) --------------------
+# 100 rows of the motion's t in [0.5, 0.8]: the elbow nearly straight, the shoulder and the wrist
+# through 0.  Followed from its first row, every row is within the tolerances; where a row would
+# move a joint more than --max-step (3x the motion's largest step) from the previous answer, it
+# says jump (an ok row never moves farther), and keeps an answer within the tolerances.
+IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
+sh "$ROOT/mk/singular_path.sh" 100 0.5 0.8 >"$T/sq.csv"
+GEN=$(awk -F, 'NR > 2 { m = 0; for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d < 0 ? -d : d; if (d > m) m = d } if (m > M) M = m }
+    { for (j = 2; j <= 8; j++) p[j] = $j } END { printf "%.6f", M }' "$T/sq.csv")
+ok_if "singular path: the generating motion's largest step ($GEN deg)" "$(awk -v g="$GEN" 'BEGIN { print (g > 0.9 && g < 1) ? "ok" : g }')"
+# shellcheck disable=SC2086 # IIWA is a word list on purpose
+"$S" fk $IIWA --pose "$T/sq.csv" >"$T/sp.csv" || ok_if "singular path: fk" "exit $?"
+SINIT=$(sed -n 2p "$T/sq.csv" | cut -d, -f2-)
+B=$(awk -v g="$GEN" 'BEGIN { printf "%.6f", 3 * g }')
+# shellcheck disable=SC2086
+run "singular path followed" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" "$T/sp.csv"
+ok_if "singular path: every row ok within the tolerances" "$(awk -F, -v tol="$TOL" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["status"]) != "ok" || $(c["error_m"]) > tol + 0 || $(c["rot_error_rad"]) > tol + 0 { if (!msg) msg = "row " NR - 1 " " $(c["status"]) }
+    END { print msg ? msg : (NR == 101 ? "ok" : NR - 1 " rows") }' "$T/out")"
+# shellcheck disable=SC2086
+run "singular path followed with --max-step 3x" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" --max-step "$B" "$T/sp.csv"
+ok_if "singular path: a row beyond --max-step $B says jump, an ok row stays within it" "$(awk -F, -v b="$B" -v tol="$TOL" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    function bad(m) { if (!msg) msg = "row " NR - 1 ": " m }
+    { st = $(c["status"]); d = $(c["dq_deg"]) + 0
+      if (st == "ok" && d > b * (1 + 1e-9)) bad("ok, but dq_deg " d)
+      if (st == "jump" && !(d > b)) bad("jump, but dq_deg " d)
+      if (st != "ok" && st != "jump") bad("status " st)
+      if ($(c["error_m"]) > tol + 0 || $(c["rot_error_rad"]) > tol + 0) bad("off target") }
+    END { print msg ? msg : (NR == 101 ? "ok" : NR - 1 " rows") }' "$T/out")"
 
 t_end
