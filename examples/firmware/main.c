@@ -415,16 +415,23 @@ static int solve_keepout(const swarmik_real target[3])
  * or the Panda (2.2-2.6 rad/s); 400 points is 1.6 rad/s, within them.
  * Prints the instructions per solve (init + run: median, mean, max), the FK
  * passes per solve, the largest error against the double FK and the largest
- * joint step.
+ * joint step.  timed: a timed path (session.h), one tick of PATH_DT seconds
+ * per target and each joint's velocity limit PATH_VMAX (the Panda's URDF
+ * limits, rad/s): a row beyond them would be too_fast (and FAIL); prints the
+ * largest speed_ratio.
  */
 #define PATH_MAX_POINTS 400
+#define PATH_DT 0.001
+static const swarmik_real PATH_VMAX[SWARMIK_PAPER_JOINTS] = {
+    SWARMIK_R(2.3925), SWARMIK_R(2.3925), SWARMIK_R(2.3925), SWARMIK_R(2.3925),
+    SWARMIK_R(2.871), SWARMIK_R(2.871), SWARMIK_R(2.871)};
 static uint32_t path_cost[PATH_MAX_POINTS];
 
-static int solve_path(const swarmik_real q0[], int points)
+static int solve_path(const swarmik_real q0[], int points, int timed)
 {
     swarmik_real C, S; /* cos and sin of 2 pi / points: the motion turns by one step per tick */
     swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS];
-    double worst = 0, step = 0;
+    double worst = 0, step = 0, ratio = 0;
     uint64_t sum = 0;
     uint32_t mx = 0;
     long evals = 0;
@@ -434,8 +441,11 @@ static int solve_path(const swarmik_real q0[], int points)
     swarmik_cos_sin(SWARMIK_R(6.283185307179586) / (swarmik_real)points, &C, &S);
     swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
     req.start.has_start = 1; /* where the arm is: the previous answer */
-    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) {
         req.start.q[j] = q0[j];
+        req.vmax[j] = PATH_VMAX[j];
+    }
+    req.dt = timed ? SWARMIK_R(PATH_DT) : SWARMIK_R(0);
     for (i = 0; i < points; i++) {
         const swarmik_ik_result *r;
         swarmik_real cn = c * C - s0 * S;
@@ -454,6 +464,7 @@ static int solve_path(const swarmik_real q0[], int points)
         control_tick();
         r = swarmik_ik_session_result(&session);
         evals += r->evaluations;
+        ratio = (double)r->speed_ratio > ratio ? (double)r->speed_ratio : ratio;
         sum += path_cost[i];
         mx = path_cost[i] > mx ? path_cost[i] : mx;
         worst = error_double(r->q, qt) > worst ? error_double(r->q, qt) : worst;
@@ -475,7 +486,13 @@ static int solve_path(const swarmik_real q0[], int points)
     fw_put_long(points);
     fw_puts(" targets, one warm-started hybrid solve per tick (start: the previous answer), peak joint speed ");
     fw_put_fixed(SWARMIK_R(628.3185307179586) / (swarmik_real)points, 2);
-    fw_puts(" rad/s at 1 kHz\n  " METER_UNIT " per solve: median ");
+    fw_puts(" rad/s at 1 kHz\n");
+    if (timed) {
+        fw_puts("  timed: dt 1 ms, velocity limits 2.39-2.87 rad/s (the Panda's URDF), largest speed_ratio ");
+        fw_put_fixed((swarmik_real)ratio, 3);
+        fw_puts("\n");
+    }
+    fw_puts("  " METER_UNIT " per solve (one tick): median ");
     fw_put_long((long)path_cost[points / 2] * METER_UNITS_PER_TICK);
     fw_puts(", mean ");
     fw_put_long((long)(sum / (uint64_t)points) * METER_UNITS_PER_TICK);
@@ -546,8 +563,8 @@ int main(void)
                HYBRID_BOUND_M) && ok;
     ok = solve_pose(q) && ok;
     ok = solve_keepout(target) && ok;
-    ok = solve_path(q, 400) && ok; /* within real arms' joint speeds at 1 kHz */
-    ok = solve_path(q, 100) && ok; /* 4x faster: beyond them, the harder case */
+    ok = solve_path(q, 400, 1) && ok; /* timed, within real arms' joint speeds at 1 kHz */
+    ok = solve_path(q, 100, 0) && ok; /* 4x faster: beyond them, the harder case (untimed) */
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }
