@@ -329,6 +329,83 @@ static int solve_pose(const swarmik_real q[])
 }
 
 /*
+ * Keep-out: the target among two obstacles.  The arm's volume is spheres of
+ * KEEPOUT_ARM_R on its frames (every origin, and the middle of each link
+ * without an offset d); the obstacles are two balls of KEEPOUT_BALL_R put
+ * at the elbow and the wrist (frames 3 and 5) of the obstacle-free answer,
+ * which therefore collides.  The hybrid with the model (keepout.h: LM, then
+ * null-space steps that push the arm clear, restarts otherwise) must answer
+ * ok with its clearance at least KEEPOUT_CLEARANCE; the instructions of the
+ * keep-out solve are metered.
+ */
+#define KEEPOUT_ARM_R 0.04
+#define KEEPOUT_BALL_R 0.06
+#define KEEPOUT_CLEARANCE 0.01
+static swarmik_collision keepout_model; /* about 2 KiB with the default tables: static */
+
+static int solve_keepout(const swarmik_real target[3])
+{
+    struct meter m = {0, 0, 0, 0};
+    const swarmik_ik_result *r;
+    swarmik_real origin[SWARMIK_PAPER_JOINTS + 1][3];
+    swarmik_obstacle o;
+    int i, ok;
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    for (i = 0; i < 3; i++)
+        req.position[i] = target[i];
+    req.tol = SWARMIK_R(HYBRID_BOUND_M);
+    req.seed = swarmik_seed_derive(SEED, 2);
+    r = solve_stepwise(&m);
+    if (r == NULL)
+        return 0;
+    swarmik_fk_frames(&robot, r->q, origin);
+    swarmik_collision_init(&keepout_model);
+    for (i = 1; i <= robot.n; i++) {
+        swarmik_real at[3] = {0, 0, 0}, mid[3] = {0, 0, 0};
+        mid[0] = -robot.joint[i - 1].a / 2;
+        ok = swarmik_collision_add_sphere(&keepout_model, i, at, SWARMIK_R(KEEPOUT_ARM_R));
+        if (ok == SWARMIK_OK && robot.joint[i - 1].d == 0 && robot.joint[i - 1].a != 0)
+            ok = swarmik_collision_add_sphere(&keepout_model, i, mid, SWARMIK_R(KEEPOUT_ARM_R));
+        if (ok != SWARMIK_OK)
+            return 0;
+    }
+    for (i = 3; i <= 5; i += 2)
+        if (swarmik_obstacle_sphere(&o, origin[i], SWARMIK_R(KEEPOUT_BALL_R)) != SWARMIK_OK ||
+            swarmik_collision_add_obstacle(&keepout_model, &o) != SWARMIK_OK)
+            return 0;
+    put_vector("keep-out: balls at the obstacle-free answer's elbow", origin[3], 3, 0);
+    put_vector("  and wrist", origin[5], 3, 0);
+    fw_puts("  the obstacle-free answer's clearance_m: ");
+    fw_put_sci(swarmik_collision_clearance(&keepout_model, &robot, r->q, NULL), 3);
+    fw_puts("\n");
+    req.collision = &keepout_model;
+    req.clearance = SWARMIK_R(KEEPOUT_CLEARANCE);
+    m.steps = 0, m.init = m.max = 0, m.sum = 0;
+    r = solve_stepwise(&m);
+    if (r == NULL)
+        return 0;
+    ok = r->verdict == SWARMIK_IK_OK && r->clearance_m >= req.clearance &&
+         swarmik_robot_within_limits(&robot, r->q);
+    fw_puts("hybrid, keep-out: ");
+    fw_put_long(r->iterations);
+    fw_puts(" attempts, ");
+    fw_put_long(r->evaluations);
+    fw_puts(" evaluations\n");
+    put_vector("  q (deg):", r->q, robot.n, 1);
+    put_meter(&m);
+    fw_puts("  " METER_UNIT " of the whole keep-out solve (init and steps): ");
+    fw_put_long((long)(m.init + m.sum) * METER_UNITS_PER_TICK);
+    fw_puts("\n  error_m: ");
+    fw_put_sci(r->error, 3);
+    fw_puts(", clearance_m: ");
+    fw_put_sci(r->clearance_m, 3);
+    fw_puts(ok ? " >= " : " < ");
+    fw_put_sci((float)KEEPOUT_CLEARANCE, 1);
+    fw_puts(ok ? " ok\n" : " FAIL\n");
+    return ok;
+}
+
+/*
  * Streaming IK: a closed path of `points` targets, the FK of a
  * smooth joint motion around q0 (amplitude 0.1 rad per joint), one
  * warm-started hybrid solve per control tick: the start is the previous
@@ -338,16 +415,23 @@ static int solve_pose(const swarmik_real q[])
  * or the Panda (2.2-2.6 rad/s); 400 points is 1.6 rad/s, within them.
  * Prints the instructions per solve (init + run: median, mean, max), the FK
  * passes per solve, the largest error against the double FK and the largest
- * joint step.
+ * joint step.  timed: a timed path (session.h), one tick of PATH_DT seconds
+ * per target and each joint's velocity limit PATH_VMAX (the Panda's URDF
+ * limits, rad/s): a row beyond them would be too_fast (and FAIL); prints the
+ * largest speed_ratio.
  */
 #define PATH_MAX_POINTS 400
+#define PATH_DT 0.001
+static const swarmik_real PATH_VMAX[SWARMIK_PAPER_JOINTS] = {
+    SWARMIK_R(2.3925), SWARMIK_R(2.3925), SWARMIK_R(2.3925), SWARMIK_R(2.3925),
+    SWARMIK_R(2.871), SWARMIK_R(2.871), SWARMIK_R(2.871)};
 static uint32_t path_cost[PATH_MAX_POINTS];
 
-static int solve_path(const swarmik_real q0[], int points)
+static int solve_path(const swarmik_real q0[], int points, int timed)
 {
     swarmik_real C, S; /* cos and sin of 2 pi / points: the motion turns by one step per tick */
     swarmik_real c = 1, s0 = 0, qt[SWARMIK_PAPER_JOINTS];
-    double worst = 0, step = 0;
+    double worst = 0, step = 0, ratio = 0;
     uint64_t sum = 0;
     uint32_t mx = 0;
     long evals = 0;
@@ -357,8 +441,11 @@ static int solve_path(const swarmik_real q0[], int points)
     swarmik_cos_sin(SWARMIK_R(6.283185307179586) / (swarmik_real)points, &C, &S);
     swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
     req.start.has_start = 1; /* where the arm is: the previous answer */
-    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++)
+    for (j = 0; j < SWARMIK_PAPER_JOINTS; j++) {
         req.start.q[j] = q0[j];
+        req.vmax[j] = PATH_VMAX[j];
+    }
+    req.dt = timed ? SWARMIK_R(PATH_DT) : SWARMIK_R(0);
     for (i = 0; i < points; i++) {
         const swarmik_ik_result *r;
         swarmik_real cn = c * C - s0 * S;
@@ -377,6 +464,7 @@ static int solve_path(const swarmik_real q0[], int points)
         control_tick();
         r = swarmik_ik_session_result(&session);
         evals += r->evaluations;
+        ratio = (double)r->speed_ratio > ratio ? (double)r->speed_ratio : ratio;
         sum += path_cost[i];
         mx = path_cost[i] > mx ? path_cost[i] : mx;
         worst = error_double(r->q, qt) > worst ? error_double(r->q, qt) : worst;
@@ -398,7 +486,13 @@ static int solve_path(const swarmik_real q0[], int points)
     fw_put_long(points);
     fw_puts(" targets, one warm-started hybrid solve per tick (start: the previous answer), peak joint speed ");
     fw_put_fixed(SWARMIK_R(628.3185307179586) / (swarmik_real)points, 2);
-    fw_puts(" rad/s at 1 kHz\n  " METER_UNIT " per solve: median ");
+    fw_puts(" rad/s at 1 kHz\n");
+    if (timed) {
+        fw_puts("  timed: dt 1 ms, velocity limits 2.39-2.87 rad/s (the Panda's URDF), largest speed_ratio ");
+        fw_put_fixed((swarmik_real)ratio, 3);
+        fw_puts("\n");
+    }
+    fw_puts("  " METER_UNIT " per solve (one tick): median ");
     fw_put_long((long)path_cost[points / 2] * METER_UNITS_PER_TICK);
     fw_puts(", mean ");
     fw_put_long((long)(sum / (uint64_t)points) * METER_UNITS_PER_TICK);
@@ -468,8 +562,9 @@ int main(void)
     ok = solve(SWARMIK_SOLVER_HYBRID, "hybrid (ABC + Levenberg-Marquardt, attempts)", target, q,
                HYBRID_BOUND_M) && ok;
     ok = solve_pose(q) && ok;
-    ok = solve_path(q, 400) && ok; /* within real arms' joint speeds at 1 kHz */
-    ok = solve_path(q, 100) && ok; /* 4x faster: beyond them, the harder case */
+    ok = solve_keepout(target) && ok;
+    ok = solve_path(q, 400, 1) && ok; /* timed, within real arms' joint speeds at 1 kHz */
+    ok = solve_path(q, 100, 0) && ok; /* 4x faster: beyond them, the harder case (untimed) */
     fw_puts(ok ? "swarmik-fw: PASS\n" : "swarmik-fw: FAIL\n");
     return ok ? 0 : 1;
 }

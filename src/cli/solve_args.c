@@ -25,7 +25,7 @@ enum {
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
     OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
-    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_BUDGET
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_PRINT_PREFERENCE, OPT_BUDGET
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -95,6 +95,7 @@ static const solve_option solve_options[] = {
     {{"row-starts", 0, 0, OPT_ROW_STARTS}, 0, NULL, NULL},
     {{"follow", 0, 0, OPT_FOLLOW}, 0, NULL, NULL},
     {{"prefer", 0, 1, OPT_PREFER}, 0, NULL, NULL},
+    {{"print-preference", 0, 0, OPT_PRINT_PREFERENCE}, 0, NULL, NULL},
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
     {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
     {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
@@ -103,6 +104,11 @@ static const solve_option solve_options[] = {
     {{"distinct", 0, 1, OPT_DISTINCT}, 0, NULL, NULL},
     {{"aliases", 0, 0, OPT_ALIASES}, 0, NULL, NULL},
     {{"units", 0, 1, OPT_UNITS}, 0, NULL, NULL},
+    /* keep-out (keepout.h) */
+    {{"clearance", 0, 1, CLI_KO_CLEARANCE}, 0, NULL, NULL},
+    {{"collision", 0, 1, CLI_KO_COLLISION}, 0, NULL, NULL},
+    {{"obstacles", 0, 1, CLI_KO_OBSTACLES}, 0, NULL, NULL},
+    {{"srdf", 0, 1, CLI_KO_SRDF}, 0, NULL, NULL},
 };
 #define N_OPTIONS ((int)(sizeof solve_options / sizeof solve_options[0]))
 
@@ -178,7 +184,14 @@ void cli_help_solve(FILE *out)
             "                       where its value changes\n"
             "      --prefer P       among exact answers: nearest (to the start; default\n"
             "                       with a start and the hybrid or --refine), center (away\n"
-            "                       from the limits) or none (default otherwise)\n"
+            "                       from the limits), manipulability (away from\n"
+            "                       singularities: Yoshikawa's sqrt(det(J J^T)) of the\n"
+            "                       target's rows) or none (default otherwise)\n"
+            "      --print-preference  a column preference_value before status: the\n"
+            "                       preference's value of the answer (nearest: the distance\n"
+            "                       from the start in the joint units, center: from the\n"
+            "                       middle of the limits in units of each range,\n"
+            "                       manipulability: sqrt(det(J J^T)))\n"
             "      --max-step DEG   hybrid: an answer moving a joint more than DEG degrees\n"
             "                       (radians with --units rad; metres for a prismatic joint)\n"
             "                       from its start is retried\n"
@@ -192,7 +205,9 @@ void cli_help_solve(FILE *out)
             "                       retried as for --max-step, else status too_fast; the\n"
             "                       output has a column speed_ratio before status: the\n"
             "                       largest |dq| / (vmax dt) of the row\n"
-            "      --velocity-scale F  use F times each velocity limit (default 1)\n"
+            "      --velocity-scale F  use F times each velocity limit (default 1)\n",
+          out);
+    fputs(
             "\n"
             "Solutions (hybrid, or --refine):\n"
             "      --solutions K    up to K distinct answers per target, one row each, with a\n"
@@ -209,6 +224,18 @@ void cli_help_solve(FILE *out)
             "      a row without one).\n"
             "      --units U        joint values in and out - q1..qN, --init, start columns,\n"
             "                       --max-step, the trace - in deg (default) or rad\n"
+            "\n",
+          out);
+    fputs(
+            "Keep-out (see swarmik(1), KEEP-OUT; any of these adds a column clearance_m before\n"
+            "status: the answer's least signed distance in metres, inf when nothing is checked):\n"
+            "      --clearance M    the least distance an answer must keep (m, default 0)\n"
+            "      --collision FILE the arm's spheres: rows FRAME,x,y,z,r (FRAME a frame number,\n"
+            "                       0 the base, N the end effector, or a URDF link) and\n"
+            "                       ignore,FRAME,FRAME (default: the URDF's <collision> shapes)\n"
+            "      --obstacles FILE rows sphere,x,y,z,r  capsule,x1,y1,z1,x2,y2,z2,r\n"
+            "                       box,x,y,z,hx,hy,hz,qx,qy,qz,qw (base frame, metres)\n"
+            "      --srdf FILE      link pairs never checked (MoveIt's <disable_collisions>)\n"
             "\n"
             "      --no-times       leave out solution_time_s and compute_time_s (and the\n"
             "                       trace's elapsed_s), so that runs compare byte for byte\n"
@@ -227,6 +254,8 @@ void cli_help_solve(FILE *out)
             "                       more than --max-step from the row's start\n"
             "        too_fast       (timed paths) within the tolerance, but a joint moved\n"
             "                       faster than its velocity limit from the row's start\n"
+            "        collision      (keep-out) within the tolerance, but clearance_m is below\n"
+            "                       --clearance: the best answer found, written\n"
             "\n"
             "Exit status: 0 all rows good, 65 some input row was bad (reported on stderr\n"
             "as swarmik: FILE:LINE: what; the good rows are still solved), 2 usage error.\n",
@@ -567,6 +596,7 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
     case OPT_ROW_STARTS: a->row_starts = 1; return 0;
     case OPT_FOLLOW: a->follow = 1; return 0;
     case OPT_PREFER: a->prefer = s->arg; return 0;
+    case OPT_PRINT_PREFERENCE: a->print_preference = 1; return 0;
     case OPT_MAX_STEP: a->max_step = s->arg; return 0;
     case OPT_UNITS:
         if (cli_parse_units(s->arg, &a->units) != 0) {
@@ -596,6 +626,8 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
         a->input = s->arg;
         return 0;
     default:
+        if (id > 0 && (count = cli_keepout_take(&a->ko, id, s->arg, 1, err, errlen)) != 0)
+            return count > 0 ? 0 : -1;
         snprintf(err, errlen, "%s", s->err);
         return -1;
     }
@@ -608,10 +640,13 @@ static int parse_prefer(const char *arg, swarmik_prefer *p, char *err, size_t er
         *p = SWARMIK_PREFER_NEAREST;
     else if (strcmp(arg, "center") == 0)
         *p = SWARMIK_PREFER_CENTER;
+    else if (strcmp(arg, "manipulability") == 0)
+        *p = SWARMIK_PREFER_MANIPULABILITY;
     else if (strcmp(arg, "none") == 0)
         *p = SWARMIK_PREFER_NONE;
     else {
-        snprintf(err, errlen, "--prefer '%.40s': expected nearest, center or none", arg);
+        snprintf(err, errlen, "--prefer '%.40s': expected nearest, center, manipulability or none",
+                 arg);
         return -1;
     }
     return 0;
@@ -713,9 +748,10 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         snprintf(err, errlen, "--prefer nearest needs a start: --init, --follow or --row-starts");
         return -1;
     }
-    if (p == SWARMIK_PREFER_CENTER && a->follow) {
-        snprintf(err, errlen, "--prefer center with --follow: the preference would pull each row "
-                 "away from the previous answer that --follow starts from (use nearest or none)");
+    if ((p == SWARMIK_PREFER_CENTER || p == SWARMIK_PREFER_MANIPULABILITY) && a->follow) {
+        snprintf(err, errlen, "--prefer %s with --follow: the preference would pull each row "
+                 "away from the previous answer that --follow starts from (use nearest or none)",
+                 p == SWARMIK_PREFER_CENTER ? "center" : "manipulability");
         return -1;
     }
     if (a->max_step != NULL) {
@@ -738,6 +774,11 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         }
         r->max_step = rad;                  /* revolute joints: degrees, or radians (--units rad) */
         r->max_step_m = (swarmik_real)step; /* prismatic: metres, as --init */
+    }
+    if (a->print_preference && p == SWARMIK_PREFER_NONE) {
+        snprintf(err, errlen, "--print-preference: the solve prefers none (give --prefer nearest, "
+                 "center or manipulability)");
+        return -1;
     }
     if (timing_rules(a, hybrid, err, errlen) != 0 || solution_rules(a, refines, err, errlen) != 0)
         return -1;
