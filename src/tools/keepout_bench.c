@@ -1,25 +1,26 @@
 /*
  * keepout_bench.c - keep-out IK on a scene (make bench-keepout, tests/fcl).
  *
- *   keepout_bench --robot FILE --spheres FILE --obstacles FILE [--targets N] [--seed S]
- *                 [--solver KIND] [--mode position|pose] [--tol M] [--clearance M]
- *                 [--refine] [--out FILE] [--targets-out FILE]
+ *   keepout_bench --robot FILE [--base LINK] [--tip LINK] --spheres FILE --obstacles FILE
+ *                 [--srdf FILE] [--targets N] [--seed S] [--solver KIND]
+ *                 [--mode position|pose] [--tol M] [--clearance M] [--refine]
+ *                 [--reps R] [--out FILE] [--targets-out FILE]
  *
  * Samples joint vectors uniformly within the limits, keeps those whose
  * clearance (the arm's spheres against the obstacles and each other) is at
  * least --clearance, and takes their FK as targets (each known to have a
  * collision-free solution).  Solves each target twice with the session:
  * with the collision model and the clearance, and without any model (the
- * same targets, the obstacle-free time), alternating, and prints one line
- * per run: ok share (the session's verdict), median/mean/p99/max us.
+ * same targets, the obstacle-free time), alternating, --reps times (each
+ * target's time the least of its repeats: same seed, same answer), and
+ * prints one line per run: ok share (the session's verdict), median, mean,
+ * p99 and max microseconds.
  * --out writes the keep-out answers as id,status,clearance_m,error_m,
  * rot_error_rad,us,q1..qN (rad) for an outside check (FCL); --targets-out
  * the targets as id,x,y,z,qx,qy,qz,qw,q1..qN (the sampled joints, rad).
  *
- * Files: spheres: rows frame,x,y,z,r (frame as swarmik_fk_frame_poses
- * numbers it, metres) and ignore,FRAME,FRAME; obstacles: sphere,x,y,z,r /
- * capsule,x1,y1,z1,x2,y2,z2,r / box,x,y,z,hx,hy,hz,qx,qy,qz,qw; '#' starts
- * a comment, blank lines are skipped.
+ * The robot and the files are read as the command line reads them
+ * (--robot, --base, --tip, --collision, --obstacles, --srdf: docs/cli.md).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -29,6 +30,7 @@
 #include <time.h>
 #include "swarmik.h"
 #include "robotfile.h"
+#include "collfile.h"
 
 #define MAX_TARGETS 20000
 #define SAMPLE_TRIES 1000 /* joint samples per kept target, at most */
@@ -44,96 +46,6 @@ static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
-}
-
-/* Up to max comma-separated numbers after the first field of line; the count. */
-static int numbers(char *line, double v[], int max)
-{
-    int n = 0;
-    char *p = strchr(line, ','), *end;
-    while (p != NULL && n < max) {
-        v[n++] = strtod(p + 1, &end);
-        p = strchr(end, ',');
-    }
-    return n;
-}
-
-static void die(const char *path, int line, const char *what)
-{
-    fprintf(stderr, "keepout_bench: %s:%d: %s\n", path, line, what);
-    exit(65);
-}
-
-static void read_spheres(const char *path, swarmik_collision *c)
-{
-    char line[512];
-    int no = 0;
-    FILE *fp = fopen(path, "r");
-    if (fp == NULL)
-        die(path, 0, "cannot open");
-    while (fgets(line, sizeof line, fp) != NULL) {
-        double v[4] = {0};
-        char *hash = strchr(line, '#');
-        no++;
-        if (hash != NULL)
-            *hash = '\0';
-        if (strspn(line, " \t\r\n") == strlen(line) || strncmp(line, "frame,", 6) == 0)
-            continue;
-        if (strncmp(line, "ignore,", 7) == 0) {
-            if (numbers(line, v, 2) != 2 || swarmik_collision_ignore(c, (int)v[0], (int)v[1]) != SWARMIK_OK)
-                die(path, no, "ignore needs two frame numbers");
-            continue;
-        }
-        {
-            char *end;
-            double f = strtod(line, &end);
-            swarmik_real centre[3];
-            if (end == line || *end != ',' || numbers(line, v, 4) != 4)
-                die(path, no, "a sphere row is frame,x,y,z,r");
-            centre[0] = (swarmik_real)v[0], centre[1] = (swarmik_real)v[1], centre[2] = (swarmik_real)v[2];
-            if (swarmik_collision_add_sphere(c, (int)f, centre, (swarmik_real)v[3]) != SWARMIK_OK)
-                die(path, no, "a bad sphere (frame, radius, or too many)");
-        }
-    }
-    fclose(fp);
-}
-
-static void read_obstacles(const char *path, swarmik_collision *c)
-{
-    char line[512];
-    int no = 0;
-    FILE *fp = fopen(path, "r");
-    if (fp == NULL)
-        die(path, 0, "cannot open");
-    while (fgets(line, sizeof line, fp) != NULL) {
-        double v[10] = {0};
-        swarmik_real a[3], b[3], q[4];
-        swarmik_obstacle o;
-        swarmik_status st = SWARMIK_EINVAL;
-        int k, n;
-        char *hash = strchr(line, '#');
-        no++;
-        if (hash != NULL)
-            *hash = '\0';
-        if (strspn(line, " \t\r\n") == strlen(line))
-            continue;
-        n = numbers(line, v, 10);
-        for (k = 0; k < 3; k++)
-            a[k] = (swarmik_real)v[k], b[k] = (swarmik_real)(n > 5 ? v[3 + k] : 0);
-        if (strncmp(line, "sphere,", 7) == 0 && n == 4)
-            st = swarmik_obstacle_sphere(&o, a, (swarmik_real)v[3]);
-        else if (strncmp(line, "capsule,", 8) == 0 && n == 7)
-            st = swarmik_obstacle_capsule(&o, a, b, (swarmik_real)v[6]);
-        else if (strncmp(line, "box,", 4) == 0 && n == 10) {
-            for (k = 0; k < 4; k++)
-                q[k] = (swarmik_real)v[6 + k];
-            st = swarmik_obstacle_box(&o, a, b, q);
-        }
-        if (st != SWARMIK_OK || swarmik_collision_add_obstacle(c, &o) != SWARMIK_OK)
-            die(path, no, "an obstacle row is sphere,x,y,z,r / capsule,x1,y1,z1,x2,y2,z2,r / "
-                          "box,x,y,z,hx,hy,hz,qx,qy,qz,qw");
-    }
-    fclose(fp);
 }
 
 typedef struct target {
@@ -164,8 +76,9 @@ static int sample_targets(const swarmik_robot *robot, const swarmik_collision *c
 }
 
 typedef struct options {
-    const char *robot, *spheres, *obstacles, *out, *targets_out;
-    int targets, refine;
+    const char *robot, *base, *tip, *out, *targets_out;
+    cli_collision_files files;
+    int targets, refine, reps;
     uint64_t seed;
     swarmik_solver_kind solver;
     swarmik_ik_mode mode;
@@ -174,17 +87,19 @@ typedef struct options {
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: keepout_bench --robot FILE --spheres FILE --obstacles FILE [--targets N] "
-                    "[--seed S] [--solver KIND] [--mode position|pose] [--tol M] [--clearance M] "
-                    "[--refine] [--out FILE] [--targets-out FILE]\n");
+    fprintf(stderr, "usage: keepout_bench --robot FILE [--base LINK] [--tip LINK] --spheres FILE "
+                    "--obstacles FILE [--srdf FILE] [--targets N] [--seed S] [--solver KIND] "
+                    "[--mode position|pose] [--tol M] [--clearance M] [--refine] [--reps R] [--out FILE] "
+                    "[--targets-out FILE]\n");
     exit(64);
 }
 
 static void parse(int argc, char **argv, options *o)
 {
     int i;
-    o->robot = o->spheres = o->obstacles = o->out = o->targets_out = NULL;
-    o->targets = 1000, o->refine = 0, o->seed = 1;
+    o->robot = o->base = o->tip = o->out = o->targets_out = NULL;
+    o->files.spheres = o->files.obstacles = o->files.srdf = NULL;
+    o->targets = 1000, o->refine = 0, o->reps = 1, o->seed = 1;
     o->solver = SWARMIK_SOLVER_HYBRID, o->mode = SWARMIK_IK_POSE;
     o->tol = SWARMIK_DEFAULT_TOL, o->clearance = 0;
     for (i = 1; i < argc; i++) {
@@ -197,11 +112,15 @@ static void parse(int argc, char **argv, options *o)
             usage();
         i++;
         if (strcmp(a, "--robot") == 0) o->robot = v;
-        else if (strcmp(a, "--spheres") == 0) o->spheres = v;
-        else if (strcmp(a, "--obstacles") == 0) o->obstacles = v;
+        else if (strcmp(a, "--base") == 0) o->base = v;
+        else if (strcmp(a, "--tip") == 0) o->tip = v;
+        else if (strcmp(a, "--spheres") == 0) o->files.spheres = v;
+        else if (strcmp(a, "--obstacles") == 0) o->files.obstacles = v;
+        else if (strcmp(a, "--srdf") == 0) o->files.srdf = v;
         else if (strcmp(a, "--out") == 0) o->out = v;
         else if (strcmp(a, "--targets-out") == 0) o->targets_out = v;
         else if (strcmp(a, "--targets") == 0) o->targets = (int)strtol(v, NULL, 10);
+        else if (strcmp(a, "--reps") == 0) o->reps = (int)strtol(v, NULL, 10);
         else if (strcmp(a, "--seed") == 0) o->seed = strtoull(v, NULL, 10);
         else if (strcmp(a, "--tol") == 0) o->tol = strtod(v, NULL);
         else if (strcmp(a, "--clearance") == 0) o->clearance = strtod(v, NULL);
@@ -212,8 +131,8 @@ static void parse(int argc, char **argv, options *o)
         } else
             usage();
     }
-    if (o->robot == NULL || o->spheres == NULL || o->obstacles == NULL || o->targets < 1 ||
-        o->targets > MAX_TARGETS)
+    if (o->robot == NULL || o->files.spheres == NULL || o->files.obstacles == NULL || o->targets < 1 ||
+        o->targets > MAX_TARGETS || o->reps < 1 || o->reps > 101)
         usage();
 }
 
@@ -265,24 +184,24 @@ static swarmik_collision model;
 int main(int argc, char **argv)
 {
     swarmik_robot robot;
+    cli_robot_parts parts;
     options o;
     FILE *out = NULL, *tout = NULL;
     int n, i, j, ok_keep = 0, ok_free = 0, clear_keep = 0;
     parse(argc, argv, &o);
-    if (cli_robot_load(stderr, o.robot, &robot) != 0)
-        return 66;
-    swarmik_collision_init(&model);
-    read_spheres(o.spheres, &model);
-    read_obstacles(o.obstacles, &model);
-    if (swarmik_collision_check(&model, &robot) != SWARMIK_OK)
-        die(o.spheres, 0, "a sphere's frame is beyond the robot's chain");
+    cli_robot_parts_init(&parts);
+    if (cli_robot_load_parts(stderr, o.robot, o.base, o.tip, &robot, NULL, &parts) != 0 ||
+        cli_collision_load(stderr, &o.files, &robot, &parts, &model) != 0)
+        return 65;
+    cli_robot_parts_free(&parts);
     n = sample_targets(&robot, &model, (swarmik_real)o.clearance, o.seed, o.targets, tgt);
     if (n < o.targets)
         fprintf(stderr, "keepout_bench: only %d clear samples\n", n);
-    if (o.out != NULL && (out = fopen(o.out, "w")) == NULL)
-        die(o.out, 0, "cannot write");
-    if (o.targets_out != NULL && (tout = fopen(o.targets_out, "w")) == NULL)
-        die(o.targets_out, 0, "cannot write");
+    if ((o.out != NULL && (out = fopen(o.out, "w")) == NULL) ||
+        (o.targets_out != NULL && (tout = fopen(o.targets_out, "w")) == NULL)) {
+        fprintf(stderr, "keepout_bench: cannot write %s\n", out == NULL ? o.out : o.targets_out);
+        return 73;
+    }
     if (out != NULL) {
         fprintf(out, "id,status,clearance_m,error_m,rot_error_rad,us");
         for (j = 0; j < robot.n; j++)
@@ -297,8 +216,13 @@ int main(int argc, char **argv)
     }
     for (i = 0; i < n; i++) {
         swarmik_ik_result r, f;
-        us_keep[i] = 1e6 * solve(&robot, &o, &tgt[i], &model, &r);
-        us_free[i] = 1e6 * solve(&robot, &o, &tgt[i], NULL, &f);
+        int rep;
+        for (rep = 0; rep < o.reps; rep++) { /* the least of the repeats: the run least disturbed */
+            double k = 1e6 * solve(&robot, &o, &tgt[i], &model, &r);
+            double u = 1e6 * solve(&robot, &o, &tgt[i], NULL, &f);
+            us_keep[i] = rep == 0 || k < us_keep[i] ? k : us_keep[i];
+            us_free[i] = rep == 0 || u < us_free[i] ? u : us_free[i];
+        }
         ok_keep += r.verdict == SWARMIK_IK_OK;
         clear_keep += r.clearance_m >= (swarmik_real)o.clearance;
         ok_free += f.verdict == SWARMIK_IK_OK;
