@@ -28,8 +28,8 @@
  *    an answer that stays in collision, so the hybrid rejects it and
  *    restarts from other seeds (ok needs both the tolerance and the
  *    clearance);
- *  - the preference hook (null-space moves towards a start or the middle)
- *    is kept only when its answer stays clear.
+ *  - the preference hook (null-space moves towards a start, the middle or
+ *    more manipulability) is kept only when its answer stays clear.
  * The wrapped problem keeps the state by pointer (ctx); the state keeps the
  * inner problem by value, ik and the model by pointer.  Size: one
  * swarmik_problem and a few reals.

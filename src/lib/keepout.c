@@ -432,9 +432,9 @@ static swarmik_status ko_refine(void *ctx, swarmik_real q[], int dim,
     return SWARMIK_OK;
 }
 
-static swarmik_status ko_prefer(void *ctx, swarmik_real q[], int dim, const swarmik_real ref[],
-                                const swarmik_real scale[], const swarmik_refine_config *cfg,
-                                swarmik_refine_result *out)
+static swarmik_status ko_prefer(void *ctx, swarmik_real q[], int dim, swarmik_prefer prefer,
+                                const swarmik_real ref[], const swarmik_real scale[],
+                                const swarmik_refine_config *cfg, swarmik_refine_result *out)
 {
     const swarmik_keepout *k = (const swarmik_keepout *)ctx;
     swarmik_real y[SWARMIK_MAX_DIM];
@@ -442,7 +442,7 @@ static swarmik_status ko_prefer(void *ctx, swarmik_real q[], int dim, const swar
     swarmik_status st;
     for (j = 0; j < dim; j++)
         y[j] = q[j];
-    st = k->inner.prefer(k->inner.ctx, y, dim, ref, scale, cfg, out);
+    st = k->inner.prefer(k->inner.ctx, y, dim, prefer, ref, scale, cfg, out);
     if (st != SWARMIK_OK)
         return st;
     out->evaluations += 1;
