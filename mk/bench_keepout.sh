@@ -1,6 +1,6 @@
 #!/bin/sh
 # mk/bench_keepout.sh KEEPOUT_BENCH KDL_KEEPOUT N REPS CLEARANCE DIR - keep-out on the iiwa 14 and
-# the Panda (make bench-keepout, mk/keepout.mk).  Per arm: keepout_bench samples N clear targets
+# the Panda (make bench-keepout, mk/keepout_bench.mk).  Per arm: keepout_bench samples N clear targets
 # and solves each with and without the model (least of REPS runs each), its answers are checked
 # by KDL's FK and FCL (kdl_keepout --check), and KDL's LMA with restarts and an FCL check per
 # answer solves the same targets (least of REPS runs too).  Prints CSV rows: arm,run,targets,ok_pct,median_us,mean_us,

@@ -47,4 +47,8 @@ int cli_keepout_load(FILE *msg, const cli_keepout *k, const char *path, const ch
 /* Append a clearance (m) to row: the shortest digits that read back, "inf" for none. */
 int cli_put_clearance(char *row, size_t cap, size_t *pos, swarmik_real clearance);
 
+/* With a model, ",clearance" (cli_put_clearance); without one, nothing.  1 when it did not fit. */
+int cli_put_clearance_field(char *row, size_t cap, size_t *pos, const swarmik_collision *model,
+                            swarmik_real clearance);
+
 #endif
