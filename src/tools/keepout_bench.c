@@ -217,11 +217,13 @@ int main(int argc, char **argv)
     for (i = 0; i < n; i++) {
         swarmik_ik_result r, f;
         int rep;
-        for (rep = 0; rep < o.reps; rep++) { /* the least of the repeats: the run least disturbed */
+        us_keep[i] = 1e6 * solve(&robot, &o, &tgt[i], &model, &r);
+        us_free[i] = 1e6 * solve(&robot, &o, &tgt[i], NULL, &f);
+        for (rep = 1; rep < o.reps; rep++) { /* the least of the repeats: the run least disturbed */
             double k = 1e6 * solve(&robot, &o, &tgt[i], &model, &r);
             double u = 1e6 * solve(&robot, &o, &tgt[i], NULL, &f);
-            us_keep[i] = rep == 0 || k < us_keep[i] ? k : us_keep[i];
-            us_free[i] = rep == 0 || u < us_free[i] ? u : us_free[i];
+            us_keep[i] = k < us_keep[i] ? k : us_keep[i];
+            us_free[i] = u < us_free[i] ? u : us_free[i];
         }
         ok_keep += r.verdict == SWARMIK_IK_OK;
         clear_keep += r.clearance_m >= (swarmik_real)o.clearance;
