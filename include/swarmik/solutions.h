@@ -34,9 +34,12 @@
  *  - the solves stop once the table holds max_solutions answers, after
  *    patience cold solves in a row added none, or after max_solves cold
  *    solves (the warm ones are bounded by the table: n per answer);
- *  - order: nearest to the start first (the largest joint change, as
- *    result.step) when the request has a start and prefers NEAREST, else
- *    in the order found (the request's own answer first);
+ *  - order: best first by the request's preference: nearest to the start
+ *    first (the largest joint change, as result.step) when the request has
+ *    a start and prefers NEAREST, the nearest the middle of the limits first
+ *    for CENTER, the largest manipulability first for MANIPULABILITY
+ *    (swarmik_preference_value, nullspace.h); else in the order found (the
+ *    request's own answer first);
  *  - no ok answer at all: the table holds the solve with the least
  *    objective value (its verdict says why), so there is always one.
  * Redundant arms get answers from different seeds, which spread over the

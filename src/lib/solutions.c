@@ -1,6 +1,7 @@
 /* solutions.c - the distinct answers of one IK request (solutions.h). */
 #include <stddef.h>
 #include "swarmik/solutions.h"
+#include "swarmik/nullspace.h"
 #include "rmath.h"
 #include "solver_internal.h"
 
@@ -221,15 +222,34 @@ static int file_answer(swarmik_solutions *s)
            s->cold >= s->cfg.max_solves;
 }
 
-/* Nearest first: a stable insertion sort by step (at most SWARMIK_MAX_SOLUTIONS answers). */
+/*
+ * Best first by the request's preference: a stable insertion sort (at most
+ * SWARMIK_MAX_SOLUTIONS answers) by the step for NEAREST with a start, by
+ * the distance from the middle of the limits for CENTER, by the
+ * manipulability (the largest first) for MANIPULABILITY (nullspace.h); else
+ * the order found.
+ */
 static void order(swarmik_solutions *s)
 {
+    swarmik_real key[SWARMIK_MAX_SOLUTIONS];
+    swarmik_prefer p = s->req.start.prefer;
     int i, k;
-    for (i = 1; i < s->count && s->nearest; i++) {
+    if (!s->nearest && p != SWARMIK_PREFER_CENTER && p != SWARMIK_PREFER_MANIPULABILITY)
+        return;
+    for (i = 0; i < s->count; i++)
+        key[i] = s->nearest ? s->table[i].step
+                 : p == SWARMIK_PREFER_CENTER
+                     ? swarmik_preference_value(&s->session.ik, p, NULL, s->table[i].q)
+                     : -swarmik_preference_value(&s->session.ik, p, NULL, s->table[i].q);
+    for (i = 1; i < s->count; i++) {
         swarmik_ik_result t = s->table[i];
-        for (k = i; k > 0 && s->table[k - 1].step > t.step; k--)
+        swarmik_real kt = key[i];
+        for (k = i; k > 0 && key[k - 1] > kt; k--) {
             s->table[k] = s->table[k - 1];
+            key[k] = key[k - 1];
+        }
         s->table[k] = t;
+        key[k] = kt;
     }
 }
 

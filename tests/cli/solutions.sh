@@ -141,5 +141,18 @@ check "the start itself first" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c
 current="shards = one process"
 if cmp -s "$T/shards" "$T/sets"; then pass; else fail "answers differ"; fi
 
+# best first by the preference: center from the middle of the limits (the smallest
+# preference_value first), manipulability the largest first
+head -9 "$T/targets.csv" >"$T/few.csv"
+for p in center manipulability; do
+    # shellcheck disable=SC2086
+    run "ur5 --solutions 16 --prefer $p" 0 "$S" solve $H $UR --no-times --solutions 16 --prefer $p --print-preference "$T/few.csv"
+    check "$p: the best first (preference_value)" "$(awk -F, -v p=$p 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        { v = $(c["preference_value"]) + 0; n++
+          if ($1 == id && (p == "center" ? v < last : v > last)) msg = "target " id " row " NR
+          id = $1; last = v }
+        END { print msg ? msg : (n > 16 ? "ok" : n " rows") }' "$T/out")"
+done
+
 echo "solutions tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
