@@ -4,7 +4,9 @@
 # 1. solve --solutions 16 on N random 6-D poses of the UR5 (against the UR family's closed form,
 #    tests/cli/urik.awk: targets whose every closed-form answer was found, answers missing, answers
 #    not the closed form's) and of the IRB 2400 and the iiwa 14 (answers per target only); the wall
-#    time of the whole run against a plain solve of the same targets (the least of REPS runs).
+#    time of the whole run against a plain solve of the same targets (the least of REPS runs),
+#    and the same per target with the process's start-up taken off (a run on the first target
+#    alone, subtracted: (T_N - T_1) / (N - 1)), which the plain solve's total is mostly made of.
 # 2. timed paths: a 1 kHz 6-D path of 1000 rows (5-degree joint sines) on the iiwa 14 and the
 #    Panda with --follow --dt 0.001 and the URDFs' velocity limits: rows ok, the largest
 #    speed_ratio, the largest errors.
@@ -25,7 +27,7 @@ least() { # FILE CMD...: the least wall time of REPS runs of CMD (stdout to FILE
     echo "$best"
 }
 echo "== solutions: $N random 6-D poses per arm, seed $SEED; solve --solver hybrid --solutions 16; wall times: the least of $REPS runs"
-echo "arm,targets,answers_per_target,complete_vs_closed_form,missing,extra,plain_s,solutions_s,ratio"
+echo "arm,targets,answers_per_target,complete_vs_closed_form,missing,extra,plain_s,solutions_s,ratio,plain_us_per_target,solutions_us_per_target,ratio_per_target"
 for arm in "ur5 tool0" "irb2400 tool0" "iiwa14 iiwa_link_ee"; do
     set -- $arm
     R="-r $HERE/data/robots/$1.urdf --tip $2"
@@ -35,6 +37,11 @@ for arm in "ur5 tool0" "irb2400 tool0" "iiwa14 iiwa_link_ee"; do
     plain=$(least "$T/plain" "$S" solve --solver hybrid $R --no-times "$T/targets.csv")
     # shellcheck disable=SC2086
     sol=$(least "$T/sol" "$S" solve --solver hybrid $R --no-times --solutions 16 "$T/targets.csv")
+    head -2 "$T/targets.csv" >"$T/one.csv"
+    # shellcheck disable=SC2086
+    plain1=$(least "$T/plain1" "$S" solve --solver hybrid $R --no-times "$T/one.csv")
+    # shellcheck disable=SC2086
+    sol1=$(least "$T/sol1" "$S" solve --solver hybrid $R --no-times --solutions 16 "$T/one.csv")
     cmpf="-,-,-"
     if [ "$1" = ur5 ]; then
         awk -v yaw=180 -f "$HERE/tests/cli/urik.awk" "$T/targets.csv" >"$T/closed.csv"
@@ -50,8 +57,10 @@ for arm in "ur5 tool0" "irb2400 tool0" "iiwa14 iiwa_link_ee"; do
                   printf "%d/%d,%d of %d,%d\n", complete, length(ne), missing, total, extra }' "$T/closed.csv" "$T/sol.out")
     fi
     per=$(awk -F, 'NR > 1 { n[$1]++ } END { for (k in n) { t++; s += n[k] } printf "%.2f", s / t }' "$T/sol.out")
-    awk -v a="$1" -v n="$N" -v per="$per" -v c="$cmpf" -v p="$plain" -v s="$sol" \
-        'BEGIN { printf "%s,%d,%s,%s,%.3f,%.3f,%.1fx\n", a, n, per, c, p, s, s / p }'
+    awk -v a="$1" -v n="$N" -v per="$per" -v c="$cmpf" -v p="$plain" -v s="$sol" -v p1="$plain1" -v s1="$sol1" \
+        'BEGIN { pt = (p - p1) / (n - 1) * 1e6; st = (s - s1) / (n - 1) * 1e6
+                 printf "%s,%d,%s,%s,%.3f,%.3f,%.1fx,%.1f,%.1f,%s\n", a, n, per, c, p, s, s / p, pt, st,
+                     (pt > 0 ? sprintf("%.1fx", st / pt) : "-") }'
 done
 echo "== timed paths: 1000 rows at 1 kHz, 5-degree joint sines, --follow --init --dt 0.001, the URDFs' velocity limits"
 echo "arm,rows,ok,too_fast,max_speed_ratio,max_error_m,max_rot_error_rad"
