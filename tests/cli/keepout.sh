@@ -289,6 +289,19 @@ run "bad: a model with no spheres" 65 "$S" fk -r "$T/planar.csv" --obstacles "$T
 err_has "no collision spheres: give them with --collision FILE"
 run "bad: missing file" 66 "$S" fk -r "$T/planar.csv" --collision "$T/nothing.csv" 0 0 0
 
+# ---- the examples: they load, the ready poses are clear, a folded wrist is not --------------
+# shellcheck disable=SC2086 # option lists
+run "iiwa 14 example, upright" 0 "$S" fk -r "$ROOT/data/robots/iiwa14.urdf" --tip iiwa_link_ee --collision "$ROOT/examples/keepout/iiwa14_spheres.csv" --obstacles "$ROOT/examples/keepout/scene.csv" 0 30 0 -60 0 45 0
+ok_if "$current: clear" "$(clearance | awk '{ print ($1 > 0 ? "ok" : $1) }')"
+run "Panda example, ready pose" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_hand --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 -45 0 -135 0 90 45
+ok_if "$current: clear" "$(clearance | awk '{ print ($1 > 0 ? "ok" : $1) }')"
+run "Panda example, hand folded onto the forearm" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_hand --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 0 0 -5 0 0 0
+ok_if "$current: self-collision" "$(clearance | awk '{ print ($1 < 0 ? "ok" : $1) }')"
+cp "$T/out" "$T/folded.out"
+# links below the tip behind fixed joints ride on the last frame: the hand with --tip panda_link8
+run "Panda example, chain to panda_link8" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_link8 --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 0 0 -5 0 0 0
+ok_if "$current: the hand's spheres where they were" "$(near "$(clearance)" "$(awk -F, 'NR == 2 { print $NF }' "$T/folded.out")")"
+
 # ---- solve: clearance_m and the status collision ----------------------------------------------
 IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
 KEEP="--collision $ROOT/examples/keepout/iiwa14_spheres.csv --obstacles $ROOT/examples/keepout/scene.csv"
