@@ -12,7 +12,7 @@ KK=${2:?} N=${3:?} REPS=${4:?} CL=${5:?} DIR=${6:?}
 SCENE=examples/keepout/scene.csv
 echo "arm,run,targets,ok_pct,median_us,mean_us,p99_us,max_us"
 for arm in "iiwa14 iiwa_link_0 iiwa_link_ee examples/keepout/iiwa14_spheres.csv" \
-           "panda panda_link0 panda_link8 examples/keepout/panda_spheres.csv"; do
+           "panda panda_link0 panda_hand examples/keepout/panda_spheres.csv"; do
     # shellcheck disable=SC2086 # the arm's four words
     set -- $arm
     name=$1 base=$2 tip=$3 spheres=$4
