@@ -348,6 +348,7 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     const char *path = NULL, *base = NULL, *tip = NULL, *format = NULL;
     swarmik_real center[3], radius, vmax[SWARMIK_MAX_JOINTS];
     cli_keepout ko;
+    cli_robot_parts parts;
     char err[160];
     int id, exact = 0, spheres = 0, rc, i, timed = 0;
     memset(&ko, 0, sizeof ko);
@@ -391,13 +392,17 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
     }
     if (spheres)
         return spheres_command(msg, path, base, tip, &ko);
-    rc = cli_robot_load_speeds(msg, path, base, tip, &robot, vmax);
-    if (rc != 0)
+    cli_robot_parts_init(&parts); /* a robot file's ignore rows, printed after the chain */
+    rc = cli_robot_load_parts(msg, path, base, tip, &robot, vmax, &parts);
+    if (rc != 0) {
+        cli_robot_parts_free(&parts);
         return rc;
+    }
     for (i = 0; i < robot.n; i++)
         timed |= vmax[i] > 0;
     if (format != NULL && strcmp(format, "c") == 0) {
         print_c(&robot, path);
+        cli_robot_parts_free(&parts);
         return cli_finish_output(msg);
     }
     swarmik_robot_reach(&robot, center, &radius);
@@ -412,5 +417,8 @@ int cli_cmd_robot(int argc, char **argv, FILE *msg)
         print_exact(&robot);
     else
         print_file(&robot, timed ? vmax : NULL);
+    for (i = 0; i < parts.nignore; i++)
+        printf("ignore,%d,%d\n", parts.ignore[i].fa, parts.ignore[i].fb);
+    cli_robot_parts_free(&parts);
     return cli_finish_output(msg);
 }

@@ -97,6 +97,8 @@ run "robot file ignore row" 0 "$S" fk -r "$T/planar_ig.csv" --collision "$T/plan
 ok_if "$current: no pair" "$( [ "$(clearance)" = inf ] && echo ok || clearance)"
 run "robot file with an ignore row, no model" 0 "$S" fk -r "$T/planar_ig.csv" 0 120 120
 ok_if "$current: positions as before" "$(awk -F, 'NR == 1 && $0 == "x,y,z" { h = 1 } END { print (h && NR == 2 ? "ok" : "output changed") }' "$T/out")"
+run "robot keeps a robot file's ignore rows" 0 "$S" robot -r "$T/planar_ig.csv"
+ok_if "$current" "$(tail -1 "$T/out" | awk '$0 == "ignore,3,1" { print "ok"; exit } { print }')"
 { cat "$T/planar_s.csv"; echo "ignore,1,3"; } >"$T/planar_sig.csv"
 run "collision file ignore row" 0 "$S" fk -r "$T/planar.csv" --collision "$T/planar_sig.csv" 0 120 120
 ok_if "$current: no pair" "$( [ "$(clearance)" = inf ] && echo ok || clearance)"
