@@ -11,7 +11,8 @@ fi
 awk 'BEGIN { n = split("swarmik_solver_init swarmik_solver_step swarmik_abc_init swarmik_abc_step " \
                        "swarmik_pso_init swarmik_pso_step swarmik_hybrid_init swarmik_hybrid_step " \
                        "swarmik_fk_position swarmik_fk_position_fast swarmik_fk_pose swarmik_fk_frames " \
-                       "swarmik_ik_objective swarmik_refine swarmik_refine_pose swarmik_robot_build", want, " ") }
+                       "swarmik_ik_objective swarmik_refine swarmik_refine_pose swarmik_robot_build " \
+                       "swarmik_ik_session_step swarmik_collision_clearance", want, " ") }
      $1 ~ /^swarmik_/ { row[$1] = "| `" $1 "` | " $2 " | " $3 " | " $4 " |" }
      END { print "| function | Cortex-M4F float | x86-64 double | x86-64 float |"
            print "| --- | ---: | ---: | ---: |"
