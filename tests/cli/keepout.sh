@@ -97,6 +97,8 @@ run "robot file ignore row" 0 "$S" fk -r "$T/planar_ig.csv" --collision "$T/plan
 ok_if "$current: no pair" "$( [ "$(clearance)" = inf ] && echo ok || clearance)"
 run "robot file with an ignore row, no model" 0 "$S" fk -r "$T/planar_ig.csv" 0 120 120
 ok_if "$current: positions as before" "$(awk -F, 'NR == 1 && $0 == "x,y,z" { h = 1 } END { print (h && NR == 2 ? "ok" : "output changed") }' "$T/out")"
+run "robot keeps a robot file's ignore rows" 0 "$S" robot -r "$T/planar_ig.csv"
+ok_if "$current" "$(tail -1 "$T/out" | awk '$0 == "ignore,3,1" { print "ok"; exit } { print }')"
 { cat "$T/planar_s.csv"; echo "ignore,1,3"; } >"$T/planar_sig.csv"
 run "collision file ignore row" 0 "$S" fk -r "$T/planar.csv" --collision "$T/planar_sig.csv" 0 120 120
 ok_if "$current: no pair" "$( [ "$(clearance)" = inf ] && echo ok || clearance)"
@@ -288,6 +290,19 @@ err_has "--srdf names the links of a URDF"
 run "bad: a model with no spheres" 65 "$S" fk -r "$T/planar.csv" --obstacles "$T/ball.csv" 0 0 0
 err_has "no collision spheres: give them with --collision FILE"
 run "bad: missing file" 66 "$S" fk -r "$T/planar.csv" --collision "$T/nothing.csv" 0 0 0
+
+# ---- the examples: they load, the ready poses are clear, a folded wrist is not --------------
+# shellcheck disable=SC2086 # option lists
+run "iiwa 14 example, upright" 0 "$S" fk -r "$ROOT/data/robots/iiwa14.urdf" --tip iiwa_link_ee --collision "$ROOT/examples/keepout/iiwa14_spheres.csv" --obstacles "$ROOT/examples/keepout/scene.csv" 0 30 0 -60 0 45 0
+ok_if "$current: clear" "$(clearance | awk '{ print ($1 > 0 ? "ok" : $1) }')"
+run "Panda example, ready pose" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_hand --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 -45 0 -135 0 90 45
+ok_if "$current: clear" "$(clearance | awk '{ print ($1 > 0 ? "ok" : $1) }')"
+run "Panda example, hand folded onto the forearm" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_hand --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 0 0 -5 0 0 0
+ok_if "$current: self-collision" "$(clearance | awk '{ print ($1 < 0 ? "ok" : $1) }')"
+cp "$T/out" "$T/folded.out"
+# links below the tip behind fixed joints ride on the last frame: the hand with --tip panda_link8
+run "Panda example, chain to panda_link8" 0 "$S" fk -r "$ROOT/data/robots/panda.urdf" --tip panda_link8 --collision "$ROOT/examples/keepout/panda_spheres.csv" 0 0 0 -5 0 0 0
+ok_if "$current: the hand's spheres where they were" "$(near "$(clearance)" "$(awk -F, 'NR == 2 { print $NF }' "$T/folded.out")")"
 
 # ---- solve: clearance_m and the status collision ----------------------------------------------
 IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
