@@ -362,12 +362,16 @@ static swarmik_status check_refine(const swarmik_robot *robot, const swarmik_rea
     return SWARMIK_OK;
 }
 
-swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real target[3],
-                              swarmik_real q[], const swarmik_refine_config *cfg,
-                              swarmik_refine_result *out)
+/*
+ * swarmik_refine with the caller's room for the folded chain: a pose
+ * refinement of a position target lends its own, so that the two never
+ * hold one each on the stack at once (1.6 KiB in double).
+ */
+static swarmik_status refine_position(const swarmik_robot *robot, const swarmik_real target[3],
+                                      swarmik_real q[], const swarmik_refine_config *cfg,
+                                      swarmik_refine_result *out, swarmik_fold *fold)
 {
     chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
-    swarmik_fold fold;
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
     swarmik_real lambda, p[3], A[3][3], trace;
     unsigned char all[SWARMIK_MAX_JOINTS];
@@ -379,10 +383,10 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     n = robot->n;
     for (i = 0; i < n; i++)
         q[i] = keep_in_range(robot, i, q[i]);
-    fold.n = 0;
+    fold->n = 0;
     if (robot->general)
-        swarmik_fold_build(&fold, robot);
-    forward_pass(robot, &fold, q, target, cur);
+        swarmik_fold_build(fold, robot);
+    forward_pass(robot, fold, q, target, cur);
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
@@ -397,7 +401,7 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
         cap_step(n, dq);
         for (i = 0; i < n; i++)
             qt[i] = step_in_range(robot, i, q[i] + dq[i]);
-        forward_pass(robot, &fold, qt, target, trial);
+        forward_pass(robot, fold, qt, target, trial);
         res.evaluations++;
         if (trial->err < cur->err) {
             for (i = 0; i < n; i++)
@@ -420,6 +424,15 @@ swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real tar
     if (out != NULL)
         *out = res;
     return SWARMIK_OK;
+}
+
+swarmik_status swarmik_refine(const swarmik_robot *robot, const swarmik_real target[3],
+                              swarmik_real q[], const swarmik_refine_config *cfg,
+                              swarmik_refine_result *out)
+{
+    swarmik_fold fold;
+    return refine_position(robot, target, q, cfg, out, &fold);
+
 }
 
 
@@ -687,7 +700,7 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
     if (ik == NULL)
         return SWARMIK_EINVAL;
     if (ik->mode == SWARMIK_IK_POSITION)
-        return swarmik_refine(ik->robot, ik->target, q, cfg, out);
+        return refine_position(ik->robot, ik->target, q, cfg, out, &fold);
     st = check_refine(ik->robot, ik->target, q, cfg);
     if (st != SWARMIK_OK)
         return st;
