@@ -302,6 +302,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     swarmik_real q[SWARMIK_MAX_DIM], err;
     swarmik_result *res;
     swarmik_status st;
+    double now;
     long a, evals;
     int i;
     if (h == NULL || h->result.dim < 1)
@@ -317,6 +318,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     res->evaluations += evals;
     /* The first attempt always counts, as ABC and PSO keep their first point:
      * with an error of inf or NaN, x would otherwise stay 0, maybe off limits. */
+    now = h->timed ? clock_now(h) - h->t0 : 0; /* one reading for both times: the attempt's end */
     if (a == 1 || (h->cfg.max_step > 0 ? better_on_path(h, q, err) : err < res->f)) {
         for (i = 0; i < h->problem.dim; i++)
             res->x[i] = q[i];
@@ -324,10 +326,10 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
         res->best_iteration = a;
         res->best_evaluation = res->evaluations;
         if (h->timed)
-            res->solution_time_s = clock_now(h) - h->t0;
+            res->solution_time_s = now;
     }
     if (h->timed)
-        res->compute_time_s = clock_now(h) - h->t0;
+        res->compute_time_s = now;
     if (converged(h, res->x, res->f) && (h->cfg.max_step <= 0 || near_start(h, res->x) ||
                                          a >= 1 + h->cfg.step_retries)) {
         res->stop = SWARMIK_STOP_TOLERANCE;

@@ -148,6 +148,48 @@ static void jacobian(const swarmik_robot *robot, const chain_state *cs,
 }
 
 /*
+ * jacobian and normal3 over every joint in one loop (the Jacobian of each
+ * accepted step; the same sums in the same order: the same bits).
+ */
+static swarmik_real jacobian_normal(const swarmik_robot *robot, const chain_state *cs,
+                                    swarmik_real J[][3], swarmik_real A[3][3])
+{
+    swarmik_real a00 = 0, a10 = 0, a11 = 0, a20 = 0, a21 = 0, a22 = 0;
+    const swarmik_real px = cs->p[0], py = cs->p[1], pz = cs->p[2];
+    int i;
+    for (i = 0; i < robot->n; i++) {
+        const swarmik_real *z = cs->z[i];
+        swarmik_real j0, j1, j2;
+        if (robot->kind[i] & SWARMIK_JOINT_PRISMATIC) {
+            j0 = z[0];
+            j1 = z[1];
+            j2 = z[2];
+        } else {
+            swarmik_real dx = px - cs->o[i][0], dy = py - cs->o[i][1], dz = pz - cs->o[i][2];
+            j0 = z[1] * dz - z[2] * dy;
+            j1 = z[2] * dx - z[0] * dz;
+            j2 = z[0] * dy - z[1] * dx;
+        }
+        J[i][0] = j0;
+        J[i][1] = j1;
+        J[i][2] = j2;
+        a00 += j0 * j0;
+        a10 += j1 * j0;
+        a11 += j1 * j1;
+        a20 += j2 * j0;
+        a21 += j2 * j1;
+        a22 += j2 * j2;
+    }
+    A[0][0] = a00;
+    A[1][0] = a10;
+    A[1][1] = a11;
+    A[2][0] = a20;
+    A[2][1] = a21;
+    A[2][2] = a22;
+    return a00 + a11 + a22;
+}
+
+/*
  * Solve the 3 x 3 SPD system A y = b by its LDL^T factors (A is J W J^T +
  * lambda I, positive definite for lambda > 0): no square root, and one
  * division a pivot, the rest multiplications by its reciprocal (a
@@ -374,7 +416,6 @@ static swarmik_status refine_position(const swarmik_robot *robot, const swarmik_
     chain_state pass[2], *cur = &pass[0], *trial = &pass[1], *t; /* swapped, not copied */
     swarmik_real J[SWARMIK_MAX_JOINTS][3], dq[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS];
     swarmik_real lambda, p[3], A[3][3], trace;
-    unsigned char all[SWARMIK_MAX_JOINTS];
     swarmik_refine_result res;
     swarmik_status st = check_refine(robot, target, q, cfg);
     int i, n;
@@ -390,9 +431,7 @@ static swarmik_status refine_position(const swarmik_robot *robot, const swarmik_
     res.evaluations = 1;
     res.iterations = 0;
     lambda = cfg->lambda0;
-    free_all(n, all);
-    jacobian(robot, cur, J);
-    trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
+    trace = jacobian_normal(robot, cur, J, A);
     while (cur->err > cfg->tol && res.iterations < cfg->max_iterations && lambda < LAMBDA_MAX) {
         res.iterations++;
         if (!bounded_step(robot, q, (const swarmik_real(*)[3])J, (const swarmik_real(*)[3])A, trace,
@@ -409,8 +448,7 @@ static swarmik_status refine_position(const swarmik_robot *robot, const swarmik_
             t = cur;
             cur = trial;
             trial = t;
-            jacobian(robot, cur, J);
-            trace = normal3(n, (const swarmik_real(*)[3])J, all, A);
+            trace = jacobian_normal(robot, cur, J, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
         } else {
             lambda *= LAMBDA_UP;
