@@ -10,7 +10,9 @@
 #   3d    N random reachable position targets (`swarmik sample`).
 # Each set is solved by `swarmik solve --solver hybrid` with default options REPS times
 # (the answers are the same bits every time; a target's time is the least of the REPS
-# compute_time_s, the solve alone) and, when KDL_POSE is built, by src/tools/kdl_pose.cpp
+# compute_time_s, the solve alone; half the runs before KDL's, half after, so that one
+# burst of other load on the machine does not meet them all) and, when KDL_POSE is built,
+# by src/tools/kdl_pose.cpp
 # (LMA, random restarts, 5 ms budget per target, KDL::epsilon 1e-15, exact errors; each
 # restart runs REPS times from its start and counts its least time, the budget is checked
 # after every restart against the sum of these, and the sum is the target's time).  Success:
@@ -57,14 +59,18 @@ near_targets() {
                   print "" } }'
 }
 
-# ours NAME FILE ROBOTARGS: REPS solves; per target "least_us passes", the ok count
-ours() {
-    r=0
-    while [ "$r" -lt "$REPS" ]; do
+# ours_runs NAME FILE ROBOTARGS FROM TO: swarmik's solves FROM..TO-1 of the REPS
+ours_runs() {
+    r=$4
+    while [ "$r" -lt "$5" ]; do
         # shellcheck disable=SC2086
         "$S" solve --solver hybrid -q $3 "$2" >"$T/$1.$r.out" || return 1
         r=$((r + 1))
     done
+}
+
+# ours_collect NAME: per target "least_us passes", the ok count, from every run
+ours_collect() {
     cp "$T/$1.0.out" "$T/$1.out"
     for f in "$T/$1".[0-9]*.out; do
         awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
@@ -82,11 +88,16 @@ row() {
 
 # one_set ARM SET TARGETS ROBOTARGS KDLARGS KDLFLAGS
 one_set() {
-    ours "$1.$2" "$3" "$4" || { echo "bench_arms: $1 $2: swarmik solve failed" >&2; return 1; }
+    half=$(((REPS + 1) / 2))
+    ours_runs "$1.$2" "$3" "$4" 0 "$half" || { echo "bench_arms: $1 $2: swarmik solve failed" >&2; return 1; }
+    if [ -n "$K" ]; then
+        # shellcheck disable=SC2086
+        "$K" $5 "$3" --seed "$SEED" --reps "$REPS" --times "$T/$1.$2.kdlt" $6 >/dev/null || return 1
+    fi
+    ours_runs "$1.$2" "$3" "$4" "$half" "$REPS" || { echo "bench_arms: $1 $2: swarmik solve failed" >&2; return 1; }
+    ours_collect "$1.$2"
     row "$1" "$2" swarmik_hybrid "$T/$1.$2.per"
     [ -n "$K" ] || return 0
-    # shellcheck disable=SC2086
-    "$K" $5 "$3" --seed "$SEED" --reps "$REPS" --times "$T/$1.$2.kdlt" $6 >/dev/null || return 1
     tr ',' ' ' <"$T/$1.$2.kdlt" >"$T/$1.$2.kper"
     row "$1" "$2" kdl_lma_restarts "$T/$1.$2.kper"
     awk 'NR == FNR { k[$1] = $2; next } { n++; s += k[$1] < $2 } END { printf "%.1f%%\n", 100 * s / n }' \
