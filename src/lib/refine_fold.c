@@ -60,6 +60,7 @@ static void set_link(swarmik_fold_link *g, const swarmik_real X[12])
         for (k = 0; k < 3; k++)
             g->r[3 * r + k] = X[4 * r + k];
     }
+    g->xblock = g->r[1] == 0 && g->r[2] == 0 && g->r[3] == 0 && g->r[6] == 0 && g->t[0] == 0;
 }
 
 void swarmik_fold_build(swarmik_fold *f, const swarmik_robot *robot)
@@ -125,6 +126,30 @@ void swarmik_fold_pass(const swarmik_fold *f, const swarmik_robot *robot, const 
         w0 = c * y0 - s * x0;
         w1 = c * y1 - s * x1;
         w2 = c * y2 - s * x2;
+        if (f->g[i].xblock) {
+            b = t[1];
+            e = t[2];
+            o0 += b * w0 + e * z0;
+            o1 += b * w1 + e * z1;
+            o2 += b * w2 + e * z2;
+            if (i == f->n - 1 && !full)
+                break;
+            a = R[0];
+            x0 = a * u0;
+            x1 = a * u1;
+            x2 = a * u2;
+            b = R[4];
+            e = R[7];
+            y0 = b * w0 + e * z0;
+            y1 = b * w1 + e * z1;
+            y2 = b * w2 + e * z2;
+            b = R[5];
+            e = R[8];
+            z0 = b * w0 + e * z0;
+            z1 = b * w1 + e * z1;
+            z2 = b * w2 + e * z2;
+            continue;
+        }
         a = t[0];
         b = t[1];
         e = t[2];

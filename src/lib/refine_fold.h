@@ -10,11 +10,15 @@
  * factor (B, P_i, E and the fixed parts of the DH steps) multiplied out
  * once, so a pass makes one rotation about z and one fixed product a joint
  * (a URDF chain's P_i and the DH constants of its joints: 2-3 products a
- * joint on the general walk), with the frame in registers.
+ * joint on the general walk), with the frame in registers.  A URDF joint's
+ * quarter turn about x (rpy = (+-pi/2, 0, 0) and the like) leaves exact
+ * zeros in G_i: their products are skipped (the same sums without their
+ * zero terms: the same values).
  */
 typedef struct swarmik_fold_link {
     swarmik_real r[9]; /* rotation, row-major */
     swarmik_real t[3]; /* translation */
+    int xblock;        /* 1: r keeps the x axis (r[1] = r[2] = r[3] = r[6] = 0) and t[0] = 0, exactly */
 } swarmik_fold_link;
 
 typedef struct swarmik_fold {

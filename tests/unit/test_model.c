@@ -242,7 +242,6 @@ START_TEST(folded_pass_matches_matrix_products)
     static const double qs[3][5] = {
         {0, 0, 0, 0, 0}, {0.3, 0.2, -2.5, 0.1, 1.0}, {-1.9, -0.05, 3.0, -0.15, -0.4}};
     swarmik_real q[5], T12[12], Tp[12], axis[5][3], point[5][3], ax2[5][3], pt2[5][3];
-    m4 m;
     int k, i, c;
     mixed_def(&def);
     swarmik_robot_build(&r, &def);
@@ -253,12 +252,16 @@ START_TEST(folded_pass_matches_matrix_products)
     def.joint[4].kind = SWARMIK_JOINT_PRE; /* a bare rotation after a fixed frame */
     def.joint[4].dh.a = 0;
     def.joint[4].dh.d = 0;
-    m_id(m);
-    rpy(m, 0.02, -0.03, 0.11, PI / 2, 0, PI);
-    to12(m, def.joint[4].pre);
+    { /* an exact quarter turn about x and no x shift: the pass skips its zero terms */
+        static const swarmik_real quarter[12] = {1, 0, 0, 0, 0, 0, -1, -0.03, 0, 1, 0, 0.11};
+        for (i = 0; i < 12; i++)
+            def.joint[4].pre[i] = quarter[i];
+    }
     ck_assert_int_eq(swarmik_robot_build(&r, &def), SWARMIK_OK);
     swarmik_fold_build(&f, &r);
     ck_assert_int_eq(f.n, 5);
+    ck_assert_int_eq(f.g[3].xblock, 1);
+    ck_assert_int_eq(f.g[0].xblock, 0);
     for (k = 0; k < 3; k++) {
         m4 T;
         for (i = 0; i < 5; i++)
