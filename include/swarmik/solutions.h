@@ -20,11 +20,16 @@
  *  - solve 1 is the request itself (its seed, start and preference: the
  *    answer a single solve gives); the later ones have no preference, no
  *    max_step and no dt.  Each answer found is a start for more: the
- *    refinement alone (hybrid.max_attempts 1) from it with one revolute
- *    joint turned by half a turn, for every joint (the other branches of a
- *    6-DOF arm lie a few such turns away); when none is
- *    left, a cold solve (no start) with the seed
- *    swarmik_seed_derive(req->seed, c) for its c-th cold solve;
+ *    refinement alone (hybrid.max_attempts 1) from its branch flips, the
+ *    variants: for each k, joints k, k + 1, k + 2 (revolute) flipped as a
+ *    spherical wrist's other branch is (q_k + pi, -q_k+1, q_k+2 + pi), then
+ *    each revolute joint turned by half a turn.  The first answer tries
+ *    every variant; a later one first those that found a new answer
+ *    already (not the one it was found by), then the rest.  A start beyond
+ *    the limits (whole turns taken where that brings it in) or not distinct
+ *    from an answer in the table is skipped.  When no variant is left, a
+ *    cold solve (no start) with the seed swarmik_seed_derive(req->seed, c)
+ *    for its c-th cold solve;
  *  - an answer joins the table when its verdict is ok and it is distinct
  *    from every answer there: some joint differs by at least distinct (rad,
  *    measured modulo 2 pi for a revolute joint unless aliases is 1) or
@@ -32,8 +37,12 @@
  *  - aliases 1: each new answer's aliases within the limits (revolute
  *    joints moved by whole turns) join the table too, as distinct answers;
  *  - the solves stop once the table holds max_solutions answers, after
- *    patience cold solves in a row added none, or after max_solves cold
- *    solves (the warm ones are bounded by the table: n per answer);
+ *    patience cold solves in a row added none, after max_solves cold
+ *    solves (the warm ones are bounded by the table: 2 n - 2 per answer),
+ *    or once a pose's every branch is found where the arm bounds them: 8
+ *    solves' answers for six revolute joints of which three in a row have
+ *    parallel axes or axes through one point (Pieper's arms; a general 6R
+ *    arm, up to 16, has no such stop);
  *  - order: best first by the request's preference: nearest to the start
  *    first (the largest joint change, as result.step) when the request has
  *    a start and prefers NEAREST, the nearest the middle of the limits first
@@ -66,7 +75,7 @@ typedef struct swarmik_solutions_config {
                                0 (default): answers are compared modulo 2 pi */
     long max_solves;        /* cold solves: 1..SWARMIK_MAX_ITERATIONS; default 64 */
     long patience;          /* 1..SWARMIK_MAX_ITERATIONS: stop after this many cold solves
-                               in a row added nothing; default 24 */
+                               in a row added nothing; default 8 */
 } swarmik_solutions_config;
 
 void swarmik_solutions_config_default(swarmik_solutions_config *cfg);
@@ -90,7 +99,10 @@ typedef struct swarmik_solutions {
     swarmik_ik_result fallback;        /* the least objective value so far (no ok answer) */
     long solves, misses;               /* solves finished; cold ones in a row adding nothing */
     long cold;                         /* cold solves started */
-    int from, variant, warm;           /* the next warm start's answer and variant; 1: warm */
+    unsigned long tried[SWARMIK_MAX_SOLUTIONS]; /* each answer's variants tried (bits) */
+    unsigned long useful;              /* the variants that found a new answer (bits) */
+    int variant, warm;                 /* the current warm start's variant; 1: warm */
+    int branches, bound;               /* answers found by solves; the most a pose has (0: ?) */
     int phase;                         /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_session session;        /* the current solve */
 } swarmik_solutions;

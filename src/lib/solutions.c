@@ -2,6 +2,7 @@
 #include <stddef.h>
 #include "swarmik/solutions.h"
 #include "swarmik/nullspace.h"
+#include "swarmik/kinematics.h"
 #include "rmath.h"
 #include "solver_internal.h"
 
@@ -14,11 +15,13 @@ void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
     cfg->distinct = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT);
     cfg->distinct_m = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT_M);
     cfg->aliases = 0;
-    /* Measured on 1000 random UR5 poses against the closed form (tests/cli/solutions.sh's
-     * way): 24 cold solves in a row without a new answer find every branch of 998 of
-     * them (16: 994; negated joints as the variants instead: 988); at most 64. */
+    /* Measured on 1000 random poses (swarmik sample --pose --seed 7) of the UR5 and the
+     * IRB 2400 against the same sets with a patience of 200: once the variants of every
+     * answer were tried, 8 cold solves in a row without a new answer miss an answer on 3
+     * and 2 targets (4: 13 and 7; 24: none, at twice the median cost on the IRB 2400,
+     * whose limits leave 2 or 4 branches); at most 64. */
     cfg->max_solves = 64;
-    cfg->patience = 24;
+    cfg->patience = 8;
 }
 
 swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cfg,
@@ -43,27 +46,90 @@ swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cf
     return SWARMIK_OK;
 }
 
+/* Whether joint j is revolute. */
+static int revolute(const swarmik_robot *robot, int j)
+{
+    return !(robot->kind[j] & SWARMIK_JOINT_PRISMATIC);
+}
+
 /*
- * The next warm start: answer `from` of the table with revolute joint k
- * turned by half a turn (variant k), from the cursor; 1 and the start in q,
- * or 0 when every answer's variants were tried.
+ * Variant v of answer q as a start: v < n - 2 flips the revolute joints
+ * k = v, k + 1, k + 2 as a spherical wrist's other branch does (q_k + pi,
+ * -q_k+1, q_k+2 + pi: exact where the three axes meet and the middle one is
+ * square to the others, a near seed elsewhere); then joint v - (n - 2)
+ * turned by half a turn.  0 when the variant does not apply (a prismatic
+ * joint), else 1.  The session takes the start into the limits.
+ */
+static int make_variant(const swarmik_robot *robot, const swarmik_real q[], int v,
+                        swarmik_real out[])
+{
+    int j, n = robot->n, k = v < n - 2 ? v : v - (n - 2);
+    for (j = 0; j < n; j++)
+        out[j] = q[j];
+    if (v < n - 2) {
+        if (!revolute(robot, k) || !revolute(robot, k + 1) || !revolute(robot, k + 2))
+            return 0;
+        out[k] += out[k] > 0 ? -R_PI : R_PI;
+        out[k + 1] = -out[k + 1];
+        out[k + 2] += out[k + 2] > 0 ? -R_PI : R_PI;
+        return 1;
+    }
+    if (!revolute(robot, k))
+        return 0;
+    out[k] += out[k] > 0 ? -R_PI : R_PI;
+    return 1;
+}
+
+/*
+ * q within the limits, each revolute joint moved by whole turns where that
+ * brings it in (the start as the limits allow it): 1, or 0 when a joint
+ * stays out (the branch a variant points at is beyond the limits; the
+ * clamped start would mostly find an answer already found).
+ */
+static int within(const swarmik_robot *robot, swarmik_real q[])
+{
+    const swarmik_real turn = 2 * R_PI;
+    int j;
+    for (j = 0; j < robot->n; j++) {
+        swarmik_real lo = robot->joint[j].qmin, hi = robot->joint[j].qmax;
+        if (revolute(robot, j) && q[j] > hi && q[j] - turn >= lo)
+            q[j] -= turn;
+        else if (revolute(robot, j) && q[j] < lo && q[j] + turn <= hi)
+            q[j] += turn;
+        if (q[j] < lo || q[j] > hi)
+            return 0;
+    }
+    return 1;
+}
+
+static int distinct(const swarmik_solutions *s, const swarmik_real q[]);
+
+/*
+ * The next warm start: 1 and the start in q, or 0 when every answer's
+ * variants were tried.  The first answer tries every variant; a later one
+ * first only those that found a new answer already (a branch flip that
+ * worked once tends to work from the other branches too), then the rest.
+ * A variant of an answer that another answer's same variant found is
+ * skipped (it would most likely lead back), and so is a start not distinct
+ * from an answer found (it would only find that answer again).
  */
 static int next_variant(swarmik_solutions *s, swarmik_real q[])
 {
-    const swarmik_robot *robot = s->robot;
-    int j;
-    for (; s->from < s->count; s->from++, s->variant = 0) {
-        for (; s->variant < robot->n; s->variant++) {
-            int k = s->variant;
-            if (robot->kind[k] & SWARMIK_JOINT_PRISMATIC)
-                continue;
-            for (j = 0; j < robot->n; j++)
-                q[j] = s->table[s->from].q[j];
-            q[k] += q[k] > 0 ? -R_PI : R_PI; /* the session takes it into the limits */
-            s->variant++;
-            return 1;
-        }
-    }
+    const int variants = 2 * s->robot->n - 2;
+    int pass, from, v;
+    for (pass = 0; pass < 2; pass++)
+        for (from = 0; from < s->count; from++)
+            for (v = 0; v < variants; v++) {
+                unsigned long bit = 1UL << v;
+                if ((s->tried[from] & bit) ||
+                    (pass == 0 && from > 0 && !(s->useful & bit)))
+                    continue;
+                s->tried[from] |= bit;
+                if (make_variant(s->robot, s->table[from].q, v, q) && within(s->robot, q) && distinct(s, q)) {
+                    s->variant = v;
+                    return 1;
+                }
+            }
     return 0;
 }
 
@@ -90,6 +156,71 @@ static swarmik_status start_solve(swarmik_solutions *s)
     return swarmik_ik_session_init(&s->session, s->robot, &req);
 }
 
+/* Whether unit directions a and b are parallel (either sense). */
+static int parallel(const swarmik_real a[3], const swarmik_real b[3])
+{
+    swarmik_real c[3];
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+    return c[0] * c[0] + c[1] * c[1] + c[2] * c[2] < SWARMIK_R(1e-12);
+}
+
+/* Whether the line (p, a) passes through x. */
+static int on_line(const swarmik_real p[3], const swarmik_real a[3], const swarmik_real x[3])
+{
+    swarmik_real d[3], t;
+    int i;
+    for (i = 0; i < 3; i++)
+        d[i] = x[i] - p[i];
+    t = d[0] * a[0] + d[1] * a[1] + d[2] * a[2];
+    for (i = 0; i < 3; i++)
+        d[i] -= t * a[i];
+    return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < SWARMIK_R(1e-12);
+}
+
+/*
+ * The most branches a pose can have, when known: 8 for six revolute joints
+ * of which three in a row have parallel axes or axes through one point
+ * (Pieper's arms: the position and the orientation part apart, 2 x 2 x 2);
+ * 0 (no bound) for any other arm (a general 6R arm has up to 16).  The
+ * relation is the same in every configuration: checked at q = 0.
+ */
+static int branch_bound(const swarmik_robot *robot)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS], pose[12], axis[SWARMIK_MAX_JOINTS][3],
+        point[SWARMIK_MAX_JOINTS][3], x[3];
+    int j, k;
+    if (robot->n != 6)
+        return 0;
+    for (j = 0; j < robot->n; j++) {
+        if (!revolute(robot, j))
+            return 0;
+        q[j] = 0;
+    }
+    swarmik_fk_axes(robot, q, pose, axis, point);
+    for (k = 0; k + 2 < robot->n; k++) {
+        swarmik_real n1, t, w[3], c, b2;
+        if (parallel(axis[k], axis[k + 1]) && parallel(axis[k + 1], axis[k + 2]))
+            return 8;
+        /* the meeting point of axes k and k + 1 (closest points of two lines) */
+        if (parallel(axis[k], axis[k + 1]))
+            continue;
+        for (j = 0; j < 3; j++)
+            w[j] = point[k][j] - point[k + 1][j];
+        c = axis[k][0] * axis[k + 1][0] + axis[k][1] * axis[k + 1][1] + axis[k][2] * axis[k + 1][2];
+        b2 = 1 - c * c;
+        n1 = w[0] * axis[k][0] + w[1] * axis[k][1] + w[2] * axis[k][2];
+        /* the parameter on axis k: (c (w.a1) - (w.a0)) / (1 - c^2) */
+        t = (c * (w[0] * axis[k + 1][0] + w[1] * axis[k + 1][1] + w[2] * axis[k + 1][2]) - n1) / b2;
+        for (j = 0; j < 3; j++)
+            x[j] = point[k][j] + t * axis[k][j];
+        if (on_line(point[k + 1], axis[k + 1], x) && on_line(point[k + 2], axis[k + 2], x))
+            return 8;
+    }
+    return 0;
+}
+
 swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot *robot,
                                       const swarmik_ik_request *req,
                                       const swarmik_solutions_config *cfg)
@@ -112,7 +243,9 @@ swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot 
     s->solves = 0;
     s->misses = 0;
     s->cold = 0;
-    s->from = 0;
+    s->useful = 0;
+    s->branches = 0;
+    s->bound = branch_bound(robot);
     s->variant = 0;
     s->warm = 0;
     st = start_solve(s);
@@ -155,6 +288,7 @@ static int add(swarmik_solutions *s, const swarmik_ik_result *r)
 {
     if (s->count >= s->cfg.max_solutions || !distinct(s, r->q))
         return 0;
+    s->tried[s->count] = 0;
     s->table[s->count++] = *r;
     return 1;
 }
@@ -211,6 +345,11 @@ static int file_answer(swarmik_solutions *s)
         return 1;
     if (r->verdict == SWARMIK_IK_OK) {
         added = add(s, r);
+        s->branches += added;
+        if (added && s->warm) {
+            s->useful |= 1UL << s->variant;
+            s->tried[s->count - 1] |= 1UL << s->variant;
+        }
         if (added && s->cfg.aliases)
             (void)add_aliases(s, r);
     } else if (s->fallback.n == 0 || r->f < s->fallback.f) {
@@ -219,6 +358,7 @@ static int file_answer(swarmik_solutions *s)
     if (!s->warm)
         s->misses = added ? 0 : s->misses + 1;
     return s->count >= s->cfg.max_solutions || s->misses >= s->cfg.patience ||
+           (s->bound > 0 && s->branches >= s->bound) ||
            s->cold >= s->cfg.max_solves;
 }
 
