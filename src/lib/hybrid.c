@@ -7,12 +7,15 @@
 void swarmik_hybrid_config_default(swarmik_hybrid_config *cfg)
 {
     swarmik_abc_config_default(&cfg->swarm);
-    /* 5 food sources, and the best of them refined: measured on 1000 position
+    /* 3 food sources, and the best of them refined: measured on 1000 position
      * targets of the paper's arm and of three URDF arms (mk/bench_arms.sh), a
      * swarm cycle on top (10 more FK passes) gave LM no better start: mean FK
      * passes per target 27 -> 17 on the paper's arm, 27-32 -> 15-21 on the
-     * others, without it; longer swarms only add time. */
-    cfg->swarm.colony = 10;
+     * others, without it; longer swarms only add time.  And 3 sources instead
+     * of 5 (1000 6-D targets on each of five arms): mean FK passes 3-8 % fewer
+     * (iiwa 14 23.4 -> 21.8, IRB 2400 19.6 -> 18.0), position medians 14 -> 12;
+     * 2 sources: more passes on the Panda and Baxter. */
+    cfg->swarm.colony = 6;
     cfg->swarm.max_cycles = 0;
     swarmik_refine_config_default(&cfg->refine);
     cfg->tol = SWARMIK_R(SWARMIK_DEFAULT_TOL);
@@ -252,6 +255,8 @@ static int better_on_path(const swarmik_hybrid *h, const swarmik_real q[], swarm
     return err < res->f;
 }
 
+#define NEAR_ENOUGH (R_PI / SWARMIK_R(180)) /* a degree (or 17 mm): see prefer_answer */
+
 /*
  * The preference on a converged answer (problem.h), kept only when the
  * answer stays converged and, with max_step, no farther from the start.
@@ -264,6 +269,16 @@ static void prefer_answer(swarmik_hybrid *h)
     int i, n = h->problem.dim;
     const swarmik_start *start = h->cfg.start;
     if (start == NULL || start->prefer == SWARMIK_PREFER_NONE || h->problem.prefer == NULL)
+        return;
+    /* An answer that LM reached from the start itself (attempt 1) and close to it
+     * is the nearest to first order: LM's damped least-squares steps are the least
+     * joint motion that removes the error, and what null-space rounds could add is
+     * second order in the distance.  Measured with --follow on a 1000-point path of
+     * 0.7-degree steps: the rounds made the mean largest joint change 0.5435
+     * degrees instead of 0.5459 (0.45 % nearer) at 2.1x the FK passes of the solve
+     * itself, so within NEAR_ENOUGH of the start they are not made. */
+    if (start->prefer == SWARMIK_PREFER_NEAREST && has_start(&h->cfg) && res->best_iteration == 1 &&
+        swarmik_max_change(res->x, start->q, n) <= NEAR_ENOUGH)
         return;
     for (i = 0; i < n; i++)
         x[i] = res->x[i];
@@ -287,6 +302,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     swarmik_real q[SWARMIK_MAX_DIM], err;
     swarmik_result *res;
     swarmik_status st;
+    double now;
     long a, evals;
     int i;
     if (h == NULL || h->result.dim < 1)
@@ -302,6 +318,7 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
     res->evaluations += evals;
     /* The first attempt always counts, as ABC and PSO keep their first point:
      * with an error of inf or NaN, x would otherwise stay 0, maybe off limits. */
+    now = h->timed ? clock_now(h) - h->t0 : 0; /* one reading for both times: the attempt's end */
     if (a == 1 || (h->cfg.max_step > 0 ? better_on_path(h, q, err) : err < res->f)) {
         for (i = 0; i < h->problem.dim; i++)
             res->x[i] = q[i];
@@ -309,10 +326,10 @@ swarmik_status swarmik_hybrid_step(swarmik_hybrid *h)
         res->best_iteration = a;
         res->best_evaluation = res->evaluations;
         if (h->timed)
-            res->solution_time_s = clock_now(h) - h->t0;
+            res->solution_time_s = now;
     }
     if (h->timed)
-        res->compute_time_s = clock_now(h) - h->t0;
+        res->compute_time_s = now;
     if (converged(h, res->x, res->f) && (h->cfg.max_step <= 0 || near_start(h, res->x) ||
                                          a >= 1 + h->cfg.step_retries)) {
         res->stop = SWARMIK_STOP_TOLERANCE;
