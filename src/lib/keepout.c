@@ -82,6 +82,8 @@ static void ko_batch(void *ctx, const swarmik_real *x, int stride, int count, in
 static int spd_factor(swarmik_real A[], int m)
 {
     int i, j, r;
+    if (m <= 0)
+        return 0;
     for (j = 0; j < m; j++) {
         swarmik_real d = A[j * m + j];
         for (r = 0; r < j; r++)
@@ -317,7 +319,7 @@ static int null_step(const swarmik_keepout *k, const swarmik_real q[], swarmik_r
     arm_at(k, q, &a);
     m = near_pairs(k, &a, k->clearance + 2 * margin, p);
     rows = task_jacobian(k, &a, J);
-    if (m == 0 || !null_projector(J, rows, n, N))
+    if (m <= 0 || !null_projector(J, rows, n, N))
         return 0;
     for (i = 0; i < m; i++) {
         swarmik_real want = k->clearance + margin - p[i].d;
