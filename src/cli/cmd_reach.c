@@ -82,7 +82,7 @@ void cli_help_reach(FILE *out)
             "\n"
             "Solve options (swarmik solve --help): --solver (default hybrid), --pop,\n"
             "--iters (the hybrid's attempts per pose, default %d here: a pose not reached\n"
-            "within them counts as not reached), --tol, --tol-rot, --rot-weight,\n"
+            "within them counts as not reached), --budget, --tol, --tol-rot, --rot-weight,\n"
             "--stop-at-tol, --refine, --seed, --robot, --base, --tip and the swarm\n"
             "tunings; the keep-out options --collision, --obstacles, --srdf, --clearance\n"
             "(a pose counts as reached only when its answer keeps the clearance);\n"
