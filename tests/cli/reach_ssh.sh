@@ -5,7 +5,9 @@
 # An sshd from openssh-server listens on a free loopback port with a host key and a
 # user key made here (nothing outside the scratch folder is read or kept; as root,
 # sshd's privilege separation directory /run/sshd is made when missing and removed
-# again); an ssh config names two hosts, ssh-a and ssh-b, both 127.0.0.1.  Then the
+# again; MaxStartups above the connections parallel opens at once, which sshd's
+# default of 10 unauthenticated ones drops at random on a loaded machine); an ssh
+# config names two hosts, ssh-a and ssh-b, both 127.0.0.1.  Then the
 # recipe of docs/reach.md: parallel -S 2/ssh-a,2/ssh-b sends the binary (--basefile)
 # and the robot (--transferfile), runs one --part per job in a work folder per host
 # (--wd .../{host}), brings each part back (--return) and removes what it sent
@@ -62,6 +64,8 @@ UsePAM no
 StrictModes no
 PermitRootLogin prohibit-password
 AllowUsers $user
+MaxStartups 100
+MaxSessions 100
 LogLevel ERROR
 EOF
     "$SSHD" -D -e -f "$T/sshd_config" 2>"$T/sshd.log" &
