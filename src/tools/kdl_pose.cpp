@@ -2,6 +2,7 @@
 //
 //   kdl_pose (--paper | URDF BASE TIP) TARGETS.csv [--budget-ms MS] [--seed S] [--tol T]
 //            [--reps R] [--position] [--times FILE] [--check ANSWERS.csv]
+//            [--all K [--answers FILE] [--distinct DEG]]
 //
 // TARGETS.csv has the columns id,x,y,z,qx,qy,qz,qw (what `swarmik sample --pose`
 // writes; with --position only x,y,z are read).  The arm: the paper's 7-DOF arm from
@@ -27,6 +28,10 @@
 // degrees or metres, status) checks every answer by KDL's FK instead of solving:
 //   kdl_check,rows,ok,worst_m,worst_rad,within_limits
 // ok counting the rows within T m (and T rad) of their target and within the limits.
+// --all K: every distinct answer from K random seeds per target instead (solve_all below):
+//   kdl_lma_all_K,targets,targets_with_an_answer,answers_per_target,median_us,mean_us,p99_us,
+//       max_us,median_passes,mean_passes,p99_passes,max_passes
+// and --answers FILE the answers as id,solution,q1..qN (rad, m).
 // A benchmark, not a test; not a dependency of swarmik.
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -156,9 +161,10 @@ struct Outcome {
 struct Options {
     double budget = 5e-3, tol = 1e-9;
     unsigned long seed = 1;
-    int reps = 1;
+    int reps = 1, all = 0;
+    double distinct = 10;
     bool position = false;
-    const char *targets = nullptr, *times = nullptr, *check = nullptr;
+    const char *targets = nullptr, *times = nullptr, *check = nullptr, *answers = nullptr;
 };
 
 // Each restart runs o.reps times from the same start (the same iterations, the same
@@ -258,6 +264,104 @@ int check_answers(const Arm &arm, const Options &o, const std::vector<KDL::Frame
     return rows == goals.size() ? 0 : 1;
 }
 
+// --all K: every answer from K random seeds.  Each seed's LMA answer that is within T m and T
+// rad of the target and (revolute joints wrapped to (-pi, pi]) within the limits is kept when
+// it is distinct from those kept: some joint differs by at least --distinct degrees (modulo
+// 360 for a revolute joint; metres for a prismatic one), as swarmik solve --solutions counts
+// them.  The time of a target is the time of all K solves (the least of the repetitions).
+struct Cluster {
+    double us;
+    long passes;
+    std::vector<std::vector<double>> q;
+};
+
+bool distinct_from(const Arm &arm, const Options &o, const std::vector<double> &a,
+                   const std::vector<double> &b) {
+    for (size_t j = 0; j < a.size(); j++) {
+        double d = std::fabs(a[j] - b[j]);
+        if (arm.revolute[j]) {
+            d = std::fmod(d, 2 * kPi);
+            d = std::min(d, 2 * kPi - d);
+            if (d >= o.distinct * kDeg)
+                return true;
+        } else if (d >= o.distinct) {
+            return true;
+        }
+    }
+    return false;
+}
+
+Cluster solve_all(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &ik,
+                  KDL::ChainFkSolverPos_recursive &fk, const KDL::Frame &goal, size_t index) {
+    const unsigned n = arm.chain.getNrOfJoints();
+    std::seed_seq sq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
+    std::mt19937_64 rng(sq);
+    Cluster c{0, 0, {}};
+    KDL::JntArray q0(n), q(n);
+    auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.all; k++) {
+        for (unsigned j = 0; j < n; j++)
+            q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
+        ik.CartToJnt(q0, goal, q);
+        c.passes += ik.lastNrOfIter + 1;
+        if (!wrap_within_limits(arm, q))
+            continue;
+        KDL::Frame f;
+        double pe, re;
+        fk.JntToCart(q, f);
+        errors(goal, f, pe, re);
+        if (pe > o.tol || (!o.position && re > o.tol))
+            continue;
+        std::vector<double> v(q.data.data(), q.data.data() + n);
+        bool fresh = true;
+        for (const auto &w : c.q)
+            fresh = fresh && distinct_from(arm, o, v, w);
+        if (fresh)
+            c.q.push_back(v);
+    }
+    c.us = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e6;
+    return c;
+}
+
+int run_all(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &ik,
+            KDL::ChainFkSolverPos_recursive &fk, const std::vector<KDL::Frame> &goals) {
+    std::vector<Cluster> best(goals.size());
+    for (int rep = 0; rep < o.reps; rep++)
+        for (size_t k = 0; k < goals.size(); k++) {
+            Cluster c = solve_all(arm, o, ik, fk, goals[k], k);
+            if (rep == 0 || c.us < best[k].us)
+                best[k] = c;
+        }
+    FILE *af = o.answers != nullptr ? std::fopen(o.answers, "w") : nullptr;
+    if (af != nullptr) {
+        std::fprintf(af, "id,solution");
+        for (unsigned j = 0; j < arm.chain.getNrOfJoints(); j++)
+            std::fprintf(af, ",q%u", j + 1);
+        std::fprintf(af, "\n");
+    }
+    std::vector<double> us, passes;
+    size_t answers = 0, found = 0;
+    for (size_t k = 0; k < best.size(); k++) {
+        us.push_back(best[k].us);
+        passes.push_back(static_cast<double>(best[k].passes));
+        answers += best[k].q.size();
+        found += !best[k].q.empty();
+        for (size_t m = 0; m < best[k].q.size() && af != nullptr; m++) {
+            std::fprintf(af, "%zu,%zu", k + 1, m + 1);
+            for (double x : best[k].q[m])
+                std::fprintf(af, ",%.17g", x);
+            std::fprintf(af, "\n");
+        }
+    }
+    if (af != nullptr)
+        std::fclose(af);
+    kdl_stats st = kdl_summarize(us), sp = kdl_summarize(passes);
+    std::printf("kdl_lma_all_%d,%zu,%zu,%.2f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f,%.1f\n", o.all, us.size(),
+                found, static_cast<double>(answers) / static_cast<double>(us.size()), st.median, st.mean,
+                st.p99, st.max, sp.median, sp.mean, sp.p99, sp.max);
+    return 0;
+}
+
 bool parse_options(int argc, char **argv, int i, Options &o) {
     for (; i < argc; i++) {
         if (std::strcmp(argv[i], "--budget-ms") == 0 && i + 1 < argc)
@@ -272,6 +376,12 @@ bool parse_options(int argc, char **argv, int i, Options &o) {
             o.times = argv[++i];
         else if (std::strcmp(argv[i], "--check") == 0 && i + 1 < argc)
             o.check = argv[++i];
+        else if (std::strcmp(argv[i], "--all") == 0 && i + 1 < argc)
+            o.all = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--answers") == 0 && i + 1 < argc)
+            o.answers = argv[++i];
+        else if (std::strcmp(argv[i], "--distinct") == 0 && i + 1 < argc)
+            o.distinct = std::atof(argv[++i]);
         else if (std::strcmp(argv[i], "--position") == 0)
             o.position = true;
         else if (o.targets == nullptr)
@@ -302,7 +412,7 @@ int main(int argc, char **argv) {
     if (arm.lo.empty() || !parse_options(argc, argv, i, o) || !read_targets(o.targets, o.position, goals)) {
         std::fprintf(stderr, "usage: kdl_pose (--paper | URDF BASE TIP) TARGETS.csv [--budget-ms MS] "
                              "[--seed S] [--tol T] [--reps R] [--position] [--times FILE] "
-                             "[--check ANSWERS.csv]\n");
+                             "[--check ANSWERS.csv] [--all K [--answers FILE] [--distinct DEG]]\n");
         return 2;
     }
     KDL::epsilon = 1e-15;
@@ -315,6 +425,8 @@ int main(int argc, char **argv) {
         L << 1, 1, 1, 1, 1, 1;
     KDL::ChainIkSolverPos_LMA ik(arm.chain, L, 1e-15, 500, 1e-15);
     KDL::ChainFkSolverPos_recursive fk(arm.chain);
+    if (o.all > 0)
+        return run_all(arm, o, ik, fk, goals);
     std::vector<Outcome> best(goals.size());
     for (size_t k = 0; k < goals.size(); k++)
         best[k] = solve_one(arm, o, ik, fk, goals[k], k);
