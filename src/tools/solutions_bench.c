@@ -2,13 +2,13 @@
  * solutions_bench.c - every solution of 6-D targets, timed per target (make bench-solutions-kdl).
  *
  *   solutions_bench --robot FILE [--base LINK] [--tip LINK] [--targets N] [--seed S]
- *                   [--reps R] [--max K] [--out FILE] [--targets-out FILE]
+ *                   [--reps R] [--max K] [--patience P] [--out FILE] [--targets-out FILE]
  *
  * Samples joint vectors uniformly within the limits and takes their FK as
  * pose targets (each known to have a solution).  Solves each target with
  * the hybrid as one session (a single-solution solve) and as a solution set
  * of at most K (default 16) answers with the default set configuration
- * (solutions.h), alternating, --reps times (each target's time the least of
+ * (solutions.h; --patience P sets its patience), alternating, --reps times (each target's time the least of
  * its repeats: same seed, same answers), and prints one line per kind:
  * targets, targets with an ok answer, answers per target, median, mean, p99
  * and max microseconds, then the per-target ratio of the two times (median,
@@ -47,13 +47,14 @@ typedef struct target {
 typedef struct options {
     const char *robot, *base, *tip, *out, *targets_out;
     int targets, reps, max;
+    long patience;
     uint64_t seed;
 } options;
 
 static void usage(void)
 {
     fprintf(stderr, "usage: solutions_bench --robot FILE [--base LINK] [--tip LINK] [--targets N] "
-                    "[--seed S] [--reps R] [--max K] [--out FILE] [--targets-out FILE]\n");
+                    "[--seed S] [--reps R] [--max K] [--patience P] [--out FILE] [--targets-out FILE]\n");
     exit(64);
 }
 
@@ -62,6 +63,7 @@ static void parse(int argc, char **argv, options *o)
     int i;
     o->robot = o->base = o->tip = o->out = o->targets_out = NULL;
     o->targets = 1000, o->reps = 1, o->max = SWARMIK_MAX_SOLUTIONS, o->seed = 1;
+    o->patience = 0;
     for (i = 1; i + 1 < argc; i += 2) {
         const char *a = argv[i], *v = argv[i + 1];
         if (strcmp(a, "--robot") == 0) o->robot = v;
@@ -73,6 +75,7 @@ static void parse(int argc, char **argv, options *o)
         else if (strcmp(a, "--reps") == 0) o->reps = (int)strtol(v, NULL, 10);
         else if (strcmp(a, "--max") == 0) o->max = (int)strtol(v, NULL, 10);
         else if (strcmp(a, "--seed") == 0) o->seed = strtoull(v, NULL, 10);
+        else if (strcmp(a, "--patience") == 0) o->patience = strtol(v, NULL, 10);
         else
             usage();
     }
@@ -128,7 +131,7 @@ static double solve_one(const swarmik_robot *robot, const target *t, int *ok)
 }
 
 /* The solution set of t (at most max answers): its time (s); the set stays in set. */
-static double solve_set(const swarmik_robot *robot, const target *t, int max)
+static double solve_set(const swarmik_robot *robot, const target *t, int max, long patience)
 {
     swarmik_ik_request req;
     swarmik_solutions_config cfg;
@@ -136,6 +139,8 @@ static double solve_set(const swarmik_robot *robot, const target *t, int max)
     request(t, &req);
     swarmik_solutions_config_default(&cfg);
     cfg.max_solutions = max;
+    if (patience > 0)
+        cfg.patience = patience;
     t0 = now_s();
     if (swarmik_solutions_init(&set, robot, &req, &cfg) != SWARMIK_OK ||
         swarmik_solutions_run(&set) != SWARMIK_DONE) {
@@ -208,7 +213,7 @@ int main(int argc, char **argv)
         us_one[i] = us_set[i] = 0;
         for (rep = 0; rep < o.reps; rep++) { /* the least of the repeats: the run least disturbed */
             double a = 1e6 * solve_one(&robot, &tgt[i], &ok);
-            double b = 1e6 * solve_set(&robot, &tgt[i], o.max);
+            double b = 1e6 * solve_set(&robot, &tgt[i], o.max, o.patience);
             us_one[i] = rep == 0 || a < us_one[i] ? a : us_one[i];
             us_set[i] = rep == 0 || b < us_set[i] ? b : us_set[i];
         }
