@@ -89,7 +89,8 @@ bench: bench-pose
 
 # make bench-tail (part of make bench): every preset arm, 6-D, near-limit and position
 # targets, swarmik beside KDL with the whole tail (median, mean, p99, max of time and FK
-# passes; mk/bench_arms.sh), written into docs/performance.md (mk/perf_doc.sh).
+# passes; mk/bench_arms.sh), written into docs/performance.md and its 6-D summary into
+# README.md (mk/perf_doc.sh).
 BENCH_ARMS_REPS ?= 5
 .PHONY: bench-tail
 bench-tail: $(CLI)
@@ -102,7 +103,7 @@ bench-tail: $(CLI)
 	    sh mk/bench_arms.sh $(CLI) "" $(BENCH_TARGETS) $(BENCH_SEED) $(BENCH_ARMS_REPS) > $(BUILD)/bench-arms.out; \
 	fi
 	@cat $(BUILD)/bench-arms.out
-	sh mk/perf_doc.sh $(BUILD)/bench-arms.out docs/performance.md
+	sh mk/perf_doc.sh $(BUILD)/bench-arms.out docs/performance.md README.md
 
 bench: bench-tail
 

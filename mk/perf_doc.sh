@@ -1,11 +1,14 @@
 #!/bin/sh
-# mk/perf_doc.sh BENCH_ARMS_OUT [DOC] - docs/performance.md's per-arm tables, from the
-# output of mk/bench_arms.sh (make bench-tail writes build/bench-arms.out and runs this).
+# mk/perf_doc.sh BENCH_ARMS_OUT [DOC [README]] - docs/performance.md's per-arm tables, from
+# the output of mk/bench_arms.sh (make bench-tail writes build/bench-arms.out and runs this).
 # The tables go between the <!-- arms-table --> and <!-- end arms-table --> markers of DOC
-# (default docs/performance.md) by mk/readme_block.sh; nothing in them is typed by hand.
+# (default docs/performance.md), and a summary of the 6-D rows between <!-- arms-summary -->
+# and <!-- end arms-summary --> of README (default README.md), by mk/readme_block.sh; nothing
+# in them is typed by hand.
 set -eu
 F=${1:?usage: perf_doc.sh BENCH_ARMS_OUT [DOC]}
 DOC=${2:-docs/performance.md}
+README=${3:-README.md}
 [ -s "$F" ] || { echo "perf_doc.sh: $F is empty" >&2; exit 1; }
 ENV=$(cat "${F%.out}.env" 2>/dev/null || true) # the run's date, machine and load (make bench-tail)
 awk -F, -v env="$ENV" '
@@ -56,3 +59,21 @@ awk -F, -v env="$ENV" '
                 f(a, "3d", "swarmik_hybrid", 5), quad(a, "3d", "swarmik_hybrid", 6),
                 f(a, "3d", "kdl_lma_restarts", 5), quad(a, "3d", "kdl_lma_restarts", 6), ratio(a, "3d", 6) }
     }' "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" arms-table - "$DOC"
+awk -F, -v env="$ENV" '
+    NR == 1 { next }
+    { k = $1 SUBSEP $2 SUBSEP $3; line[k] = $0; if (!($1 in seen)) { seen[$1] = 1; arm[++n] = $1 } }
+    function f(a, s, solver, col,   v) { if (!((a SUBSEP s SUBSEP solver) in line)) return ""
+        split(line[a SUBSEP s SUBSEP solver], v, ","); return v[col] }
+    function ratio(a, s, col,   o, k) { o = f(a, s, "swarmik_hybrid", col); k = f(a, s, "kdl_lma_restarts", col)
+        return (o > 0 && k != "") ? sprintf("%.1fx", k / o) : "" }
+    function quad(a, s, solver, c0) { if (f(a, s, solver, c0) == "") return "skipped"
+        return f(a, s, solver, c0) " / " f(a, s, solver, c0 + 1) " / " f(a, s, solver, c0 + 2) " / " f(a, s, solver, c0 + 3) }
+    END {
+        print "| arm | swarmik ok | swarmik us | KDL ok | KDL us | KDL / swarmik: median, mean, p99 |"
+        print "| --- | --- | --- | --- | --- | --- |"
+        for (i = 1; i <= n; i++) { a = arm[i]
+            printf "| %s | %s | %s | %s | %s | %s, %s, %s |\n", a, f(a, "6d", "swarmik_hybrid", 5),
+                quad(a, "6d", "swarmik_hybrid", 6), f(a, "6d", "kdl_lma_restarts", 5), quad(a, "6d", "kdl_lma_restarts", 6),
+                ratio(a, "6d", 6), ratio(a, "6d", 7), ratio(a, "6d", 8) }
+        if (env != "") { printf "\nMeasured %s.\n", env }
+    }' "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" arms-summary - "$README"
