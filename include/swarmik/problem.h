@@ -60,10 +60,21 @@ typedef void (*swarmik_batch_fn)(void *ctx, const swarmik_real *x, int stride, i
                                  swarmik_real f[]);
 
 /* Settings of a local refinement (a bounded damped least-squares, for IK). */
+/*
+ * Optional: whether a refinement should give up at its iterate q[dim], asked
+ * after each accepted step (the objective falling) while not converged;
+ * nonzero stops it there, not converged (a caller that already has the
+ * answer the iterate is heading into: solutions.h).
+ */
+typedef int (*swarmik_abandon_fn)(void *ctx, const swarmik_real q[], int dim);
+
 typedef struct swarmik_refine_config {
     long max_iterations;  /* iterations (accepted or not); default 60 */
     swarmik_real tol;     /* stop at f <= tol; default 1e-12 (double), 1e-6 (float) */
     swarmik_real lambda0; /* initial damping, relative; default 1e-3 */
+    swarmik_abandon_fn abandon; /* NULL (default): never; read by the IK refinements
+                                   (swarmik_refine_pose) */
+    void *abandon_ctx;          /* its ctx */
 } swarmik_refine_config;
 
 /* What a local refinement did. */

@@ -69,7 +69,7 @@ extern "C" {
 /*
  * What a caller asks for, and how.  Fill it with swarmik_ik_request_default,
  * then set the target and whatever else differs.  Size: under 1 KiB with
- * the default limits (944 bytes in double; sizeof tells); the session
+ * the default limits (976 bytes in double; sizeof tells); the session
  * copies what it needs, so one request can serve many solves.
  */
 typedef struct swarmik_ik_request {

@@ -27,7 +27,10 @@
  *    every variant; a later one first those that found a new answer
  *    already (not the one it was found by), then the rest.  A start beyond
  *    the limits (whole turns taken where that brings it in) or not distinct
- *    from an answer in the table is skipped.  When no variant is left, a
+ *    from an answer in the table is skipped, and a refinement whose
+ *    iterate comes within the distinct radius of an answer in the table
+ *    is given up there (refine.abandon, problem.h: it would only find that
+ *    answer again).  When no variant is left, a
  *    cold solve (no start) with the seed swarmik_seed_derive(req->seed, c)
  *    for its c-th cold solve;
  *  - an answer joins the table when its verdict is ok and it is distinct

@@ -81,6 +81,8 @@ void swarmik_refine_config_default(swarmik_refine_config *cfg)
     cfg->tol = SWARMIK_R(1e-12);
 #endif
     cfg->lambda0 = SWARMIK_R(1e-3);
+    cfg->abandon = NULL;
+    cfg->abandon_ctx = NULL;
 }
 
 swarmik_status swarmik_refine_config_check(const swarmik_refine_config *cfg,

@@ -450,6 +450,8 @@ static swarmik_status refine_position(const swarmik_robot *robot, const swarmik_
             trial = t;
             trace = jacobian_normal(robot, cur, J, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
+            if (cur->err > cfg->tol && cfg->abandon != NULL && cfg->abandon(cfg->abandon_ctx, q, n))
+                break;
         } else {
             lambda *= LAMBDA_UP;
         }
@@ -779,6 +781,8 @@ swarmik_status swarmik_refine_pose(const swarmik_ik *ik, swarmik_real q[],
             pose_jacobian(ik, &cur, J);
             trace = pose_normal(n, (const swarmik_real(*)[6])J, all, A);
             lambda = lambda * LAMBDA_DOWN > LAMBDA_MIN ? lambda * LAMBDA_DOWN : LAMBDA_MIN;
+            if (cur.f > cfg->tol && cfg->abandon != NULL && cfg->abandon(cfg->abandon_ctx, q, n))
+                break;
         } else {
             lambda *= POSE_LAMBDA_UP;
         }

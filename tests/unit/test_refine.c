@@ -130,6 +130,61 @@ END_TEST
 static swarmik_hybrid h1, h2;
 
 /* The combined mode reaches the tolerance on every sampled reachable target, within limits. */
+/* The abandon hook: asked after accepted steps only, with the iterate; nonzero stops there. */
+typedef struct abandon_probe {
+    int calls, stop_at;
+    swarmik_real last[7];
+} abandon_probe;
+
+static int abandon_at(void *ctx, const swarmik_real q[], int dim)
+{
+    abandon_probe *p = (abandon_probe *)ctx;
+    int j;
+    for (j = 0; j < dim && j < 7; j++)
+        p->last[j] = q[j];
+    return ++p->calls >= p->stop_at;
+}
+
+START_TEST(abandon_stops_where_asked)
+{
+    static swarmik_ik ik;
+    static swarmik_problem prob;
+    swarmik_robot r;
+    swarmik_refine_config c;
+    swarmik_refine_result res, full;
+    swarmik_real q0[7], q[7], qf[7], t[3], quat[4] = {0, 0, 0, 1}, P[16];
+    abandon_probe probe;
+    int j, pose;
+    swarmik_robot_paper(&r);
+    for (j = 0; j < 7; j++)
+        q0[j] = SWARMIK_R(0.3) * (swarmik_real)(j % 3) - SWARMIK_R(0.2);
+    swarmik_fk_pose(&r, q0, P);
+    t[0] = P[3], t[1] = P[7], t[2] = P[11];
+    swarmik_transform_quat(P, quat);
+    ck_assert_int_eq(swarmik_ik_init_pose(&ik, &r, t, quat, SWARMIK_R(0.2), &prob), SWARMIK_OK);
+    for (pose = 0; pose < 2; pose++) {
+        swarmik_refine_config_default(&c);
+        for (j = 0; j < 7; j++)
+            qf[j] = q[j] = q0[j] + SWARMIK_R(0.6);
+        /* without the hook: converges in more than 2 accepted steps */
+        ck_assert_int_eq(pose ? swarmik_refine_pose(&ik, qf, &c, &full)
+                              : swarmik_refine(&r, t, qf, &c, &full), SWARMIK_OK);
+        ck_assert(full.converged);
+        ck_assert_int_gt(full.iterations, 2);
+        probe.calls = 0, probe.stop_at = 2;
+        c.abandon = abandon_at;
+        c.abandon_ctx = &probe;
+        ck_assert_int_eq(pose ? swarmik_refine_pose(&ik, q, &c, &res)
+                              : swarmik_refine(&r, t, q, &c, &res), SWARMIK_OK);
+        ck_assert_int_eq(probe.calls, 2);
+        ck_assert(!res.converged);
+        ck_assert_int_lt(res.iterations, full.iterations);
+        for (j = 0; j < 7; j++) /* q is the iterate the hook saw last */
+            ck_assert(q[j] == probe.last[j]);
+    }
+}
+END_TEST
+
 START_TEST(hybrid_solves_every_reachable_target)
 {
     swarmik_robot r;
@@ -218,6 +273,7 @@ Suite *refine_suite(void)
     tcase_add_test(tc, never_leaves_limits);
     tcase_add_test(tc, target_needing_a_limit);
     tcase_add_test(tc, already_solved_and_bad_input);
+    tcase_add_test(tc, abandon_stops_where_asked);
     tcase_add_test(tc, hybrid_solves_every_reachable_target);
     tcase_add_test(tc, hybrid_on_random_arms);
     tcase_add_test(tc, hybrid_deterministic_and_bounded);
