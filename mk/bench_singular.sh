@@ -10,7 +10,11 @@
 # at the row before the first such jump.  Then, per row of the default run where the
 # step exceeds 3x: is there an answer within 3x of the previous row's answer?
 # (--init there, --max-step 3x the motion's step: the hybrid's retries from the start's neighbourhood; status
-# jump says none was found.)  The docs' copy:
+# jump says none was found.)  Then two checks of what a follower could change locally: the same
+# motion with 10x the rows (smaller steps to track: the largest joint change over each
+# original row's span, every 10th answer), and the follower started on the motion itself at
+# rows 100 and 200 (no drift before), each with its largest step, rows over 3x and the first.
+# The docs' copy:
 # make bench-singular > build/bench-singular.out && sh mk/readme_singular_block.sh build/bench-singular.out
 set -eu
 S=${1:?usage: bench_singular.sh SWARMIK [ROWS]}
@@ -54,3 +58,26 @@ for r in $(cat "$T/rows"); do
     if [ "$st" = ok ]; then near=$((near + 1)); else none=$((none + 1)); fi
 done
 echo "rows of the default run over 3x: an answer within 3x the motion's step ($B deg) of the previous row's found on $near, none found on $none"
+# smaller steps: the same motion, 10x the rows, its answers every 10th row against the motion's step
+F=$((10 * N - 9))
+sh "$HERE/mk/singular_path.sh" "$F" >"$T/qf.csv"
+# shellcheck disable=SC2086
+"$S" fk $R --pose "$T/qf.csv" >"$T/pf.csv"
+# shellcheck disable=SC2086
+"$S" solve --solver hybrid $R --follow --init "$INIT" --tol 1e-9 --tol-rot 1e-9 --no-times "$T/pf.csv" |
+    awk -F, -v gen="$GEN" -v f="$F" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+        (NR - 2) % 10 == 0 { m = 0; for (j = 1; j <= 7; j++) { x = $(c["q" j]) - p[j]; x = x < 0 ? -x : x; if (x > m) m = x; p[j] = $(c["q" j]) }
+          if (NR > 2) { if (m > M) M = m; if (m > 3 * gen) { over++; if (!first) first = (NR - 2) / 10 + 1 } } }
+        END { printf "the same motion in %d rows (10x finer), every 10th answer: largest step %.3f deg (%.1fx the motion'"'"'s %d-row step), %d rows over 3x, first %s\n", f, M, M / gen, (f + 9) / 10, over, first ? first : "-" }'
+# no drift before: the follower started on the motion's own answer at a row
+for k in 100 200; do
+    { head -1 "$T/p.csv"; tail -n +"$((k + 1))" "$T/p.csv"; } >"$T/pk.csv"
+    I=$(sed -n "$((k + 1))p" "$T/q.csv" | cut -d, -f2-)
+    # shellcheck disable=SC2086
+    "$S" solve --solver hybrid $R --follow --init "$I" --tol 1e-9 --tol-rot 1e-9 --no-times "$T/pk.csv" |
+        awk -F, -v gen="$GEN" -v k="$k" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+            { n++; ok += $(c["status"]) == "ok"; d = $(c["dq_deg"]) + 0; r = k + NR - 2
+              if (NR > 2 && d > M) M = d
+              if (NR > 2 && d > 3 * gen) { over++; if (!first) first = r } }
+            END { printf "followed from the motion'"'"'s own answer at row %d (rows %d-%d, %d ok): largest step %.3f deg (%.1fx), %d rows over 3x, first %s\n", k, k, k + n - 1, ok, M, M / gen, over, first ? first : "-" }'
+done
