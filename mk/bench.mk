@@ -177,7 +177,8 @@ bench-singular: $(CLI)
 	@sh mk/bench_singular.sh $(CLI)
 
 # make bench-paths (part of make bench): warm starts on a smooth joint path of
-# BENCH_TARGETS points: cold against --follow (mk/path_bench.sh).
+# BENCH_TARGETS points: cold against --follow (mk/path_bench.sh), once with steps up to
+# 0.126 degrees between rows and once 5.57 times as fast (steps up to 0.7 degrees).
 .PHONY: bench-paths
 bench: bench-paths
 KDL_PATH := $(BUILD)/kdl_path
@@ -188,8 +189,10 @@ $(KDL_PATH): src/tools/kdl_path.cpp src/tools/kdl_stats.hpp
 bench-paths: $(CLI)
 	@if sh mk/deps.sh bench >/dev/null 2>&1 && command -v $(CXX) >/dev/null 2>&1 && \
 	    $(MAKE) --no-print-directory $(KDL_PATH) >/dev/null; then \
-	    SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh mk/path_bench.sh $(BENCH_TARGETS); \
+	    SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh mk/path_bench.sh $(BENCH_TARGETS) && \
+	    PATH_CYCLES=5.57 SWARMIK=$(CLI) KDL_PATH=$(KDL_PATH) sh mk/path_bench.sh $(BENCH_TARGETS); \
 	else \
 	    echo "(the KDL warm-start row is skipped: Orocos KDL or $(CXX) not installed: sh mk/deps.sh bench)"; \
-	    SWARMIK=$(CLI) sh mk/path_bench.sh $(BENCH_TARGETS); \
+	    SWARMIK=$(CLI) sh mk/path_bench.sh $(BENCH_TARGETS) && \
+	    PATH_CYCLES=5.57 SWARMIK=$(CLI) sh mk/path_bench.sh $(BENCH_TARGETS); \
 	fi
