@@ -15,7 +15,7 @@ N=${3:-1000}
 SEED=${4:-1}
 T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-bench-pose.XXXXXX")
 trap 'rm -rf "$T"' EXIT INT TERM
-echo "arm,solver,targets,ok_1e-9,median_us,mean_us,p99_us"
+echo "arm,solver,targets,ok_1e-9,median_us,mean_us,p99_us,max_us (KDL rows: then its FK passes)"
 # arm NAME ROBOTFILE URDF BASE TIP
 arm() {
     robot=""; [ -n "$2" ] && robot="--robot $2"
@@ -29,12 +29,12 @@ arm() {
               for (i = 2; i <= n; i++) { v = us[i]; for (j = i - 1; j >= 1 && us[j] > v; j--) us[j + 1] = us[j]; us[j + 1] = v }
               med = n % 2 ? us[(n + 1) / 2] : (us[n / 2] + us[n / 2 + 1]) / 2
               p = int(0.99 * n + 0.999999); if (p < 1) p = 1
-              printf "%s,swarmik_hybrid,%d,%.1f%%,%.1f,%.1f,%.1f\n", arm, n, 100 * ok / n, med, sum / n, us[p] }' \
+              printf "%s,swarmik_hybrid,%d,%.1f%%,%.1f,%.1f,%.1f,%.1f\n", arm, n, 100 * ok / n, med, sum / n, us[p], us[n] }' \
         "$T/$1.out" | tee "$T/$1.ours"
     [ -n "$K" ] && [ -x "$K" ] || return 0
     if [ -n "$3" ]; then "$K" "$3" "$4" "$5" "$T/$1.csv" --seed "$SEED"; else "$K" --paper "$T/$1.csv" --seed "$SEED"; fi |
         sed "s/^kdl_lma_restarts_6d,/$1,kdl_lma_restarts_6d,/" | tee "$T/$1.kdl"
-    awk -F, 'FNR == 1 && NR == 1 { ours = $5; arm = $1 } NR == 2 { printf "%s,kdl_median_over_swarmik,,,%.1fx,,\n", arm, $5 / ours }' \
+    awk -F, 'FNR == 1 && NR == 1 { ours = $5; arm = $1 } NR == 2 { printf "%s,kdl_median_over_swarmik,,,%.1fx,,,\n", arm, $5 / ours }' \
         "$T/$1.ours" "$T/$1.kdl"
 }
 arm paper "" "" "" ""
