@@ -32,7 +32,8 @@
  *    is given up there (refine.abandon, problem.h: it would only find that
  *    answer again).  When no variant is left, a
  *    cold solve (no start) with the seed swarmik_seed_derive(req->seed, c)
- *    for its c-th cold solve;
+ *    for its c-th cold solve, whose attempts (hybrid.h) are given up as
+ *    the warm refinements are and at most as many as patience has left;
  *  - an answer joins the table when its verdict is ok and it is distinct
  *    from every answer there: some joint differs by at least distinct (rad,
  *    measured modulo 2 pi for a revolute joint unless aliases is 1) or
@@ -40,7 +41,7 @@
  *  - aliases 1: each new answer's aliases within the limits (revolute
  *    joints moved by whole turns) join the table too, as distinct answers;
  *  - the solves stop once the table holds max_solutions answers, after
- *    patience cold solves in a row added none, after max_solves cold
+ *    patience cold attempts in a row added none, after max_solves cold
  *    solves (the warm ones are bounded by the table: 2 n - 2 per answer),
  *    or once a pose's every branch is found where the arm bounds them: 8
  *    solves' answers for six revolute joints of which three in a row have
@@ -77,8 +78,8 @@ typedef struct swarmik_solutions_config {
     int aliases;            /* 1: whole turns apart are distinct, and aliases are listed;
                                0 (default): answers are compared modulo 2 pi */
     long max_solves;        /* cold solves: 1..SWARMIK_MAX_ITERATIONS; default 64 */
-    long patience;          /* 1..SWARMIK_MAX_ITERATIONS: stop after this many cold solves
-                               in a row added nothing; default 8 */
+    long patience;          /* 1..SWARMIK_MAX_ITERATIONS: stop after this many cold attempts
+                               in a row added nothing; default 12 */
 } swarmik_solutions_config;
 
 void swarmik_solutions_config_default(swarmik_solutions_config *cfg);

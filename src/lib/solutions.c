@@ -15,13 +15,13 @@ void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
     cfg->distinct = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT);
     cfg->distinct_m = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT_M);
     cfg->aliases = 0;
-    /* Measured on 1000 random poses (swarmik sample --pose --seed 7) of the UR5 and the
-     * IRB 2400 against the same sets with a patience of 200: once the variants of every
-     * answer were tried, 8 cold solves in a row without a new answer miss an answer on 3
-     * and 2 targets (4: 13 and 7; 24: none, at twice the median cost on the IRB 2400,
-     * whose limits leave 2 or 4 branches); at most 64. */
+    /* Measured with make bench-solutions-kdl (1000 random poses of the UR5 and the
+     * IRB 2400, every distinct answer of KDL's LMA from 50 seeds): once the variants of
+     * every answer were tried, 12 cold attempts in a row without a new answer leave 6
+     * and 0 targets short of KDL's set (8: 10 and 1, at 0.85x the cost on the IRB 2400,
+     * whose limits leave 2 or 4 branches; 16: 3 and 0, at 1.18x); at most 64 solves. */
     cfg->max_solves = 64;
-    cfg->patience = 8;
+    cfg->patience = 12;
 }
 
 swarmik_status swarmik_solutions_config_check(const swarmik_solutions_config *cfg,
@@ -160,11 +160,15 @@ static swarmik_status start_solve(swarmik_solutions *s)
         req.dt = 0;
         s->warm = next_variant(s, req.start.q);
         req.start.has_start = s->warm;
+        req.hybrid.refine.abandon = known;
+        req.hybrid.refine.abandon_ctx = s;
         if (s->warm) {
             req.hybrid.max_attempts = 1; /* the refinement from the start alone */
-            req.hybrid.refine.abandon = known;
-            req.hybrid.refine.abandon_ctx = s;
         } else {
+            /* the attempts the patience has left: each one that adds nothing is a miss */
+            long left = s->cfg.patience - s->misses;
+            if (left < req.hybrid.max_attempts)
+                req.hybrid.max_attempts = left;
             req.seed = swarmik_seed_derive(s->req.seed, (uint64_t)++s->cold);
         }
     }
@@ -371,7 +375,7 @@ static int file_answer(swarmik_solutions *s)
         s->fallback = *r;
     }
     if (!s->warm)
-        s->misses = added ? 0 : s->misses + 1;
+        s->misses = added ? 0 : s->misses + (r->iterations > 1 ? r->iterations : 1);
     return s->count >= s->cfg.max_solutions || s->misses >= s->cfg.patience ||
            (s->bound > 0 && s->branches >= s->bound) ||
            s->cold >= s->cfg.max_solves;
