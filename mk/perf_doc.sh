@@ -11,7 +11,9 @@ DOC=${2:-docs/performance.md}
 README=${3:-README.md}
 [ -s "$F" ] || { echo "perf_doc.sh: $F is empty" >&2; exit 1; }
 ENV=$(cat "${F%.out}.env" 2>/dev/null || true) # the run's date, machine and load (make bench-tail)
-awk -F, -v env="$ENV" '
+# The bench's rows by arm, set and solver: f(arm, set, solver, column), KDL over swarmik
+# ratio(), and quad(): median / mean / p99 / max from column c0 on.
+TABLE='
     NR == 1 { next }
     { k = $1 SUBSEP $2 SUBSEP $3; line[k] = $0; if (!($1 in seen)) { seen[$1] = 1; arm[++n] = $1 } }
     function f(a, s, solver, col,   v) { if (!((a SUBSEP s SUBSEP solver) in line)) return ""
@@ -20,6 +22,8 @@ awk -F, -v env="$ENV" '
         return (o > 0 && k != "") ? sprintf("%.1fx", k / o) : "" }
     function quad(a, s, solver, c0) { if (f(a, s, solver, c0) == "") return "skipped"
         return f(a, s, solver, c0) " / " f(a, s, solver, c0 + 1) " / " f(a, s, solver, c0 + 2) " / " f(a, s, solver, c0 + 3) }
+'
+awk -F, -v env="$ENV" "$TABLE"'
     END {
         if (env != "") { printf "Measured %s.\n\n", env }
         t = f(arm[1], "6d", "swarmik_hybrid", 4)
@@ -59,15 +63,7 @@ awk -F, -v env="$ENV" '
                 f(a, "3d", "swarmik_hybrid", 5), quad(a, "3d", "swarmik_hybrid", 6),
                 f(a, "3d", "kdl_lma_restarts", 5), quad(a, "3d", "kdl_lma_restarts", 6), ratio(a, "3d", 6) }
     }' "$F" | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" arms-table - "$DOC"
-awk -F, -v env="$ENV" '
-    NR == 1 { next }
-    { k = $1 SUBSEP $2 SUBSEP $3; line[k] = $0; if (!($1 in seen)) { seen[$1] = 1; arm[++n] = $1 } }
-    function f(a, s, solver, col,   v) { if (!((a SUBSEP s SUBSEP solver) in line)) return ""
-        split(line[a SUBSEP s SUBSEP solver], v, ","); return v[col] }
-    function ratio(a, s, col,   o, k) { o = f(a, s, "swarmik_hybrid", col); k = f(a, s, "kdl_lma_restarts", col)
-        return (o > 0 && k != "") ? sprintf("%.1fx", k / o) : "" }
-    function quad(a, s, solver, c0) { if (f(a, s, solver, c0) == "") return "skipped"
-        return f(a, s, solver, c0) " / " f(a, s, solver, c0 + 1) " / " f(a, s, solver, c0 + 2) " / " f(a, s, solver, c0 + 3) }
+awk -F, -v env="$ENV" "$TABLE"'
     END {
         print "| arm | swarmik ok | swarmik us | KDL ok | KDL us | KDL / swarmik: median, mean, p99 |"
         print "| --- | --- | --- | --- | --- | --- |"

@@ -341,8 +341,7 @@ int cli_collision_load(FILE *msg, const cli_collision_files *files, const swarmi
 
 #if !defined(SWARMIK_URDF) || SWARMIK_URDF
 
-#include <errno.h>
-#include <expat.h>
+#include "urdf.h"
 
 typedef struct srdf_doc {
     XML_Parser parser;
@@ -409,28 +408,10 @@ static void XMLCALL srdf_end(void *ud, const XML_Char *el)
 
 static int srdf_parse(srdf_doc *d, FILE *fp)
 {
-    char buf[8192];
-    int final = 0;
-    while (final == 0) {
-        size_t n;
-        errno = 0;
-        n = fread(buf, 1, sizeof buf, fp);
-        if (ferror(fp)) {
-            if (errno != EINTR) {
-                cli_report(d->msg, d->name, 0, "read error%s%s", errno != 0 ? ": " : "",
-                           errno != 0 ? strerror(errno) : "");
-                return -1;
-            }
-            clearerr(fp);
-        }
-        cli_signal_check();
-        final = feof(fp) ? 1 : 0;
-        if (XML_Parse(d->parser, buf, (int)n, final) == XML_STATUS_ERROR)
-            final = -1;
-    }
-    if (d->bad)
+    int fed = cli_xml_feed(d->parser, fp, d->msg, d->name);
+    if (fed < 0 || d->bad)
         return -1;
-    if (final < 0) {
+    if (fed == 1) {
         cli_report(d->msg, d->name, (long)XML_GetCurrentLineNumber(d->parser), "not well-formed XML: %s",
                    XML_ErrorString(XML_GetErrorCode(d->parser)));
         return -1;

@@ -385,25 +385,17 @@ static void XMLCALL on_end(void *ud, const XML_Char *el)
     doc->depth--;
 }
 
-/*
- * Parse the whole stream; 0, or -1 after a message.  A read cut short by a
- * signal (the handlers do not restart reads) lets the signal end the
- * process, as a signal does in every other phase; so does one caught while
- * a long file is parsed.
- */
-static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
+int cli_xml_feed(XML_Parser parser, FILE *fp, FILE *msg, const char *name)
 {
     char buf[8192];
     int final = 0;
-    if (len > 0 && XML_Parse(doc->parser, prefix, (int)len, 0) == XML_STATUS_ERROR)
-        final = -1;
     while (final == 0) {
         size_t n;
         errno = 0;
         n = fread(buf, 1, sizeof buf, fp);
         if (ferror(fp)) {
             if (errno != EINTR) {
-                cli_report(doc->msg, doc->name, 0, "read error%s%s", errno != 0 ? ": " : "",
+                cli_report(msg, name, 0, "read error%s%s", errno != 0 ? ": " : "",
                            errno != 0 ? strerror(errno) : "");
                 return -1;
             }
@@ -411,18 +403,31 @@ static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
         }
         cli_signal_check();
         final = feof(fp) ? 1 : 0;
-        if (XML_Parse(doc->parser, buf, (int)n, final) == XML_STATUS_ERROR)
-            final = -1;
+        if (XML_Parse(parser, buf, (int)n, final) == XML_STATUS_ERROR)
+            return 1;
+    }
+    return 0;
+}
+
+/* Parse the whole stream after its first len bytes, prefix; 0, or -1 after a message. */
+static int parse_stream(u_doc *doc, FILE *fp, const char *prefix, size_t len)
+{
+    int refused = len > 0 && XML_Parse(doc->parser, prefix, (int)len, 0) == XML_STATUS_ERROR;
+    if (!refused) {
+        int fed = cli_xml_feed(doc->parser, fp, doc->msg, doc->name);
+        if (fed < 0)
+            return -1;
+        refused = fed == 1;
     }
     if (doc->bad)
         return -1;
-    if (final < 0 && XML_GetErrorCode(doc->parser) == XML_ERROR_NO_MEMORY) {
+    if (refused && XML_GetErrorCode(doc->parser) == XML_ERROR_NO_MEMORY) {
         /* expat's allocations failed: the file may well be fine, this machine is short. */
         doc->oom = 1;
         cli_report(doc->msg, doc->name, cur_line(doc), "out of memory while reading the XML");
         return -1;
     }
-    if (final < 0) {
+    if (refused) {
         cli_report(doc->msg, doc->name, cur_line(doc), "not well-formed XML: %s",
                    XML_ErrorString(XML_GetErrorCode(doc->parser)));
         return -1;

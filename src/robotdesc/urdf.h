@@ -54,4 +54,16 @@ int cli_urdf_read(FILE *fp, const char *name, FILE *msg, const char *prefix, siz
                   long line0, const char *base, const char *tip, swarmik_robot *robot,
                   swarmik_real vmax[], cli_robot_parts *parts);
 
+#if !defined(SWARMIK_URDF) || SWARMIK_URDF
+#include <expat.h>
+/*
+ * Feed the rest of fp (name for messages) to parser, to its end.  A read cut
+ * short by a signal (the handlers do not restart reads) lets the signal end
+ * the process, as a signal does in every other phase; so does one caught
+ * while a long file is parsed.  0: all parsed; 1: expat refused the XML (the
+ * caller reports it, with its own line); -1: a read error, reported to msg.
+ */
+int cli_xml_feed(XML_Parser parser, FILE *fp, FILE *msg, const char *name);
+#endif
+
 #endif
