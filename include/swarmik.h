@@ -23,6 +23,7 @@
 #include "swarmik/session.h"
 #include "swarmik/collision.h"
 #include "swarmik/keepout.h"
+#include "swarmik/selfmotion.h"
 #include "swarmik/solutions.h"
 #include "swarmik/testfn.h"
 #include "swarmik/orient.h"

@@ -53,6 +53,19 @@ extern "C" {
 int swarmik_task_jacobian(const swarmik_ik *ik, const swarmik_real q[], swarmik_real J[][6]);
 
 /*
+ * An orthonormal basis of the null space of ik's task Jacobian at q: the
+ * directions in which the joints move without moving the task to first
+ * order (the tangent space of the family of answers through q).
+ * basis[k][0..n-1], k < the returned count: unit vectors (the longest
+ * columns of the projector I - J^+ J first, made orthogonal), at most
+ * n - m of them for m task rows (3, 5 or 6).  0 for an arm of n <= m
+ * joints, for NULLs, a non-finite q or a vanishing Jacobian.  One
+ * Jacobian by the reference FK and n projections.
+ */
+int swarmik_nullspace_basis(const swarmik_ik *ik, const swarmik_real q[],
+                            swarmik_real basis[][SWARMIK_MAX_JOINTS]);
+
+/*
  * Yoshikawa's manipulability sqrt(det(J J^T)) of ik's task at q (the task
  * Jacobian above: position rows only for a position target).  0 at a
  * singularity, and for an arm of fewer joints than task rows.

@@ -55,13 +55,35 @@
  *    request's own answer first);
  *  - no ok answer at all: the table holds the solve with the least
  *    objective value (its verdict says why), so there is always one.
- * Redundant arms get answers from different seeds, which spread over the
- * family only as the seeds do: no farthest-point sampling is made.
+ * Redundant arms (more joints than the target's rows: 6 for a pose, 5 for
+ * a tool axis, 3 for a position) have a family of answers, and max_solutions
+ * > 1 spreads the answers over it:
+ *  - each answer that joins the table is a piece of the family: the set
+ *    traces it (selfmotion.h: steps along the null space, each re-converged
+ *    to the request's tol and tol_rot, within the limits and, with a
+ *    collision model, the clearance) before the next solve, at most
+ *    SWARMIK_SELFMOTION_SAMPLES / 4 samples a piece; the branch flips and
+ *    cold solves above seed the other pieces;
+ *  - a start, an iterate or an answer within distinct of a sample is on a
+ *    piece known (skipped, given up, not added as above); the table holds
+ *    up to SWARMIK_MAX_SOLUTIONS pieces whatever max_solutions is (the
+ *    solves stop when it is full);
+ *  - then the first answer by the order above stays first, and the others
+ *    are chosen by farthest-point sampling on the samples of every piece
+ *    (swarmik_selfmotion_spread), by the distinct measure (the largest
+ *    joint difference, modulo 2 pi unless aliases is 1, prismatic joints
+ *    weighted distinct / distinct_m), none nearer than distinct to
+ *    another: fewer than max_solutions when the family is that small.  Its
+ *    covering radius is at most twice the least any max_solutions samples
+ *    achieve.  These answers had no solve of their own: iterations,
+ *    evaluations and times 0, speed_ratio 0, the first answer's start.
+ * max_solutions 1 is the single solve on any arm.
  */
 #ifndef SWARMIK_SOLUTIONS_H
 #define SWARMIK_SOLUTIONS_H
 
 #include "swarmik/session.h"
+#include "swarmik/selfmotion.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -109,6 +131,9 @@ typedef struct swarmik_solutions {
     int branches, bound;               /* answers found by solves; the most a pose has (0: ?) */
     int phase;                         /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_session session;        /* the current solve */
+    int redundant;                     /* 1: a family of answers, spread (more joints than rows) */
+    int tracing, stop;                 /* 1: a piece being traced; 1: the solves are over */
+    swarmik_selfmotion family;         /* redundant: the pieces traced from the answers */
 } swarmik_solutions;
 
 /*

@@ -219,6 +219,55 @@ static int project(int n, int m, const swarmik_real J[][6], const swarmik_real v
     return 1;
 }
 
+int swarmik_nullspace_basis(const swarmik_ik *ik, const swarmik_real q[],
+                            swarmik_real basis[][SWARMIK_MAX_JOINTS])
+{
+    swarmik_real J[SWARMIK_MAX_JOINTS][6], P[SWARMIK_MAX_JOINTS][SWARMIK_MAX_JOINTS],
+        e[SWARMIK_MAX_JOINTS];
+    int i, k, d, m, n;
+    if (ik == NULL || ik->robot == NULL || q == NULL || basis == NULL || ik->robot->n < 1 ||
+        ik->robot->n > SWARMIK_MAX_JOINTS || !r_all_finite(q, ik->robot->n))
+        return 0;
+    n = ik->robot->n;
+    m = jacobian_at(ik, q, 0, J, NULL);
+    if (n <= m)
+        return 0;
+    /* the projector's columns: each unit vector projected off the task's row space */
+    for (i = 0; i < n; i++) {
+        for (k = 0; k < n; k++)
+            e[k] = k == i ? SWARMIK_R(1) : SWARMIK_R(0);
+        if (!project(n, m, (const swarmik_real(*)[6])J, e, P[i]))
+            return 0;
+    }
+    /* Gram-Schmidt with pivoting: the longest remaining column first, n - m of them */
+    for (d = 0; d < n - m; d++) {
+        swarmik_real best = 0, len;
+        int pick = -1;
+        for (i = 0; i < n; i++) {
+            swarmik_real s = 0;
+            for (k = 0; k < n; k++)
+                s += P[i][k] * P[i][k];
+            if (s > best) {
+                best = s;
+                pick = i;
+            }
+        }
+        if (pick < 0 || !(best > SWARMIK_REAL_EPSILON))
+            return d;
+        len = r_sqrt(best);
+        for (k = 0; k < n; k++)
+            basis[d][k] = P[pick][k] / len;
+        for (i = 0; i < n; i++) {
+            swarmik_real dot = 0;
+            for (k = 0; k < n; k++)
+                dot += P[i][k] * basis[d][k];
+            for (k = 0; k < n; k++)
+                P[i][k] -= dot * basis[d][k];
+        }
+    }
+    return d;
+}
+
 /* What a round needs to know of its request. */
 typedef struct nullspace_job {
     const swarmik_ik *ik;

@@ -3,6 +3,7 @@
 #include "swarmik/solutions.h"
 #include "swarmik/nullspace.h"
 #include "swarmik/kinematics.h"
+#include "swarmik/collision.h"
 #include "rmath.h"
 #include "solver_internal.h"
 
@@ -240,6 +241,53 @@ static int branch_bound(const swarmik_robot *robot)
     return 0;
 }
 
+/* The family's reject hook: a sample closer to an obstacle than the request's clearance. */
+static int too_close(void *ctx, const swarmik_real q[], int dim)
+{
+    const swarmik_solutions *s = (const swarmik_solutions *)ctx;
+    (void)dim;
+    return swarmik_collision_clearance(s->req.collision, s->robot, q, NULL) < s->req.clearance;
+}
+
+/*
+ * More joints than the target's rows (and more than one answer wanted): a
+ * family of answers, whose pieces are traced from the answers found and
+ * sampled (selfmotion.h) at the request's tolerances, for the spread.
+ */
+static swarmik_status family_init(swarmik_solutions *s)
+{
+    const swarmik_ik *ik = &s->session.ik;
+    const int rows = ik->mode == SWARMIK_IK_POSE ? 6 : ik->mode == SWARMIK_IK_AXIS ? 5 : 3;
+    swarmik_selfmotion_config fc;
+    s->redundant = s->robot->n > rows && s->cfg.max_solutions > 1;
+    if (!s->redundant)
+        return SWARMIK_OK;
+    swarmik_selfmotion_config_default(&fc);
+    if (s->req.tol > 0)
+        fc.tol = s->req.tol;
+    if (s->req.tol_rot > 0)
+        fc.tol_rot = s->req.tol_rot;
+    fc.per_m = s->cfg.distinct / s->cfg.distinct_m;
+    /* four pieces fill the table: a piece's stretch of it */
+    fc.max_samples = SWARMIK_SELFMOTION_SAMPLES / 4;
+    if (s->req.collision != NULL) {
+        fc.reject = too_close;
+        fc.reject_ctx = s;
+    }
+    return swarmik_selfmotion_init(&s->family, ik, &fc);
+}
+
+/* Whether q lies within the distinct radius of a sample of the family (a piece known). */
+static int on_family(const swarmik_solutions *s, const swarmik_real q[])
+{
+    int k, count = swarmik_selfmotion_count(&s->family);
+    for (k = 0; k < count; k++)
+        if (swarmik_selfmotion_distance(&s->family, q, swarmik_selfmotion_sample(&s->family, k),
+                                        !s->cfg.aliases) < s->cfg.distinct)
+            return 1;
+    return 0;
+}
+
 swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot *robot,
                                       const swarmik_ik_request *req,
                                       const swarmik_solutions_config *cfg)
@@ -267,7 +315,12 @@ swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot 
     s->bound = branch_bound(robot);
     s->variant = 0;
     s->warm = 0;
+    s->redundant = 0;
+    s->tracing = 0;
+    s->stop = 0;
     st = start_solve(s);
+    if (st == SWARMIK_OK)
+        st = family_init(s);
     if (st == SWARMIK_OK)
         s->phase = 1;
     return st;
@@ -285,10 +338,12 @@ static swarmik_real joint_difference(const swarmik_solutions *s, int j, swarmik_
     return d > R_PI ? turn - d : d;
 }
 
-/* Whether q is distinct from every answer in the table. */
+/* Whether q is distinct from every answer in the table (and, redundant, from the family). */
 static int distinct(const swarmik_solutions *s, const swarmik_real q[])
 {
     int k, j;
+    if (s->redundant && on_family(s, q))
+        return 0;
     for (k = 0; k < s->count; k++) {
         int differs = 0;
         for (j = 0; j < s->robot->n && !differs; j++) {
@@ -302,10 +357,16 @@ static int distinct(const swarmik_solutions *s, const swarmik_real q[])
     return 1;
 }
 
+/* The table's room: max_solutions answers, or a piece of the family each (redundant). */
+static int room(const swarmik_solutions *s)
+{
+    return s->redundant ? SWARMIK_MAX_SOLUTIONS : s->cfg.max_solutions;
+}
+
 /* r into the table when it is distinct and there is room: 1 added, 0 not. */
 static int add(swarmik_solutions *s, const swarmik_ik_result *r)
 {
-    if (s->count >= s->cfg.max_solutions || !distinct(s, r->q))
+    if (s->count >= room(s) || !distinct(s, r->q))
         return 0;
     s->tried[s->count] = 0;
     s->table[s->count++] = *r;
@@ -371,12 +432,14 @@ static int file_answer(swarmik_solutions *s)
         }
         if (added && s->cfg.aliases)
             (void)add_aliases(s, r);
+        if (added && s->redundant)
+            s->tracing = swarmik_selfmotion_add(&s->family, r->q);
     } else if (s->fallback.n == 0 || r->f < s->fallback.f) {
         s->fallback = *r;
     }
     if (!s->warm)
         s->misses = added ? 0 : s->misses + (r->iterations > 1 ? r->iterations : 1);
-    return s->count >= s->cfg.max_solutions || s->misses >= s->cfg.patience ||
+    return s->count >= room(s) || s->misses >= s->cfg.patience ||
            (s->bound > 0 && s->branches >= s->bound) ||
            s->cold >= s->cfg.max_solves;
 }
@@ -412,6 +475,64 @@ static void order(swarmik_solutions *s)
     }
 }
 
+/*
+ * A redundant arm's answers spread over its family: the first by the
+ * preference stays first; the others are the samples that farthest-point
+ * sampling picks (selfmotion.h), by the distinct measure, none nearer than
+ * distinct to another.  Each judged as a solve's answer is; it had no solve
+ * of its own: no iterations, FK passes or times.
+ */
+static void spread(swarmik_solutions *s)
+{
+    const swarmik_ik *ik = &s->session.ik;
+    int chosen[SWARMIK_MAX_SOLUTIONS], k, m;
+    if (s->count == 0 || s->table[0].verdict != SWARMIK_IK_OK)
+        return;
+    m = swarmik_selfmotion_spread(&s->family, s->table[0].q, s->cfg.max_solutions, s->cfg.distinct,
+                                  !s->cfg.aliases, chosen);
+    if (m == 0)
+        return; /* the table's answers stay: no family was traced */
+    s->count = 1;
+    for (k = 0; k < m; k++) {
+        swarmik_ik_result *r = &s->table[s->count];
+        const swarmik_real *q = swarmik_selfmotion_sample(&s->family, chosen[k]);
+        int j;
+        *r = s->table[0];
+        for (j = 0; j < r->n; j++)
+            r->q[j] = q[j];
+        r->f = swarmik_ik_objective((void *)ik, r->q, r->n);
+        r->verdict = swarmik_ik_assess(ik, r->q, r->f, s->session.tol, s->session.tol_rot, &r->error,
+                                       &r->rot_error);
+        r->step = r->has_start ? swarmik_max_change(r->q, r->start, r->n) : 0;
+        r->speed_ratio = 0;
+        if (s->req.collision != NULL)
+            r->clearance_m = swarmik_collision_clearance(s->req.collision, s->robot, r->q, NULL);
+        r->iterations = 0;
+        r->best_iteration = 0;
+        r->evaluations = 0;
+        r->solution_time_s = 0;
+        r->compute_time_s = 0;
+        s->count++;
+    }
+}
+
+/* The solves are over (stop) or the next one starts. */
+static swarmik_status next_solve(swarmik_solutions *s, int stop)
+{
+    swarmik_status st;
+    if (!stop) {
+        st = start_solve(s);
+        return st == SWARMIK_OK ? SWARMIK_OK : st;
+    }
+    if (s->count == 0 && s->fallback.n > 0)
+        s->table[s->count++] = s->fallback;
+    order(s);
+    if (s->redundant)
+        spread(s);
+    s->phase = 2;
+    return SWARMIK_DONE;
+}
+
 swarmik_status swarmik_solutions_step(swarmik_solutions *s)
 {
     swarmik_status st;
@@ -419,18 +540,17 @@ swarmik_status swarmik_solutions_step(swarmik_solutions *s)
         return SWARMIK_EINVAL;
     if (s->phase == 2)
         return SWARMIK_DONE;
+    if (s->tracing) { /* one step along a piece of the family a call */
+        if (swarmik_selfmotion_step(&s->family) == SWARMIK_OK)
+            return SWARMIK_OK;
+        s->tracing = 0;
+        return next_solve(s, s->stop);
+    }
     st = swarmik_ik_session_step(&s->session);
     if (st != SWARMIK_DONE)
         return st;
-    if (!file_answer(s)) {
-        st = start_solve(s);
-        return st == SWARMIK_OK ? SWARMIK_OK : st;
-    }
-    if (s->count == 0 && s->fallback.n > 0)
-        s->table[s->count++] = s->fallback;
-    order(s);
-    s->phase = 2;
-    return SWARMIK_DONE;
+    s->stop = file_answer(s);
+    return s->tracing ? SWARMIK_OK : next_solve(s, s->stop);
 }
 
 swarmik_status swarmik_solutions_run(swarmik_solutions *s)

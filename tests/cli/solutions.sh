@@ -154,5 +154,52 @@ for p in center manipulability; do
         END { print msg ? msg : (n > 16 ? "ok" : n " rows") }' "$T/out")"
 done
 
+# ---- a redundant arm: the answers spread over the self-motion --------------------------------
+# The iiwa 14 (a spherical shoulder, an elbow, a spherical wrist): each pose's family of answers
+# enumerated apart (tests/cli/srs.awk: joint 3 on a 0.5-degree grid, the other six in closed form
+# from the URDF read there, each answer checked by that file's FK), against --solutions 8:
+# every answer exact by the FK written apart and on the family, 10 degrees apart, and the
+# covering radius (the largest distance from a family sample to its nearest answer) within
+# Gonzalez's bound for farthest-point sampling, at most twice the least any 8 answers achieve
+# (so at most twice the radius of farthest-point sampling on the enumeration itself, and 4
+# times its lower bound: tests/cli/spread.awk; 1 degree allowed for the grid), and, since with
+# the modulo no radius exceeds 180 degrees and that bound can hold for any 8 answers, within
+# 10 degrees of farthest-point sampling on the enumeration (answers from seeds alone, without
+# the spread, are 40 to 80 degrees worse on these targets).
+IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
+first_or_ok() { r=$(head -1); echo "${r:-ok}"; } # the first fault, or ok
+if [ "$REAL" = float ]; then FKTOL=1e-4; else FKTOL=1e-8; fi
+# shellcheck disable=SC2086
+"$S" sample -n 4 --pose --seed 21 $IIWA | cut -d, -f1-8 >"$T/ip.csv" || fail "sample iiwa"
+awk -v urdf="$ROOT/data/robots/iiwa14.urdf" -v tip=iiwa_link_ee -v mode=family -v grid=0.5 \
+    -f "$HERE/srs.awk" "$T/ip.csv" >"$T/family.csv"
+check "iiwa: the enumeration's answers exact, every target's family found" "$(awk -F, '/^bad/ { print; exit }
+    NR > 1 { n[$1]++ } END { if (length(n) != 4) print length(n) " targets"; for (id in n) if (n[id] < 100) print "target " id ": " n[id] }' "$T/family.csv" | first_or_ok)"
+# shellcheck disable=SC2086
+run "iiwa --solutions 8" 0 "$S" solve $H $IIWA --no-times --solutions 8 "$T/ip.csv"
+cp "$T/out" "$T/isets"
+check "iiwa: 8 answers a target, each ok, exact by the FK written apart, within the limits" "$(
+    awk -v urdf="$ROOT/data/robots/iiwa14.urdf" -v tip=iiwa_link_ee -v mode=check -f "$HERE/srs.awk" "$T/isets" |
+    awk -F, -v tol="$FKTOL" 'NR > 1 { n[$1]++; if ($2 > tol || $3 > tol || $4 != 1) { print "target " $1 ": " $0; exit } }
+        END { for (id in n) if (n[id] != 8) { print "target " id ": " n[id] " answers"; exit } }' | first_or_ok)"
+check "iiwa: every answer ok" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["status"]) != "ok" { print "row " NR ": " $(c["status"]); exit }' "$T/isets" | first_or_ok)"
+awk -F, -v n=7 -f "$HERE/spread.awk" "$T/family.csv" "$T/isets" >"$T/spread.csv"
+check "iiwa: answers on the family, 10 degrees apart, covering as farthest-point sampling does" "$(awk -F, '
+    NR > 1 { t++
+             if ($2 != 8 || $3 < 10 || $4 > 1 || $5 > 2 * $6 + 1 || $5 > 4 * $7 + 1 || $5 > $6 + 10) { print "target " $0; exit } }
+    END { if (t != 4) print t " targets" }' "$T/spread.csv" | first_or_ok)"
+# --solutions 1 on a redundant arm: the single solve, as on the UR5
+# shellcheck disable=SC2086
+"$S" solve $H $IIWA --no-times --solutions 1 "$T/ip.csv" | cut -d, -f1,3- >"$T/one" 2>"$T/err"
+# shellcheck disable=SC2086
+"$S" solve $H $IIWA --no-times "$T/ip.csv" >"$T/plain" 2>>"$T/err"
+current="iiwa: --solutions 1 is the single solve"
+if cmp -s "$T/one" "$T/plain"; then pass; else fail "differs"; fi
+# the first answer is the single solve's (the best by the preference: here the request's own)
+check "iiwa: the first answer is the single solve's" "$(awk -F, 'NR == FNR { if (FNR > 1) one[$1] = $0; next }
+    FNR > 1 && !seen[$1]++ { r = $0; sub(/^[^,]*,[^,]*,/, "", r); o = one[$1]; sub(/^[^,]*,/, "", o); if (r != o) { print "target " $1; exit } }' \
+    "$T/plain" "$T/isets" | first_or_ok)"
+
 echo "solutions tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -24,6 +24,7 @@ Suite *session_suite(void);
 Suite *orient_suite(void);
 Suite *collision_suite(void);
 Suite *nullspace_suite(void);
+Suite *selfmotion_suite(void);
 Suite *keepout_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */

@@ -11,6 +11,7 @@
 #include "suites.h"
 
 static swarmik_solutions set; /* large: static */
+#define PI_ 3.14159265358979323846
 
 static void two_link(swarmik_robot *robot, double span)
 {
@@ -169,6 +170,51 @@ START_TEST(test_config_checks)
 }
 END_TEST
 
+/*
+ * A redundant arm (the paper's 7 joints, a position: a 4-D family): the answers come from the
+ * family, the first the single solve's, each reaching the target by fk_frames (apart from
+ * the solvers' FK), pairs at least distinct apart (modulo a turn).
+ */
+START_TEST(test_redundant_spread)
+{
+    swarmik_robot robot;
+    swarmik_ik_request req;
+    swarmik_solutions_config cfg;
+    static swarmik_ik_session single;
+    const swarmik_ik_result *one;
+    int a, b, j;
+    swarmik_robot_paper(&robot);
+    swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+    paper_target(req.position);
+    swarmik_solutions_config_default(&cfg);
+    cfg.max_solutions = 6;
+    ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+    ck_assert_int_eq(swarmik_solutions_count(&set), 6);
+    ck_assert_int_gt(swarmik_selfmotion_count(&set.family), 6);
+    ck_assert_int_eq(swarmik_ik_session_init(&single, &robot, &req), SWARMIK_OK);
+    ck_assert_int_eq(swarmik_ik_session_run(&single), SWARMIK_DONE);
+    one = swarmik_ik_session_result(&single);
+    for (j = 0; j < robot.n; j++)
+        ck_assert(swarmik_solutions_get(&set, 0)->q[j] == one->q[j]);
+    for (a = 0; a < 6; a++) {
+        const swarmik_ik_result *r = swarmik_solutions_get(&set, a);
+        ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+        ck_assert_double_le(frame_error(&robot, r->q, req.position), (double)req.tol * 1.01);
+        for (b = 0; b < a; b++) {
+            const swarmik_ik_result *o = swarmik_solutions_get(&set, b);
+            double far = 0;
+            for (j = 0; j < robot.n; j++) {
+                double d = fmod(fabs((double)r->q[j] - (double)o->q[j]), 2 * PI_);
+                d = d > PI_ ? 2 * PI_ - d : d;
+                far = d > far ? d : far;
+            }
+            ck_assert_double_ge(far, (double)cfg.distinct);
+        }
+    }
+}
+END_TEST
+
 Suite *solutions_suite(void)
 {
     Suite *s = suite_create("solutions");
@@ -177,6 +223,7 @@ Suite *solutions_suite(void)
     tcase_add_test(tc, test_aliases);
     tcase_add_test(tc, test_unreachable_keeps_the_best);
     tcase_add_test(tc, test_config_checks);
+    tcase_add_test(tc, test_redundant_spread);
     suite_add_tcase(s, tc);
     return s;
 }
