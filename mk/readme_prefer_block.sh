@@ -3,6 +3,4 @@
 # run: `make bench-prefer > build/bench-prefer.out && sh mk/readme_prefer_block.sh build/bench-prefer.out`.
 set -eu
 LOG=${1:?usage: readme_prefer_block.sh LOG [README]}
-README=${2:-docs/cli.md}
-awk '/^== preferences/ { on = 1 } /^== / && !/^== preferences/ { on = 0 } on { print }' "$LOG" |
-    sh "$(dirname "$0")/readme_block.sh" bench-prefer - "$README"
+sh "$(dirname "$0")/readme_section.sh" bench-prefer preferences "$LOG" "${2:-docs/cli.md}"

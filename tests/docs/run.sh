@@ -86,6 +86,18 @@ for f in $docs; do
 done > "$T/links"
 if [ -s "$T/links" ]; then bad "broken links: $(head -c 600 "$T/links")"; else ok; fi
 
+# --- generated tables -----------------------------------------------------------
+# README's summary of the solution sets, preferences and paths is what mk/readme_features.sh
+# writes from docs/cli.md's copies of the bench runs: the two cannot drift apart.
+cp "$ROOT/README.md" "$T/README.features.md"
+if ! sh "$ROOT/mk/readme_features.sh" "$T/README.features.md" "$ROOT/docs/cli.md" 2> "$T/features.err"; then
+    bad "mk/readme_features.sh fails: $(head -c 600 "$T/features.err")"
+elif ! cmp -s "$ROOT/README.md" "$T/README.features.md"; then
+    bad "README.md's features-summary is not what mk/readme_features.sh writes from docs/cli.md: $(diff "$ROOT/README.md" "$T/README.features.md" | head -c 600)"
+else
+    ok
+fi
+
 # --- C programs --------------------------------------------------------------
 DEST=$T/dest
 PREFIX=/opt/swarmik
