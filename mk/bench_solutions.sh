@@ -10,10 +10,17 @@
 # 2. timed paths: a 1 kHz 6-D path of 1000 rows (5-degree joint sines) on the iiwa 14 and the
 #    Panda with --follow --dt 0.001 and the URDFs' velocity limits: rows ok, the largest
 #    speed_ratio, the largest errors.
+# 3. the spread on redundant arms: solve --solutions 8 on M random 6-D poses of the iiwa 14 and
+#    the Panda: answers per target, the least distance between two answers of a target
+#    (degrees, the --distinct measure), and on the iiwa 14 the covering radius against its
+#    family enumerated apart (tests/cli/srs.awk, joint 3 on a 1-degree grid; tests/cli/spread.awk):
+#    its median and largest, the median of farthest-point sampling's on the enumeration itself,
+#    and the largest ratio to the lower bound of the optimum (at most 4 by Gonzalez's bound);
+#    the time per target against a plain solve's, as in 1.
 set -eu
-S=${1:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS]}
-W=${2:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS]}
-N=${3:-1000} SEED=${4:-7} REPS=${5:-3}
+S=${1:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS] [M]}
+W=${2:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS] [M]}
+N=${3:-1000} SEED=${4:-7} REPS=${5:-3} M=${6:-200}
 HERE=$(cd "$(dirname "$0")/.." && pwd)
 T=$(mktemp -d "${TMPDIR:-/tmp}/swarmik-bench-sol.XXXXXX")
 trap 'rm -rf "$T"' EXIT INT TERM
@@ -80,4 +87,37 @@ for arm in "iiwa14 iiwa_link_ee" "panda panda_hand"; do
         { n[$(c["status"])]++; r = $(c["speed_ratio"]) + 0; if (r > m) m = r
           e = $(c["error_m"]) + 0; if (e > em) em = e; e = $(c["rot_error_rad"]) + 0; if (e > er) er = e }
         END { printf "%s,%d,%d,%d,%.4f,%.3g,%.3g\n", a, NR - 1, n["ok"], n["too_fast"], m, em, er }' "$T/o.csv"
+done
+echo "== spread: $M random 6-D poses per arm, seed $SEED; solve --solver hybrid --solutions 8; distances in degrees; wall times: the least of $REPS runs"
+echo "arm,targets,answers_per_target,min_pair_deg,cover_median_deg,cover_max_deg,fps_cover_median_deg,cover_over_lower_max,plain_us_per_target,solutions_us_per_target,ratio_per_target"
+for arm in "iiwa14 iiwa_link_ee" "panda panda_hand"; do
+    set -- $arm
+    R="-r $HERE/data/robots/$1.urdf --tip $2"
+    # shellcheck disable=SC2086
+    "$S" sample -n "$M" --pose --seed "$SEED" $R | cut -d, -f1-8 >"$T/targets.csv"
+    head -2 "$T/targets.csv" >"$T/one.csv"
+    # shellcheck disable=SC2086
+    plain=$(least "$T/plain" "$S" solve --solver hybrid $R --no-times "$T/targets.csv")
+    # shellcheck disable=SC2086
+    plain1=$(least "$T/plain1" "$S" solve --solver hybrid $R --no-times "$T/one.csv")
+    # shellcheck disable=SC2086
+    sol=$(least "$T/sol" "$S" solve --solver hybrid $R --no-times --solutions 8 "$T/targets.csv")
+    # shellcheck disable=SC2086
+    sol1=$(least "$T/sol1" "$S" solve --solver hybrid $R --no-times --solutions 8 "$T/one.csv")
+    if [ "$1" = iiwa14 ]; then
+        awk -v urdf="$HERE/data/robots/iiwa14.urdf" -v tip="$2" -v mode=family -v grid=1 \
+            -f "$HERE/tests/cli/srs.awk" "$T/targets.csv" >"$T/family.csv"
+    else
+        echo "id,q1,q2,q3,q4,q5,q6,q7" >"$T/family.csv" # no enumeration: distances alone
+    fi
+    awk -F, -v n=7 -f "$HERE/tests/cli/spread.awk" "$T/family.csv" "$T/sol.out" |
+        awk -F, -v a="$1" -v m="$M" -v p="$plain" -v p1="$plain1" -v s="$sol" -v s1="$sol1" -v fam="$( [ "$1" = iiwa14 ] && echo 1 || echo 0)" '
+        function median(v, k,   i, j, t) { for (i = 2; i <= k; i++) { t = v[i]; for (j = i - 1; j >= 1 && v[j] > t; j--) v[j + 1] = v[j]; v[j + 1] = t }
+            return k % 2 ? v[(k + 1) / 2] : (v[k / 2] + v[k / 2 + 1]) / 2 }
+        NR > 1 { t++; ans += $2; if (t == 1 || $3 < mp) mp = $3; c[t] = $5; f[t] = $6; if ($5 > cm) cm = $5
+                 r = $7 > 0 ? $5 / $7 : 0; if (r > rm) rm = r }
+        END { pt = (p - p1) / (m - 1) * 1e6; st = (s - s1) / (m - 1) * 1e6
+              if (fam) printf "%s,%d,%.2f,%.1f,%.1f,%.1f,%.1f,%.2f,", a, t, ans / t, mp, median(c, t), cm, median(f, t), rm
+              else printf "%s,%d,%.2f,%.1f,-,-,-,-,", a, t, ans / t, mp
+              printf "%.1f,%.1f,%s\n", pt, st, (pt > 0 ? sprintf("%.1fx", st / pt) : "-") }'
 done

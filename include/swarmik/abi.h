@@ -138,6 +138,7 @@
 #define swarmik_selfmotion_count SWARMIK_ABI(swarmik_selfmotion_count)
 #define swarmik_selfmotion_distance SWARMIK_ABI(swarmik_selfmotion_distance)
 #define swarmik_selfmotion_init SWARMIK_ABI(swarmik_selfmotion_init)
+#define swarmik_selfmotion_near SWARMIK_ABI(swarmik_selfmotion_near)
 #define swarmik_selfmotion_sample SWARMIK_ABI(swarmik_selfmotion_sample)
 #define swarmik_selfmotion_spread SWARMIK_ABI(swarmik_selfmotion_spread)
 #define swarmik_selfmotion_step SWARMIK_ABI(swarmik_selfmotion_step)

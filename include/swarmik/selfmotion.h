@@ -58,7 +58,7 @@ extern "C" {
 
 #define SWARMIK_SELFMOTION_REALS 8192   /* the sample table: reals of all samples' joints */
 #define SWARMIK_SELFMOTION_SAMPLES 1024 /* the most samples, however few the joints */
-#define SWARMIK_SELFMOTION_STEP 0.05      /* rad: a step on a 1-D family (about 2.9 degrees) */
+#define SWARMIK_SELFMOTION_STEP 0.1       /* rad: a step on a 1-D family (about 5.7 degrees) */
 #define SWARMIK_SELFMOTION_STEP_WIDE 0.35 /* rad: a step on a family of 2 or more dimensions */
 
 typedef struct swarmik_selfmotion_config {
@@ -125,6 +125,10 @@ const swarmik_real *swarmik_selfmotion_sample(const swarmik_selfmotion *s, int k
 /* d(a, b) by the metric above (wrap 1: revolute joints modulo 2 pi); 0 for NULLs. */
 swarmik_real swarmik_selfmotion_distance(const swarmik_selfmotion *s, const swarmik_real a[],
                                          const swarmik_real b[], int wrap);
+
+/* Whether some sample lies within r of q (d <= r); 0 for NULLs.  A pass over the samples. */
+int swarmik_selfmotion_near(const swarmik_selfmotion *s, const swarmik_real q[], swarmik_real r,
+                            int wrap);
 
 /*
  * Farthest-point sampling on the samples: with first (an answer, n joints)

@@ -223,8 +223,8 @@ int swarmik_nullspace_basis(const swarmik_ik *ik, const swarmik_real q[],
                             swarmik_real basis[][SWARMIK_MAX_JOINTS])
 {
     swarmik_real J[SWARMIK_MAX_JOINTS][6], P[SWARMIK_MAX_JOINTS][SWARMIK_MAX_JOINTS],
-        e[SWARMIK_MAX_JOINTS];
-    int i, k, d, m, n;
+        A[6][6], L[6][6], y[6], trace;
+    int i, k, r, d, m, n;
     if (ik == NULL || ik->robot == NULL || q == NULL || basis == NULL || ik->robot->n < 1 ||
         ik->robot->n > SWARMIK_MAX_JOINTS || !r_all_finite(q, ik->robot->n))
         return 0;
@@ -232,12 +232,23 @@ int swarmik_nullspace_basis(const swarmik_ik *ik, const swarmik_real q[],
     m = jacobian_at(ik, q, 0, J, NULL);
     if (n <= m)
         return 0;
-    /* the projector's columns: each unit vector projected off the task's row space */
+    /* the projector's columns, each unit vector projected off the task's row space as
+     * project() does it, with one factorisation for all: e_i - J^T (J J^T + eps tr I)^-1 J e_i */
+    trace = gram(n, m, (const swarmik_real(*)[6])J, A);
+    if (!(trace > 0))
+        return 0;
+    for (r = 0; r < m; r++)
+        A[r][r] += SWARMIK_REAL_EPSILON * trace;
+    if (!cholesky(m, (const swarmik_real(*)[6])A, L))
+        return 0;
     for (i = 0; i < n; i++) {
-        for (k = 0; k < n; k++)
-            e[k] = k == i ? SWARMIK_R(1) : SWARMIK_R(0);
-        if (!project(n, m, (const swarmik_real(*)[6])J, e, P[i]))
-            return 0;
+        cholesky_solve(m, (const swarmik_real(*)[6])L, J[i], y); /* J e_i is joint i's column */
+        for (k = 0; k < n; k++) {
+            swarmik_real v = k == i ? SWARMIK_R(1) : SWARMIK_R(0);
+            for (r = 0; r < m; r++)
+                v -= J[k][r] * y[r];
+            P[i][k] = v;
+        }
     }
     /* Gram-Schmidt with pivoting: the longest remaining column first, n - m of them */
     for (d = 0; d < n - m; d++) {

@@ -114,14 +114,33 @@ static swarmik_real step_length(const swarmik_selfmotion *s)
     return s->dim >= 2 ? s->cfg.step_wide : s->cfg.step;
 }
 
+/* Whether d(a, b) <= r: the joints one by one, the first beyond r settles it (most do). */
+static int within_radius(const swarmik_selfmotion *s, const swarmik_real a[], const swarmik_real b[],
+                         swarmik_real r, int wrap)
+{
+    int j;
+    for (j = 0; j < s->n; j++)
+        if (!(joint_distance(s, j, a[j], b[j], wrap) <= r))
+            return 0;
+    return 1;
+}
+
+int swarmik_selfmotion_near(const swarmik_selfmotion *s, const swarmik_real q[], swarmik_real r,
+                            int wrap)
+{
+    int k;
+    if (s == NULL || s->phase == 0 || q == NULL)
+        return 0;
+    for (k = 0; k < s->count; k++)
+        if (within_radius(s, q, &s->q[k * s->n], r, wrap))
+            return 1;
+    return 0;
+}
+
 /* Whether q is farther than r from every sample (no wrap: the samples' own joint values). */
 static int apart(const swarmik_selfmotion *s, const swarmik_real q[], swarmik_real r)
 {
-    int k;
-    for (k = 0; k < s->count; k++)
-        if (!(swarmik_selfmotion_distance(s, q, &s->q[k * s->n], 0) > r))
-            return 0;
-    return 1;
+    return !swarmik_selfmotion_near(s, q, r, 0);
 }
 
 /* Whether q is finite and within the limits. */
@@ -180,7 +199,7 @@ static void try_step(swarmik_selfmotion *s, int t)
     swarmik_refine_result rr;
     int j, half;
     for (j = 0; j < s->n; j++)
-        dir[j] = (t % 2 ? -1 : 1) * s->basis[t / 2][j];
+        dir[j] = t % 2 ? -s->basis[t / 2][j] : s->basis[t / 2][j];
     len = swarmik_selfmotion_distance(s, dir, zero, 0);
     if (!(len > 0))
         return;

@@ -280,12 +280,7 @@ static swarmik_status family_init(swarmik_solutions *s)
 /* Whether q lies within the distinct radius of a sample of the family (a piece known). */
 static int on_family(const swarmik_solutions *s, const swarmik_real q[])
 {
-    int k, count = swarmik_selfmotion_count(&s->family);
-    for (k = 0; k < count; k++)
-        if (swarmik_selfmotion_distance(&s->family, q, swarmik_selfmotion_sample(&s->family, k),
-                                        !s->cfg.aliases) < s->cfg.distinct)
-            return 1;
-    return 0;
+    return swarmik_selfmotion_near(&s->family, q, s->cfg.distinct, !s->cfg.aliases);
 }
 
 swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot *robot,
