@@ -1,7 +1,9 @@
 # mk/hardening.mk - sanitizers, valgrind, fuzzing, static analysis, stack use.
 #
-#   make sanitize   every suite of `make test` (both precisions) built with
-#                   ASan + UBSan, any report fatal; output under $(O)/sanitize
+#   make sanitize   every per-precision suite of `make test` (check-one) built
+#                   with ASan + UBSan in each precision of SANITIZE_REALS
+#                   (default double float), any report fatal; output under
+#                   $(O)/sanitize
 #   make analyze    cppcheck and clang-tidy (.clang-tidy), both precisions;
 #                   any finding fails
 #   make stack      -fstack-usage/-fcallgraph-info table of every public
@@ -27,16 +29,23 @@ SANITIZE_LOG = $(abspath $(SANITIZE_O))/reports/report
 SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG) \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=$(SANITIZE_LOG)
 
+# SANITIZE_REALS: the precisions to run (CI runs double only, as it does for
+# memcheck and fuzz: make test runs every one of these suites in float too,
+# without the sanitizers).
+SANITIZE_REALS ?= double float
+
 sanitize: deps-test
 	@sh mk/deps.sh plan fuzz && sh mk/deps.sh fuzz
 	@rm -rf $(SANITIZE_O)/reports && mkdir -p $(SANITIZE_O)/reports
-	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=double CC=$(SANITIZE_CC) \
-	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
-	$(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=float CC=$(SANITIZE_CC) \
-	    CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one
+	@for r in $(SANITIZE_REALS); do \
+	    case $$r in double|float) ;; *) echo "sanitize: SANITIZE_REALS: '$$r' is not double or float"; exit 2;; esac; \
+	    echo "sanitize: check-one (REAL=$$r) under ASan+UBSan"; \
+	    $(SANITIZE_ENV) $(MAKE) --no-print-directory O=$(SANITIZE_O) REAL=$$r CC=$(SANITIZE_CC) \
+	        CFLAGS='$(SANITIZE_FLAGS)' LDFLAGS='$(SANITIZE_FLAGS)' check-one || exit 1; \
+	done
 	@if [ -n "$$(ls $(SANITIZE_O)/reports)" ]; then \
 	    cat $(SANITIZE_O)/reports/*; echo "sanitize: reports above"; exit 1; fi
-	@echo "sanitize: all suites clean under ASan+UBSan, double and float"
+	@echo "sanitize: all suites clean under ASan+UBSan ($(SANITIZE_REALS))"
 
 # --- static analysis ------------------------------------------------------
 # Shipped code and the fuzz targets; the unit tests too for cppcheck (its
@@ -110,7 +119,7 @@ stack:
 #                    new inputs kept in $(O)/fuzz[/float]/corpus/NAME, crashes
 #                    in $(O)/fuzz[/float]/crash-NAME-*
 #   fuzz-replay      part of `make test` (both precisions) and so of
-#                    `make sanitize`: every seed and every past crash
+#                    `make sanitize` (SANITIZE_REALS): every seed and every past crash
 #                    (tests/fuzz/regress/NAME) replayed by tests/fuzz/replay.c
 FUZZ_NAMES := $(patsubst tests/fuzz/%.c,%,$(sort $(wildcard tests/fuzz/fuzz_*.c)))
 FUZZ_O ?= $(O)/fuzz
@@ -148,8 +157,8 @@ $(BUILD)/fuzz/libfuzzer/%: $(BUILD)/obj/fuzz/%.o $(CLI_PARTS) $(LIB)
 
 fuzz-bins: $(FUZZ_NAMES:%=$(BUILD)/fuzz/libfuzzer/%)
 
-# FUZZ_REALS: the precisions to fuzz (CI fuzzes double only; make test and make
-# sanitize replay every corpus in both).
+# FUZZ_REALS: the precisions to fuzz (CI fuzzes double only; make test replays
+# every corpus in both, and make sanitize in each of SANITIZE_REALS).
 FUZZ_REALS ?= double float
 
 fuzz:
@@ -193,7 +202,7 @@ VALGRIND = valgrind -q --tool=memcheck --error-exitcode=99 --leak-check=full \
 .PHONY: memcheck memcheck-one
 
 # MEMCHECK_REALS: the precisions to run (CI runs double only: valgrind is the
-# slowest stage, and make sanitize already runs every suite in both).
+# slowest stage, and make test runs these suites in float too).
 MEMCHECK_REALS ?= double float
 
 memcheck:
