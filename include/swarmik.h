@@ -20,6 +20,7 @@
 #include "swarmik/ik.h"
 #include "swarmik/refine.h"
 #include "swarmik/nullspace.h"
+#include "swarmik/lookahead.h"
 #include "swarmik/session.h"
 #include "swarmik/collision.h"
 #include "swarmik/keepout.h"

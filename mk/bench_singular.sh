@@ -4,16 +4,18 @@
 # the shoulder and the wrist through 0 close by), followed with --follow --init (the motion's
 # first row) by the hybrid at 1e-9 m and rad.
 #
-# Per preference: rows ok, the largest joint step of a row (dq_deg) against the generating
+# Per preference (none; nearest, the default, with --follow's window of 32 rows: --lookahead;
+# nearest_alone, the follower without it, --lookahead 0): rows ok, the largest joint step of a row (dq_deg) against the generating
 # motion's largest step, rows that move a joint more than 3x it, the first such row, and how
 # far the answers drift from the generating motion (the largest joint difference, degrees)
-# at the row before the first such jump.  Then, per row of the default run where the
+# at the row before the first such jump.  Then, per row of the follower alone where the
 # step exceeds 3x: is there an answer within 3x of the previous row's answer?
 # (--init there, --max-step 3x the motion's step: the hybrid's retries from the start's neighbourhood; status
 # jump says none was found.)  Then two checks of what a follower could change locally: the same
 # motion with 10x the rows (smaller steps to track: the largest joint change over each
-# original row's span, every 10th answer), and the follower started on the motion itself at
-# rows 100 and 200 (no drift before), each with its largest step, rows over 3x and the first.
+# original row's span, every 10th answer; the window's 32 rows span 3.2 original rows there),
+# and the default started on the motion itself at rows 100 and 200 (no drift before), each
+# with its largest step, rows over 3x and the first.
 # The docs' copy:
 # make bench-singular > build/bench-singular.out && sh mk/readme_singular_block.sh build/bench-singular.out
 set -eu
@@ -31,9 +33,10 @@ GEN=$(awk -F, 'NR > 2 { m = 0; for (j = 2; j <= 8; j++) { d = $j - p[j]; d = d <
 INIT=$(sed -n 2p "$T/q.csv" | cut -d, -f2-)
 echo "== singular path: $N rows of a smooth iiwa 14 motion near the upright stretched pose (mk/singular_path.sh), largest generating step $GEN deg; hybrid --follow --init, 1e-9 m and rad"
 echo "prefer,rows,ok,max_step_deg,step_vs_motion,rows_over_3x,first_over_3x,drift_before_deg"
-for p in none nearest; do
+for p in none nearest nearest_alone; do
+    case $p in nearest_alone) o="--prefer nearest --lookahead 0" ;; *) o="--prefer $p" ;; esac
     # shellcheck disable=SC2086
-    "$S" solve --solver hybrid $R --follow --init "$INIT" --prefer $p --tol 1e-9 --tol-rot 1e-9 \
+    "$S" solve --solver hybrid $R --follow --init "$INIT" $o --tol 1e-9 --tol-rot 1e-9 \
         --no-times "$T/p.csv" >"$T/o.$p"
     awk -F, -v p="$p" -v gen="$GEN" '
         NR == FNR { if (FNR > 1) for (j = 1; j <= 7; j++) g[FNR - 1, j] = $(j + 1); next }
@@ -42,22 +45,22 @@ for p in none nearest; do
           if (d > M) M = d
           if (d > 3 * gen) { over++; if (!first) { first = r; drift = prev } }
           m = 0; for (j = 1; j <= 7; j++) { x = $(c["q" j]) - g[r, j]; x = x < 0 ? -x : x; if (x > m) m = x }; prev = m }
-        END { printf "%s,%d,%d,%.3f,%.1fx,%d,%s,%.1f\n", p, n, ok, M, M / gen, over, first ? first : "-", drift }' \
+        END { printf "%s,%d,%d,%.3f,%.1fx,%d,%s,%s\n", p, n, ok, M, M / gen, over, first ? first : "-", first ? sprintf("%.1f", drift) : "-" }' \
         "$T/q.csv" "$T/o.$p"
 done
-# the default (nearest): is a near answer there at all where the follower jumped?
+# the follower alone (nearest, no window): is a near answer there at all where it jumped?
 awk -F, -v gen="$GEN" 'FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    $(c["dq_deg"]) + 0 > 3 * gen { print FNR - 1 }' "$T/o.nearest" >"$T/rows"
+    $(c["dq_deg"]) + 0 > 3 * gen { print FNR - 1 }' "$T/o.nearest_alone" >"$T/rows"
 near=0 none=0 B=$(awk -v g="$GEN" 'BEGIN { printf "%.4f", 3 * g }')
-for r in $(cat "$T/rows"); do
-    start=$(sed -n "${r}p" "$T/o.nearest" | cut -d, -f10-16)
+while read -r r; do
+    start=$(sed -n "${r}p" "$T/o.nearest_alone" | cut -d, -f10-16)
     { head -1 "$T/p.csv"; sed -n "$((r + 1))p" "$T/p.csv"; } >"$T/one.csv"
     # shellcheck disable=SC2086
     st=$("$S" solve --solver hybrid $R --init "$start" --max-step "$B" --tol 1e-9 --tol-rot 1e-9 \
         --no-times "$T/one.csv" | awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } { print $(c["status"]) }')
     if [ "$st" = ok ]; then near=$((near + 1)); else none=$((none + 1)); fi
-done
-echo "rows of the default run over 3x: an answer within 3x the motion's step ($B deg) of the previous row's found on $near, none found on $none"
+done <"$T/rows"
+echo "rows of the follower alone (nearest_alone: --lookahead 0) over 3x: an answer within 3x the motion's step ($B deg) of the previous row's found on $near, none found on $none"
 # smaller steps: the same motion, 10x the rows, its answers every 10th row against the motion's step
 F=$((10 * N - 9))
 sh "$HERE/mk/singular_path.sh" "$F" >"$T/qf.csv"

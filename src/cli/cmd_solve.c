@@ -19,6 +19,7 @@
 #include "robotfile.h"
 #include "solve_fields.h"
 #include "solve_rows.h"
+#include "solve_window.h"
 #include "table.h"
 
 /* Rows done are handed on at least this often (seconds). */
@@ -45,6 +46,8 @@ typedef struct solve_run {
     double unflushed_s;       /* solving time since then */
     swarmik_ik_session session; /* the current row's solve */
     swarmik_solutions set;      /* --solutions: the current row's answers */
+    int holding;                /* --lookahead: rows wait in the window (solve_window.h) */
+    cli_window win;
 } solve_run;
 
 /* An output line being built: bad once anything did not fit. */
@@ -199,19 +202,20 @@ static void hand_on(solve_run *run, double compute_time_s)
     run->unflushed_s = 0;
 }
 
-/* One output row: answer r of the current row's request (solution 1..k, or 0: no column). */
-static int write_answer(solve_run *run, const swarmik_ik_result *r, int solution)
+/* One output row: answer r of row id, target at x and o (solution 1..k, or 0: no column). */
+static int write_answer(solve_run *run, uint64_t id, const swarmik_real x[3], const swarmik_real o[4],
+                        const swarmik_ik_result *r, int solution)
 {
     const swarmik_ik_request *q = &run->req;
     row_text t;
     int k, n_orient = q->mode == SWARMIK_IK_POSE ? 4 : q->mode == SWARMIK_IK_AXIS ? 3 : 0;
     t.pos = 0;
     t.bad = 0;
-    put_head(&t, run->id, solution, swarmik_solver_name(q->solver), q->refine);
+    put_head(&t, id, solution, swarmik_solver_name(q->solver), q->refine);
     for (k = 0; k < 3; k++)
-        put_real(&t, (double)q->position[k]);
+        put_real(&t, (double)x[k]);
     for (k = 0; k < n_orient; k++)
-        put_real(&t, (double)q->orientation[k]);
+        put_real(&t, (double)o[k]);
     put_angles(&t, run->robot, r->q, run->a->units);
     put_real(&t, (double)r->error);
     if (q->mode != SWARMIK_IK_POSITION)
@@ -248,9 +252,16 @@ static const swarmik_ik_result *solve_set(solve_run *run)
     }
     n = swarmik_solutions_count(&run->set);
     for (k = 0; k < n; k++)
-        if (write_answer(run, swarmik_solutions_get(&run->set, k), k + 1) != 0)
+        if (write_answer(run, run->id, run->req.position, run->req.orientation,
+                         swarmik_solutions_get(&run->set, k), k + 1) != 0)
             return NULL;
     return swarmik_solutions_get(&run->set, 0);
+}
+
+/* --lookahead: write a row the window gives out (solve_window.h). */
+static int write_held(void *ctx, const cli_window_row *h)
+{
+    return write_answer(ctx, h->id, h->position, h->orientation, &h->r, 0);
 }
 
 /* Solve the current row's request and write its output row (rows, with --solutions). */
@@ -271,7 +282,14 @@ static int solve_target(solve_run *run)
             return -1;
         }
         r = swarmik_ik_session_result(&run->session);
-        if (write_answer(run, r, 0) != 0)
+        if (run->holding) { /* held; the next row starts where the window says */
+            if (cli_window_hold(&run->win, &run->session.ik, run->id, &run->req, r,
+                                run->req.hooks.clock, write_held, run) != 0)
+                return -1;
+            cli_solve_path_answer(&run->path, cli_window_start(&run->win), run->robot->n);
+            return 0;
+        }
+        if (write_answer(run, run->id, run->req.position, run->req.orientation, r, 0) != 0)
             return -1;
     }
     if (run->a->follow)
@@ -287,41 +305,15 @@ static int solve_row(solve_run *run)
                                             run->a->units, &run->req) != 0))
         return -1;
     run->req.seed = swarmik_seed_derive(run->a->seed, run->id);
+    if (run->holding && !run->path.have_prev && /* a chain (re)starts: the last path's rows first */
+        cli_window_flush(&run->win, write_held, run, run->path.has_init ? run->path.init : NULL, 1) != 0)
+        return -1;
     return solve_target(run);
 }
 
 static int output_failed(const solve_run *run)
 {
     return cli_out_failed(&run->out) || (run->tracing && cli_out_failed(&run->trace));
-}
-
-/*
- * Whether the path is timed (--dt, or --follow with a t column) and, if so,
- * that the robot states every joint's velocity limit: 0, or -1 after a message.
- */
-static int timing(solve_run *run)
-{
-    const cli_solve_args *a = run->a;
-    int j;
-    run->path.timed = a->dt > 0 || run->cols.t >= 0;
-    if (!run->path.timed && a->velocity_scale > 0) {
-        cli_report(run->msg, run->t.in.name, run->t.header_line,
-                   "--velocity-scale: the path is not timed (give --dt or a t column)");
-        return -1;
-    }
-    if (run->path.timed && a->req.solver != SWARMIK_SOLVER_HYBRID) {
-        cli_report(run->msg, run->t.in.name, run->t.header_line,
-                   "a t column times the path: that needs --solver hybrid (its retries from the start)");
-        return -1;
-    }
-    for (j = 0; j < run->robot->n && run->path.timed; j++)
-        if (!(run->req.vmax[j] > 0)) {
-            cli_error(run->msg, "solve: %s: joint %d has no velocity limit (a URDF's <limit "
-                      "velocity>, a robot file's vmax column): a timed path needs one per joint",
-                      run->robot_name != NULL ? run->robot_name : "the built-in arm", j + 1);
-            return -1;
-        }
-    return 0;
 }
 
 static int solve_stream(solve_run *run, FILE *fp, const char *name)
@@ -333,8 +325,15 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
                               run->a->row_starts) != 0)
         return CLI_EXIT_DATAERR;
     run->t.in.strict = run->a->strict; /* so the reader's messages do not say "skipped" */
-    if (timing(run) != 0)
+    if (cli_solve_path_timing(&run->path, &run->cols, &run->t, run->msg, run->a->velocity_scale,
+                              run->a->req.solver == SWARMIK_SOLVER_HYBRID, run->req.vmax,
+                              run->robot->n, run->robot_name) != 0)
         return CLI_EXIT_DATAERR;
+    run->req.mode = run->cols.mode;
+    run->holding = cli_window_applies(run->a->lookahead, &run->req, run->robot->n,
+                                      run->a->solutions, run->path.timed);
+    if (run->holding)
+        cli_window_begin(&run->win, run->robot, run->a->lookahead, &run->req, NULL);
     write_headers(run);
     cli_progress_begin(&prog, run->a->progress, fp, run->msg);
     /* Stop at the first failed write (of the rows or of the trace): nobody gets the rest. */
@@ -346,6 +345,8 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
         }
         cli_progress_row(&prog);
     }
+    if (run->holding && cli_window_flush(&run->win, write_held, run, NULL, 0) != 0)
+        bad = 1;
     cli_progress_end(&prog);
     if (!(bad && run->a->strict) && cli_table_end(&run->t) != 0)
         bad = 1;

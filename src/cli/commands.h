@@ -62,6 +62,9 @@ typedef struct cli_fk_args {
 
 int cli_fk_parse(int argc, char **argv, cli_fk_args *a, char *err, size_t errlen);
 
+/* The rows a followed 6-D path holds before it writes them (--lookahead). */
+#define CLI_LOOKAHEAD_ROWS 32
+
 typedef struct cli_solve_args {
     swarmik_ik_request req; /* the solver, its settings, tolerances and path rules (the rows
                                fill in the target, the start and the seed) */
@@ -83,6 +86,8 @@ typedef struct cli_solve_args {
     cli_units units;       /* --units: joint values in and out in degrees or radians */
     double dt;             /* --dt: seconds per row (0: none; a `t` column may time the rows) */
     double velocity_scale; /* --velocity-scale: the share of each velocity limit (0: not given, 1) */
+    int lookahead;         /* --lookahead N: rows a followed path holds (0: none; default
+                              CLI_LOOKAHEAD_ROWS with --follow) */
     /* solution sets */
     int solutions;         /* --solutions K: up to K answers per target (0: one, as always) */
     const char *distinct;  /* --distinct DEG, as given, in sol */

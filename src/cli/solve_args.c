@@ -25,7 +25,8 @@ enum {
     OPT_REFINE, OPT_SEED, OPT_ROBOT, OPT_BASE, OPT_TIP, OPT_TRACE,
     OPT_NO_TIMES, OPT_STRICT, OPT_PROGRESS, OPT_QUIET, OPT_HELP, OPT_VERSION,
     OPT_INIT, OPT_ROW_STARTS, OPT_FOLLOW, OPT_PREFER, OPT_MAX_STEP, OPT_DT, OPT_VSCALE,
-    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_PRINT_PREFERENCE, OPT_BUDGET
+    OPT_SOLUTIONS, OPT_DISTINCT, OPT_ALIASES, OPT_UNITS, OPT_PRINT_PREFERENCE, OPT_BUDGET,
+    OPT_LOOKAHEAD
 };
 
 /* Which solvers an option tunes: one bit per swarmik_solver_kind. */
@@ -99,6 +100,7 @@ static const solve_option solve_options[] = {
     {{"max-step", 0, 1, OPT_MAX_STEP}, 0, NULL, NULL},
     {{"dt", 0, 1, OPT_DT}, 0, NULL, NULL},
     {{"velocity-scale", 0, 1, OPT_VSCALE}, 0, NULL, NULL},
+    {{"lookahead", 0, 1, OPT_LOOKAHEAD}, 0, NULL, NULL},
     /* solution sets: checked in solution_rules */
     {{"solutions", 0, 1, OPT_SOLUTIONS}, 0, NULL, NULL},
     {{"distinct", 0, 1, OPT_DISTINCT}, 0, NULL, NULL},
@@ -205,7 +207,13 @@ void cli_help_solve(FILE *out)
             "                       retried as for --max-step, else status too_fast; the\n"
             "                       output has a column speed_ratio before status: the\n"
             "                       largest |dq| / (vmax dt) of the row\n"
-            "      --velocity-scale F  use F times each velocity limit (default 1)\n",
+            "      --velocity-scale F  use F times each velocity limit (default 1)\n"
+            "      --lookahead N    --follow of 6-D poses with a 7-joint arm (or tool axes\n"
+            "                       with a 6-joint one), hybrid, nearest, untimed, no\n"
+            "                       keep-out: hold N rows (default 32; 0: none) before\n"
+            "                       writing them, and where a row jumps choose the held\n"
+            "                       rows' answers along the self-motion for the smallest\n"
+            "                       largest step (rows come out N rows late)\n",
           out);
     fputs(
             "\n"
@@ -615,6 +623,14 @@ static int take_option(cli_solve_args *a, const cli_opts *s, int id, int *rc, ch
         }
         a->solutions = (int)count;
         return 0;
+    case OPT_LOOKAHEAD:
+        if (cli_parse_long(s->arg, 0, SWARMIK_LOOKAHEAD_ROWS, &count) != CLI_NUM_OK || count == 1) {
+            snprintf(err, errlen, "--lookahead '%.40s': expected 0 (none) or a whole number of rows "
+                     "from 2 to %d", s->arg, SWARMIK_LOOKAHEAD_ROWS);
+            return -1;
+        }
+        a->lookahead = (int)count;
+        return 0;
     case OPT_DISTINCT: a->distinct = s->arg; return 0;
     case OPT_ALIASES: a->aliases = 1; return 0;
     case OPT_HELP: *rc = CLI_PARSE_HELP; return 1;
@@ -776,6 +792,12 @@ static int path_rules(cli_solve_args *a, char *err, size_t errlen)
         r->max_step = rad;                  /* revolute joints: degrees, or radians (--units rad) */
         r->max_step_m = (swarmik_real)step; /* prismatic: metres, as --init */
     }
+    if (a->lookahead >= 0 && !a->follow) {
+        snprintf(err, errlen, "--lookahead: only --follow holds rows (give --follow)");
+        return -1;
+    }
+    if (a->lookahead < 0) /* not given: the window of a followed path (cmd_solve.c says when) */
+        a->lookahead = a->follow ? CLI_LOOKAHEAD_ROWS : 0;
     if (a->print_preference && p == SWARMIK_PREFER_NONE) {
         snprintf(err, errlen, "--print-preference: the solve prefers none (give --prefer nearest, "
                  "center or manipulability)");
@@ -811,6 +833,7 @@ int cli_solve_parse_with(int argc, char **argv, const cli_solve_extra *extra, cl
     int id, k, rc = CLI_PARSE_OK;
     memset(a, 0, sizeof *a);
     a->seed = 1;
+    a->lookahead = -1;
     swarmik_ik_request_default(&a->req, SWARMIK_SOLVER_ABC); /* --solver sets req.solver */
     if (extra != NULL && extra->defaults != NULL)
         extra->defaults(extra->ctx, &a->req);

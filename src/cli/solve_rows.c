@@ -293,3 +293,29 @@ void cli_solve_path_answer(cli_solve_path *p, const swarmik_real q[], int n)
     p->have_prev = 1;
     p->prev_t = p->row_t;
 }
+
+int cli_solve_path_timing(cli_solve_path *p, const cli_solve_columns *c, cli_table *t, FILE *msg,
+                          double velocity_scale, int hybrid, const swarmik_real vmax[], int n,
+                          const char *robot_name)
+{
+    int j;
+    p->timed = p->dt > 0 || c->t >= 0;
+    if (!p->timed && velocity_scale > 0) {
+        cli_report(msg, t->in.name, t->header_line,
+                   "--velocity-scale: the path is not timed (give --dt or a t column)");
+        return -1;
+    }
+    if (p->timed && !hybrid) {
+        cli_report(msg, t->in.name, t->header_line,
+                   "a t column times the path: that needs --solver hybrid (its retries from the start)");
+        return -1;
+    }
+    for (j = 0; j < n && p->timed; j++)
+        if (!(vmax[j] > 0)) {
+            cli_error(msg, "solve: %s: joint %d has no velocity limit (a URDF's <limit "
+                      "velocity>, a robot file's vmax column): a timed path needs one per joint",
+                      robot_name != NULL ? robot_name : "the built-in arm", j + 1);
+            return -1;
+        }
+    return 0;
+}

@@ -62,6 +62,17 @@ typedef struct cli_solve_path {
     double prev_t, row_t;                  /* the t of the last answer and of this row */
 } cli_solve_path;
 
+/*
+ * Whether the path is timed (--dt, or --follow with a t column) into
+ * p->timed and, if so, that the solver is the hybrid and every one of the
+ * n joints has a velocity limit (vmax[j] > 0): 0, or -1 after a message.
+ * velocity_scale > 0: --velocity-scale was given; robot_name for messages
+ * (NULL: the built-in arm).
+ */
+int cli_solve_path_timing(cli_solve_path *p, const cli_solve_columns *c, cli_table *t, FILE *msg,
+                          double velocity_scale, int hybrid, const swarmik_real vmax[], int n,
+                          const char *robot_name);
+
 /* The current row's start and step into req (start, dt): 0, or -1 after a message. */
 int cli_solve_row_path(cli_solve_path *p, const cli_solve_columns *c, cli_table *t,
                        const swarmik_robot *robot, cli_units u, swarmik_ik_request *req);

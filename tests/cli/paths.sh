@@ -364,5 +364,51 @@ ok_if "singular path: a row beyond --max-step $B says jump, an ok row stays with
       if (st != "ok" && st != "jump") bad("status " st)
       if ($(c["error_m"]) > tol + 0 || $(c["rot_error_rad"]) > tol + 0) bad("off target") }
     END { print msg ? msg : (NR == 101 ? "ok" : NR - 1 " rows") }' "$T/out")"
+# The default --follow holds 32 rows (--lookahead): where the nearest answer would jump, the held
+# rows' answers move along the self-motion first (the bits of these rows change with it).  Judged from the printed angles alone: every
+# answer on its pose by iiwa.awk (the URDF's chain typed in apart from the C code), within the
+# URDF's limits, and no row (the first from --init) moving a joint more than 3x the motion's
+# largest step; the follower alone (--lookahead 0) does here, so the check can fail; the same
+# bytes on a second run.
+# steps FILE: the largest joint change of the printed angles, row to row (the first from SINIT)
+steps() {
+    awk -F, -v init="$SINIT" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split(init, p, ","); next }
+        { for (j = 1; j <= 7; j++) { d = $(c["q" j]) - p[j]; d = d < 0 ? -d : d; if (d > M) M = d; p[j] = $(c["q" j]) } }
+        END { printf "%.6f", M }' "$1"
+}
+# shellcheck disable=SC2086
+run "singular path followed, the window" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" "$T/sp.csv"
+cp "$T/out" "$T/la.csv"
+awk -f "$HERE/iiwa.awk" "$T/la.csv" >"$T/la.fk"
+ok_if "singular path, the window: every row ok, on its pose by iiwa.awk, within the limits" "$(awk -F, -v pos="$POS" -v tol="$TOL" '
+    NR == FNR { if (FNR > 1) { pe[$1] = $2; re[$1] = $3 } next }
+    FNR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; split("170 120 170 120 170 120 175", lim, " "); next }
+    function bad(m) { if (!msg) msg = "row " FNR - 1 ": " m }
+    { id = $(c["id"]); if ($(c["status"]) != "ok") bad($(c["status"]))
+      if (!(pe[id] <= pos + 0) || !(re[id] <= 2 * tol)) bad("FK " pe[id] " m, " re[id])
+      for (j = 1; j <= 7; j++) { q = $(c["q" j]); if (q > lim[j] || q < -lim[j]) bad("q" j " " q) } }
+    END { print msg ? msg : (FNR == 101 ? "ok" : FNR - 1 " rows") }' "$T/la.fk" "$T/la.csv")"
+# (double only: in single precision the follower leaves for the shoulder and wrist aliases and the
+# window does not bring it back, docs/cli.md)
+if [ "$REAL" = double ]; then
+    ok_if "singular path, the window: the largest step $(steps "$T/la.csv") deg within 3x the motion's ($B)" \
+        "$(awk -v d="$(steps "$T/la.csv")" -v b="$B" 'BEGIN { print (d <= b ? "ok" : d " > " b) }')"
+fi
+# shellcheck disable=SC2086
+run "singular path followed, no window" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" --lookahead 0 "$T/sp.csv"
+ok_if "singular path, no window: a step beyond 3x ($(steps "$T/out") deg)" \
+    "$(awk -v d="$(steps "$T/out")" -v b="$B" 'BEGIN { print (d > b ? "ok" : d " <= " b) }')"
+# shellcheck disable=SC2086
+run "singular path followed, the window again" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" "$T/sp.csv"
+ok_if "singular path, the window: the same bytes twice" "$(cmp -s "$T/out" "$T/la.csv" && echo ok || echo differ)"
+for c in "--lookahead 8|--lookahead: only --follow holds rows" \
+         "--follow --lookahead 1|--lookahead '1': expected 0 (none) or a whole number of rows from 2 to" \
+         "--follow --lookahead 41|--lookahead '41': expected" \
+         "--follow --lookahead x|--lookahead 'x': expected"; do
+    args=${c%%|*} reason=${c#*|}
+    # shellcheck disable=SC2086
+    run "solve $H $args" 2 "$S" solve $H $args </dev/null
+    err_has "$reason"
+done
 
 t_end
