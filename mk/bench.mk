@@ -154,7 +154,8 @@ bench-readme: bench
 	sh mk/readme_perf.sh $(BUILD) docs/performance.md
 
 # make bench-solutions (part of make bench): solve --solutions 16 on the UR5 (against the
-# closed form), the IRB 2400 and the iiwa 14, and timed 1 kHz paths (mk/bench_solutions.sh).
+# closed form), the IRB 2400 and the iiwa 14, timed 1 kHz paths, and --solutions 8 spread on
+# the iiwa 14 (against its family enumerated apart) and the Panda (mk/bench_solutions.sh).
 .PHONY: bench-solutions
 bench: bench-solutions
 bench-solutions: $(CLI) $(WALLTIME)

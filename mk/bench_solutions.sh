@@ -16,7 +16,8 @@
 #    family enumerated apart (tests/cli/srs.awk, joint 3 on a 1-degree grid; tests/cli/spread.awk):
 #    its median and largest, the median of farthest-point sampling's on the enumeration itself,
 #    and the largest ratio to the lower bound of the optimum (at most 4 by Gonzalez's bound);
-#    the time per target against a plain solve's, as in 1.
+#    the time per target against a plain solve's, as in 1 (the plain solve over the targets
+#    20 times).
 set -eu
 S=${1:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS] [M]}
 W=${2:?usage: bench_solutions.sh SWARMIK WALLTIME [N] [SEED] [REPS] [M]}
@@ -96,8 +97,12 @@ for arm in "iiwa14 iiwa_link_ee" "panda panda_hand"; do
     # shellcheck disable=SC2086
     "$S" sample -n "$M" --pose --seed "$SEED" $R | cut -d, -f1-8 >"$T/targets.csv"
     head -2 "$T/targets.csv" >"$T/one.csv"
+    # the plain solve over the targets 20 times: a plain solve takes microseconds, start-up
+    # milliseconds
+    awk 'NR == 1 { print; next } { all = all $0 "\n" } END { for (i = 0; i < 20; i++) printf "%s", all }' \
+        "$T/targets.csv" >"$T/many.csv"
     # shellcheck disable=SC2086
-    plain=$(least "$T/plain" "$S" solve --solver hybrid $R --no-times "$T/targets.csv")
+    plain=$(least "$T/plain" "$S" solve --solver hybrid $R --no-times "$T/many.csv")
     # shellcheck disable=SC2086
     plain1=$(least "$T/plain1" "$S" solve --solver hybrid $R --no-times "$T/one.csv")
     # shellcheck disable=SC2086
@@ -116,7 +121,7 @@ for arm in "iiwa14 iiwa_link_ee" "panda panda_hand"; do
             return k % 2 ? v[(k + 1) / 2] : (v[k / 2] + v[k / 2 + 1]) / 2 }
         NR > 1 { t++; ans += $2; if (t == 1 || $3 < mp) mp = $3; c[t] = $5; f[t] = $6; if ($5 > cm) cm = $5
                  r = $7 > 0 ? $5 / $7 : 0; if (r > rm) rm = r }
-        END { pt = (p - p1) / (m - 1) * 1e6; st = (s - s1) / (m - 1) * 1e6
+        END { pt = (p - p1) / (20 * m - 1) * 1e6; st = (s - s1) / (m - 1) * 1e6
               if (fam) printf "%s,%d,%.2f,%.1f,%.1f,%.1f,%.1f,%.2f,", a, t, ans / t, mp, median(c, t), cm, median(f, t), rm
               else printf "%s,%d,%.2f,%.1f,-,-,-,-,", a, t, ans / t, mp
               printf "%.1f,%.1f,%s\n", pt, st, (pt > 0 ? sprintf("%.1fx", st / pt) : "-") }'

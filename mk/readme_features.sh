@@ -2,8 +2,9 @@
 # mk/readme_features.sh [README] [DOC] - README's table of what the solution sets, the
 # preferences and the paths measure, between <!-- features-summary --> and its end marker:
 # the figures are read from DOC's (default docs/cli.md) blocks, each a copy of a real run
-# (solutions-kdl: make bench-solutions-kdl; bench-prefer: make bench-prefer; bench-timed:
-# make bench-solutions; bench-paths: make bench-paths), so the two never disagree.
+# (solutions-kdl: make bench-solutions-kdl; solutions-spread and bench-timed: make
+# bench-solutions; bench-prefer: make bench-prefer; bench-paths: make bench-paths), so the two
+# never disagree.
 # tests/docs checks that README holds what this script writes.
 set -eu
 README=${1:-README.md}
@@ -12,7 +13,7 @@ block() { # NAME: the lines of DOC's block NAME, without its fences
     awk -v n="$1" '$0 == "<!-- " n " -->" { on = 1; next } $0 == "<!-- end " n " -->" { on = 0 }
         on && !/^```/' "$DOC"
 }
-for b in solutions-kdl bench-prefer bench-timed bench-paths; do
+for b in solutions-kdl solutions-spread bench-prefer bench-timed bench-paths; do
     [ -n "$(block "$b")" ] || { echo "readme_features.sh: $DOC has no $b block" >&2; exit 1; }
 done
 {
@@ -22,6 +23,10 @@ done
         { split($10, t, " / ")
           printf "| every branch, `--solutions 16` | %s | holds every answer KDL finds from 50 seeds on %s of %d targets; %s answers per target; median %s us, %s a single solve, KDL %s slower | `make bench-solutions-kdl` |\n",
               $1, $4, $2, $8, t[1], $12, $13 }'
+    block solutions-spread | awk -F, '/^==/ || /^arm,/ || NF < 11 { next }
+        { cover = $5 == "-" ? "" : sprintf("; covering radius median %s degrees (farthest-point sampling on the family enumerated apart: %s), at most %sx the optimum'"'"'s lower bound", $5, $7, $8)
+          printf "| answers spread over the self-motion, `--solutions 8` | %s | %s answers per target, at least %s degrees apart%s; %s a single solve | `make bench-solutions` |\n",
+              $1, $3, $4, cover, $11 }'
     block bench-prefer | awk -F, '$2 == "nearest" { ok[$1] = $4 } /^[a-z0-9]+: nearest \/ none/ {
         split($0, a, ": "); split(a[3], f, ", ")
         sub(/median dq_deg /, "", f[1]); sub(/median time /, "", f[3])

@@ -63,11 +63,16 @@
  *    to the request's tol and tol_rot, within the limits and, with a
  *    collision model, the clearance) before the next solve, at most
  *    SWARMIK_SELFMOTION_SAMPLES / 4 samples a piece; the branch flips and
- *    cold solves above seed the other pieces;
+ *    cold solves above seed the other pieces, and once the answers'
+ *    variants are tried, the variants that found a new answer already, of
+ *    every 4th sample of the family (the limits cut a family into many
+ *    short pieces, whose other branches lie on pieces of their own);
  *  - a start, an iterate or an answer within distinct of a sample is on a
- *    piece known (skipped, given up, not added as above); the table holds
- *    up to SWARMIK_MAX_SOLUTIONS pieces whatever max_solutions is (the
- *    solves stop when it is full);
+ *    piece known (skipped, given up, not added as above); an answer on no
+ *    piece known is traced whether or not the table (up to
+ *    SWARMIK_MAX_SOLUTIONS pieces, whatever max_solutions is) has room; the
+ *    solves stop when the family's samples fill it (selfmotion.h), not at
+ *    max_solutions answers;
  *  - then the first answer by the order above stays first, and the others
  *    are chosen by farthest-point sampling on the samples of every piece
  *    (swarmik_selfmotion_spread), by the distinct measure (the largest
@@ -133,6 +138,7 @@ typedef struct swarmik_solutions {
     swarmik_ik_session session;        /* the current solve */
     int redundant;                     /* 1: a family of answers, spread (more joints than rows) */
     int tracing, stop;                 /* 1: a piece being traced; 1: the solves are over */
+    int flip_from, flip_variant;       /* redundant: the next sample's variant to try */
     swarmik_selfmotion family;         /* redundant: the pieces traced from the answers */
 } swarmik_solutions;
 

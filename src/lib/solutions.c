@@ -9,6 +9,8 @@
 
 /* Whole turns tried per joint for aliases: more than any +-2 pi joint has within its limits. */
 #define ALIAS_TURNS 2
+/* Redundant arms: every this many samples of the family have their branch flips tried. */
+#define FLIP_STRIDE 4
 
 void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
 {
@@ -106,6 +108,35 @@ static int within(const swarmik_robot *robot, swarmik_real q[])
 static int distinct(const swarmik_solutions *s, const swarmik_real q[]);
 
 /*
+ * Redundant arms, once the answers' variants are tried: the variants that
+ * found a new answer already, of the family's samples (every FLIP_STRIDE-th,
+ * each variant once, the samples of pieces traced meanwhile too).  The
+ * limits cut a family into many short pieces; the other branches of a
+ * sample's arm pose lie on pieces of their own, which no answer's variant
+ * may reach.
+ */
+static int next_sample_variant(swarmik_solutions *s, swarmik_real q[])
+{
+    const int variants = 2 * s->robot->n - 2;
+    long guard;
+    for (guard = 0; guard < (long)SWARMIK_SELFMOTION_SAMPLES * variants &&
+                    s->flip_from < swarmik_selfmotion_count(&s->family); guard++) {
+        int from = s->flip_from, v = s->flip_variant;
+        if (++s->flip_variant >= variants) {
+            s->flip_variant = 0;
+            s->flip_from += FLIP_STRIDE;
+        }
+        if ((s->useful & (1UL << v)) &&
+            make_variant(s->robot, swarmik_selfmotion_sample(&s->family, from), v, q) &&
+            within(s->robot, q) && distinct(s, q)) {
+            s->variant = v;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/*
  * The next warm start: 1 and the start in q, or 0 when every answer's
  * variants were tried.  The first answer tries every variant; a later one
  * first only those that found a new answer already (a branch flip that
@@ -131,7 +162,7 @@ static int next_variant(swarmik_solutions *s, swarmik_real q[])
                     return 1;
                 }
             }
-    return 0;
+    return s->redundant && next_sample_variant(s, q);
 }
 
 /*
@@ -313,6 +344,8 @@ swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot 
     s->redundant = 0;
     s->tracing = 0;
     s->stop = 0;
+    s->flip_from = 0;
+    s->flip_variant = 0;
     st = start_solve(s);
     if (st == SWARMIK_OK)
         st = family_init(s);
@@ -427,14 +460,17 @@ static int file_answer(swarmik_solutions *s)
         }
         if (added && s->cfg.aliases)
             (void)add_aliases(s, r);
-        if (added && s->redundant)
+        if (s->redundant && !on_family(s, r->q)) { /* a new piece, in the table or not */
             s->tracing = swarmik_selfmotion_add(&s->family, r->q);
+            added |= s->tracing;
+        }
     } else if (s->fallback.n == 0 || r->f < s->fallback.f) {
         s->fallback = *r;
     }
     if (!s->warm)
         s->misses = added ? 0 : s->misses + (r->iterations > 1 ? r->iterations : 1);
-    return s->count >= room(s) || s->misses >= s->cfg.patience ||
+    return (s->redundant ? swarmik_selfmotion_count(&s->family) >= s->family.capacity
+                         : s->count >= room(s)) || s->misses >= s->cfg.patience ||
            (s->bound > 0 && s->branches >= s->bound) ||
            s->cold >= s->cfg.max_solves;
 }
