@@ -11,7 +11,9 @@
  * step is a jump against the window's others, a plan looks at the whole
  * window at once:
  *  - each row's self-motion is sampled (once a row): null-space
- *    continuation from its answer both ways (predictor: a step of at most
+ *    continuation both ways from its answer and from the LM answer nearest
+ *    the row before it (a solve that jumped has its answer far from the
+ *    part that matters) (predictor: a step of at most
  *    spacing in any joint along the null space of the task Jacobian;
  *    corrector: the target's Levenberg-Marquardt, refine.h), up to radius
  *    from the answer, a joint limit or SWARMIK_LOOKAHEAD_SAMPLES samples,
@@ -29,11 +31,11 @@
  *    (swarmik_nullspace_prefer, NEAREST), keeping a polish only when it
  *    lowers the larger of the row's two steps.
  * Every answer the plan gives is the target's own LM answer, converged to
- * cfg.refine.tol, within the joint limits.  Deterministic (no randomness);
+ * cfg.refine.tol or within cfg.tol and cfg.tol_rot, within the joint limits.  Deterministic (no randomness);
  * stack and the caller's struct only: sizeof(swarmik_lookahead) (about
- * 0.8 MiB in double with the default limits, half in float): static or
+ * 0.75 MiB in double with the default limits, 0.4 MiB in float): static or
  * pooled memory.  Bounded: a row's sampling costs at most
- * SWARMIK_LOOKAHEAD_SAMPLES * 7 refinements of cfg.refine.max_iterations
+ * SWARMIK_LOOKAHEAD_SAMPLES * 8 refinements of cfg.refine.max_iterations
  * FK passes, a plan rows * (SAMPLES + 1)^2 joint-vector distances and
  * rows * SWARMIK_LOOKAHEAD_POLISH preference calls.  Targets whose
  * self-motion is not one-dimensional (position targets, a 7-joint arm's
@@ -70,8 +72,12 @@ typedef struct swarmik_lookahead_config {
                               step of the window's earlier rows (and spacing); default 2 */
     swarmik_real gain;     /* a plan is taken when its largest step is at most 1/gain of
                               the answers'; default 1.5 */
-    swarmik_refine_config refine; /* the corrector's LM; default swarmik_refine_config_default
-                                     with 100 iterations */
+    swarmik_real tol, tol_rot;    /* an answer: position error <= tol (m) and rotation error
+                                     <= tol_rot (rad), swarmik_ik_errors; both > 0; default
+                                     SWARMIK_DEFAULT_TOL (a session's acceptance) */
+    swarmik_refine_config refine; /* the corrector's LM (its answers: converged to refine.tol,
+                                     or within tol and tol_rot); default
+                                     swarmik_refine_config_default with 100 iterations */
 } swarmik_lookahead_config;
 
 void swarmik_lookahead_config_default(swarmik_lookahead_config *cfg);

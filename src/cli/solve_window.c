@@ -18,6 +18,10 @@ void cli_window_begin(cli_window *w, const swarmik_robot *robot, int rows,
     int j;
     swarmik_lookahead_config_default(&cfg);
     cfg.rows = rows;
+    if (req->tol > 0) /* the plan's answers: within the request's tolerances */
+        cfg.tol = req->tol;
+    if (req->tol_rot > 0)
+        cfg.tol_rot = req->tol_rot;
     (void)swarmik_lookahead_init(&w->la, robot, &cfg, start); /* rows checked by the options */
     w->first = 0;
     w->has_prev = start != NULL;

@@ -26,14 +26,8 @@ void swarmik_lookahead_config_default(swarmik_lookahead_config *cfg)
     cfg->gain = SWARMIK_R(1.5);
     swarmik_refine_config_default(&cfg->refine);
     cfg->refine.max_iterations = 100;
-#ifdef SWARMIK_REAL_FLOAT
-    /* near a singular pose single precision's LM ends just above 1e-6 as often as below */
-    cfg->refine.tol = SWARMIK_R(4e-6);
-#endif
-#ifdef SWARMIK_REAL_FLOAT
-    /* near a singular pose single precision's LM ends just above 1e-6 as often as below */
-    cfg->refine.tol = SWARMIK_R(4e-6);
-#endif
+    cfg->tol = SWARMIK_DEFAULT_TOL;
+    cfg->tol_rot = SWARMIK_DEFAULT_TOL;
 }
 
 swarmik_status swarmik_lookahead_config_check(const swarmik_lookahead_config *cfg,
@@ -51,6 +45,10 @@ swarmik_status swarmik_lookahead_config_check(const swarmik_lookahead_config *cf
         return swarmik_fault(fault, "radius", "a finite number >= spacing", SWARMIK_EINVAL);
     if (!r_finite(cfg->trigger) || !(cfg->trigger >= 1))
         return swarmik_fault(fault, "trigger", "a finite number >= 1", SWARMIK_EINVAL);
+    if (!r_finite(cfg->tol) || !(cfg->tol > 0))
+        return swarmik_fault(fault, "tol", "a finite number > 0", SWARMIK_EINVAL);
+    if (!r_finite(cfg->tol_rot) || !(cfg->tol_rot > 0))
+        return swarmik_fault(fault, "tol_rot", "a finite number > 0", SWARMIK_EINVAL);
     if (!r_finite(cfg->gain) || !(cfg->gain >= 1))
         return swarmik_fault(fault, "gain", "a finite number >= 1", SWARMIK_EINVAL);
     return swarmik_refine_config_check(&cfg->refine, fault);
@@ -201,12 +199,13 @@ static int tangent(const swarmik_ik *ik, const swarmik_real q[], const swarmik_r
 /* The tangent at the row's answer: the null-space part of the joint axis it moves most. */
 static int first_tangent(const swarmik_ik *ik, const swarmik_real q[], swarmik_real t[])
 {
-    swarmik_real e[SWARMIK_MAX_JOINTS] = {0}, p[SWARMIK_MAX_JOINTS], best = 0;
+    swarmik_real e[SWARMIK_MAX_JOINTS], p[SWARMIK_MAX_JOINTS], best = 0;
     int j, k, n = ik->robot->n, found = 0;
     for (k = 0; k < n; k++) {
         swarmik_real J[SWARMIK_MAX_JOINTS][6], s = 0;
         int m = swarmik_task_jacobian(ik, q, J);
-        e[k] = 1;
+        for (j = 0; j < n; j++)
+            e[j] = j == k ? SWARMIK_R(1) : SWARMIK_R(0);
         if (swarmik_nullspace_project(n, m, (const swarmik_real(*)[6])J, e, p)) {
             for (j = 0; j < n; j++)
                 s += p[j] * p[j];
@@ -216,7 +215,6 @@ static int first_tangent(const swarmik_ik *ik, const swarmik_real q[], swarmik_r
                 found = 1;
             }
         }
-        e[k] = 0;
     }
     return found && tangent(ik, q, t, t);
 }
@@ -233,14 +231,26 @@ static swarmik_real cosine(int n, const swarmik_real a[], const swarmik_real b[]
     return aa > 0 && bb > 0 ? ab / r_sqrt(aa * bb) : SWARMIK_R(0);
 }
 
-/* The target's LM from q: 1 when it converged (q then an answer). */
+/* q is an answer: within cfg's tolerances by the reference FK. */
+static int exact(const swarmik_lookahead *la, const swarmik_ik *ik, const swarmik_real q[])
+{
+    swarmik_real pe, re;
+    swarmik_ik_errors(ik, q, &pe, &re);
+    return pe <= la->cfg.tol && re <= la->cfg.tol_rot;
+}
+
+/*
+ * The target's LM from q: 1 when it ends on an answer.  (Near a singular
+ * pose single precision's LM stalls above refine.tol, often within the
+ * tolerances still.)
+ */
 static int converge(swarmik_lookahead *la, const swarmik_ik *ik, swarmik_real q[])
 {
     swarmik_refine_result out;
     if (swarmik_refine_pose(ik, q, &la->cfg.refine, &out) != SWARMIK_OK)
         return 0;
     la->evaluations += out.evaluations;
-    return out.converged;
+    return out.converged || exact(la, ik, q);
 }
 
 /*
@@ -253,8 +263,10 @@ static int continue_step(swarmik_lookahead *la, const swarmik_ik *ik, const swar
 {
     swarmik_real h = la->cfg.spacing, tn[SWARMIK_MAX_JOINTS];
     int j, tries, n = ik->robot->n;
-    for (tries = 0; tries <= LA_HALVINGS; tries++, h /= 2) {
+    for (tries = 0; tries <= LA_HALVINGS; tries++) {
         swarmik_real d;
+        if (tries > 0)
+            h /= 2;
         for (j = 0; j < n; j++)
             qn[j] = q[j] + h * t[j];
         if (!converge(la, ik, qn))
@@ -461,7 +473,8 @@ static void polish_row(swarmik_lookahead *la, int i)
                                  &out) != SWARMIK_OK)
         return;
     la->evaluations += out.evaluations;
-    if (out.converged && local_worst(n, prev, q, next) < local_worst(n, prev, row->q, next))
+    if ((out.converged || exact(la, &row->ik, q)) &&
+        local_worst(n, prev, q, next) < local_worst(n, prev, row->q, next))
         copy_q(n, row->q, q);
 }
 

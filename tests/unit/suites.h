@@ -25,6 +25,7 @@ Suite *orient_suite(void);
 Suite *collision_suite(void);
 Suite *nullspace_suite(void);
 Suite *keepout_suite(void);
+Suite *lookahead_suite(void);
 
 /* Comparison slack for the build's precision: tight in double, loose in float. */
 #ifdef SWARMIK_REAL_FLOAT

@@ -41,6 +41,7 @@ int main(void)
     srunner_add_suite(sr, collision_suite());
     srunner_add_suite(sr, nullspace_suite());
     srunner_add_suite(sr, keepout_suite());
+    srunner_add_suite(sr, lookahead_suite());
     printf("swarmik unit tests, %s precision\n", SWARMIK_REAL_NAME);
     srunner_run_all(sr, CK_NORMAL);
     failed = srunner_ntests_failed(sr);
