@@ -48,6 +48,8 @@
 #define swarmik_abc_result SWARMIK_ABI(swarmik_abc_result)
 #define swarmik_abc_run SWARMIK_ABI(swarmik_abc_run)
 #define swarmik_abc_step SWARMIK_ABI(swarmik_abc_step)
+#define swarmik_branch_class SWARMIK_ABI(swarmik_branch_class)
+#define swarmik_branch_map SWARMIK_ABI(swarmik_branch_map)
 #define swarmik_ackley SWARMIK_ABI(swarmik_ackley)
 #define swarmik_axis_error SWARMIK_ABI(swarmik_axis_error)
 #define swarmik_cos_sin SWARMIK_ABI(swarmik_cos_sin)

@@ -19,7 +19,23 @@
  * The rules:
  *  - solve 1 is the request itself (its seed, start and preference: the
  *    answer a single solve gives); the later ones have no preference, no
- *    max_step and no dt.  Each answer found is a start for more: the
+ *    max_step and no dt;
+ *  - a pose target of an arm whose branches follow from the chain's
+ *    geometry (six revolute joints, axes 2 and 3 parallel, axis 5 square
+ *    to axes 4 and 6 and meeting both, and axes 4, 5 and 6 through one
+ *    point or axes 2, 3 and 4 parallel: the spherical-wrist industrial arms
+ *    and the UR family; read from the robot model): the first answer found
+ *    gives every branch of the pose, each made exactly from it (the
+ *    shoulder, the elbow and the wrist either way: at most 8, each unique
+ *    modulo whole turns; a few FK passes each, no solve), taken into the
+ *    limits by whole turns (with a start: the turns nearest it) and judged
+ *    as a solve's answer is (iterations 0).  When every branch is in the
+ *    table or shown absent (out of reach, beyond the limits, in collision)
+ *    the set is complete and the solves stop; a branch the pose makes
+ *    singular (the point where axes 5 and 6 meet on axis 1, the arm
+ *    straight, axes 4 and 6 parallel) or one that misses the tolerances
+ *    leaves the search below to go on;
+ *  - otherwise each answer found is a start for more: the
  *    refinement alone (hybrid.max_attempts 1) from its branch flips, the
  *    variants: for each k, joints k, k + 1, k + 2 (revolute) flipped as a
  *    spherical wrist's other branch is (q_k + pi, -q_k+1, q_k+2 + pi), then
@@ -47,6 +63,8 @@
  *    solves' answers for six revolute joints of which three in a row have
  *    parallel axes or axes through one point (Pieper's arms; a general 6R
  *    arm, up to 16, has no such stop);
+ *  - every answer's start and step are the request's (the start as solve
+ *    1 used it: within the limits), whichever solve found it;
  *  - order: best first by the request's preference: nearest to the start
  *    first (the largest joint change, as result.step) when the request has
  *    a start and prefers NEAREST, the nearest the middle of the limits first
@@ -107,6 +125,9 @@ typedef struct swarmik_solutions {
     unsigned long useful;              /* the variants that found a new answer (bits) */
     int variant, warm;                 /* the current warm start's variant; 1: warm */
     int branches, bound;               /* answers found by solves; the most a pose has (0: ?) */
+    int exact, mapped;                 /* 1: the arm's branches are made exactly; 1: made */
+    int has_start;                     /* the request's start as its solve used it: */
+    swarmik_real start[SWARMIK_MAX_JOINTS]; /* every answer's step is from it */
     int phase;                         /* 0 not initialised, 1 running, 2 finished */
     swarmik_ik_session session;        /* the current solve */
 } swarmik_solutions;

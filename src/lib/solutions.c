@@ -5,6 +5,7 @@
 #include "swarmik/kinematics.h"
 #include "rmath.h"
 #include "solver_internal.h"
+#include "branches.h"
 
 /* Whole turns tried per joint for aliases: more than any +-2 pi joint has within its limits. */
 #define ALIAS_TURNS 2
@@ -16,7 +17,9 @@ void swarmik_solutions_config_default(swarmik_solutions_config *cfg)
     cfg->distinct_m = SWARMIK_R(SWARMIK_SOLUTIONS_DISTINCT_M);
     cfg->aliases = 0;
     /* Measured with make bench-solutions-kdl (1000 random poses of the UR5 and the
-     * IRB 2400, every distinct answer of KDL's LMA from 50 seeds): once the variants of
+     * IRB 2400, every distinct answer of KDL's LMA from 50 seeds) when those arms' sets
+     * came from the flips and cold solves alone (their poses' branches are now made
+     * exactly, branches.h; the patience serves the other arms): once the variants of
      * every answer were tried, 12 cold attempts in a row without a new answer leave 6
      * and 0 targets short of KDL's set (8: 10 and 1, at 0.85x the cost on the IRB 2400,
      * whose limits leave 2 or 4 branches; 16: 3 and 0, at 1.18x); at most 64 solves. */
@@ -265,6 +268,9 @@ swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot 
     s->useful = 0;
     s->branches = 0;
     s->bound = branch_bound(robot);
+    /* a pose alone has isolated branches (a position or an axis has a family of answers) */
+    s->exact = req->mode == SWARMIK_IK_POSE && swarmik_branch_class(robot);
+    s->mapped = 0;
     s->variant = 0;
     s->warm = 0;
     st = start_solve(s);
@@ -354,23 +360,140 @@ static int add_aliases(swarmik_solutions *s, const swarmik_ik_result *r)
     return added;
 }
 
+/* r's move as from the request's start (a later solve's own start is a branch flip's). */
+static void restart(const swarmik_solutions *s, swarmik_ik_result *r)
+{
+    int j;
+    r->has_start = s->has_start;
+    for (j = 0; j < r->n; j++)
+        r->start[j] = s->has_start ? s->start[j] : 0;
+    r->step = s->has_start ? swarmik_max_change(r->q, r->start, r->n) : 0;
+}
+
+/* The clock hook's time (s), or -1 without one. */
+static double clock_s(const swarmik_solutions *s)
+{
+    return s->req.hooks.clock != NULL ? s->req.hooks.clock(s->req.hooks.clock_ctx) : -1;
+}
+
+/*
+ * q judged as a session judges an answer (session.h: both errors against the
+ * tolerances, the clearance with a collision model), into r; evaluations the
+ * FK passes that made q.  The later solves' rules: no jump, no speed bound.
+ */
+static void judge(swarmik_solutions *s, const swarmik_real q[], long evaluations, double t0,
+                  swarmik_ik_result *r)
+{
+    const swarmik_ik_session *ss = &s->session;
+    int j;
+    r->n = s->robot->n;
+    for (j = 0; j < r->n; j++)
+        r->q[j] = q[j];
+    r->f = swarmik_problem_eval(&ss->problem, q);
+    r->verdict = swarmik_ik_assess(&ss->ik, q, r->f, s->req.tol, s->req.tol_rot, &r->error,
+                                   &r->rot_error);
+    r->clearance_m = s->req.collision != NULL
+                         ? swarmik_collision_clearance(s->req.collision, s->robot, q, NULL)
+                         : SWARMIK_CLEARANCE_NONE;
+    if (r->verdict == SWARMIK_IK_OK && r->clearance_m < s->req.clearance)
+        r->verdict = SWARMIK_IK_COLLISION;
+    r->speed_ratio = 0;
+    restart(s, r);
+    r->iterations = 0;
+    r->best_iteration = 0;
+    r->evaluations = evaluations + 1;
+    r->compute_time_s = t0 < 0 ? -1 : clock_s(s) - t0;
+    r->solution_time_s = r->compute_time_s;
+    r->stop = r->verdict == SWARMIK_IK_OK ? SWARMIK_STOP_TOLERANCE : SWARMIK_STOP_ITERATIONS;
+}
+
+/*
+ * With a start, each revolute joint of q (within the limits) moved by the
+ * whole turns that bring it nearest the start and keep it within them:
+ * the alias a path would take.
+ */
+static void toward_start(const swarmik_solutions *s, swarmik_real q[])
+{
+    const swarmik_real turn = 2 * R_PI;
+    int j, k;
+    for (j = 0; j < s->robot->n && s->has_start; j++) {
+        swarmik_real d = (s->start[j] - q[j]) / turn, best = q[j];
+        long m = (long)(d < 0 ? d - SWARMIK_R(0.5) : d + SWARMIK_R(0.5));
+        if (!revolute(s->robot, j))
+            continue;
+        for (k = -1; k <= 1; k++) {
+            swarmik_real v = q[j] + turn * (swarmik_real)(m + k);
+            if (v >= s->robot->joint[j].qmin && v <= s->robot->joint[j].qmax &&
+                r_fabs(v - s->start[j]) < r_fabs(best - s->start[j]))
+                best = v;
+        }
+        q[j] = best;
+    }
+}
+
+/*
+ * Every branch of the pose from answer r (branches.h: the arm's class has
+ * at most SWARMIK_BRANCHES, each unique): each made exactly, taken into the
+ * limits (whole turns) and judged; one within the tolerances joins the
+ * table.  1 when that settles the set: every branch is in the table or
+ * shown absent (out of reach, beyond the limits, or within the tolerances
+ * but too near an obstacle); 0 when a branch was singular or missed the
+ * tolerances (the flips and cold solves go on from the table).
+ */
+static int map_branches(swarmik_solutions *s, const swarmik_ik_result *r)
+{
+    swarmik_real q[SWARMIK_MAX_JOINTS];
+    swarmik_ik_result a;
+    int b, settled = 1;
+    s->mapped = 1;
+    for (b = 0; b < SWARMIK_BRANCHES && s->count < s->cfg.max_solutions; b++) {
+        long passes = 0;
+        double t0 = clock_s(s);
+        int st = swarmik_branch_map(s->robot, r->q, b, q, &passes);
+        if (st < 0)
+            settled = 0;
+        if (st <= 0 || !within(s->robot, q) || !distinct(s, q))
+            continue;
+        toward_start(s, q);
+        judge(s, q, passes, t0, &a);
+        if (a.verdict == SWARMIK_IK_OK) {
+            int added = add(s, &a);
+            s->branches += added;
+            if (added && s->cfg.aliases)
+                (void)add_aliases(s, &a);
+        } else if (a.verdict != SWARMIK_IK_COLLISION) {
+            settled = 0;
+        }
+    }
+    return settled;
+}
+
 /* The finished solve's answer: filed, and whether to stop. */
 static int file_answer(swarmik_solutions *s)
 {
     const swarmik_ik_result *r = swarmik_ik_session_result(&s->session);
-    int added = 0;
+    int added = 0, j;
     s->solves++;
     if (r == NULL)
         return 1;
+    if (s->solves == 1) { /* the request's start as the session used it: every answer's */
+        s->has_start = r->has_start;
+        for (j = 0; j < r->n; j++)
+            s->start[j] = r->start[j];
+    }
     if (r->verdict == SWARMIK_IK_OK) {
-        added = add(s, r);
+        swarmik_ik_result a = *r;
+        restart(s, &a);
+        added = add(s, &a);
         s->branches += added;
         if (added && s->warm) {
             s->useful |= 1UL << s->variant;
             s->tried[s->count - 1] |= 1UL << s->variant;
         }
         if (added && s->cfg.aliases)
-            (void)add_aliases(s, r);
+            (void)add_aliases(s, &a);
+        if (added && s->exact && !s->mapped && map_branches(s, &a))
+            return 1; /* every branch is in the table: the set is complete */
     } else if (s->fallback.n == 0 || r->f < s->fallback.f) {
         s->fallback = *r;
     }

@@ -6,7 +6,9 @@
 # the URDF's base_link is that base turned by 180 degrees about z).  Every answer must be one of
 # the closed form's (within 1e-3 degrees, modulo 360), every closed-form answer must have a
 # printed answer within --distinct of it (two closed-form answers nearer than that are one
-# answer by the rule), and printed answers of one target must be --distinct apart.
+# answer by the rule), and printed answers of one target must be --distinct apart.  The
+# IRB 2400 (data/robots/irb2400.urdf) likewise against a spherical-wrist arm's closed form
+# (tests/cli/irbik.awk, within its limits): every closed-form answer found.
 set -u
 S=${1:?usage: solutions.sh SWARMIK [double|float]}
 REAL=${2:-double}
@@ -98,6 +100,27 @@ current="ur5: every answer one of the closed form's, 10 degrees apart"
 case $r in ok*) pass ;; *) fail "$r" ;; esac
 # every closed-form answer found on nearly every target: at most 2 % missing
 check "ur5: the closed form's answers found" "$(echo "$r" | awk '$1 == "ok" && $2 == 30 && $3 > 150 && $4 <= $3 * 0.02 { print "ok"; next } { print }')"
+# ---- the IRB 2400 (a spherical wrist, limits that leave 2 or 4 branches) against its closed
+# form (tests/cli/irbik.awk, within the limits): every answer one of its, every one of its found
+IRB="-r $ROOT/data/robots/irb2400.urdf --tip tool0"
+# shellcheck disable=SC2086 # IRB is a word list on purpose
+"$S" sample -n 30 --pose --seed 12 $IRB >"$T/irbt.csv" || fail "sample"
+awk -v tol="$CF" -f "$HERE/irbik.awk" "$T/irbt.csv" >"$T/irbclosed.csv"
+# shellcheck disable=SC2086
+run "irb2400 --solutions 16" 0 "$S" solve $H $IRB --no-times --solutions 16 "$T/irbt.csv"
+r=$(compare "$T/irbclosed.csv" "$T/out" 10 1)
+current="irb2400: every answer one of the closed form's, 10 degrees apart"
+case $r in ok*) pass ;; *) fail "$r" ;; esac
+check "irb2400: every closed-form answer found" "$(echo "$r" | awk '$1 == "ok" && $2 == 30 && $3 >= 60 && $4 == 0 { print "ok"; next } { print }')"
+# every row's dq_deg is its change from the row's start (--init), whichever branch it is
+IINIT=$(sed -n 2p "$T/irbt.csv" | cut -d, -f9-)
+# shellcheck disable=SC2086
+run "irb2400 --init" 0 "$S" solve $H $IRB --no-times --solutions 16 --init "$IINIT" "$T/irbt.csv"
+check "dq_deg: the change from --init" "$(awk -F, -v init="$IINIT" 'BEGIN { split(init, q0, ",") }
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { m = 0; for (k = 1; k <= 6; k++) { d = $(c["q" k]) - q0[k]; d = d < 0 ? -d : d; if (d > m) m = d }
+      d = m - $(c["dq_deg"]); if (d > 1e-3 || d < -1e-3) msg = "row " NR ": dq_deg " $(c["dq_deg"]) ", change " m }
+    END { print msg ? msg : (NR > 60 ? "ok" : NR " rows") }' "$T/out")"
 # --solutions 1: the single solve's answer
 # shellcheck disable=SC2086
 "$S" solve $H $UR --no-times --solutions 1 "$T/targets.csv" | cut -d, -f1,3- >"$T/one" 2>"$T/err"
