@@ -44,7 +44,11 @@ for c in "--init 1,2,3|--init: 3 values for a robot of 7 joints" \
          "--prefer nearest|--prefer nearest needs a start" \
          "--follow --prefer sideways|--prefer 'sideways': expected nearest, center, manipulability or none" \
          "--max-step 2|--max-step needs a start" \
-         "--follow --row-starts|--row-starts and --follow both choose"; do
+         "--follow --row-starts|--row-starts and --follow both choose" \
+         "--lookahead 8|--lookahead: only --follow holds rows" \
+         "--follow --lookahead 1|--lookahead '1': expected 0 (none) or a whole number of rows from 2 to" \
+         "--follow --lookahead 41|--lookahead '41': expected" \
+         "--follow --lookahead x|--lookahead 'x': expected"; do
     args=${c%%|*} reason=${c#*|}
     # shellcheck disable=SC2086
     run "solve $H $args" 2 "$S" solve $H $args </dev/null
@@ -401,14 +405,5 @@ ok_if "singular path, no window: a step beyond 3x ($(steps "$T/out") deg)" \
 # shellcheck disable=SC2086
 run "singular path followed, the window again" 0 "$S" solve $H $IIWA --no-times --follow --init "$SINIT" "$T/sp.csv"
 ok_if "singular path, the window: the same bytes twice" "$(cmp -s "$T/out" "$T/la.csv" && echo ok || echo differ)"
-for c in "--lookahead 8|--lookahead: only --follow holds rows" \
-         "--follow --lookahead 1|--lookahead '1': expected 0 (none) or a whole number of rows from 2 to" \
-         "--follow --lookahead 41|--lookahead '41': expected" \
-         "--follow --lookahead x|--lookahead 'x': expected"; do
-    args=${c%%|*} reason=${c#*|}
-    # shellcheck disable=SC2086
-    run "solve $H $args" 2 "$S" solve $H $args </dev/null
-    err_has "$reason"
-done
 
 t_end
