@@ -215,6 +215,124 @@ START_TEST(test_redundant_spread)
 }
 END_TEST
 
+/* The PUMA 560 (standard DH, Corke's table): a shoulder offset, an elbow offset and a
+ * spherical wrist; every joint +-pi. */
+static const double puma_dh[6][3] = { /* a, alpha, d */
+    {0, PI_ / 2, 0}, {0.4318, 0, 0}, {0.0203, -PI_ / 2, 0.15005},
+    {0, PI_ / 2, 0.4318}, {0, -PI_ / 2, 0}, {0, 0, 0}};
+
+static void puma(swarmik_robot *robot)
+{
+    swarmik_robot_def def;
+    int j;
+    memset(&def, 0, sizeof def);
+    def.n = 6;
+    for (j = 0; j < 6; j++) {
+        def.joint[j].dh.a = (swarmik_real)puma_dh[j][0];
+        def.joint[j].dh.alpha = (swarmik_real)puma_dh[j][1];
+        def.joint[j].dh.d = (swarmik_real)puma_dh[j][2];
+        def.joint[j].dh.qmin = (swarmik_real)-PI_;
+        def.joint[j].dh.qmax = (swarmik_real)PI_;
+    }
+    ck_assert_int_eq(swarmik_robot_build(robot, &def), SWARMIK_OK);
+}
+
+/* The flange pose of q by the DH product, written here (row-major 3 x 4). */
+static void puma_fk(const swarmik_real q[6], double T[12])
+{
+    double N[12];
+    int i, r, c;
+    for (i = 0; i < 12; i++)
+        T[i] = (i % 5) == 0;
+    for (i = 0; i < 6; i++) {
+        double ct = cos((double)q[i]), st = sin((double)q[i]);
+        double ca = cos(puma_dh[i][1]), sa = sin(puma_dh[i][1]), a = puma_dh[i][0];
+        const double M[12] = {ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st,
+                        0, sa, ca, puma_dh[i][2]};
+        for (r = 0; r < 3; r++)
+            for (c = 0; c < 4; c++)
+                N[4 * r + c] = T[4 * r] * M[c] + T[4 * r + 1] * M[4 + c] + T[4 * r + 2] * M[8 + c] +
+                               (c == 3 ? T[4 * r + 3] : 0);
+        memcpy(T, N, sizeof N);
+    }
+}
+
+/* The largest joint difference of a and b, modulo a turn (rad). */
+static double turn_distance(const swarmik_real a[6], const swarmik_real b[6])
+{
+    double far = 0;
+    int j;
+    for (j = 0; j < 6; j++) {
+        double d = fmod(fabs((double)a[j] - (double)b[j]), 2 * PI_);
+        d = d > PI_ ? 2 * PI_ - d : d;
+        far = d > far ? d : far;
+    }
+    return far;
+}
+
+/*
+ * A pose arm of the class the branches are made for (solutions.h), through the DH model: on 12
+ * poses (the FK of random joint vectors) each answer's pose by the DH product written here is
+ * the target's, the generating angles are among the answers, and every distinct answer that 48
+ * single solves from derived seeds find is in the set; most poses of this arm have all 8, and
+ * all but the first are made from the branches (no solve: iterations 0).
+ */
+START_TEST(test_pose_branches)
+{
+    swarmik_robot robot;
+    swarmik_rng rng;
+    int t, eight = 0, made = 0;
+    puma(&robot);
+    swarmik_rng_seed(&rng, 7, 3);
+    for (t = 0; t < 12; t++) {
+        static swarmik_ik_session single;
+        swarmik_ik_request req;
+        swarmik_solutions_config cfg;
+        swarmik_real q[6], P[16];
+        double T[12], target[12];
+        int j, k, n, seed, hit;
+        for (j = 0; j < 6; j++)
+            q[j] = swarmik_rng_range(&rng, (swarmik_real)-PI_, (swarmik_real)PI_);
+        puma_fk(q, target);
+        swarmik_fk_pose(&robot, q, P);
+        swarmik_ik_request_default(&req, SWARMIK_SOLVER_HYBRID);
+        req.mode = SWARMIK_IK_POSE;
+        req.position[0] = P[3], req.position[1] = P[7], req.position[2] = P[11];
+        swarmik_transform_quat(P, req.orientation);
+        swarmik_solutions_config_default(&cfg);
+        ck_assert_int_eq(swarmik_solutions_init(&set, &robot, &req, &cfg), SWARMIK_OK);
+        ck_assert_int_eq(swarmik_solutions_run(&set), SWARMIK_DONE);
+        n = swarmik_solutions_count(&set);
+        ck_assert_int_le(n, 8);
+        eight += n == 8;
+        for (k = 0, hit = 0; k < n; k++) {
+            const swarmik_ik_result *r = swarmik_solutions_get(&set, k);
+            ck_assert_int_eq(r->verdict, SWARMIK_IK_OK);
+            puma_fk(r->q, T);
+            for (j = 0; j < 12; j++)
+                ck_assert_double_le(fabs(T[j] - target[j]), (double)req.tol * 10);
+            hit |= turn_distance(r->q, q) < 1e-3;
+            made += r->iterations == 0;
+        }
+        ck_assert_msg(hit, "pose %d: the generating angles are not among the %d answers", t, n);
+        for (seed = 1; seed <= 48; seed++) {
+            const swarmik_ik_result *o;
+            req.seed = (uint64_t)seed;
+            ck_assert_int_eq(swarmik_ik_session_init(&single, &robot, &req), SWARMIK_OK);
+            ck_assert_int_eq(swarmik_ik_session_run(&single), SWARMIK_DONE);
+            o = swarmik_ik_session_result(&single);
+            if (o->verdict != SWARMIK_IK_OK)
+                continue;
+            for (k = 0, hit = 0; k < n; k++)
+                hit |= turn_distance(o->q, swarmik_solutions_get(&set, k)->q) < (double)cfg.distinct;
+            ck_assert_msg(hit, "pose %d: seed %d's answer is not in the set of %d", t, seed, n);
+        }
+    }
+    ck_assert_int_ge(eight, 6);
+    ck_assert_int_ge(made, 7 * eight); /* on a pose with 8, every answer but the solve's is made */
+}
+END_TEST
+
 Suite *solutions_suite(void)
 {
     Suite *s = suite_create("solutions");
@@ -224,6 +342,7 @@ Suite *solutions_suite(void)
     tcase_add_test(tc, test_unreachable_keeps_the_best);
     tcase_add_test(tc, test_config_checks);
     tcase_add_test(tc, test_redundant_spread);
+    tcase_add_test(tc, test_pose_branches);
     suite_add_tcase(s, tc);
     return s;
 }
