@@ -117,9 +117,9 @@ static void pass(const swarmik_robot *robot, const swarmik_real q[], frame *f, l
 
 /*
  * The shoulder's other side: joint 1 turned so that axis 2's component
- * along the point x (where axes 5 and 6 meet, fixed by the pose) is kept,
- * the reflection of axis 2 (square to axis 1) across x's direction.  0
- * when x lies on axis 1 (every angle serves: singular).
+ * along the point x (where axes 5 and 6 meet, fixed by the pose) is kept:
+ * axis 2's part square to axis 1 reflected across x's (seen from axis 1).
+ * 0 when x lies on axis 1 (every angle serves: singular).
  */
 static int shoulder(const frame *f, const swarmik_real x[3], swarmik_real q[])
 {
@@ -177,7 +177,7 @@ static int elbow(const frame *f, const swarmik_real y[3], const swarmik_real tar
     return 1;
 }
 
-/* The angle of rotation rot (row-major 3 x 4 rotation part) about unit axis a. */
+/* The angle of the rotation m (3 x 3, row-major) about unit axis a, its axis. */
 static swarmik_real angle_about(const swarmik_real m[9], const swarmik_real a[3])
 {
     swarmik_real v[3];
