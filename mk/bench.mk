@@ -25,6 +25,11 @@ DEPFILES += $(BUILD)/obj/tools/bench.d
 $(BENCH): $(BUILD)/obj/tools/bench.o $(LIB)
 	$(Q)$(LINK) -o $@ $^ $(LINK_LIBS)
 
+# The sampled targets and their files, shared by keepout_bench and solutions_bench
+# (src/tools/bench_targets.c).
+BENCH_TARGETS_OBJ := $(BUILD)/obj/tools/bench_targets.o
+DEPFILES += $(BUILD)/obj/tools/bench_targets.d
+
 # mk/bench_cli.sh's timer of whole processes (src/tools/walltime.c)
 WALLTIME := $(BUILD)/walltime
 DEPFILES += $(BUILD)/obj/tools/walltime.d

@@ -21,7 +21,7 @@ $(BUILD)/obj/keepout/keepout_bench.o: src/tools/keepout_bench.c $(BUILD)/obj/kee
 	@mkdir -p $(@D)
 	$(Q)$(COMPILE) $(CLI_INC) $(CLI_CPPFLAGS) -c $< -o $@
 
-$(KEEPOUT_BENCH): $(BUILD)/obj/keepout/keepout_bench.o $(CLI_PARTS) $(LIB)
+$(KEEPOUT_BENCH): $(BUILD)/obj/keepout/keepout_bench.o $(BENCH_TARGETS_OBJ) $(CLI_PARTS) $(LIB)
 	$(Q)$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 $(KDL_KEEPOUT): src/tools/kdl_keepout.cpp src/tools/kdl_stats.hpp

@@ -17,7 +17,7 @@ $(BUILD)/obj/solbench/solutions_bench.o: src/tools/solutions_bench.c $(BUILD)/ob
 	@mkdir -p $(@D)
 	$(Q)$(COMPILE) $(CLI_INC) $(CLI_CPPFLAGS) -c $< -o $@
 
-$(SOLUTIONS_BENCH): $(BUILD)/obj/solbench/solutions_bench.o $(CLI_PARTS) $(LIB)
+$(SOLUTIONS_BENCH): $(BUILD)/obj/solbench/solutions_bench.o $(BENCH_TARGETS_OBJ) $(CLI_PARTS) $(LIB)
 	$(Q)$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
 .PHONY: bench-solutions-kdl

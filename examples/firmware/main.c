@@ -206,6 +206,29 @@ static double error_double(const swarmik_real q[], const swarmik_real target_q[]
 }
 #endif
 
+/* " <= BOUND ok" when ok, else " > BOUND FAIL" (within, beyond: the comparison's words). */
+static void put_verdict(int ok, const char *within, const char *beyond, double bound)
+{
+    fw_puts(ok ? within : beyond);
+    fw_put_sci((float)bound, 1);
+    fw_puts(ok ? " ok\n" : " FAIL\n");
+}
+
+/* The hybrid's answer to the target of what: its attempts and evaluations, the
+ * angles and the meter. */
+static void put_hybrid(const char *what, const swarmik_ik_result *r, const struct meter *m)
+{
+    fw_puts("hybrid, ");
+    fw_puts(what);
+    fw_puts(": ");
+    fw_put_long(r->iterations);
+    fw_puts(" attempts, ");
+    fw_put_long(r->evaluations);
+    fw_puts(" evaluations\n");
+    put_vector("  q (deg):", r->q, robot.n, 1);
+    put_meter(m);
+}
+
 /* Print one solver's answer; 1 when its double-checked error is within bound. */
 static int report(const char *name, const swarmik_ik_result *r, const struct meter *m,
                   const swarmik_real target[3], const swarmik_real target_q[], double bound)
@@ -236,9 +259,7 @@ static int report(const char *name, const swarmik_ik_result *r, const struct met
 #else
     fw_puts(" (double FK)");
 #endif
-    fw_puts(err <= bound ? " <= " : " > ");
-    fw_put_sci((float)bound, 1);
-    fw_puts(err <= bound ? " ok\n" : " FAIL\n");
+    put_verdict(err <= bound, " <= ", " > ", bound);
     return err <= bound;
 }
 
@@ -311,20 +332,12 @@ static int solve_pose(const swarmik_real q[])
         return 0;
     }
     ok = r->verdict == SWARMIK_IK_OK && swarmik_robot_within_limits(&robot, r->q);
-    fw_puts("hybrid, 6-D: ");
-    fw_put_long(r->iterations);
-    fw_puts(" attempts, ");
-    fw_put_long(r->evaluations);
-    fw_puts(" evaluations\n");
-    put_vector("  q (deg):", r->q, robot.n, 1);
-    put_meter(&m);
+    put_hybrid("6-D", r, &m);
     fw_puts("  error_m: ");
     fw_put_sci(r->error, 3);
     fw_puts(", rot_error_rad: ");
     fw_put_sci(r->rot_error, 3);
-    fw_puts(ok ? " <= " : " > ");
-    fw_put_sci((float)POSE_TOL, 1);
-    fw_puts(ok ? " ok\n" : " FAIL\n");
+    put_verdict(ok, " <= ", " > ", POSE_TOL);
     return ok;
 }
 
@@ -386,22 +399,14 @@ static int solve_keepout(const swarmik_real target[3])
         return 0;
     ok = r->verdict == SWARMIK_IK_OK && r->clearance_m >= req.clearance &&
          swarmik_robot_within_limits(&robot, r->q);
-    fw_puts("hybrid, keep-out: ");
-    fw_put_long(r->iterations);
-    fw_puts(" attempts, ");
-    fw_put_long(r->evaluations);
-    fw_puts(" evaluations\n");
-    put_vector("  q (deg):", r->q, robot.n, 1);
-    put_meter(&m);
+    put_hybrid("keep-out", r, &m);
     fw_puts("  " METER_UNIT " of the whole keep-out solve (init and steps): ");
     fw_put_long((long)(m.init + m.sum) * METER_UNITS_PER_TICK);
     fw_puts("\n  error_m: ");
     fw_put_sci(r->error, 3);
     fw_puts(", clearance_m: ");
     fw_put_sci(r->clearance_m, 3);
-    fw_puts(ok ? " >= " : " < ");
-    fw_put_sci((float)KEEPOUT_CLEARANCE, 1);
-    fw_puts(ok ? " ok\n" : " FAIL\n");
+    put_verdict(ok, " >= ", " < ", KEEPOUT_CLEARANCE);
     return ok;
 }
 

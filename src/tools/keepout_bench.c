@@ -27,49 +27,27 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include "swarmik.h"
 #include "robotfile.h"
 #include "collfile.h"
+#include "bench_targets.h"
 
 #define MAX_TARGETS 20000
 #define SAMPLE_TRIES 1000 /* joint samples per kept target, at most */
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-typedef struct target {
-    swarmik_real q[SWARMIK_MAX_JOINTS];
-    swarmik_real p[3], quat[4];
-} target;
-
 /* Targets: FK of joint samples whose clearance is at least the clearance. */
 static int sample_targets(const swarmik_robot *robot, const swarmik_collision *c, swarmik_real clearance,
-                          uint64_t seed, int count, target t[])
+                          uint64_t seed, int count, bench_target t[])
 {
     swarmik_rng rng;
     long tries;
-    int n = 0, j;
-    swarmik_rng_seed(&rng, seed, 0x5851f42d4c957f2dULL);
+    int n = 0;
+    bench_rng_seed(&rng, seed);
     for (tries = 0; n < count && tries < (long)count * SAMPLE_TRIES; tries++) {
-        swarmik_real P[16];
-        for (j = 0; j < robot->n; j++)
-            t[n].q[j] = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
+        bench_draw(&rng, robot, &t[n]);
         if (swarmik_collision_clearance(c, robot, t[n].q, NULL) < clearance)
             continue;
-        swarmik_fk_pose(robot, t[n].q, P);
-        t[n].p[0] = P[3], t[n].p[1] = P[7], t[n].p[2] = P[11];
-        swarmik_transform_quat(P, t[n].quat);
+        bench_pose(robot, &t[n]);
         n++;
     }
     return n;
@@ -139,7 +117,7 @@ static void parse(int argc, char **argv, options *o)
 static swarmik_ik_session session;
 
 /* One solve of target t: its time (s), the result in *out. */
-static double solve(const swarmik_robot *robot, const options *o, const target *t,
+static double solve(const swarmik_robot *robot, const options *o, const bench_target *t,
                     const swarmik_collision *c, swarmik_ik_result *out)
 {
     swarmik_ik_request req;
@@ -155,13 +133,13 @@ static double solve(const swarmik_robot *robot, const options *o, const target *
     req.refine = o->refine;
     req.collision = c;
     req.clearance = (swarmik_real)o->clearance;
-    t0 = now_s();
+    t0 = bench_now_s();
     if (swarmik_ik_session_init(&session, robot, &req) != SWARMIK_OK ||
         swarmik_ik_session_run(&session) != SWARMIK_DONE) {
         fprintf(stderr, "keepout_bench: the session failed\n");
         exit(70);
     }
-    t0 = now_s() - t0;
+    t0 = bench_now_s() - t0;
     *out = *swarmik_ik_session_result(&session);
     return t0;
 }
@@ -172,12 +150,12 @@ static void summary(const char *name, double us[], int n, int ok)
     int i;
     for (i = 0; i < n; i++)
         sum += us[i];
-    qsort(us, (size_t)n, sizeof us[0], cmp_double);
+    qsort(us, (size_t)n, sizeof us[0], bench_cmp_double);
     printf("%s,%d,%.2f,%.1f,%.1f,%.1f,%.1f\n", name, n, 100.0 * ok / n, us[n / 2], sum / n,
            us[(int)(0.99 * (n - 1) + 0.5)], us[n - 1]);
 }
 
-static target tgt[MAX_TARGETS];
+static bench_target tgt[MAX_TARGETS];
 static double us_keep[MAX_TARGETS], us_free[MAX_TARGETS];
 static swarmik_collision model;
 
@@ -186,7 +164,7 @@ int main(int argc, char **argv)
     swarmik_robot robot;
     cli_robot_parts parts;
     options o;
-    FILE *out = NULL, *tout = NULL;
+    FILE *out, *tout;
     int n, i, j, ok_keep = 0, ok_free = 0, clear_keep = 0;
     parse(argc, argv, &o);
     cli_robot_parts_init(&parts);
@@ -197,23 +175,16 @@ int main(int argc, char **argv)
     n = sample_targets(&robot, &model, (swarmik_real)o.clearance, o.seed, o.targets, tgt);
     if (n < o.targets)
         fprintf(stderr, "keepout_bench: only %d clear samples\n", n);
-    if ((o.out != NULL && (out = fopen(o.out, "w")) == NULL) ||
-        (o.targets_out != NULL && (tout = fopen(o.targets_out, "w")) == NULL)) {
-        fprintf(stderr, "keepout_bench: cannot write %s\n", out == NULL ? o.out : o.targets_out);
+    if (bench_open("keepout_bench", o.out, &out, o.targets_out, &tout) != 0)
         return 73;
-    }
     if (out != NULL) {
         fprintf(out, "id,status,clearance_m,error_m,rot_error_rad,us");
         for (j = 0; j < robot.n; j++)
             fprintf(out, ",q%d", j + 1);
         fprintf(out, "\n");
     }
-    if (tout != NULL) {
-        fprintf(tout, "id,x,y,z,qx,qy,qz,qw");
-        for (j = 0; j < robot.n; j++)
-            fprintf(tout, ",q%d", j + 1);
-        fprintf(tout, "\n");
-    }
+    if (tout != NULL)
+        bench_targets_header(tout, robot.n);
     for (i = 0; i < n; i++) {
         swarmik_ik_result r, f;
         int rep;
@@ -235,16 +206,8 @@ int main(int argc, char **argv)
                 fprintf(out, ",%.17g", (double)r.q[j]);
             fprintf(out, "\n");
         }
-        if (tout != NULL) {
-            fprintf(tout, "%d", i + 1);
-            for (j = 0; j < 3; j++)
-                fprintf(tout, ",%.17g", (double)tgt[i].p[j]);
-            for (j = 0; j < 4; j++)
-                fprintf(tout, ",%.17g", (double)tgt[i].quat[j]);
-            for (j = 0; j < robot.n; j++)
-                fprintf(tout, ",%.17g", (double)tgt[i].q[j]);
-            fprintf(tout, "\n");
-        }
+        if (tout != NULL)
+            bench_targets_row(tout, i + 1, &tgt[i], robot.n);
     }
     printf("run,targets,ok_pct,median_us,mean_us,p99_us,max_us\n");
     summary("keepout", us_keep, n, ok_keep);

@@ -21,28 +21,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include "swarmik.h"
 #include "robotfile.h"
+#include "bench_targets.h"
 
 #define MAX_TARGETS 20000
-
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-typedef struct target {
-    swarmik_real p[3], quat[4];
-} target;
 
 typedef struct options {
     const char *robot, *base, *tip, *out, *targets_out;
@@ -84,22 +67,18 @@ static void parse(int argc, char **argv, options *o)
         usage();
 }
 
-static void sample_targets(const swarmik_robot *robot, uint64_t seed, int count, target t[])
+static void sample_targets(const swarmik_robot *robot, uint64_t seed, int count, bench_target t[])
 {
     swarmik_rng rng;
-    swarmik_real q[SWARMIK_MAX_JOINTS], P[16];
-    int i, j;
-    swarmik_rng_seed(&rng, seed, 0x5851f42d4c957f2dULL);
+    int i;
+    bench_rng_seed(&rng, seed);
     for (i = 0; i < count; i++) {
-        for (j = 0; j < robot->n; j++)
-            q[j] = swarmik_rng_range(&rng, robot->joint[j].qmin, robot->joint[j].qmax);
-        swarmik_fk_pose(robot, q, P);
-        t[i].p[0] = P[3], t[i].p[1] = P[7], t[i].p[2] = P[11];
-        swarmik_transform_quat(P, t[i].quat);
+        bench_draw(&rng, robot, &t[i]);
+        bench_pose(robot, &t[i]);
     }
 }
 
-static void request(const target *t, swarmik_ik_request *req)
+static void request(const bench_target *t, swarmik_ik_request *req)
 {
     int k;
     swarmik_ik_request_default(req, SWARMIK_SOLVER_HYBRID);
@@ -114,24 +93,24 @@ static swarmik_ik_session session;
 static swarmik_solutions set;
 
 /* One single-solution solve of t: its time (s); 1 in *ok when its verdict is ok. */
-static double solve_one(const swarmik_robot *robot, const target *t, int *ok)
+static double solve_one(const swarmik_robot *robot, const bench_target *t, int *ok)
 {
     swarmik_ik_request req;
     double t0;
     request(t, &req);
-    t0 = now_s();
+    t0 = bench_now_s();
     if (swarmik_ik_session_init(&session, robot, &req) != SWARMIK_OK ||
         swarmik_ik_session_run(&session) != SWARMIK_DONE) {
         fprintf(stderr, "solutions_bench: the session failed\n");
         exit(70);
     }
-    t0 = now_s() - t0;
+    t0 = bench_now_s() - t0;
     *ok = swarmik_ik_session_result(&session)->verdict == SWARMIK_IK_OK;
     return t0;
 }
 
 /* The solution set of t (at most max answers): its time (s); the set stays in set. */
-static double solve_set(const swarmik_robot *robot, const target *t, int max, long patience)
+static double solve_set(const swarmik_robot *robot, const bench_target *t, int max, long patience)
 {
     swarmik_ik_request req;
     swarmik_solutions_config cfg;
@@ -141,13 +120,13 @@ static double solve_set(const swarmik_robot *robot, const target *t, int max, lo
     cfg.max_solutions = max;
     if (patience > 0)
         cfg.patience = patience;
-    t0 = now_s();
+    t0 = bench_now_s();
     if (swarmik_solutions_init(&set, robot, &req, &cfg) != SWARMIK_OK ||
         swarmik_solutions_run(&set) != SWARMIK_DONE) {
         fprintf(stderr, "solutions_bench: the solution set failed\n");
         exit(70);
     }
-    return now_s() - t0;
+    return bench_now_s() - t0;
 }
 
 static void summary(const char *name, double v[], int n, int ok, double per)
@@ -156,12 +135,12 @@ static void summary(const char *name, double v[], int n, int ok, double per)
     int i;
     for (i = 0; i < n; i++)
         sum += v[i];
-    qsort(v, (size_t)n, sizeof v[0], cmp_double);
+    qsort(v, (size_t)n, sizeof v[0], bench_cmp_double);
     printf("%s,%d,%d,%.2f,%.1f,%.1f,%.1f,%.1f\n", name, n, ok, per, v[n / 2], sum / n,
            v[(int)(0.99 * (n - 1) + 0.5)], v[n - 1]);
 }
 
-static target tgt[MAX_TARGETS];
+static bench_target tgt[MAX_TARGETS];
 static double us_one[MAX_TARGETS], us_set[MAX_TARGETS], ratio[MAX_TARGETS];
 
 /* The set's ok answers of target i as rows of out. */
@@ -188,18 +167,15 @@ int main(int argc, char **argv)
 {
     swarmik_robot robot;
     options o;
-    FILE *out = NULL, *tout = NULL;
+    FILE *out, *tout;
     int i, j, ok_one = 0, ok_set = 0;
     long answers = 0;
     parse(argc, argv, &o);
     if (cli_robot_load_chain(stderr, o.robot, o.base, o.tip, &robot) != 0)
         return 65;
     sample_targets(&robot, o.seed, o.targets, tgt);
-    if ((o.out != NULL && (out = fopen(o.out, "w")) == NULL) ||
-        (o.targets_out != NULL && (tout = fopen(o.targets_out, "w")) == NULL)) {
-        fprintf(stderr, "solutions_bench: cannot write %s\n", out == NULL ? o.out : o.targets_out);
+    if (bench_open("solutions_bench", o.out, &out, o.targets_out, &tout) != 0)
         return 73;
-    }
     if (out != NULL) {
         fprintf(out, "id,solution");
         for (j = 0; j < robot.n; j++)
@@ -207,7 +183,7 @@ int main(int argc, char **argv)
         fprintf(out, "\n");
     }
     if (tout != NULL)
-        fprintf(tout, "id,x,y,z,qx,qy,qz,qw\n");
+        bench_targets_header(tout, 0);
     for (i = 0; i < o.targets; i++) {
         int rep, ok = 0;
         us_one[i] = us_set[i] = 0;
@@ -220,14 +196,8 @@ int main(int argc, char **argv)
         ok_one += ok;
         ratio[i] = us_set[i] / us_one[i];
         write_set(out, &robot, i, &ok_set, &answers);
-        if (tout != NULL) {
-            fprintf(tout, "%d", i + 1);
-            for (j = 0; j < 3; j++)
-                fprintf(tout, ",%.17g", (double)tgt[i].p[j]);
-            for (j = 0; j < 4; j++)
-                fprintf(tout, ",%.17g", (double)tgt[i].quat[j]);
-            fprintf(tout, "\n");
-        }
+        if (tout != NULL)
+            bench_targets_row(tout, i + 1, &tgt[i], 0);
     }
     printf("run,targets,ok,answers_per_target,median_us,mean_us,p99_us,max_us\n");
     summary("single", us_one, o.targets, ok_one, 1.0);
