@@ -74,7 +74,7 @@ bench: $(BENCH) $(CLI) $(WALLTIME)
 # 6-D pose targets: swarmik's hybrid beside KDL's LMA with all six weights,
 # on the paper's arm and each preset (mk/bench_pose.sh); part of make bench.
 KDL_POSE := $(BUILD)/kdl_pose
-$(KDL_POSE): src/tools/kdl_pose.cpp src/tools/kdl_stats.hpp
+$(KDL_POSE): src/tools/kdl_pose.cpp src/tools/kdl_restarts.hpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
 	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl) \
 	    -o $@ src/tools/kdl_pose.cpp -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl)

@@ -14,8 +14,8 @@
 # burst of other load on the machine does not meet them all) and, when KDL_POSE is built,
 # by src/tools/kdl_pose.cpp
 # (LMA, random restarts, 5 ms budget per target, KDL::epsilon 1e-15, exact errors; each
-# restart runs REPS times from its start and counts its least time, the budget is checked
-# after every restart against the sum of these, and the sum is the target's time).  Success:
+# restart runs REPS times from its start and counts its least time, the budget is spent by
+# the sum of these with no restart running past it, and the sum is the target's time).  Success:
 # 1e-9 m and 1e-9 rad (3d: 1e-9 m) within the limits (swarmik: status ok; KDL: exact
 # errors).  swarmik's 6d and near answers are checked again by KDL's FK (kdl_check rows).
 # FK passes: swarmik's evaluations column; KDL's iterations + 1 per restart.

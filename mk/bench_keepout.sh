@@ -3,7 +3,7 @@
 # the Panda (make bench-keepout, mk/keepout_bench.mk).  Per arm: keepout_bench samples N clear targets
 # and solves each with and without the model (least of REPS runs each), its answers are checked
 # by KDL's FK and FCL (kdl_keepout --check), and KDL's LMA with restarts and an FCL check per
-# answer solves the same targets (least of REPS runs too).  Prints CSV rows: arm,run,targets,ok_pct,median_us,mean_us,
+# answer solves the same targets (each restart the least of REPS runs).  Prints CSV rows: arm,run,targets,ok_pct,median_us,mean_us,
 # p99_us,max_us (runs keepout, free, kdl_lma_fcl) and arm,fcl_check,rows,ok_pct,worst_m,
 # worst_rad,worst_clearance_diff_m.
 set -eu

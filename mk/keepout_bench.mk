@@ -24,7 +24,7 @@ $(BUILD)/obj/keepout/keepout_bench.o: src/tools/keepout_bench.c $(BUILD)/obj/kee
 $(KEEPOUT_BENCH): $(BUILD)/obj/keepout/keepout_bench.o $(BENCH_TARGETS_OBJ) $(CLI_PARTS) $(LIB)
 	$(Q)$(LINK) -o $@ $^ $(CLI_LIBS) $(LINK_LIBS)
 
-$(KDL_KEEPOUT): src/tools/kdl_keepout.cpp src/tools/kdl_stats.hpp
+$(KDL_KEEPOUT): src/tools/kdl_keepout.cpp src/tools/kdl_restarts.hpp src/tools/kdl_stats.hpp
 	@mkdir -p $(@D)
 	$(Q)$(CXX) $(KDL_CXXFLAGS) -std=c++14 -Wall -Wextra -Werror $$(pkg-config --cflags orocos-kdl fcl) \
 	    -o $@ src/tools/kdl_keepout.cpp -lkdl_parser -lurdfdom_model $$(pkg-config --libs orocos-kdl fcl)

@@ -15,8 +15,9 @@
 // six task weights from uniform random starts within the limits, each answer within T
 // (default 1e-9) m and rad and within the limits then checked by FCL (fcl::collide with
 // every sphere grown by the clearance against the obstacles, and by half of it against each
-// other), restarting until one is clear or the budget (default 5 ms) is spent; each target's
-// time the least of R repeats (--reps, default 1: the same starts each time).  Prints
+// other), restarting until one is clear or the budget (default 5 ms) is spent (kdl_restarts.hpp:
+// each restart, its check included, run R times from its start (--reps, default 1) and its least
+// time counted; the budget spent by these times, no restart running past it).  Prints
 //   kdl_lma_fcl,targets,ok_pct,median_us,mean_us,p99_us,max_us
 // With --check ANSWERS.csv (keepout_bench --out: id,status,clearance_m,...,q1..qN in rad):
 // each answer by KDL's FK and FCL's distances:
@@ -46,6 +47,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "kdl_restarts.hpp"
 #include "kdl_stats.hpp"
 
 namespace {
@@ -273,24 +275,6 @@ int column(const std::vector<std::string> &names, const std::string &n) {
     return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
-void errors(const KDL::Frame &a, const KDL::Frame &b, double &pos, double &rot) {
-    KDL::Vector d = a.p - b.p;
-    pos = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
-    KDL::Rotation e = a.M.Inverse() * b.M;
-    double vx = e(2, 1) - e(1, 2), vy = e(0, 2) - e(2, 0), vz = e(1, 0) - e(0, 1);
-    rot = std::atan2(0.5 * std::sqrt(vx * vx + vy * vy + vz * vz), 0.5 * (e(0, 0) + e(1, 1) + e(2, 2) - 1));
-}
-
-bool wrap_within_limits(const Arm &arm, KDL::JntArray &q) {
-    for (unsigned i = 0; i < q.rows(); i++) {
-        if (arm.revolute[i])
-            q(i) = std::remainder(q(i), 2 * kPi);
-        if (q(i) < arm.lo[i] || q(i) > arm.hi[i])
-            return false;
-    }
-    return true;
-}
-
 }  // namespace
 
 int main(int argc, char **argv) {
@@ -363,7 +347,7 @@ int main(int argc, char **argv) {
             KDL::Frame f;
             double pe, re;
             fk.JntToCart(q, f);
-            errors(goals[k - 1], f, pe, re);
+            kdl_errors(goals[k - 1], f, pe, re);
             double least = fcl_least(arm, sc, fk, q), ours = std::atof(r[static_cast<size_t>(cl)].c_str());
             bool good = r[static_cast<size_t>(st)] == "ok" && within && pe <= tol && re <= tol &&
                         least >= sc.clearance - 1e-6;
@@ -381,36 +365,24 @@ int main(int argc, char **argv) {
     }
     Eigen::Matrix<double, 6, 1> L;
     L << 1, 1, 1, 1, 1, 1;
-    KDL::ChainIkSolverPos_LMA ik(arm.chain, L, 1e-15, 500, 1e-15);
+    kdl_lma lma(arm.chain, L);
     std::vector<double> us;
     size_t ok = 0;
     for (size_t k = 0; k < goals.size(); k++) {
-        double least = 0;
-        bool solved = false;
-        for (int rep = 0; rep < reps; rep++) {  // the same stream each repeat: the same work
-            std::seed_seq sq{seed, static_cast<unsigned long>(k)};
-            std::mt19937_64 rng(sq);
-            KDL::JntArray q0(n), q(n);
-            double spent = 0;
-            solved = false;
-            auto t0 = std::chrono::steady_clock::now();
-            while (!solved && spent < budget) {
-                for (unsigned j = 0; j < n; j++)
-                    q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
-                ik.CartToJnt(q0, goals[k], q);
-                if (wrap_within_limits(arm, q)) {
-                    KDL::Frame f;
-                    double pe, re;
-                    fk.JntToCart(q, f);
-                    errors(goals[k], f, pe, re);
-                    solved = pe <= tol && re <= tol && fcl_clear(arm, sc, fk, q);
-                }
-                spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            }
-            least = rep == 0 || spent < least ? spent : least;
-        }
-        us.push_back(least * 1e6);
-        ok += solved;
+        std::seed_seq sq{seed, static_cast<unsigned long>(k)};
+        std::mt19937_64 rng(sq);
+        // the answer's check, FCL's included, is part of each restart's time
+        kdl_outcome r = kdl_restarts(arm, lma, goals[k], rng, budget, reps, true, [&](KDL::JntArray &q) {
+            if (!kdl_wrap_within_limits(arm, q))
+                return false;
+            KDL::Frame f;
+            double pe, re;
+            fk.JntToCart(q, f);
+            kdl_errors(goals[k], f, pe, re);
+            return pe <= tol && re <= tol && fcl_clear(arm, sc, fk, q);
+        });
+        us.push_back(r.s * 1e6);
+        ok += r.ok;
     }
     kdl_stats s = kdl_summarize(us);
     std::printf("kdl_lma_fcl,%zu,%.2f,%.1f,%.1f,%.1f,%.1f\n", goals.size(),

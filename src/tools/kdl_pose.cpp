@@ -12,14 +12,15 @@
 // uniform random starts within the limits, restarting until the pose is within T
 // (default 1e-9) m and T rad (--position: the position alone) with every joint
 // (revolute ones wrapped to (-pi, pi]) within its limits, or the budget (default
-// 5 ms per target) is spent: the way KDL users run it.  Set KDL::epsilon = 1e-15
+// 5 ms per target) is spent: the way KDL users run it (kdl_restarts.hpp).  Set KDL::epsilon = 1e-15
 // first and compute the errors exactly: KDL's Norm() and diff() are blind below 1e-6
 // otherwise.  Each target's random starts come from its own stream (seed, target
 // index); each restart runs R times (--reps, default 1) from its start, the same work
 // each time, and counts the least of its R times (the run least disturbed by other
-// load); the budget is checked after every restart against the sum of these times
-// (a restart under way finishes), and that sum is the target's time.  FK passes: LMA computes the pose and the Jacobian once per iteration, so
-// a target costs the sum over its restarts of (iterations + 1).  Prints
+// load); the budget is spent by the sum of these times, and a restart that the time
+// left cannot hold whole runs capped at the LMA iterations that fit; that sum is the
+// target's time.  FK passes: LMA computes the pose and the Jacobian once per iteration,
+// so a target costs the sum over its restarts of (iterations + 1).  Prints
 //   kdl_lma_restarts_6d,targets,ok,median_us,mean_us,p99_us,max_us,
 //       median_passes,mean_passes,p99_passes,max_passes
 // (kdl_lma_restarts_3d with --position); --times FILE gets one line per target:
@@ -51,6 +52,7 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include "kdl_restarts.hpp"
 #include "kdl_stats.hpp"
 
 namespace {
@@ -131,33 +133,6 @@ bool read_targets(const char *path, bool position, std::vector<KDL::Frame> &goal
     return !goals.empty();
 }
 
-// The exact errors: position by the square root of the components, the angle by
-// atan2 of the skew part and the trace of R_goal^T R (not KDL's thresholded diff).
-void errors(const KDL::Frame &a, const KDL::Frame &b, double &pos, double &rot) {
-    KDL::Vector d = a.p - b.p;
-    pos = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
-    KDL::Rotation e = a.M.Inverse() * b.M;
-    double vx = e(2, 1) - e(1, 2), vy = e(0, 2) - e(2, 0), vz = e(1, 0) - e(0, 1);
-    rot = std::atan2(0.5 * std::sqrt(vx * vx + vy * vy + vz * vz), 0.5 * (e(0, 0) + e(1, 1) + e(2, 2) - 1));
-}
-
-bool wrap_within_limits(const Arm &arm, KDL::JntArray &q) {
-    for (unsigned i = 0; i < q.rows(); i++) {
-        if (arm.revolute[i])
-            q(i) = std::remainder(q(i), 2 * kPi);
-        if (q(i) < arm.lo[i] || q(i) > arm.hi[i])
-            return false;
-    }
-    return true;
-}
-
-// One target: restarts until solved or the budget is spent.
-struct Outcome {
-    double us;
-    long passes;
-    bool ok;
-};
-
 struct Options {
     double budget = 5e-3, tol = 1e-9;
     unsigned long seed = 1;
@@ -167,41 +142,22 @@ struct Options {
     const char *targets = nullptr, *times = nullptr, *check = nullptr, *answers = nullptr;
 };
 
-// Each restart runs o.reps times from the same start (the same iterations, the same
-// answer) and counts its least time: the budget is spent by the restarts' own times, not
-// by the wall clock across them, so another process preempting a run neither cuts KDL's
-// restarts short nor lengthens its time.  The budget is checked after every restart (a
-// restart under way finishes: the time can pass the budget by that restart's).
-Outcome solve_one(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &ik,
-                  KDL::ChainFkSolverPos_recursive &fk, const KDL::Frame &goal, size_t index) {
-    const unsigned n = arm.chain.getNrOfJoints();
+// One target: restarts until solved or the budget is spent (kdl_restarts.hpp: each restart's
+// least time of o.reps runs, the budget spent by these times, no restart running past it).
+// The answer check (FK, errors) is not timed.
+kdl_outcome solve_one(const Arm &arm, const Options &o, kdl_lma &lma, KDL::ChainFkSolverPos_recursive &fk,
+                      const KDL::Frame &goal, size_t index) {
     std::seed_seq sq{static_cast<unsigned long>(o.seed), static_cast<unsigned long>(index)};
     std::mt19937_64 rng(sq);
-    Outcome r{0, 0, false};
-    double spent = 0;
-    KDL::JntArray q0(n), q(n);
-    while (!r.ok && spent < o.budget) {
-        for (unsigned j = 0; j < n; j++)
-            q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
-        double least = 0;
-        for (int rep = 0; rep < o.reps; rep++) {
-            auto t0 = std::chrono::steady_clock::now();
-            ik.CartToJnt(q0, goal, q);
-            double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            least = rep == 0 || t < least ? t : least;
-        }
-        r.passes += ik.lastNrOfIter + 1;
-        if (wrap_within_limits(arm, q)) {
-            KDL::Frame f;
-            double pe, re;
-            fk.JntToCart(q, f);
-            errors(goal, f, pe, re);
-            r.ok = pe <= o.tol && (o.position || re <= o.tol);
-        }
-        spent += least;
-    }
-    r.us = spent * 1e6;
-    return r;
+    return kdl_restarts(arm, lma, goal, rng, o.budget, o.reps, false, [&](KDL::JntArray &q) {
+        if (!kdl_wrap_within_limits(arm, q))
+            return false;
+        KDL::Frame f;
+        double pe, re;
+        fk.JntToCart(q, f);
+        kdl_errors(goal, f, pe, re);
+        return pe <= o.tol && (o.position || re <= o.tol);
+    });
 }
 
 // --check: swarmik's answers through KDL's FK.
@@ -249,7 +205,7 @@ int check_answers(const Arm &arm, const Options &o, const std::vector<KDL::Frame
         KDL::Frame f;
         double pe, re;
         fk.JntToCart(q, f);
-        errors(goals[id - 1], f, pe, re);
+        kdl_errors(goals[id - 1], f, pe, re);
         if (o.position)
             re = 0;
         rows++;
@@ -304,12 +260,12 @@ Cluster solve_all(const Arm &arm, const Options &o, KDL::ChainIkSolverPos_LMA &i
             q0(j) = std::uniform_real_distribution<double>(arm.lo[j], arm.hi[j])(rng);
         ik.CartToJnt(q0, goal, q);
         c.passes += ik.lastNrOfIter + 1;
-        if (!wrap_within_limits(arm, q))
+        if (!kdl_wrap_within_limits(arm, q))
             continue;
         KDL::Frame f;
         double pe, re;
         fk.JntToCart(q, f);
-        errors(goal, f, pe, re);
+        kdl_errors(goal, f, pe, re);
         if (pe > o.tol || (!o.position && re > o.tol))
             continue;
         std::vector<double> v(q.data.data(), q.data.data() + n);
@@ -423,22 +379,22 @@ int main(int argc, char **argv) {
         L << 1, 1, 1, 0, 0, 0;
     else
         L << 1, 1, 1, 1, 1, 1;
-    KDL::ChainIkSolverPos_LMA ik(arm.chain, L, 1e-15, 500, 1e-15);
+    kdl_lma lma(arm.chain, L);
     KDL::ChainFkSolverPos_recursive fk(arm.chain);
     if (o.all > 0)
-        return run_all(arm, o, ik, fk, goals);
-    std::vector<Outcome> best(goals.size());
+        return run_all(arm, o, lma.capped(kdl_lma::kMaxIter), fk, goals);
+    std::vector<kdl_outcome> best(goals.size());
     for (size_t k = 0; k < goals.size(); k++)
-        best[k] = solve_one(arm, o, ik, fk, goals[k], k);
+        best[k] = solve_one(arm, o, lma, fk, goals[k], k);
     std::vector<double> us, passes;
     int ok = 0;
     FILE *tf = o.times != nullptr ? std::fopen(o.times, "w") : nullptr;
     for (size_t k = 0; k < best.size(); k++) {
-        us.push_back(best[k].us);
+        us.push_back(best[k].s * 1e6);
         passes.push_back(static_cast<double>(best[k].passes));
         ok += best[k].ok;
         if (tf != nullptr)
-            std::fprintf(tf, "%zu,%.3f,%ld,%d\n", k + 1, best[k].us, best[k].passes, best[k].ok ? 1 : 0);
+            std::fprintf(tf, "%zu,%.3f,%ld,%d\n", k + 1, best[k].s * 1e6, best[k].passes, best[k].ok ? 1 : 0);
     }
     if (tf != nullptr)
         std::fclose(tf);
