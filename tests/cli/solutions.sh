@@ -6,7 +6,9 @@
 # the URDF's base_link is that base turned by 180 degrees about z).  Every answer must be one of
 # the closed form's (within 1e-3 degrees, modulo 360), every closed-form answer must have a
 # printed answer within --distinct of it (two closed-form answers nearer than that are one
-# answer by the rule), and printed answers of one target must be --distinct apart.
+# answer by the rule), and printed answers of one target must be --distinct apart.  The
+# IRB 2400 (data/robots/irb2400.urdf) likewise against a spherical-wrist arm's closed form
+# (tests/cli/irbik.awk, within its limits): every closed-form answer found.
 set -u
 S=${1:?usage: solutions.sh SWARMIK [double|float]}
 REAL=${2:-double}
@@ -98,6 +100,27 @@ current="ur5: every answer one of the closed form's, 10 degrees apart"
 case $r in ok*) pass ;; *) fail "$r" ;; esac
 # every closed-form answer found on nearly every target: at most 2 % missing
 check "ur5: the closed form's answers found" "$(echo "$r" | awk '$1 == "ok" && $2 == 30 && $3 > 150 && $4 <= $3 * 0.02 { print "ok"; next } { print }')"
+# ---- the IRB 2400 (a spherical wrist, limits that leave 2 or 4 branches) against its closed
+# form (tests/cli/irbik.awk, within the limits): every answer one of its, every one of its found
+IRB="-r $ROOT/data/robots/irb2400.urdf --tip tool0"
+# shellcheck disable=SC2086 # IRB is a word list on purpose
+"$S" sample -n 30 --pose --seed 12 $IRB >"$T/irbt.csv" || fail "sample"
+awk -v tol="$CF" -f "$HERE/irbik.awk" "$T/irbt.csv" >"$T/irbclosed.csv"
+# shellcheck disable=SC2086
+run "irb2400 --solutions 16" 0 "$S" solve $H $IRB --no-times --solutions 16 "$T/irbt.csv"
+r=$(compare "$T/irbclosed.csv" "$T/out" 10 1)
+current="irb2400: every answer one of the closed form's, 10 degrees apart"
+case $r in ok*) pass ;; *) fail "$r" ;; esac
+check "irb2400: every closed-form answer found" "$(echo "$r" | awk '$1 == "ok" && $2 == 30 && $3 >= 60 && $4 == 0 { print "ok"; next } { print }')"
+# every row's dq_deg is its change from the row's start (--init), whichever branch it is
+IINIT=$(sed -n 2p "$T/irbt.csv" | cut -d, -f9-)
+# shellcheck disable=SC2086
+run "irb2400 --init" 0 "$S" solve $H $IRB --no-times --solutions 16 --init "$IINIT" "$T/irbt.csv"
+check "dq_deg: the change from --init" "$(awk -F, -v init="$IINIT" 'BEGIN { split(init, q0, ",") }
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    { m = 0; for (k = 1; k <= 6; k++) { d = $(c["q" k]) - q0[k]; d = d < 0 ? -d : d; if (d > m) m = d }
+      d = m - $(c["dq_deg"]); if (d > 1e-3 || d < -1e-3) msg = "row " NR ": dq_deg " $(c["dq_deg"]) ", change " m }
+    END { print msg ? msg : (NR > 60 ? "ok" : NR " rows") }' "$T/out")"
 # --solutions 1: the single solve's answer
 # shellcheck disable=SC2086
 "$S" solve $H $UR --no-times --solutions 1 "$T/targets.csv" | cut -d, -f1,3- >"$T/one" 2>"$T/err"
@@ -153,6 +176,53 @@ for p in center manipulability; do
           id = $1; last = v }
         END { print msg ? msg : (n > 16 ? "ok" : n " rows") }' "$T/out")"
 done
+
+# ---- a redundant arm: the answers spread over the self-motion --------------------------------
+# The iiwa 14 (a spherical shoulder, an elbow, a spherical wrist): each pose's family of answers
+# enumerated apart (tests/cli/srs.awk: joint 3 on a 0.5-degree grid, the other six in closed form
+# from the URDF read there, each answer checked by that file's FK), against --solutions 8:
+# every answer exact by the FK written apart and on the family, 10 degrees apart, and the
+# covering radius (the largest distance from a family sample to its nearest answer) within
+# Gonzalez's bound for farthest-point sampling, at most twice the least any 8 answers achieve
+# (so at most twice the radius of farthest-point sampling on the enumeration itself, and 4
+# times its lower bound: tests/cli/spread.awk; 1 degree allowed for the grid), and, since with
+# the modulo no radius exceeds 180 degrees and that bound can hold for any 8 answers, within
+# 10 degrees of farthest-point sampling on the enumeration (answers from seeds alone, without
+# the spread, are 40 to 80 degrees worse on these targets).
+IIWA="-r $ROOT/data/robots/iiwa14.urdf --tip iiwa_link_ee"
+first_or_ok() { r=$(head -1); echo "${r:-ok}"; } # the first fault, or ok
+if [ "$REAL" = float ]; then FKTOL=1e-4; else FKTOL=1e-8; fi
+# shellcheck disable=SC2086
+"$S" sample -n 4 --pose --seed 21 $IIWA | cut -d, -f1-8 >"$T/ip.csv" || fail "sample iiwa"
+awk -v urdf="$ROOT/data/robots/iiwa14.urdf" -v tip=iiwa_link_ee -v mode=family -v grid=0.5 \
+    -f "$HERE/srs.awk" "$T/ip.csv" >"$T/family.csv"
+check "iiwa: the enumeration's answers exact, every target's family found" "$(awk -F, '/^bad/ { print; exit }
+    NR > 1 { n[$1]++ } END { if (length(n) != 4) print length(n) " targets"; for (id in n) if (n[id] < 100) print "target " id ": " n[id] }' "$T/family.csv" | first_or_ok)"
+# shellcheck disable=SC2086
+run "iiwa --solutions 8" 0 "$S" solve $H $IIWA --no-times --solutions 8 "$T/ip.csv"
+cp "$T/out" "$T/isets"
+check "iiwa: 8 answers a target, each ok, exact by the FK written apart, within the limits" "$(
+    awk -v urdf="$ROOT/data/robots/iiwa14.urdf" -v tip=iiwa_link_ee -v mode=check -f "$HERE/srs.awk" "$T/isets" |
+    awk -F, -v tol="$FKTOL" 'NR > 1 { n[$1]++; if ($2 > tol || $3 > tol || $4 != 1) { print "target " $1 ": " $0; exit } }
+        END { for (id in n) if (n[id] != 8) { print "target " id ": " n[id] " answers"; exit } }' | first_or_ok)"
+check "iiwa: every answer ok" "$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $(c["status"]) != "ok" { print "row " NR ": " $(c["status"]); exit }' "$T/isets" | first_or_ok)"
+awk -F, -v n=7 -f "$HERE/spread.awk" "$T/family.csv" "$T/isets" >"$T/spread.csv"
+check "iiwa: answers on the family, 10 degrees apart, covering as farthest-point sampling does" "$(awk -F, '
+    NR > 1 { t++
+             if ($2 != 8 || $3 < 10 || $4 > 1 || $5 > 2 * $6 + 1 || $5 > 4 * $7 + 1 || $5 > $6 + 10) { print "target " $0; exit } }
+    END { if (t != 4) print t " targets" }' "$T/spread.csv" | first_or_ok)"
+# --solutions 1 on a redundant arm: the single solve, as on the UR5
+# shellcheck disable=SC2086
+"$S" solve $H $IIWA --no-times --solutions 1 "$T/ip.csv" | cut -d, -f1,3- >"$T/one" 2>"$T/err"
+# shellcheck disable=SC2086
+"$S" solve $H $IIWA --no-times "$T/ip.csv" >"$T/plain" 2>>"$T/err"
+current="iiwa: --solutions 1 is the single solve"
+if cmp -s "$T/one" "$T/plain"; then pass; else fail "differs"; fi
+# the first answer is the single solve's (the best by the preference: here the request's own)
+check "iiwa: the first answer is the single solve's" "$(awk -F, 'NR == FNR { if (FNR > 1) one[$1] = $0; next }
+    FNR > 1 && !seen[$1]++ { r = $0; sub(/^[^,]*,[^,]*,/, "", r); o = one[$1]; sub(/^[^,]*,/, "", o); if (r != o) { print "target " $1; exit } }' \
+    "$T/plain" "$T/isets" | first_or_ok)"
 
 echo "solutions tests ($REAL): $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
