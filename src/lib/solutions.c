@@ -129,7 +129,7 @@ static int next_sample_variant(swarmik_solutions *s, swarmik_real q[])
             s->flip_variant = 0;
             s->flip_from += FLIP_STRIDE;
         }
-        if ((s->useful & (1UL << v)) &&
+        if (v >= 0 && (s->useful & (1UL << v)) &&
             make_variant(s->robot, swarmik_selfmotion_sample(&s->family, from), v, q) &&
             within(s->robot, q) && distinct(s, q)) {
             s->variant = v;
