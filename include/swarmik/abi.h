@@ -105,7 +105,6 @@
 #define swarmik_max_change SWARMIK_ABI(swarmik_max_change)
 #define swarmik_nullspace_basis SWARMIK_ABI(swarmik_nullspace_basis)
 #define swarmik_nullspace_prefer SWARMIK_ABI(swarmik_nullspace_prefer)
-#define swarmik_nullspace_project SWARMIK_ABI(swarmik_nullspace_project)
 #define swarmik_orientation SWARMIK_ABI(swarmik_orientation)
 #define swarmik_paper_table SWARMIK_ABI(swarmik_paper_table)
 #define swarmik_preference_value SWARMIK_ABI(swarmik_preference_value)

@@ -10,14 +10,14 @@
  * (their targets and answers) before they are given out; when a row's
  * step is a jump against the window's others, a plan looks at the whole
  * window at once:
- *  - each row's self-motion is sampled (once a row): null-space
- *    continuation both ways from its answer and from the LM answer nearest
- *    the row before it (a solve that jumped has its answer far from the
- *    part that matters) (predictor: a step of at most
- *    spacing in any joint along the null space of the task Jacobian;
- *    corrector: the target's Levenberg-Marquardt, refine.h), up to radius
- *    from the answer, a joint limit or SWARMIK_LOOKAHEAD_SAMPLES samples,
- *    and the exact aliases of the samples: where three consecutive joint
+ *  - each row's self-motion is sampled (once a row) by the self-motion
+ *    tracer (selfmotion.h: steps of spacing, each re-converged by the
+ *    target's Levenberg-Marquardt and kept within tol and tol_rot) from its
+ *    answer and from the LM answer nearest the row before it (a solve that
+ *    jumped has its answer far from the part that matters), at most
+ *    SWARMIK_LOOKAHEAD_SAMPLES / 2 samples a piece, those up to radius from
+ *    where the piece began kept; then the exact aliases of the samples:
+ *    where three consecutive joint
  *    axes meet in a point with the middle one across the others (a
  *    spherical shoulder or wrist), (q_k + pi, -q_k+1, q_k+2 + pi) is the
  *    same pose; which triples of a robot do that is found at init, by FK;
@@ -31,12 +31,13 @@
  *    (swarmik_nullspace_prefer, NEAREST), keeping a polish only when it
  *    lowers the larger of the row's two steps.
  * Every answer the plan gives is the target's own LM answer, converged to
- * cfg.refine.tol or within cfg.tol and cfg.tol_rot, within the joint limits.  Deterministic (no randomness);
- * stack and the caller's struct only: sizeof(swarmik_lookahead) (about
- * 0.75 MiB in double with the default limits, 0.4 MiB in float): static or
- * pooled memory.  Bounded: a row's sampling costs at most
- * SWARMIK_LOOKAHEAD_SAMPLES * 8 refinements of cfg.refine.max_iterations
- * FK passes, a plan rows * (SAMPLES + 1)^2 joint-vector distances and
+ * cfg.refine.tol or within cfg.tol and cfg.tol_rot, within the joint
+ * limits.  Deterministic (no randomness); stack and the caller's struct
+ * only: sizeof(swarmik_lookahead) (about 0.85 MiB in double with the
+ * default limits, 0.45 MiB in float, a tracer included): static or pooled
+ * memory.  Bounded: a row's sampling costs at most SWARMIK_LOOKAHEAD_SAMPLES
+ * tracer steps and 4 refinements a sample (cfg.refine.max_iterations FK
+ * passes each), a plan rows * (SAMPLES + 1)^2 joint-vector distances and
  * rows * SWARMIK_LOOKAHEAD_POLISH preference calls.  Targets whose
  * self-motion is not one-dimensional (position targets, a 7-joint arm's
  * tool axis) are held and given out unchanged.
@@ -52,6 +53,7 @@
 
 #include "swarmik/ik.h"
 #include "swarmik/problem.h"
+#include "swarmik/selfmotion.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -64,8 +66,8 @@ extern "C" {
 
 typedef struct swarmik_lookahead_config {
     int rows;              /* the window: rows held, 2..SWARMIK_LOOKAHEAD_ROWS; default 32 */
-    swarmik_real spacing;  /* rad (m for a prismatic joint): samples this far apart (the
-                              largest joint change); default 1 degree */
+    swarmik_real spacing;  /* rad: the tracer's step (selfmotion.h's metric: the largest
+                              joint change); default 1 degree */
     swarmik_real radius;   /* the samples stay this close to the row's answer (any joint);
                               default 60 degrees */
     swarmik_real trigger;  /* a plan when a row's step exceeds trigger times the median
@@ -109,6 +111,7 @@ typedef struct swarmik_lookahead {
     int first, count;                         /* the rows: a ring */
     long plans, taken;                        /* plans made, and taken */
     long evaluations;                         /* FK passes of sampling and polishing so far */
+    swarmik_selfmotion tracer;                /* sampling's scratch */
     swarmik_lookahead_row row[SWARMIK_LOOKAHEAD_ROWS];
 } swarmik_lookahead;
 

@@ -4,16 +4,13 @@
 #include "swarmik/kinematics.h"
 #include "swarmik/nullspace.h"
 #include "swarmik/refine.h"
+#include "swarmik/selfmotion.h"
 #include "rmath.h"
 #include "solver_internal.h"
 
 #define LA_DEG (R_PI / SWARMIK_R(180))
-/* A continuation step is halved at most this often before its direction ends. */
-#define LA_HALVINGS 6
-/* A corrected step keeps its tangent within acos(0.9) = 26 degrees of the last one. */
-#define LA_TURN SWARMIK_R(0.9)
-/* Of a row's samples, each direction of the continuation takes at most this many. */
-#define LA_TRACE (SWARMIK_LOOKAHEAD_SAMPLES / 4)
+/* Of a row's samples, a traced piece takes at most this many. */
+#define LA_PIECE (SWARMIK_LOOKAHEAD_SAMPLES / 2)
 
 void swarmik_lookahead_config_default(swarmik_lookahead_config *cfg)
 {
@@ -175,62 +172,6 @@ int swarmik_lookahead_full(const swarmik_lookahead *la)
 
 /* ---- sampling a row's self-motion ---- */
 
-/*
- * The unit (largest component 1) tangent of the self-motion at q nearest
- * the direction v, into t: 0 when there is none (J vanished, or v is
- * across the null space).
- */
-static int tangent(const swarmik_ik *ik, const swarmik_real q[], const swarmik_real v[],
-                   swarmik_real t[])
-{
-    swarmik_real J[SWARMIK_MAX_JOINTS][6], big = 0;
-    int j, n = ik->robot->n, m = swarmik_task_jacobian(ik, q, J);
-    if (!swarmik_nullspace_project(n, m, (const swarmik_real(*)[6])J, v, t))
-        return 0;
-    for (j = 0; j < n; j++)
-        big = r_fabs(t[j]) > big ? r_fabs(t[j]) : big;
-    if (!(big > SWARMIK_REAL_EPSILON))
-        return 0;
-    for (j = 0; j < n; j++)
-        t[j] /= big;
-    return 1;
-}
-
-/* The tangent at the row's answer: the null-space part of the joint axis it moves most. */
-static int first_tangent(const swarmik_ik *ik, const swarmik_real q[], swarmik_real t[])
-{
-    swarmik_real e[SWARMIK_MAX_JOINTS], p[SWARMIK_MAX_JOINTS], best = 0;
-    int j, k, n = ik->robot->n, found = 0;
-    for (k = 0; k < n; k++) {
-        swarmik_real J[SWARMIK_MAX_JOINTS][6], s = 0;
-        int m = swarmik_task_jacobian(ik, q, J);
-        for (j = 0; j < n; j++)
-            e[j] = j == k ? SWARMIK_R(1) : SWARMIK_R(0);
-        if (swarmik_nullspace_project(n, m, (const swarmik_real(*)[6])J, e, p)) {
-            for (j = 0; j < n; j++)
-                s += p[j] * p[j];
-            if (s > best) {
-                best = s;
-                copy_q(n, t, p);
-                found = 1;
-            }
-        }
-    }
-    return found && tangent(ik, q, t, t);
-}
-
-static swarmik_real cosine(int n, const swarmik_real a[], const swarmik_real b[])
-{
-    swarmik_real ab = 0, aa = 0, bb = 0;
-    int j;
-    for (j = 0; j < n; j++) {
-        ab += a[j] * b[j];
-        aa += a[j] * a[j];
-        bb += b[j] * b[j];
-    }
-    return aa > 0 && bb > 0 ? ab / r_sqrt(aa * bb) : SWARMIK_R(0);
-}
-
 /* q is an answer: within cfg's tolerances by the reference FK. */
 static int exact(const swarmik_lookahead *la, const swarmik_ik *ik, const swarmik_real q[])
 {
@@ -253,76 +194,30 @@ static int converge(swarmik_lookahead *la, const swarmik_ik *ik, swarmik_real q[
     return out.converged || exact(la, ik, q);
 }
 
-/*
- * One continuation step from the answer q along t (updated): the next
- * answer into qn, at most spacing away in any joint, halving the step
- * where the corrector lands too near, too far or turned.  0: none.
- */
-static int continue_step(swarmik_lookahead *la, const swarmik_ik *ik, const swarmik_real q[],
-                         swarmik_real t[], swarmik_real qn[])
+/* The piece of the self-motion through the answer seed, by the tracer (selfmotion.h). */
+static void trace_piece(swarmik_lookahead *la, swarmik_lookahead_row *row, const swarmik_real seed[])
 {
-    swarmik_real h = la->cfg.spacing, tn[SWARMIK_MAX_JOINTS];
-    int j, tries, n = ik->robot->n;
-    for (tries = 0; tries <= LA_HALVINGS; tries++) {
-        swarmik_real d;
-        if (tries > 0)
-            h /= 2;
-        for (j = 0; j < n; j++)
-            qn[j] = q[j] + h * t[j];
-        if (!converge(la, ik, qn))
-            continue;
-        d = max_dist(n, qn, q);
-        if (d < h / 4 || d > 2 * h || !tangent(ik, qn, t, tn) || cosine(n, t, tn) < LA_TURN)
-            continue;
-        copy_q(n, t, tn);
-        return 1;
-    }
-    return 0;
-}
-
-static int at_limit(const swarmik_robot *robot, const swarmik_real q[])
-{
-    int j;
-    for (j = 0; j < robot->n; j++)
-        if (!(robot->kind[j] & SWARMIK_JOINT_UNLIMITED) &&
-            (q[j] <= robot->joint[j].qmin || q[j] >= robot->joint[j].qmax))
-            return 1;
-    return 0;
-}
-
-/* Samples along the self-motion from the answer seed, one way (dir +-1). */
-static void trace(swarmik_lookahead *la, swarmik_lookahead_row *row, const swarmik_real seed[],
-                  const swarmik_real t0[], int dir)
-{
-    swarmik_real q[SWARMIK_MAX_JOINTS], t[SWARMIK_MAX_JOINTS];
-    int j, k, n = la->robot->n;
-    copy_q(n, q, seed);
-    for (j = 0; j < n; j++)
-        t[j] = (swarmik_real)dir * t0[j];
-    for (k = 0; k < LA_TRACE && row->count < SWARMIK_LOOKAHEAD_SAMPLES; k++) {
-        swarmik_real qn[SWARMIK_MAX_JOINTS], d;
-        if (!continue_step(la, &row->ik, q, t, qn))
-            return;
-        d = max_dist(n, qn, seed);
-        if (d > la->cfg.radius || (k > 2 && d < la->cfg.spacing / 2))
-            return; /* far enough, or round a closed loop */
-        copy_q(n, q, qn);
-        copy_q(n, row->sample[row->count++], q);
-        if (at_limit(la->robot, q))
-            return;
-    }
-}
-
-/* Both ways from the answer seed (stored first unless it is the row's answer). */
-static void trace_both(swarmik_lookahead *la, swarmik_lookahead_row *row, const swarmik_real seed[])
-{
-    swarmik_real t0[SWARMIK_MAX_JOINTS];
-    if (!first_tangent(&row->ik, seed, t0))
+    swarmik_selfmotion_config c;
+    int k, guard, n = la->robot->n;
+    swarmik_selfmotion_config_default(&c);
+    c.step = la->cfg.spacing;
+    c.tol = la->cfg.tol;
+    c.tol_rot = la->cfg.tol_rot;
+    c.max_samples = LA_PIECE;
+    c.max_iterations = la->cfg.refine.max_iterations;
+    if (swarmik_selfmotion_init(&la->tracer, &row->ik, &c) != SWARMIK_OK ||
+        !swarmik_selfmotion_add(&la->tracer, seed))
         return;
-    if (seed != row->q && row->count < SWARMIK_LOOKAHEAD_SAMPLES)
-        copy_q(la->robot->n, row->sample[row->count++], seed);
-    trace(la, row, seed, t0, 1);
-    trace(la, row, seed, t0, -1);
+    for (guard = 0; guard < 2 * SWARMIK_MAX_JOINTS * SWARMIK_SELFMOTION_SAMPLES; guard++)
+        if (swarmik_selfmotion_step(&la->tracer) != SWARMIK_OK)
+            break; /* a step a call; the piece ends within max_samples samples */
+    la->evaluations += la->tracer.evaluations;
+    for (k = seed == row->q ? 1 : 0; k < swarmik_selfmotion_count(&la->tracer) &&
+                                     row->count < SWARMIK_LOOKAHEAD_SAMPLES; k++) {
+        const swarmik_real *q = swarmik_selfmotion_sample(&la->tracer, k);
+        if (max_dist(n, q, seed) <= la->cfg.radius)
+            copy_q(n, row->sample[row->count++], q);
+    }
 }
 
 /* Whether q lies within spacing of the row's answer or a sample (found already). */
@@ -365,11 +260,11 @@ static void sample_row(swarmik_lookahead *la, swarmik_lookahead_row *row, const 
     row->count = 0;
     if (!one_dimensional(&row->ik))
         return;
-    trace_both(la, row, row->q);
+    trace_piece(la, row, row->q);
     if (prev != NULL) {
         copy_q(la->robot->n, near, prev);
         if (converge(la, &row->ik, near) && !sampled(la, row, near))
-            trace_both(la, row, near);
+            trace_piece(la, row, near);
     }
     add_aliases(la, row);
 }

@@ -192,11 +192,9 @@ swarmik_real swarmik_preference_value(const swarmik_ik *ik, swarmik_prefer prefe
 /*
  * v projected onto the null space of J (n x m): v - J^T (J J^T + eps tr I)^-1 J v.
  * The tiny damping keeps the system solvable at a singularity (the
- * re-convergence makes up for it).  0: J vanished.  (solver_internal.h:
- * the lookahead's continuation steps along the same null space.)
+ * re-convergence makes up for it).  0: J vanished.
  */
-int swarmik_nullspace_project(int n, int m, const swarmik_real J[][6], const swarmik_real v[],
-                              swarmik_real pv[])
+static int project(int n, int m, const swarmik_real J[][6], const swarmik_real v[], swarmik_real pv[])
 {
     swarmik_real A[6][6], L[6][6], b[6], y[6], trace;
     int i, r;
@@ -310,7 +308,7 @@ static int toward_step(const nullspace_job *job, int m, const swarmik_real J[][6
         for (r = 0; r < m; r++)
             Js[i][r] = J[i][r] * job->scale[i];
     }
-    if (!swarmik_nullspace_project(n, m, (const swarmik_real(*)[6])Js, d, pd))
+    if (!project(n, m, (const swarmik_real(*)[6])Js, d, pd))
         return 0;
     for (i = 0; i < n; i++) {
         swarmik_real rel = r_fabs(pd[i]);
@@ -344,7 +342,7 @@ static int ascent_step(const nullspace_job *job, swarmik_real w0, const swarmik_
         g[i] = (measure(n, m, (const swarmik_real(*)[6])Jh) - w0) / h;
     }
     *evaluations += n;
-    if (!swarmik_nullspace_project(n, m, J, g, dq))
+    if (!project(n, m, J, g, dq))
         return 0;
     for (i = 0; i < n; i++)
         big = r_fabs(dq[i]) > big ? r_fabs(dq[i]) : big;

@@ -74,13 +74,6 @@ static inline swarmik_status swarmik_fault(swarmik_config_fault *fault, const ch
 /* The hybrid's name ("swarm.colony") of an ABC config field ("colony"). */
 const char *swarmik_hybrid_swarm_field(const char *abc_field);
 
-/*
- * v[n] projected onto the null space of the task Jacobian J (n joints, m
- * rows: J[i][r]) into pv (nullspace.c); 0 when J vanished.
- */
-int swarmik_nullspace_project(int n, int m, const swarmik_real J[][6], const swarmik_real v[],
-                              swarmik_real pv[]);
-
 /* Check a refinement config (problem.c). */
 swarmik_status swarmik_refine_config_check(const swarmik_refine_config *cfg,
                                            swarmik_config_fault *fault);
