@@ -347,22 +347,16 @@ typedef struct reach_run {
     swarmik_ik_session session;
 } reach_run;
 
-/* An output line being built: bad once anything did not fit. */
-typedef struct reach_line {
-    char buf[4096];
-    size_t pos;
-    int bad;
-} reach_line;
-
-static void put_field(reach_line *t, double v, int first)
+static void put_field(cli_row_text *t, double v, int first)
 {
-    if (!first)
-        t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
-    t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
+    if (first)
+        t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
+    else
+        cli_row_real(t, v);
 }
 
 /* "id,x,y,z,<orientation>" of the current request. */
-static void put_pose(reach_line *t, const swarmik_ik_request *req, uint64_t id)
+static void put_pose(cli_row_text *t, const swarmik_ik_request *req, uint64_t id)
 {
     int k, n = req->mode == SWARMIK_IK_AXIS ? 3 : 4;
     t->pos = 0;
@@ -373,7 +367,7 @@ static void put_pose(reach_line *t, const swarmik_ik_request *req, uint64_t id)
         put_field(t, (double)req->orientation[k], 0);
 }
 
-static void end_line(reach_line *t, cli_out *o)
+static void end_line(cli_row_text *t, cli_out *o)
 {
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, '\n');
     if (!t->bad)
@@ -435,7 +429,7 @@ static void pose_start(reach_run *run, long o)
 /* Solve every pose of voxel v at p: the number reached, or -1 when the session refused one. */
 static long solve_voxel(reach_run *run, uint64_t v, const double p[3])
 {
-    reach_line t;
+    cli_row_text t;
     long o, reached = 0;
     int k;
     for (k = 0; k < 3; k++)
@@ -476,7 +470,7 @@ static int map_voxel(reach_run *run, uint64_t v, const double p[3])
 {
     swarmik_real pr[3] = {(swarmik_real)p[0], (swarmik_real)p[1], (swarmik_real)p[2]};
     long reached = 0, tried = 0;
-    reach_line t;
+    cli_row_text t;
     int k;
     if (!swarmik_robot_beyond_reach(run->robot, pr)) {
         reached = solve_voxel(run, v, p);

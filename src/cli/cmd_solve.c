@@ -50,32 +50,12 @@ typedef struct solve_run {
     cli_window win;
 } solve_run;
 
-/* An output line being built: bad once anything did not fit. */
-typedef struct row_text {
-    char buf[8192];
-    size_t pos;
-    int bad;
-} row_text;
-
-/* ",v" and its kin: the next field of the line. */
-static void put_real(row_text *t, double v)
-{
-    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
-    t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
-}
-
-static void put_long(row_text *t, long v)
-{
-    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
-    t->bad |= cli_put_long(t->buf, sizeof t->buf, &t->pos, v);
-}
-
 /* The id, the solution's number (0: no such column) and the solver's name: the first fields. */
-static void put_head(row_text *t, uint64_t id, int solution, const char *solver, int refine)
+static void put_head(cli_row_text *t, uint64_t id, int solution, const char *solver, int refine)
 {
     t->bad |= cli_put_u64(t->buf, sizeof t->buf, &t->pos, id);
     if (solution > 0)
-        put_long(t, solution);
+        cli_row_long(t, solution);
     t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
     t->bad |= cli_put_str(t->buf, sizeof t->buf, &t->pos, solver);
     if (refine)
@@ -83,26 +63,26 @@ static void put_head(row_text *t, uint64_t id, int solution, const char *solver,
 }
 
 /* Joint values: degrees, metres for a prismatic joint. */
-static void put_angles(row_text *t, const swarmik_robot *robot, const swarmik_real *x, cli_units u)
+static void put_angles(cli_row_text *t, const swarmik_robot *robot, const swarmik_real *x, cli_units u)
 {
     int j;
     for (j = 0; j < robot->n; j++)
-        put_real(t, cli_joint_to_user(robot, j, x[j], u));
+        cli_row_real(t, cli_joint_to_user(robot, j, x[j], u));
 }
 
 /* The trace hook: one row per iteration. */
 static int trace_row(void *ctx, const swarmik_result *r)
 {
     solve_run *run = ctx;
-    row_text t;
+    cli_row_text t;
     t.pos = 0;
     t.bad = 0;
     put_head(&t, run->id, 0, swarmik_solver_name(run->req.solver), 0);
-    put_long(&t, r->iterations);
-    put_real(&t, (double)r->f);
+    cli_row_long(&t, r->iterations);
+    cli_row_real(&t, (double)r->f);
     put_angles(&t, run->robot, r->x, run->a->units);
     if (!run->a->no_times)
-        put_real(&t, r->compute_time_s);
+        cli_row_real(&t, r->compute_time_s);
     t.bad |= cli_put_char(t.buf, sizeof t.buf, &t.pos, '\n');
     if (!t.bad)
         (void)cli_out_write(&run->trace, t.buf, t.pos);
@@ -150,7 +130,7 @@ static void write_headers(solve_run *run)
 
 /* The dq_deg field (empty without a start), speed_ratio (empty untimed), the
  * preference's value (--print-preference) and the status. */
-static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, row_text *t)
+static void put_path_fields(const solve_run *run, const swarmik_ik_result *r, cli_row_text *t)
 {
     double shown = 0;
     int j;
@@ -207,25 +187,25 @@ static int write_answer(solve_run *run, uint64_t id, const swarmik_real x[3], co
                         const swarmik_ik_result *r, int solution)
 {
     const swarmik_ik_request *q = &run->req;
-    row_text t;
+    cli_row_text t;
     int k, n_orient = q->mode == SWARMIK_IK_POSE ? 4 : q->mode == SWARMIK_IK_AXIS ? 3 : 0;
     t.pos = 0;
     t.bad = 0;
     put_head(&t, id, solution, swarmik_solver_name(q->solver), q->refine);
     for (k = 0; k < 3; k++)
-        put_real(&t, (double)x[k]);
+        cli_row_real(&t, (double)x[k]);
     for (k = 0; k < n_orient; k++)
-        put_real(&t, (double)o[k]);
+        cli_row_real(&t, (double)o[k]);
     put_angles(&t, run->robot, r->q, run->a->units);
-    put_real(&t, (double)r->error);
+    cli_row_real(&t, (double)r->error);
     if (q->mode != SWARMIK_IK_POSITION)
-        put_real(&t, (double)r->rot_error);
-    put_long(&t, r->iterations);
-    put_long(&t, r->best_iteration);
-    put_long(&t, r->evaluations);
+        cli_row_real(&t, (double)r->rot_error);
+    cli_row_long(&t, r->iterations);
+    cli_row_long(&t, r->best_iteration);
+    cli_row_long(&t, r->evaluations);
     if (!run->a->no_times) {
-        put_real(&t, r->solution_time_s);
-        put_real(&t, r->compute_time_s);
+        cli_row_real(&t, r->solution_time_s);
+        cli_row_real(&t, r->compute_time_s);
     }
     put_path_fields(run, r, &t);
     t.bad |= cli_put_char(t.buf, sizeof t.buf, &t.pos, '\n');
@@ -262,6 +242,13 @@ static const swarmik_ik_result *solve_set(solve_run *run)
 static int write_held(void *ctx, const cli_window_row *h)
 {
     return write_answer(ctx, h->id, h->position, h->orientation, &h->r, 0);
+}
+
+/* A signal ends the run: the held rows (solved, as they stand) go out first. */
+static void write_held_on_signal(void *ctx)
+{
+    solve_run *run = ctx;
+    (void)cli_window_flush(&run->win, write_held, run, NULL, 0);
 }
 
 /* Solve the current row's request and write its output row (rows, with --solutions). */
@@ -332,8 +319,10 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
     run->req.mode = run->cols.mode;
     run->holding = cli_window_applies(run->a->lookahead, &run->req, run->robot->n,
                                       run->a->solutions, run->path.timed);
-    if (run->holding)
+    if (run->holding) {
         cli_window_begin(&run->win, run->robot, run->a->lookahead, &run->req, NULL);
+        cli_signal_before_end(write_held_on_signal, run);
+    }
     write_headers(run);
     cli_progress_begin(&prog, run->a->progress, fp, run->msg);
     /* Stop at the first failed write (of the rows or of the trace): nobody gets the rest. */
@@ -347,6 +336,7 @@ static int solve_stream(solve_run *run, FILE *fp, const char *name)
     }
     if (run->holding && cli_window_flush(&run->win, write_held, run, NULL, 0) != 0)
         bad = 1;
+    cli_signal_before_end(NULL, NULL);
     cli_progress_end(&prog);
     if (!(bad && run->a->strict) && cli_table_end(&run->t) != 0)
         bad = 1;

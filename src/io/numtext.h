@@ -62,4 +62,24 @@ static inline int cli_put_char(char *buf, size_t cap, size_t *pos, char c)
 int cli_put_u64(char *buf, size_t cap, size_t *pos, uint64_t v);
 int cli_put_long(char *buf, size_t cap, size_t *pos, long v);
 
+/* An output line being built (a row of solve, reach): bad once anything did not fit. */
+typedef struct cli_row_text {
+    char buf[8192];
+    size_t pos;
+    int bad;
+} cli_row_text;
+
+/* ",v" and its kin: the line's next field. */
+static inline void cli_row_real(cli_row_text *t, double v)
+{
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_real(t->buf, sizeof t->buf, &t->pos, v);
+}
+
+static inline void cli_row_long(cli_row_text *t, long v)
+{
+    t->bad |= cli_put_char(t->buf, sizeof t->buf, &t->pos, ',');
+    t->bad |= cli_put_long(t->buf, sizeof t->buf, &t->pos, v);
+}
+
 #endif

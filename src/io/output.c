@@ -13,13 +13,16 @@
 #define CLI_OUT_LIVE 4
 
 /*
- * The CLI's only mutable static state, both forced by signals: the signal
- * caught (set by the handler, nothing else happens in it) and the outputs a
+ * The CLI's only mutable static state, all forced by signals: the signal
+ * caught (set by the handler, nothing else happens in it), the outputs a
  * signal must flush (set by init, cleared by close, read by
- * cli_signal_check in normal context).
+ * cli_signal_check in normal context) and the rows a command holds back
+ * that must go out before them (cli_signal_before_end).
  */
 static volatile sig_atomic_t caught;
 static cli_out *live[CLI_OUT_LIVE];
+static void (*before_end)(void *); /* cli_signal_before_end's writer and its context */
+static void *before_end_ctx;
 
 static void on_signal(int sig)
 {
@@ -119,7 +122,8 @@ void cli_out_stdout(cli_out *o)
 
 int cli_out_write(cli_out *o, const char *s, size_t n)
 {
-    cli_signal_check();
+    if (before_end == NULL) /* else the writer's rows first: the next read or iteration acts */
+        cli_signal_check();
     if (o->err != 0)
         return -1;
     if (n > CLI_OUT_BUF - o->len && cli_out_flush(o) != 0)
@@ -317,13 +321,23 @@ int cli_signal_pending(void)
     return (int)caught;
 }
 
+void cli_signal_before_end(void (*write)(void *), void *ctx)
+{
+    before_end = write;
+    before_end_ctx = ctx;
+}
+
 void cli_signal_check(void)
 {
     struct sigaction dfl;
+    void (*write)(void *) = before_end;
     int sig = (int)caught;
     if (sig == 0)
         return;
     caught = 0;
+    before_end = NULL; /* once: its own writes end the process if a second signal comes */
+    if (write != NULL)
+        write(before_end_ctx);
     cli_out_flush_live();
     memset(&dfl, 0, sizeof dfl);
     dfl.sa_handler = SIG_DFL;

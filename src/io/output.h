@@ -12,7 +12,8 @@
  * Signals: cli_signals_install (main) catches SIGINT, SIGTERM and SIGHUP
  * with a handler that only notes the signal.  The next cli_signal_check -
  * each line put into a cli_out, each interrupted read, each solver
- * iteration - writes the whole lines of every open cli_out and then ends the
+ * iteration - writes the rows a command holds back (cli_signal_before_end),
+ * the whole lines of every open cli_out and then ends the
  * process by the same signal (so the shell sees 128 + the signal number).
  * The handler resets itself: a second signal ends the process at once, even
  * when the first one waits on a full pipe.  SIGXFSZ is ignored: a write past
@@ -111,6 +112,15 @@ int cli_signal_pending(void);
 
 /* If a signal is pending: whole lines out, then end by that signal. */
 void cli_signal_check(void);
+
+/*
+ * Rows a command holds back (solve --follow's look-ahead window) go out
+ * before a signal ends the process: cli_signal_check calls write(ctx) first,
+ * once.  While a writer is set, a line put into a cli_out does not act on a
+ * signal (that would cut the held rows' order); the next interrupted read or
+ * solver iteration does.  NULL: none.
+ */
+void cli_signal_before_end(void (*write)(void *), void *ctx);
 
 /* Flush stdout and report a write error on msg: returns 0 or CLI_EXIT_IOERR. */
 int cli_finish_output(FILE *msg);

@@ -323,6 +323,36 @@ else
     check "SIGHUP: the row before it whole" [ "$(lines "$T/sig5")" -eq 2 ]
     check "SIGHUP: whole lines" whole "$T/sig5" $SOLVE_FIELDS
 
+    current="SIGINT: solve --follow with rows held in its look-ahead window"
+    # 6-D targets of the iiwa 14 followed with the window (each row comes out 32 rows
+    # late); the input stays open after 5 rows.  Once solve waits on the pipe for more,
+    # the signal ends the run with those 5 rows written, not lost with the window.
+    IIWA="-r data/robots/iiwa14.urdf --tip iiwa_link_ee"
+    # shellcheck disable=SC2086 # IIWA is a word list
+    "$S" sample -n 5 --pose --seed 1 $IIWA | cut -d, -f1-8 >"$T/held.csv"
+    held_bytes=$(wc -c <"$T/held.csv")
+    waits_on_input() { # it blocks reading its input pipe, every byte of held.csv read
+        pid=$(cat "$T/pid")
+        if [ -r "/proc/$pid/io" ] && [ -r "/proc/$pid/wchan" ]; then
+            case $(cat "/proc/$pid/wchan" 2>/dev/null) in
+            *pipe*) awk -v n="$held_bytes" '$1 == "rchar:" { exit !($2 >= n) }' "/proc/$pid/io" ;;
+            ''|0) sleep 3 ;;
+            *) return 1 ;;
+            esac
+        else
+            sleep 3
+        fi
+    }
+    signal_when INT waits_on_input
+    # shellcheck disable=SC2086
+    { cat "$T/held.csv"; while [ ! -f "$T/sent" ]; do sleep 0.1; done; } |
+        as_pid "$S" solve --solver hybrid $IIWA --follow --init 0,0,0,0,0,0,0 --no-times >"$T/sig7" 2>"$T/err"
+    rc=$?
+    wait
+    expect_rc 130
+    check "held rows: the 5 rows solved before the signal written" [ "$(lines "$T/sig7")" -eq 6 ]
+    check "held rows: whole lines" whole "$T/sig7" "$(head -1 "$T/sig7" | awk -F, '{ print NF }')"
+
     current="closed pipe, SIGPIPE ignored: write error, stop"
     ( trap '' PIPE; "$S" sample -n 1000000000 2>"$T/err"; echo $? >"$T/rc" ) | head -c 1000 >/dev/null
     rc=$(cat "$T/rc")
