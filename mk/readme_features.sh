@@ -3,7 +3,8 @@
 # preferences and the paths measure, between <!-- features-summary --> and its end marker:
 # the figures are read from DOC's (default docs/cli.md) blocks, each a copy of a real run
 # (solutions-kdl: make bench-solutions-kdl; bench-prefer: make bench-prefer; bench-timed:
-# make bench-solutions; bench-paths: make bench-paths), so the two never disagree.
+# make bench-solutions; bench-paths: make bench-paths; bench-singular: make bench-singular),
+# so the two never disagree.
 # tests/docs checks that README holds what this script writes.
 set -eu
 README=${1:-README.md}
@@ -12,7 +13,7 @@ block() { # NAME: the lines of DOC's block NAME, without its fences
     awk -v n="$1" '$0 == "<!-- " n " -->" { on = 1; next } $0 == "<!-- end " n " -->" { on = 0 }
         on && !/^```/' "$DOC"
 }
-for b in solutions-kdl bench-prefer bench-timed bench-paths; do
+for b in solutions-kdl bench-prefer bench-timed bench-paths bench-singular; do
     [ -n "$(block "$b")" ] || { echo "readme_features.sh: $DOC has no $b block" >&2; exit 1; }
 done
 {
@@ -33,4 +34,7 @@ done
     block bench-paths | awk -F, '/^== paths/ { s = $0; sub(/.*largest generating step /, "", s); sub(/ deg.*/, "", s) }
         /^follow,/ { step = $6 } /^median time per point: cold/ { split($0, c, " "); cold = c[8]; sub(/,$/, "", cold) }
         /^median time per point: KDL/ { split($0, k, " "); kdl = k[9]; sub(/,$/, "", kdl); printf "| `--follow` on a smooth 1000-row path, steps up to %s degrees | paper arm, positions | largest step %s the motion'"'"'s, %s faster than cold solves, %s faster than KDL warm-started | `make bench-paths` |\n", s, step, cold, kdl }'
+    block bench-singular | awk -F, '/^== singular path/ { n = $0; sub(/^== singular path: /, "", n); sub(/ rows.*/, "", n) }
+        $1 == "nearest" { d = $5; over = $6 } $1 == "nearest_alone" { alone = $5 }
+        END { printf "| `--follow` on a %s-row 6-D path near the stretched singular pose | iiwa14 | largest step %s the motion'"'"'s, %s rows over 3x (row by row, `--lookahead 0`: %s) | `make bench-singular` |\n", n, d, over, alone }'
 } | README_BLOCK_RAW=1 sh "$(dirname "$0")/readme_block.sh" features-summary - "$README"
