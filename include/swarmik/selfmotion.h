@@ -58,6 +58,7 @@ extern "C" {
 
 #define SWARMIK_SELFMOTION_REALS 8192   /* the sample table: reals of all samples' joints */
 #define SWARMIK_SELFMOTION_SAMPLES 1024 /* the most samples, however few the joints */
+#define SWARMIK_SELFMOTION_CHUNK 8     /* samples a box of near's (consecutive: one stretch) */
 #define SWARMIK_SELFMOTION_STEP 0.1       /* rad: a step on a 1-D family (about 5.7 degrees) */
 #define SWARMIK_SELFMOTION_STEP_WIDE 0.35 /* rad: a step on a family of 2 or more dimensions */
 
@@ -81,7 +82,7 @@ void swarmik_selfmotion_config_default(swarmik_selfmotion_config *cfg);
 swarmik_status swarmik_selfmotion_config_check(const swarmik_selfmotion_config *cfg,
                                                swarmik_config_fault *fault);
 
-/* The state, caller-owned (sizeof tells: about 73 KiB in double): static or pooled memory. */
+/* The state, caller-owned (sizeof tells: about 91 KiB in double): static or pooled memory. */
 typedef struct swarmik_selfmotion {
     swarmik_ik ik;                     /* the target, copied (its robot by pointer) */
     swarmik_selfmotion_config cfg;
@@ -93,6 +94,9 @@ typedef struct swarmik_selfmotion {
     swarmik_real basis[SWARMIK_MAX_JOINTS][SWARMIK_MAX_JOINTS]; /* at the head sample */
     swarmik_real q[SWARMIK_SELFMOTION_REALS];     /* sample k: q[k n .. k n + n - 1] */
     swarmik_real near[SWARMIK_SELFMOTION_SAMPLES]; /* the spread's distances */
+    /* chunk c's joint j (samples c CHUNK .. c CHUNK + CHUNK - 1): its least and largest
+     * value at box[2 (c n + j)] and the next: near skips a chunk whose box is beyond r */
+    swarmik_real box[2 * (SWARMIK_SELFMOTION_REALS / SWARMIK_SELFMOTION_CHUNK + SWARMIK_MAX_JOINTS)];
 } swarmik_selfmotion;
 
 /*
@@ -126,7 +130,8 @@ const swarmik_real *swarmik_selfmotion_sample(const swarmik_selfmotion *s, int k
 swarmik_real swarmik_selfmotion_distance(const swarmik_selfmotion *s, const swarmik_real a[],
                                          const swarmik_real b[], int wrap);
 
-/* Whether some sample lies within r of q (d <= r); 0 for NULLs.  A pass over the samples. */
+/* Whether some sample lies within r of q (d <= r); 0 for NULLs.  A pass over the chunks'
+ * boxes, the samples of those not surely beyond r one by one. */
 int swarmik_selfmotion_near(const swarmik_selfmotion *s, const swarmik_real q[], swarmik_real r,
                             int wrap);
 

@@ -45,4 +45,19 @@ static inline int r_all_finite(const swarmik_real v[], int n)
     return zero == SWARMIK_R(0);
 }
 
+/* |a - b|, modulo a turn when wrap (the shorter way round): the joint metric of
+ * the answers' comparisons (solutions.c) and of a family's samples (selfmotion.c).
+ * A difference within half a turn is its own reduction, without the division
+ * (the same bits: d / turn <= 1/2 truncates to 0); the joint values lie within
+ * limits of finite width, a few whole turns apart at most. */
+static inline swarmik_real r_turn_distance(swarmik_real a, swarmik_real b, int wrap)
+{
+    const swarmik_real full = 2 * R_PI; /* a turn */
+    swarmik_real d = r_fabs(a - b);
+    if (!wrap || d <= R_PI)
+        return d;
+    d -= full * (swarmik_real)(long)(d / full);
+    return d > R_PI ? full - d : d;
+}
+
 #endif

@@ -79,19 +79,13 @@ swarmik_status swarmik_selfmotion_init(swarmik_selfmotion *s, const swarmik_ik *
     return SWARMIK_OK;
 }
 
-/* Joint j's difference in the metric. */
+/* Joint j's difference in the metric (rmath.h's, a metre as per_m rad). */
 static swarmik_real joint_distance(const swarmik_selfmotion *s, int j, swarmik_real a,
                                    swarmik_real b, int wrap)
 {
-    const swarmik_real turn = 2 * R_PI;
-    swarmik_real d = r_fabs(a - b);
     if (s->ik.robot->kind[j] & SWARMIK_JOINT_PRISMATIC)
-        return d * s->cfg.per_m;
-    if (wrap) { /* joint values within finite limits: a few whole turns at most */
-        d -= turn * (swarmik_real)(long)(d / turn);
-        d = d > R_PI ? turn - d : d;
-    }
-    return d;
+        return r_fabs(a - b) * s->cfg.per_m;
+    return r_turn_distance(a, b, wrap);
 }
 
 swarmik_real swarmik_selfmotion_distance(const swarmik_selfmotion *s, const swarmik_real a[],
@@ -125,15 +119,45 @@ static int within_radius(const swarmik_selfmotion *s, const swarmik_real a[], co
     return 1;
 }
 
+/* The slack of a box's bound: far more than its rounding, in float too (rad). */
+#define BOX_SLACK SWARMIK_R(1e-3)
+
+/*
+ * Whether every sample of chunk c is surely farther than r from q: a
+ * revolute joint's distance from the box's middle less its half-width, a
+ * lower bound of each sample's (the triangle inequality, around the circle
+ * too), beyond r by more than the slack.  0 when unsure (a NaN too): the
+ * samples are then measured one by one, as without the boxes.
+ */
+static int box_beyond(const swarmik_selfmotion *s, int c, const swarmik_real q[], swarmik_real r,
+                      int wrap)
+{
+    const swarmik_real *b = &s->box[2 * c * s->n];
+    int j;
+    for (j = 0; j < s->n; j++) {
+        swarmik_real mid = (b[2 * j] + b[2 * j + 1]) / 2, half = (b[2 * j + 1] - b[2 * j]) / 2;
+        if (s->ik.robot->kind[j] & SWARMIK_JOINT_PRISMATIC)
+            continue;
+        if (r_turn_distance(q[j], mid, wrap) - half > r + BOX_SLACK)
+            return 1;
+    }
+    return 0;
+}
+
 int swarmik_selfmotion_near(const swarmik_selfmotion *s, const swarmik_real q[], swarmik_real r,
                             int wrap)
 {
-    int k;
+    int c, k;
     if (s == NULL || s->phase == 0 || q == NULL)
         return 0;
-    for (k = 0; k < s->count; k++)
-        if (within_radius(s, q, &s->q[k * s->n], r, wrap))
-            return 1;
+    for (c = 0; c * SWARMIK_SELFMOTION_CHUNK < s->count; c++) {
+        int end = (c + 1) * SWARMIK_SELFMOTION_CHUNK;
+        if (box_beyond(s, c, q, r, wrap))
+            continue;
+        for (k = c * SWARMIK_SELFMOTION_CHUNK; k < end && k < s->count; k++)
+            if (within_radius(s, q, &s->q[k * s->n], r, wrap))
+                return 1;
+    }
     return 0;
 }
 
@@ -153,11 +177,16 @@ static int inside(const swarmik_selfmotion *s, const swarmik_real q[])
     return 1;
 }
 
+/* q as the next sample, its chunk's box grown to hold it. */
 static void keep(swarmik_selfmotion *s, const swarmik_real q[])
 {
-    int j;
-    for (j = 0; j < s->n; j++)
+    swarmik_real *b = &s->box[2 * (s->count / SWARMIK_SELFMOTION_CHUNK) * s->n];
+    int fresh = s->count % SWARMIK_SELFMOTION_CHUNK == 0, j;
+    for (j = 0; j < s->n; j++) {
         s->q[s->count * s->n + j] = q[j];
+        b[2 * j] = fresh || q[j] < b[2 * j] ? q[j] : b[2 * j];
+        b[2 * j + 1] = fresh || q[j] > b[2 * j + 1] ? q[j] : b[2 * j + 1];
+    }
     s->count++;
 }
 

@@ -364,12 +364,7 @@ swarmik_status swarmik_solutions_init(swarmik_solutions *s, const swarmik_robot 
 static swarmik_real joint_difference(const swarmik_solutions *s, int j, swarmik_real a,
                                      swarmik_real b)
 {
-    swarmik_real d = r_fabs(a - b), turn = 2 * R_PI;
-    if (s->cfg.aliases || (s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC))
-        return d;
-    /* the joint values lie within limits of finite width: a few whole turns at most */
-    d -= turn * (swarmik_real)(long)(d / turn);
-    return d > R_PI ? turn - d : d;
+    return r_turn_distance(a, b, !s->cfg.aliases && !(s->robot->kind[j] & SWARMIK_JOINT_PRISMATIC));
 }
 
 /* Whether q is distinct from every answer in the table (and, redundant, from the family). */
