@@ -193,7 +193,7 @@ static int exact(const swarmik_selfmotion *s, const swarmik_real q[])
 static void try_step(swarmik_selfmotion *s, int t)
 {
     const swarmik_real *from = &s->q[s->head * s->n];
-    swarmik_real dir[SWARMIK_MAX_JOINTS], qt[SWARMIK_MAX_JOINTS], zero[SWARMIK_MAX_JOINTS] = {0};
+    swarmik_real dir[SWARMIK_MAX_JOINTS] = {0}, qt[SWARMIK_MAX_JOINTS], zero[SWARMIK_MAX_JOINTS] = {0};
     swarmik_real h = step_length(s), len, moved;
     swarmik_refine_config rc;
     swarmik_refine_result rr;
